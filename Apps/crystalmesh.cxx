@@ -1,0 +1,590 @@
+// crystalmesh: the command-line front end of the CrystalMesh pipeline.
+//
+//   crystalmesh INPUT -o OUTPUT.vtu [options]
+//
+// INPUT is a closed surface, a signed distance image, a label image or an
+// OpenVDB level set; the program builds the level set, then runs the mesher
+// stages up to --stop-after. See --help.
+
+#include "vtkBCCLatticeSource.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkLabelsToSignedDistance.h"
+#include "vtkLevelSetSampler.h"
+#include "vtkMetaImageReader.h"
+#include "vtkNIFTIImageReader.h"
+#include "vtkNew.h"
+#include "vtkNrrdReader.h"
+#include "vtkOBJReader.h"
+#include "vtkOFFReader.h"
+#include "vtkOpenVDBReader.h"
+#include "vtkOutputWindow.h"
+#include "vtkPLYReader.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSTLReader.h"
+#include "vtkSmartPointer.h"
+#include "vtkSurfaceToSignedDistance.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkXMLImageDataReader.h"
+#include "vtkXMLImageDataWriter.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtkXMLUnstructuredGridWriter.h"
+
+#include "../Filters/vtkCrystalMeshSMP.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <sys/resource.h>
+#include <unistd.h>
+#include <vector>
+
+namespace
+{
+const char* Usage = R"(usage: crystalmesh INPUT -o OUTPUT.vtu [options]
+
+Meshes the inside of a shape with tetrahedra on the body-centred cubic lattice
+(Molino, Bridson, Teran, Fedkiw 2003).
+
+INPUT
+  surface            .stl .obj .ply .off .vtp    (closed triangle surface)
+  distance image     .vti .mha .mhd .nrrd .nii .nii.gz  (negative inside; --array NAME)
+  label image        same formats, with --label L or --threshold T
+  OpenVDB level set  .vdb                         (--grid NAME)
+
+Options
+  -o, --output FILE      output mesh (.vtu)
+  --cells N              coarse cubes along the longest side of the shape (default 16)
+  --cell-size H          coarse cube size in world units (overrides --cells)
+  --levels L             refinement levels (default 0; refinement is not built yet,
+                         so L > 0 is refused)
+  --stop-after STAGE     lattice | refine | select | compress (default: lattice, the
+                         last stage built so far)
+  --voxels N             level-set voxels along the longest side for surfaces
+                         (default max(64, 4 x cells x 2^levels), at most 512)
+  --voxel-size D         level-set voxel size (overrides --voxels)
+  --array NAME           signed distance (or label) array of an image input
+  --label L              label image: the shape is the voxels equal to L
+  --threshold T          mask image: the shape is the voxels >= T
+  --smoothing S          label images: Gaussian sigma in voxels (default 1)
+  --grid NAME            .vdb input: the grid to read (default: first float grid)
+  --save-level-set FILE  also write the level set image (.vti)
+  --threads N            worker threads (default: all cores)
+  --stats FILE.json      per-stage wall time, tets, points and quality, as JSON
+  --quiet                no progress lines
+  -h, --help             this text
+)";
+
+struct Options
+{
+  std::string Input, Output, StopAfter = "lattice", Array, Grid, SaveLevelSet, Stats;
+  int Cells = 16, Levels = 0, Voxels = 0, Threads = 0;
+  double CellSize = 0, VoxelSize = 0, Smoothing = 1.0;
+  bool HasLabel = false, HasThreshold = false, Quiet = false;
+  double Label = 0, Threshold = 0;
+};
+
+[[noreturn]] void Fail(const std::string& message, int code = 2)
+{
+  std::cerr << "crystalmesh: " << message << std::endl;
+  std::exit(code);
+}
+
+std::string Lower(std::string s)
+{
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+bool EndsWith(const std::string& s, const std::string& tail)
+{
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+double ParseNumber(const std::string& flag, const char* text)
+{
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if (!text[0] || *end || !std::isfinite(v))
+  {
+    Fail(flag + " needs a number, got '" + text + "'");
+  }
+  return v;
+}
+
+int ParseInt(const std::string& flag, const char* text)
+{
+  const double v = ParseNumber(flag, text);
+  if (v != std::floor(v) || std::abs(v) > 1e9)
+  {
+    Fail(flag + " needs an integer, got '" + text + "'");
+  }
+  return static_cast<int>(v);
+}
+
+Options Parse(int argc, char* argv[])
+{
+  Options o;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char* {
+      if (i + 1 >= argc)
+      {
+        Fail(a + " needs a value (see --help)");
+      }
+      return argv[++i];
+    };
+    if (a == "-h" || a == "--help")
+    {
+      std::cout << Usage;
+      std::exit(0);
+    }
+    else if (a == "-o" || a == "--output")
+      o.Output = value();
+    else if (a == "--cells")
+      o.Cells = ParseInt(a, value());
+    else if (a == "--cell-size")
+    {
+      o.CellSize = ParseNumber(a, value());
+      if (!(o.CellSize > 0))
+        Fail("--cell-size must be positive, got " + std::string(argv[i]));
+    }
+    else if (a == "--levels")
+      o.Levels = ParseInt(a, value());
+    else if (a == "--stop-after")
+      o.StopAfter = value();
+    else if (a == "--voxels")
+      o.Voxels = ParseInt(a, value());
+    else if (a == "--voxel-size")
+    {
+      o.VoxelSize = ParseNumber(a, value());
+      if (!(o.VoxelSize > 0))
+        Fail("--voxel-size must be positive, got " + std::string(argv[i]));
+    }
+    else if (a == "--array")
+      o.Array = value();
+    else if (a == "--label")
+      o.HasLabel = true, o.Label = ParseNumber(a, value());
+    else if (a == "--threshold")
+      o.HasThreshold = true, o.Threshold = ParseNumber(a, value());
+    else if (a == "--smoothing")
+      o.Smoothing = ParseNumber(a, value());
+    else if (a == "--grid")
+      o.Grid = value();
+    else if (a == "--save-level-set")
+      o.SaveLevelSet = value();
+    else if (a == "--threads")
+      o.Threads = ParseInt(a, value());
+    else if (a == "--stats")
+      o.Stats = value();
+    else if (a == "--quiet")
+      o.Quiet = true;
+    else if (!a.empty() && a[0] == '-')
+      Fail("unknown option '" + a + "' (see --help)");
+    else if (o.Input.empty())
+      o.Input = a;
+    else
+      Fail("more than one input: '" + o.Input + "' and '" + a + "'");
+  }
+  if (o.Input.empty())
+    Fail("no INPUT given (see --help)");
+  if (o.Output.empty())
+    Fail("no output given: add -o OUTPUT.vtu");
+  if (!EndsWith(Lower(o.Output), ".vtu"))
+    Fail("the output must be a .vtu file, got '" + o.Output + "'");
+  if (access(o.Input.c_str(), R_OK) != 0)
+    Fail("cannot read '" + o.Input + "'");
+  if (o.Cells < 1)
+    Fail("--cells must be at least 1, got " + std::to_string(o.Cells));
+  if (o.Levels < 0)
+    Fail("--levels must not be negative");
+  if (o.Voxels < 0 || (o.Voxels > 0 && o.Voxels < 8))
+    Fail("--voxels must be at least 8");
+  if (o.Threads < 0)
+    Fail("--threads must not be negative");
+  if (o.HasLabel && o.HasThreshold)
+    Fail("give --label or --threshold, not both");
+  const std::vector<std::string> stages = { "lattice", "refine", "select", "compress" };
+  if (std::find(stages.begin(), stages.end(), o.StopAfter) == stages.end())
+    Fail("--stop-after must be lattice, refine, select or compress, got '" + o.StopAfter + "'");
+  if (o.StopAfter != "lattice")
+    Fail("stage '" + o.StopAfter + "' is not built yet; this version stops after 'lattice'");
+  if (o.Levels > 0)
+    Fail("--levels " + std::to_string(o.Levels) +
+      ": refinement (vtkRedGreenRefiner) is not built yet; use --levels 0");
+  return o;
+}
+
+// Prints one progress line per stage: updated in place on a terminal, at
+// 25% steps otherwise.
+struct Progress
+{
+  std::string Stage;
+  int LastShown = -1;
+  bool Quiet = false;
+  bool Tty = isatty(2);
+  std::chrono::steady_clock::time_point Start;
+
+  void Begin(const std::string& stage)
+  {
+    this->Stage = stage;
+    this->LastShown = -1;
+    this->Start = std::chrono::steady_clock::now();
+    this->Show(0.0);
+  }
+  void Show(double f)
+  {
+    if (this->Quiet)
+      return;
+    const int pct = static_cast<int>(std::round(100 * std::clamp(f, 0.0, 1.0)));
+    const int step = this->Tty ? 1 : 25;
+    if (pct / step == this->LastShown / step && this->LastShown >= 0)
+      return;
+    this->LastShown = pct;
+    std::cerr << (this->Tty ? "\r" : "") << "crystalmesh: " << this->Stage << " " << pct << "%"
+              << (this->Tty ? "" : "\n") << std::flush;
+  }
+  double End()
+  {
+    const double s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - this->Start).count();
+    if (!this->Quiet)
+    {
+      if (this->Tty)
+        std::cerr << "\rcrystalmesh: " << this->Stage << " 100%";
+      std::cerr << (this->Tty ? "" : "crystalmesh: " + this->Stage) << " done in " << s << " s"
+                << std::endl;
+    }
+    return s;
+  }
+};
+
+// Watches an algorithm: progress goes to the Progress line, errors are kept
+// for the final message instead of VTK's raw output.
+struct Watch
+{
+  Progress* Line;
+  std::string Errors;
+  static void Callback(vtkObject*, unsigned long event, void* client, void* data)
+  {
+    auto self = static_cast<Watch*>(client);
+    if (event == vtkCommand::ProgressEvent)
+      self->Line->Show(*static_cast<double*>(data));
+    else if (event == vtkCommand::ErrorEvent)
+    {
+      std::string m = static_cast<const char*>(data);
+      // Keep the message, drop VTK's "ERROR: In file, line N / class (ptr):" prefix.
+      const auto colon = m.find("): ");
+      if (colon != std::string::npos)
+        m = m.substr(colon + 3);
+      while (!m.empty() && (m.back() == '\n' || m.back() == ' '))
+        m.pop_back();
+      self->Errors += (self->Errors.empty() ? "" : "\n") + m;
+    }
+  }
+  void Attach(vtkAlgorithm* alg)
+  {
+    vtkNew<vtkCallbackCommand> cb;
+    cb->SetCallback(&Watch::Callback);
+    cb->SetClientData(this);
+    alg->AddObserver(vtkCommand::ProgressEvent, cb);
+    alg->AddObserver(vtkCommand::ErrorEvent, cb);
+  }
+  void Run(vtkAlgorithm* alg, const std::string& what)
+  {
+    this->Attach(alg);
+    alg->Update();
+    if (!this->Errors.empty())
+      Fail(what + ": " + this->Errors);
+  }
+};
+
+struct Stage
+{
+  std::string Name;
+  double Seconds = 0;
+  std::map<std::string, double> Figures;
+};
+
+long PeakMemoryKiB()
+{
+  struct rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;
+}
+
+vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& file, Watch& watch)
+{
+  const std::string ext = Lower(file);
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (EndsWith(ext, ".stl"))
+  {
+    auto r = vtkSmartPointer<vtkSTLReader>::New();
+    r->SetFileName(file.c_str());
+    reader = r;
+  }
+  else if (EndsWith(ext, ".obj"))
+  {
+    auto r = vtkSmartPointer<vtkOBJReader>::New();
+    r->SetFileName(file.c_str());
+    reader = r;
+  }
+  else if (EndsWith(ext, ".ply"))
+  {
+    auto r = vtkSmartPointer<vtkPLYReader>::New();
+    r->SetFileName(file.c_str());
+    reader = r;
+  }
+  else if (EndsWith(ext, ".off"))
+  {
+    auto r = vtkSmartPointer<vtkOFFReader>::New();
+    r->SetFileName(file.c_str());
+    reader = r;
+  }
+  else
+  {
+    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    r->SetFileName(file.c_str());
+    reader = r;
+  }
+  watch.Run(reader, "cannot read '" + file + "'");
+  auto surface = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!surface || surface->GetNumberOfPoints() == 0)
+    Fail("'" + file + "' holds no surface");
+  return surface;
+}
+
+vtkSmartPointer<vtkImageData> ReadImage(const std::string& file, Watch& watch)
+{
+  const std::string ext = Lower(file);
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (EndsWith(ext, ".vti"))
+  {
+    auto r = vtkSmartPointer<vtkXMLImageDataReader>::New();
+    r->SetFileName(file.c_str());
+    reader = r;
+  }
+  else if (EndsWith(ext, ".mha") || EndsWith(ext, ".mhd"))
+  {
+    auto r = vtkSmartPointer<vtkMetaImageReader>::New();
+    r->SetFileName(file.c_str());
+    reader = r;
+  }
+  else if (EndsWith(ext, ".nrrd") || EndsWith(ext, ".nhdr"))
+  {
+    auto r = vtkSmartPointer<vtkNrrdReader>::New();
+    r->SetFileName(file.c_str());
+    reader = r;
+  }
+  else
+  {
+    auto r = vtkSmartPointer<vtkNIFTIImageReader>::New();
+    r->SetFileName(file.c_str());
+    reader = r;
+  }
+  watch.Run(reader, "cannot read '" + file + "'");
+  auto image = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!image || image->GetNumberOfPoints() == 0)
+    Fail("'" + file + "' holds no image");
+  auto copy = vtkSmartPointer<vtkImageData>::New();
+  copy->ShallowCopy(image);
+  return copy;
+}
+
+std::string JsonNumber(double v)
+{
+  if (!std::isfinite(v))
+    return "null";
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+}
+
+int main(int argc, char* argv[])
+{
+  const Options opt = Parse(argc, argv);
+  crystalmesh::SetThreadCount(opt.Threads);
+  vtkOutputWindow::GetInstance()->SetDisplayModeToAlwaysStdErr();
+
+  Progress line;
+  line.Quiet = opt.Quiet;
+  std::vector<Stage> stages;
+  const std::string ext = Lower(opt.Input);
+  const bool isSurface = EndsWith(ext, ".stl") || EndsWith(ext, ".obj") || EndsWith(ext, ".ply") ||
+    EndsWith(ext, ".off") || EndsWith(ext, ".vtp");
+  const bool isVdb = EndsWith(ext, ".vdb");
+  const bool isImage = EndsWith(ext, ".vti") || EndsWith(ext, ".mha") || EndsWith(ext, ".mhd") ||
+    EndsWith(ext, ".nrrd") || EndsWith(ext, ".nhdr") || EndsWith(ext, ".nii") ||
+    EndsWith(ext, ".nii.gz");
+  if (!isSurface && !isVdb && !isImage)
+    Fail("unknown input format '" + opt.Input +
+      "': use a surface (.stl .obj .ply .off .vtp), an image (.vti .mha .mhd .nrrd .nii) or .vdb");
+  if ((opt.HasLabel || opt.HasThreshold) && !isImage)
+    Fail("--label and --threshold apply to image inputs only");
+
+  // ---- Level set --------------------------------------------------------
+  vtkSmartPointer<vtkImageData> levelSet;
+  std::string arrayName = "SignedDistance";
+  {
+    Stage stage;
+    stage.Name = "level_set";
+    line.Begin("level set");
+    Watch watch{ &line, {} };
+    if (isSurface)
+    {
+      auto surface = ReadSurface(opt.Input, watch);
+      vtkNew<vtkSurfaceToSignedDistance> sdf;
+      sdf->SetInputData(surface);
+      const int voxels = opt.Voxels > 0
+        ? opt.Voxels
+        : std::min(512, std::max(64, 4 * opt.Cells * (1 << std::min(opt.Levels, 6))));
+      sdf->SetDimension(voxels);
+      sdf->SetVoxelSize(opt.VoxelSize);
+      watch.Run(sdf, "signed distance of '" + opt.Input + "'");
+      levelSet = sdf->GetOutput();
+    }
+    else if (isVdb)
+    {
+      vtkNew<vtkOpenVDBReader> reader;
+      reader->SetFileName(opt.Input.c_str());
+      if (!opt.Grid.empty())
+        reader->SetGridName(opt.Grid.c_str());
+      watch.Run(reader, "cannot read '" + opt.Input + "'");
+      levelSet = reader->GetOutput();
+    }
+    else
+    {
+      auto image = ReadImage(opt.Input, watch);
+      if (opt.HasLabel || opt.HasThreshold)
+      {
+        vtkNew<vtkLabelsToSignedDistance> labels;
+        labels->SetInputData(image);
+        if (!opt.Array.empty())
+          labels->SetInputArrayToProcess(
+            0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, opt.Array.c_str());
+        labels->SetMode(opt.HasLabel ? vtkLabelsToSignedDistance::LABEL
+                                     : vtkLabelsToSignedDistance::THRESHOLD);
+        labels->SetLabelValue(opt.Label);
+        labels->SetThreshold(opt.Threshold);
+        labels->SetSmoothingSigma(opt.Smoothing);
+        labels->SetVoxelSize(opt.VoxelSize);
+        watch.Run(labels, "label image '" + opt.Input + "'");
+        levelSet = labels->GetOutput();
+      }
+      else
+      {
+        levelSet = image;
+        vtkPointData* pd = image->GetPointData();
+        if (!opt.Array.empty())
+          arrayName = opt.Array;
+        else if (!pd->GetArray(arrayName.c_str()) && pd->GetNumberOfArrays() == 1 &&
+          pd->GetArrayName(0))
+          arrayName = pd->GetArrayName(0); // a single unnamed-in-doubt array is the distance
+        const std::string why = vtkLevelSetSampler::Validate(image, arrayName.c_str());
+        if (!why.empty())
+        {
+          vtkDataArray* a = pd->GetArray(arrayName.c_str());
+          double range[2] = { 0, 0 };
+          if (a)
+            a->GetRange(range);
+          const bool looksLikeLabels = a && range[0] >= 0 && why.find("zero crossing") != std::string::npos;
+          Fail("'" + opt.Input + "': " + why +
+            (looksLikeLabels ? ". If this is a label image, add --label L or --threshold T" : ""));
+        }
+      }
+    }
+    stage.Seconds = line.End();
+    int dims[3];
+    levelSet->GetDimensions(dims);
+    stage.Figures["voxels"] = static_cast<double>(dims[0]) * dims[1] * dims[2];
+    stage.Figures["voxel_size"] = levelSet->GetSpacing()[0];
+    stages.push_back(stage);
+    if (!opt.SaveLevelSet.empty())
+    {
+      vtkNew<vtkXMLImageDataWriter> w;
+      w->SetFileName(opt.SaveLevelSet.c_str());
+      w->SetInputData(levelSet);
+      if (!w->Write())
+        Fail("cannot write '" + opt.SaveLevelSet + "'");
+    }
+  }
+
+  // ---- Lattice ------------------------------------------------------------
+  vtkSmartPointer<vtkUnstructuredGrid> mesh;
+  {
+    Stage stage;
+    stage.Name = "lattice";
+    line.Begin("lattice");
+    Watch watch{ &line, {} };
+    vtkNew<vtkBCCLatticeSource> lattice;
+    lattice->SetInputData(levelSet);
+    lattice->SetInputArrayToProcess(
+      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, arrayName.c_str());
+    lattice->SetNumberOfCells(opt.Cells);
+    lattice->SetCellSize(opt.CellSize);
+    watch.Run(lattice, "lattice");
+    mesh = lattice->GetOutput();
+    stage.Seconds = line.End();
+    stage.Figures["tets"] = static_cast<double>(mesh->GetNumberOfCells());
+    stage.Figures["points"] = static_cast<double>(mesh->GetNumberOfPoints());
+    stage.Figures["tets_per_second"] = mesh->GetNumberOfCells() / std::max(stage.Seconds, 1e-9);
+    for (const char* q : { "AspectRatioStats", "MinDihedralAngleStats", "MaxDihedralAngleStats",
+           "VolumeStats" })
+    {
+      vtkDataArray* s = mesh->GetFieldData()->GetArray(q);
+      if (!s)
+        continue;
+      std::string base(q, std::string(q).size() - 5);
+      stage.Figures[base + "_min"] = s->GetComponent(0, 0);
+      stage.Figures[base + "_max"] = s->GetComponent(0, 1);
+      stage.Figures[base + "_mean"] = s->GetComponent(0, 2);
+    }
+    stages.push_back(stage);
+  }
+
+  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  writer->SetFileName(opt.Output.c_str());
+  writer->SetInputData(mesh);
+  writer->SetDataModeToAppended();
+  writer->SetCompressorTypeToZLib();
+  if (!writer->Write())
+    Fail("cannot write '" + opt.Output + "'");
+  if (!opt.Quiet)
+    std::cerr << "crystalmesh: wrote " << mesh->GetNumberOfCells() << " tets, "
+              << mesh->GetNumberOfPoints() << " points to " << opt.Output << std::endl;
+
+  if (!opt.Stats.empty())
+  {
+    std::ofstream js(opt.Stats);
+    if (!js)
+      Fail("cannot write '" + opt.Stats + "'");
+    js << "{\n  \"input\": \"" << opt.Input << "\",\n  \"threads\": "
+       << vtkSMPTools::GetEstimatedNumberOfThreads() << ",\n  \"smp_backend\": \""
+       << vtkSMPTools::GetBackend() << "\",\n  \"peak_memory_mib\": "
+       << JsonNumber(PeakMemoryKiB() / 1024.0) << ",\n  \"stages\": [\n";
+    for (size_t s = 0; s < stages.size(); ++s)
+    {
+      js << "    {\"name\": \"" << stages[s].Name << "\", \"seconds\": "
+         << JsonNumber(stages[s].Seconds);
+      for (const auto& f : stages[s].Figures)
+        js << ", \"" << f.first << "\": " << JsonNumber(f.second);
+      js << "}" << (s + 1 < stages.size() ? "," : "") << "\n";
+    }
+    js << "  ]\n}\n";
+  }
+  return 0;
+}

@@ -1,0 +1,399 @@
+#include "vtkBCCLatticeSource.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCrystalMeshOpenVDB.h"
+#include "vtkCrystalMeshSMP.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkLevelSetSampler.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkSMPTools.h"
+#include "vtkTetQuality.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+vtkStandardNewMacro(vtkBCCLatticeSource);
+
+vtkBCCLatticeSource::vtkBCCLatticeSource()
+{
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "SignedDistance");
+}
+
+//------------------------------------------------------------------------------
+int vtkBCCLatticeSource::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+double vtkBCCLatticeSource::EstimateBytes(int nx, int ny, int nz)
+{
+  // 12 tets per cube; a tet costs connectivity, offsets, type, four quality
+  // doubles and three small arrays; nodes cost point, coordinates and phi.
+  const double cubes = static_cast<double>(nx) * ny * nz;
+  const double nodes = 2.0 * cubes + 3.0 * (static_cast<double>(nx) * ny + ny * nz + nz * nx);
+  return cubes * 12.0 * (4 * 8 + 8 + 1 + 4 * 8 + 1 + 1 + 8 + 16) + nodes * (24 + 12 + 4 + 16);
+}
+
+namespace
+{
+using Tet = std::array<vtkIdType, 4>;
+
+// Dense numbering of the lattice nodes: corners first, then centres.
+struct NodeIndex
+{
+  int N[3]; // cubes per axis
+  vtkIdType Corner(int i, int j, int k) const
+  {
+    return i + static_cast<vtkIdType>(N[0] + 1) * (j + static_cast<vtkIdType>(N[1] + 1) * k);
+  }
+  vtkIdType Centre(int i, int j, int k) const
+  {
+    return this->NumberOfCorners() + i + static_cast<vtkIdType>(N[0]) * (j + static_cast<vtkIdType>(N[1]) * k);
+  }
+  vtkIdType NumberOfCorners() const
+  {
+    return static_cast<vtkIdType>(N[0] + 1) * (N[1] + 1) * (N[2] + 1);
+  }
+  vtkIdType NumberOfNodes() const
+  {
+    return this->NumberOfCorners() + static_cast<vtkIdType>(N[0]) * N[1] * N[2];
+  }
+  // Integer lattice coordinates of a node id (corners even, centres odd).
+  void Coordinates(vtkIdType id, int c[3]) const
+  {
+    const vtkIdType corners = this->NumberOfCorners();
+    if (id < corners)
+    {
+      c[0] = 2 * static_cast<int>(id % (N[0] + 1));
+      c[1] = 2 * static_cast<int>((id / (N[0] + 1)) % (N[1] + 1));
+      c[2] = 2 * static_cast<int>(id / (static_cast<vtkIdType>(N[0] + 1) * (N[1] + 1)));
+    }
+    else
+    {
+      id -= corners;
+      c[0] = 2 * static_cast<int>(id % N[0]) + 1;
+      c[1] = 2 * static_cast<int>((id / N[0]) % N[1]) + 1;
+      c[2] = 2 * static_cast<int>(id / (static_cast<vtkIdType>(N[0]) * N[1])) + 1;
+    }
+  }
+};
+
+long long Orientation(const int a[3], const int b[3], const int c[3], const int d[3])
+{
+  const long long u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const long long v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const long long w[3] = { d[0] - a[0], d[1] - a[1], d[2] - a[2] };
+  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+    u[2] * (v[0] * w[1] - v[1] * w[0]);
+}
+}
+
+//------------------------------------------------------------------------------
+int vtkBCCLatticeSource::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  crystalmesh::UseAllCores();
+  vtkImageData* image = vtkImageData::GetData(inputVector[0]);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+
+  if (!(this->CellSize >= 0) || (this->CellSize == 0 && this->NumberOfCells < 1))
+  {
+    vtkErrorMacro("CellSize must be positive (or 0 to use NumberOfCells) and NumberOfCells at "
+                  "least 1; got CellSize "
+      << this->CellSize << " and NumberOfCells " << this->NumberOfCells);
+    return 0;
+  }
+  vtkDataArray* phiArray = this->GetInputArrayToProcess(0, inputVector);
+  const char* name = phiArray ? phiArray->GetName() : nullptr;
+  if (!phiArray)
+  {
+    vtkInformation* arrayInfo = this->GetInputArrayInformation(0);
+    name = arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME())
+      ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
+      : "SignedDistance";
+  }
+  vtkNew<vtkLevelSetSampler> sampler;
+  if (!phiArray)
+  {
+    vtkErrorMacro(<< vtkLevelSetSampler::Validate(image, name));
+    return 0;
+  }
+  if (!sampler->SetLevelSet(image, phiArray))
+  {
+    vtkErrorMacro(<< sampler->GetLastError());
+    return 0;
+  }
+  this->UpdateProgress(0.1);
+
+  // Lattice box: the inside region's bounds grown by one cube on every side.
+  double inside[6];
+  sampler->GetInsideBounds(inside);
+  double longest = 0;
+  for (int a = 0; a < 3; ++a)
+  {
+    longest = std::max(longest, inside[2 * a + 1] - inside[2 * a]);
+  }
+  const double H = this->CellSize > 0 ? this->CellSize : longest / this->NumberOfCells;
+  NodeIndex index;
+  double origin[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    const double length = inside[2 * a + 1] - inside[2 * a];
+    const double cubes = std::ceil(length / H) + 2;
+    if (cubes > 1 << 20)
+    {
+      vtkErrorMacro("a cube size of " << H << " gives " << cubes
+                                      << " cubes along one axis; use a larger CellSize");
+      return 0;
+    }
+    index.N[a] = static_cast<int>(cubes);
+    origin[a] = inside[2 * a] + 0.5 * length - 0.5 * index.N[a] * H;
+  }
+  const double limit =
+    this->MemoryLimit > 0 ? this->MemoryLimit : 0.8 * crystalmesh::PhysicalMemoryBytes();
+  const double need = EstimateBytes(index.N[0], index.N[1], index.N[2]);
+  if (need > limit)
+  {
+    const double scale = std::cbrt(limit / need);
+    const int maxN = std::max({ index.N[0], index.N[1], index.N[2] });
+    vtkErrorMacro("a lattice of " << index.N[0] << " x " << index.N[1] << " x " << index.N[2]
+      << " cubes would need about " << need / 1073741824.0 << " GiB, more than the "
+      << limit / 1073741824.0 << " GiB allowed; use at most about "
+      << std::max(1, static_cast<int>((maxN - 2) * scale * 0.9))
+      << " cells along the longest side (a coarser NumberOfCells or larger CellSize)");
+    return 0;
+  }
+
+  // Phi at every node of the box.
+  const double unit = 0.5 * H;
+  const vtkIdType numNodes = index.NumberOfNodes();
+  std::vector<float> phi(numNodes);
+  vtkSMPTools::For(0, numNodes, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType id = b; id < e; ++id)
+    {
+      int c[3];
+      index.Coordinates(id, c);
+      const double x[3] = { origin[0] + unit * c[0], origin[1] + unit * c[1],
+        origin[2] + unit * c[2] };
+      phi[id] = static_cast<float>(sampler->EvaluatePhi(x));
+    }
+  });
+  this->UpdateProgress(0.3);
+  if (this->GetAbortExecute())
+  {
+    return 0;
+  }
+
+  // Each pair of face-adjacent cube centres and the four corners of their
+  // shared face make four tets; pairs along x, then y, then z, so the order
+  // is deterministic whatever the thread count.
+  std::vector<std::vector<Tet>> perSlab(index.N[2]);
+  const double discardAbove = H; // the longest edge of a BCC tet
+  vtkSMPTools::For(0, index.N[2], [&](vtkIdType k0, vtkIdType k1) {
+    for (vtkIdType kk = k0; kk < k1; ++kk)
+    {
+      const int k = static_cast<int>(kk);
+      std::vector<Tet>& tets = perSlab[k];
+      for (int j = 0; j < index.N[1]; ++j)
+      {
+        for (int i = 0; i < index.N[0]; ++i)
+        {
+          const int c[3] = { i, j, k };
+          for (int axis = 0; axis < 3; ++axis)
+          {
+            int n[3] = { i, j, k };
+            ++n[axis];
+            if (n[axis] >= index.N[axis])
+            {
+              continue;
+            }
+            const int b = (axis + 1) % 3, d = (axis + 2) % 3;
+            // Corners of the shared face, in cyclic order.
+            const int ring[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+            vtkIdType corner[4];
+            for (int r = 0; r < 4; ++r)
+            {
+              int q[3];
+              q[axis] = c[axis] + 1;
+              q[b] = c[b] + ring[r][0];
+              q[d] = c[d] + ring[r][1];
+              corner[r] = index.Corner(q[0], q[1], q[2]);
+            }
+            const vtkIdType c0 = index.Centre(c[0], c[1], c[2]);
+            const vtkIdType c1 = index.Centre(n[0], n[1], n[2]);
+            for (int r = 0; r < 4; ++r)
+            {
+              Tet t = { c0, c1, corner[r], corner[(r + 1) % 4] };
+              if (this->Discard && phi[t[0]] > discardAbove && phi[t[1]] > discardAbove &&
+                phi[t[2]] > discardAbove && phi[t[3]] > discardAbove)
+              {
+                continue;
+              }
+              int p[4][3];
+              for (int m = 0; m < 4; ++m)
+              {
+                index.Coordinates(t[m], p[m]);
+              }
+              if (Orientation(p[0], p[1], p[2], p[3]) < 0)
+              {
+                std::swap(t[2], t[3]);
+              }
+              tets.push_back(t);
+            }
+          }
+        }
+      }
+    }
+  });
+  this->UpdateProgress(0.6);
+  if (this->GetAbortExecute())
+  {
+    return 0;
+  }
+
+  // Keep only the nodes some tet uses, numbered in lattice order.
+  std::vector<vtkIdType> newId(numNodes, -1);
+  vtkIdType numTets = 0;
+  for (const auto& slab : perSlab)
+  {
+    numTets += static_cast<vtkIdType>(slab.size());
+    for (const Tet& t : slab)
+    {
+      for (vtkIdType v : t)
+      {
+        newId[v] = 0;
+      }
+    }
+  }
+  if (numTets == 0)
+  {
+    vtkErrorMacro("every lattice tet lies outside the shape; the level set has no inside region "
+                  "the lattice can cover");
+    return 0;
+  }
+  vtkIdType numPoints = 0;
+  for (vtkIdType v = 0; v < numNodes; ++v)
+  {
+    if (newId[v] == 0)
+    {
+      newId[v] = numPoints++;
+    }
+  }
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(numPoints);
+  vtkNew<vtkIntArray> coords;
+  coords->SetName("LatticeCoordinates");
+  coords->SetNumberOfComponents(3);
+  coords->SetNumberOfTuples(numPoints);
+  vtkNew<vtkFloatArray> nodePhi;
+  nodePhi->SetName("SignedDistance");
+  nodePhi->SetNumberOfTuples(numPoints);
+  vtkSMPTools::For(0, numNodes, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType v = b; v < e; ++v)
+    {
+      const vtkIdType id = newId[v];
+      if (id < 0)
+      {
+        continue;
+      }
+      int c[3];
+      index.Coordinates(v, c);
+      points->SetPoint(
+        id, origin[0] + unit * c[0], origin[1] + unit * c[1], origin[2] + unit * c[2]);
+      coords->SetTypedTuple(id, c);
+      nodePhi->SetValue(id, phi[v]);
+    }
+  });
+
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfTuples(4 * numTets);
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfTuples(numTets + 1);
+  vtkIdType cell = 0;
+  for (const auto& slab : perSlab)
+  {
+    for (const Tet& t : slab)
+    {
+      for (int m = 0; m < 4; ++m)
+      {
+        connectivity->SetValue(4 * cell + m, newId[t[m]]);
+      }
+      offsets->SetValue(cell, 4 * cell);
+      ++cell;
+    }
+  }
+  offsets->SetValue(numTets, 4 * numTets);
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, connectivity);
+
+  output->SetPoints(points);
+  output->SetCells(VTK_TETRA, cells);
+  output->GetPointData()->AddArray(coords);
+  output->GetPointData()->AddArray(nodePhi);
+  output->GetPointData()->SetActiveScalars("SignedDistance");
+
+  vtkNew<vtkIntArray> level;
+  level->SetName("RefinementLevel");
+  level->SetNumberOfTuples(numTets);
+  level->Fill(0);
+  vtkNew<vtkUnsignedCharArray> redGreen;
+  redGreen->SetName("RedGreen");
+  redGreen->SetNumberOfTuples(numTets);
+  redGreen->Fill(0);
+  vtkNew<vtkIdTypeArray> greenParent;
+  greenParent->SetName("GreenParent");
+  greenParent->SetNumberOfTuples(numTets);
+  greenParent->Fill(-1);
+  output->GetCellData()->AddArray(level);
+  output->GetCellData()->AddArray(redGreen);
+  output->GetCellData()->AddArray(greenParent);
+
+  vtkNew<vtkDoubleArray> latticeOrigin;
+  latticeOrigin->SetName("LatticeOrigin");
+  latticeOrigin->SetNumberOfComponents(3);
+  latticeOrigin->InsertNextTuple(origin);
+  vtkNew<vtkDoubleArray> latticeUnit;
+  latticeUnit->SetName("LatticeUnit");
+  latticeUnit->InsertNextValue(unit);
+  vtkNew<vtkDoubleArray> coarse;
+  coarse->SetName("CoarseCellSize");
+  coarse->InsertNextValue(H);
+  output->GetFieldData()->AddArray(latticeOrigin);
+  output->GetFieldData()->AddArray(latticeUnit);
+  output->GetFieldData()->AddArray(coarse);
+  this->UpdateProgress(0.8);
+
+  vtkTetQuality::AddQualityArrays(output);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCLatticeSource::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "CellSize: " << this->CellSize << "\n";
+  os << indent << "NumberOfCells: " << this->NumberOfCells << "\n";
+  os << indent << "Discard: " << (this->Discard ? "On" : "Off") << "\n";
+  os << indent << "MemoryLimit: " << this->MemoryLimit << "\n";
+}

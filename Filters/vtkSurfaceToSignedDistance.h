@@ -1,0 +1,86 @@
+/**
+ * @class   vtkSurfaceToSignedDistance
+ * @brief   Closed triangle surface -> signed distance image (negative inside).
+ *
+ * Samples the exact signed distance to a closed surface on a regular image
+ * that covers the surface's bounds plus `Padding` voxels, with OpenVDB's
+ * mesh-to-volume conversion widened to the whole box (true distances
+ * everywhere, not +-background outside a narrow band). The sign comes from
+ * OpenVDB's flood fill, which copes with self-intersecting input.
+ *
+ * The voxel size is `VoxelSize` when positive, else the longest side of the
+ * bounds divided by `Dimension`. Input that is empty or not closed (an edge
+ * not shared by exactly two triangles) is refused with an error.
+ *
+ * Output: vtkImageData with the float point array `OutputArrayName`
+ * (default "SignedDistance").
+ */
+#ifndef vtkSurfaceToSignedDistance_h
+#define vtkSurfaceToSignedDistance_h
+
+#include "CrystalMeshFiltersModule.h"
+#include "vtkImageAlgorithm.h"
+
+class vtkPolyData;
+
+class CRYSTALMESHFILTERS_EXPORT vtkSurfaceToSignedDistance : public vtkImageAlgorithm
+{
+public:
+  static vtkSurfaceToSignedDistance* New();
+  vtkTypeMacro(vtkSurfaceToSignedDistance, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** Voxel size in world units; 0 (default) means use Dimension. */
+  vtkSetMacro(VoxelSize, double);
+  vtkGetMacro(VoxelSize, double);
+  ///@}
+
+  ///@{
+  /** Voxels along the longest side of the surface's bounds (default 128). */
+  vtkSetMacro(Dimension, int);
+  vtkGetMacro(Dimension, int);
+  ///@}
+
+  ///@{
+  /** Voxels added around the bounds on every side (default 6). */
+  vtkSetMacro(Padding, int);
+  vtkGetMacro(Padding, int);
+  ///@}
+
+  ///@{
+  /** Name of the output point array (default "SignedDistance"). */
+  vtkSetStringMacro(OutputArrayName);
+  vtkGetStringMacro(OutputArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * Refuse boxes whose memory estimate exceeds this many bytes; 0 (default)
+   * means 80% of the machine's physical memory.
+   */
+  vtkSetMacro(MemoryLimit, double);
+  vtkGetMacro(MemoryLimit, double);
+  ///@}
+
+protected:
+  vtkSurfaceToSignedDistance();
+  ~vtkSurfaceToSignedDistance() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double VoxelSize = 0.0;
+  int Dimension = 128;
+  int Padding = 6;
+  char* OutputArrayName = nullptr;
+  double MemoryLimit = 0.0;
+
+private:
+  vtkSurfaceToSignedDistance(const vtkSurfaceToSignedDistance&) = delete;
+  void operator=(const vtkSurfaceToSignedDistance&) = delete;
+};
+
+#endif

@@ -1,0 +1,55 @@
+/**
+ * @class   vtkTetQuality
+ * @brief   The one quality helper every CrystalMesh stage uses.
+ *
+ * Adds the cell arrays `AspectRatio` (longest edge / shortest altitude; sqrt(2)
+ * for a BCC tet), `MinDihedralAngle`, `MaxDihedralAngle` (degrees) and `Volume`
+ * (signed: negative means inverted) to a tetrahedral vtkUnstructuredGrid, and
+ * the field arrays `AspectRatioStats`, `MinDihedralAngleStats`,
+ * `MaxDihedralAngleStats`, `VolumeStats` (components Min, Max, Mean).
+ *
+ * The loop over tets runs in vtkSMPTools with Initialize/Reduce, after
+ * vtkMeshQuality.
+ */
+#ifndef vtkTetQuality_h
+#define vtkTetQuality_h
+
+#include "CrystalMeshFiltersModule.h"
+#include "vtkObject.h"
+
+class vtkUnstructuredGrid;
+
+class CRYSTALMESHFILTERS_EXPORT vtkTetQuality : public vtkObject
+{
+public:
+  static vtkTetQuality* New();
+  vtkTypeMacro(vtkTetQuality, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * Quality of one tetrahedron with corners p0..p3. Outputs aspect ratio,
+   * min and max dihedral angle in degrees and the signed volume (positive
+   * when (p1-p0, p2-p0, p3-p0) is right-handed). A degenerate tet gets an
+   * infinite aspect ratio and dihedral angles of 0 and 180.
+   */
+  static void ComputeTetQuality(const double p0[3], const double p1[3], const double p2[3],
+    const double p3[3], double& aspectRatio, double& minDihedral, double& maxDihedral,
+    double& volume);
+
+  /**
+   * Compute the quality cell arrays and the field-data summary for every cell
+   * of the grid (all cells must be VTK_TETRA). Returns false, with nothing
+   * added, if a cell is not a tetrahedron.
+   */
+  static bool AddQualityArrays(vtkUnstructuredGrid* grid);
+
+protected:
+  vtkTetQuality() = default;
+  ~vtkTetQuality() override = default;
+
+private:
+  vtkTetQuality(const vtkTetQuality&) = delete;
+  void operator=(const vtkTetQuality&) = delete;
+};
+
+#endif

@@ -1,0 +1,173 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+
+    <!-- ============================================================== -->
+    <SourceProxy name="SurfaceToSignedDistance" class="vtkSurfaceToSignedDistance"
+                 label="Surface To Signed Distance">
+      <Documentation short_help="Closed surface to a signed distance image."
+                     long_help="Samples the exact signed distance to a closed triangle surface (negative inside) on a regular image, with OpenVDB.">
+        Samples the exact signed distance to a closed triangle surface on a
+        regular image covering its bounds plus Padding voxels: true distances
+        in the whole box, negative inside. Copes with self-intersecting
+        surfaces. Open surfaces are refused. The output feeds BCC Lattice.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>A closed triangle surface.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Dimension" command="SetDimension" number_of_elements="1" default_values="128">
+        <IntRangeDomain name="range" min="8" max="1024"/>
+        <Documentation>Voxels along the longest side of the surface's bounds (used when Voxel Size is 0).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="VoxelSize" command="SetVoxelSize" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Voxel size in world units; 0 means use Dimension.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Padding" command="SetPadding" number_of_elements="1" default_values="6" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="64"/>
+        <Documentation>Voxels added around the bounds on every side.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="OutputArrayName" command="SetOutputArrayName" number_of_elements="1" default_values="SignedDistance" panel_visibility="advanced">
+        <Documentation>Name of the output signed distance array.</Documentation>
+      </StringVectorProperty>
+      <Hints><ShowInMenu category="CrystalMesh"/></Hints>
+    </SourceProxy>
+
+    <!-- ============================================================== -->
+    <SourceProxy name="LabelsToSignedDistance" class="vtkLabelsToSignedDistance"
+                 label="Labels To Signed Distance">
+      <Documentation short_help="Label or mask image to a signed distance image."
+                     long_help="Selects one label (or a threshold) of a segmented image and turns it into a smooth signed distance image.">
+        Selects the voxels equal to Label Value (or at least Threshold),
+        smooths the mask, extracts its 0.5 isosurface and samples the exact
+        signed distance to it (negative inside) on a regular image.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkImageData"/></DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"/>
+        <Documentation>A label or mask image.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputScalars" label="Labels" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2" animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The point array that holds the labels.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Mode" command="SetMode" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Label"/>
+          <Entry value="1" text="Threshold"/>
+        </EnumerationDomain>
+        <Documentation>Label: inside is Label Value. Threshold: inside is at least Threshold.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="LabelValue" command="SetLabelValue" number_of_elements="1" default_values="1">
+        <Documentation>The label of the shape (Mode = Label).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Mode" value="0"/></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Threshold" command="SetThreshold" number_of_elements="1" default_values="0.5">
+        <Documentation>Voxels at least this value are inside (Mode = Threshold).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Mode" value="1"/></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SmoothingSigma" command="SetSmoothingSigma" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="5"/>
+        <Documentation>Gaussian standard deviation, in input voxels, applied to the mask before its surface is taken.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="VoxelSize" command="SetVoxelSize" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Output voxel size; 0 means the input's smallest spacing.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Padding" command="SetPadding" number_of_elements="1" default_values="6" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="64"/>
+        <Documentation>Voxels added around the shape on every side.</Documentation>
+      </IntVectorProperty>
+      <Hints><ShowInMenu category="CrystalMesh"/></Hints>
+    </SourceProxy>
+
+    <!-- ============================================================== -->
+    <SourceProxy name="BCCLattice" class="vtkBCCLatticeSource" label="BCC Lattice">
+      <Documentation short_help="Tile a level set's box with body-centred cubic tetrahedra."
+                     long_help="Stage 1 of the crystalline mesher: the coarse BCC lattice over the shape, after the conservative discard.">
+        Tiles the bounds of the shape (phi &lt;= 0) grown by one cube with the
+        body-centred cubic lattice: every tet is congruent (dihedral angles 60
+        and 90 degrees, aspect ratio sqrt 2). Tets whose four nodes all lie
+        farther outside than the longest edge are discarded. Carries
+        LatticeCoordinates, RefinementLevel, RedGreen and quality arrays.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkImageData"/></DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"/>
+        <Documentation>A level set image: signed distance, negative inside.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputScalars" label="Signed Distance" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2" animateable="0"
+                            default_values="0 0 0 0 SignedDistance">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The signed distance point array.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="NumberOfCells" command="SetNumberOfCells" number_of_elements="1" default_values="16">
+        <IntRangeDomain name="range" min="1" max="256"/>
+        <Documentation>Coarse cubes along the longest side of the shape (used when Cell Size is 0).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CellSize" command="SetCellSize" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Coarse cube size H in world units; 0 means use Number Of Cells.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Discard" command="SetDiscard" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Remove tets that certainly lie outside the shape (all four phi above the longest edge).</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="CrystalMesh"/>
+        <Representation view="RenderView" type="Surface With Edges"/>
+      </Hints>
+    </SourceProxy>
+
+  </ProxyGroup>
+
+  <ProxyGroup name="sources">
+    <!-- ============================================================== -->
+    <SourceProxy name="OpenVDBReader" class="vtkOpenVDBReader" label="OpenVDB Level Set Reader">
+      <Documentation short_help="Read a .vdb FloatGrid level set as a signed distance image."
+                     long_help="Reads a float level-set grid from an OpenVDB file; outside the narrow band the exact distance to its zero isosurface is filled in.">
+        Reads a FloatGrid level set from a .vdb file as a signed distance
+        image. Outside the grid's narrow band the exact distance to its zero
+        isosurface is computed, so every voxel holds a distance.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0">
+        <FileListDomain name="files"/>
+        <Documentation>The .vdb file.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="GridName" command="SetGridName" number_of_elements="1" default_values="">
+        <Documentation>The grid to read; empty means the first float grid.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Padding" command="SetPadding" number_of_elements="1" default_values="6" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="64"/>
+        <Documentation>Voxels added around the band on every side.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="vdb" file_description="OpenVDB Level Set"/>
+      </Hints>
+    </SourceProxy>
+
+    <!-- ============================================================== -->
+    <SourceProxy name="OFFReader" class="vtkOFFReader" label="OFF Surface Reader">
+      <Documentation short_help="Read an Object File Format (.off) surface."
+                     long_help="Reads the vertices and polygons of an .off file.">
+        Reads the vertices and polygons of an Object File Format (.off) surface.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0">
+        <FileListDomain name="files"/>
+        <Documentation>The .off file.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="off" file_description="Object File Format surface"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,50 @@
+# ctest: C++ unit tests (Testing/Cxx) and pvpython tests (Testing/Python).
+# Every Python test is a standalone pvpython script; the environment below
+# tells it where the build and the shipped data are.
+find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
+find_program(PARAVIEW_EXECUTABLE paraview)
+
+set(crystalmesh_test_env
+  "PYTHONPATH=${CMAKE_BINARY_DIR}/${CRYSTALMESH_PYTHON_DIR}:${CMAKE_CURRENT_SOURCE_DIR}/Python/lib"
+  "CRYSTALMESH_PLUGIN=$<TARGET_FILE:CrystalMesh>"
+  "CRYSTALMESH_BIN=$<TARGET_FILE:crystalmesh>"
+  "CRYSTALMESH_DATA=${CMAKE_SOURCE_DIR}/Data"
+  "CRYSTALMESH_BASELINE=${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline"
+  "CRYSTALMESH_SOURCE=${CMAKE_SOURCE_DIR}"
+  "VTK_SMP_MAX_THREADS=2")
+
+add_subdirectory(Cxx)
+
+# crystalmesh_python_test(NAME script.py [LABELS ...])
+function(crystalmesh_python_test name script)
+  set(workdir "${CMAKE_CURRENT_BINARY_DIR}/work/${name}")
+  file(MAKE_DIRECTORY "${workdir}")
+  add_test(NAME "Python.${name}"
+    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+            "${CMAKE_CURRENT_SOURCE_DIR}/Python/${script}" ${ARGN}
+    WORKING_DIRECTORY "${workdir}")
+  set_tests_properties("Python.${name}" PROPERTIES
+    ENVIRONMENT "${crystalmesh_test_env}"
+    TIMEOUT 600)
+endfunction()
+
+file(GLOB crystalmesh_python_tests RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}/Python"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_*.py")
+foreach (script IN LISTS crystalmesh_python_tests)
+  get_filename_component(name "${script}" NAME_WE)
+  string(REGEX REPLACE "^test_" "" name "${name}")
+  crystalmesh_python_test("${name}" "${script}")
+endforeach ()
+
+# The GUI smoke test runs the real paraview client (under xvfb-run in
+# scripts/test.sh) and lists every CrystalMesh proxy.
+if (PARAVIEW_EXECUTABLE)
+  set(workdir "${CMAKE_CURRENT_BINARY_DIR}/work/gui_smoke")
+  file(MAKE_DIRECTORY "${workdir}")
+  add_test(NAME GUI.smoke
+    COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/gui/run_gui_smoke.py"
+            "${PARAVIEW_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/gui/gui_smoke.py"
+            "${CMAKE_CURRENT_SOURCE_DIR}/../Plugin/CrystalMesh.xml"
+    WORKING_DIRECTORY "${workdir}")
+  set_tests_properties(GUI.smoke PROPERTIES ENVIRONMENT "${crystalmesh_test_env}" TIMEOUT 300)
+endif ()
