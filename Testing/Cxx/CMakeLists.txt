@@ -1,1 +1,14 @@
-
+# C++ unit tests: each is a small program that returns non-zero on failure.
+set(crystalmesh_cxx_tests
+  TestTetQuality
+  TestLevelSetSampler
+  TestOpenVDBReader)
+foreach (test IN LISTS crystalmesh_cxx_tests)
+  add_executable(${test} ${test}.cxx)
+  target_link_libraries(${test} PRIVATE CrystalMesh::Filters VTK::CommonCore
+    VTK::CommonDataModel VTK::CommonExecutionModel)
+  add_test(NAME Cxx.${test} COMMAND ${test} WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(Cxx.${test} PROPERTIES TIMEOUT 300)
+endforeach ()
+# Writing the .vdb fixture needs OpenVDB itself.
+target_link_libraries(TestOpenVDBReader PRIVATE OpenVDB::openvdb)
