@@ -10,6 +10,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkLabelsToSignedDistance.h"
@@ -294,17 +295,23 @@ struct Watch
       self->Errors += (self->Errors.empty() ? "" : "\n") + m;
     }
   }
-  void Attach(vtkAlgorithm* alg)
+  // `showProgress` is off for readers, so each stage has one rising line.
+  void Attach(vtkAlgorithm* alg, bool showProgress)
   {
     vtkNew<vtkCallbackCommand> cb;
     cb->SetCallback(&Watch::Callback);
     cb->SetClientData(this);
-    alg->AddObserver(vtkCommand::ProgressEvent, cb);
+    if (showProgress)
+      alg->AddObserver(vtkCommand::ProgressEvent, cb);
     alg->AddObserver(vtkCommand::ErrorEvent, cb);
+    // The executive repeats every failure as a dump of its request; the
+    // algorithm's own message says it all.
+    vtkNew<vtkCallbackCommand> quiet;
+    alg->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
   }
-  void Run(vtkAlgorithm* alg, const std::string& what)
+  void Run(vtkAlgorithm* alg, const std::string& what, bool showProgress = true)
   {
-    this->Attach(alg);
+    this->Attach(alg, showProgress);
     alg->Update();
     if (!this->Errors.empty())
       Fail(what + ": " + this->Errors);
@@ -359,7 +366,7 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& file, Watch& watch)
     r->SetFileName(file.c_str());
     reader = r;
   }
-  watch.Run(reader, "cannot read '" + file + "'");
+  watch.Run(reader, "cannot read '" + file + "'", false);
   auto surface = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
   if (!surface || surface->GetNumberOfPoints() == 0)
     Fail("'" + file + "' holds no surface");
@@ -394,7 +401,7 @@ vtkSmartPointer<vtkImageData> ReadImage(const std::string& file, Watch& watch)
     r->SetFileName(file.c_str());
     reader = r;
   }
-  watch.Run(reader, "cannot read '" + file + "'");
+  watch.Run(reader, "cannot read '" + file + "'", false);
   auto image = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
   if (!image || image->GetNumberOfPoints() == 0)
     Fail("'" + file + "' holds no image");
@@ -447,11 +454,20 @@ int main(int argc, char* argv[])
     if (isSurface)
     {
       auto surface = ReadSurface(opt.Input, watch);
+      // Refuse an oversized lattice before spending time on the level set.
+      double bounds[6];
+      surface->GetBounds(bounds);
+      int cubes[3];
+      double H;
+      const std::string refusal =
+        vtkBCCLatticeSource::PlanLattice(bounds, opt.CellSize, opt.Cells, 0, cubes, H);
+      if (!refusal.empty())
+        Fail("lattice: " + refusal);
       vtkNew<vtkSurfaceToSignedDistance> sdf;
       sdf->SetInputData(surface);
       const int voxels = opt.Voxels > 0
         ? opt.Voxels
-        : std::min(512, std::max(64, 4 * opt.Cells * (1 << std::min(opt.Levels, 6))));
+        : static_cast<int>(std::clamp(4.0 * opt.Cells * std::pow(2.0, opt.Levels), 64.0, 512.0));
       sdf->SetDimension(voxels);
       sdf->SetVoxelSize(opt.VoxelSize);
       watch.Run(sdf, "signed distance of '" + opt.Input + "'");

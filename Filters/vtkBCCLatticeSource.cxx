@@ -26,6 +26,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 vtkStandardNewMacro(vtkBCCLatticeSource);
@@ -43,13 +44,74 @@ int vtkBCCLatticeSource::FillInputPortInformation(int, vtkInformation* info)
 }
 
 //------------------------------------------------------------------------------
-double vtkBCCLatticeSource::EstimateBytes(int nx, int ny, int nz)
+double vtkBCCLatticeSource::EstimateBytes(double nx, double ny, double nz)
 {
   // 12 tets per cube; a tet costs connectivity, offsets, type, four quality
   // doubles and three small arrays; nodes cost point, coordinates and phi.
-  const double cubes = static_cast<double>(nx) * ny * nz;
-  const double nodes = 2.0 * cubes + 3.0 * (static_cast<double>(nx) * ny + ny * nz + nz * nx);
+  const double cubes = nx * ny * nz;
+  const double nodes = 2.0 * cubes + 3.0 * (nx * ny + ny * nz + nz * nx);
   return cubes * 12.0 * (4 * 8 + 8 + 1 + 4 * 8 + 1 + 1 + 8 + 16) + nodes * (24 + 12 + 4 + 16);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkBCCLatticeSource::PlanLattice(const double bounds[6], double cellSize,
+  int numberOfCells, double memoryLimit, int cubes[3], double& cubeSize)
+{
+  std::ostringstream msg;
+  if (!std::isfinite(cellSize) || cellSize < 0 || (cellSize == 0 && numberOfCells < 1))
+  {
+    msg << "CellSize (--cell-size) must be finite and positive, or 0 to use NumberOfCells "
+           "(--cells), which must then be at least 1; got CellSize "
+        << cellSize << " and NumberOfCells " << numberOfCells;
+    return msg.str();
+  }
+  double longest = 0;
+  for (int a = 0; a < 3; ++a)
+  {
+    longest = std::max(longest, bounds[2 * a + 1] - bounds[2 * a]);
+  }
+  if (!std::isfinite(longest) || !(longest > 0))
+  {
+    return "the shape's bounds are empty or not finite";
+  }
+  auto count = [&](double H, double n[3]) {
+    for (int a = 0; a < 3; ++a)
+    {
+      n[a] = std::ceil((bounds[2 * a + 1] - bounds[2 * a]) / H) + 2; // one cube of margin each side
+    }
+    return EstimateBytes(n[0], n[1], n[2]);
+  };
+  const double H = cellSize > 0 ? cellSize : longest / numberOfCells;
+  double n[3];
+  const double need = count(H, n);
+  const double limit = crystalmesh::EffectiveMemoryLimit(memoryLimit);
+  if (need > limit || std::max({ n[0], n[1], n[2] }) > (1 << 20))
+  {
+    // The finest number of cells along the longest side that fits.
+    int fits = static_cast<int>(std::min(longest / H, 1048576.0));
+    while (fits > 1)
+    {
+      fits = std::max(1, static_cast<int>(fits * 0.9));
+      double m[3];
+      if (count(longest / fits, m) <= limit)
+      {
+        break;
+      }
+    }
+    msg << "a lattice of " << n[0] << " x " << n[1] << " x " << n[2] << " cubes would need about "
+        << need / 1073741824.0 << " GiB, more than the " << limit / 1073741824.0
+        << " GiB allowed; use at most " << fits
+        << " cells along the longest side (a smaller NumberOfCells / --cells, or a cell size of "
+           "at least "
+        << longest / fits << ")";
+    return msg.str();
+  }
+  cubeSize = H;
+  for (int a = 0; a < 3; ++a)
+  {
+    cubes[a] = static_cast<int>(n[a]);
+  }
+  return std::string();
 }
 
 namespace
@@ -114,26 +176,22 @@ int vtkBCCLatticeSource::RequestData(
   vtkImageData* image = vtkImageData::GetData(inputVector[0]);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
 
-  if (!(this->CellSize >= 0) || (this->CellSize == 0 && this->NumberOfCells < 1))
-  {
-    vtkErrorMacro("CellSize must be positive (or 0 to use NumberOfCells) and NumberOfCells at "
-                  "least 1; got CellSize "
-      << this->CellSize << " and NumberOfCells " << this->NumberOfCells);
-    return 0;
-  }
   vtkDataArray* phiArray = this->GetInputArrayToProcess(0, inputVector);
-  const char* name = phiArray ? phiArray->GetName() : nullptr;
-  if (!phiArray)
+  vtkInformation* arrayInfo = this->GetInputArrayInformation(0);
+  const char* name = arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME())
+    ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
+    : nullptr;
+  if (!phiArray && (!name || !*name) && image)
   {
-    vtkInformation* arrayInfo = this->GetInputArrayInformation(0);
-    name = arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME())
-      ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
-      : "SignedDistance";
+    // No array chosen (e.g. a proxy made before its input ran): take
+    // "SignedDistance", else the active point scalars.
+    phiArray = image->GetPointData()->GetArray("SignedDistance");
+    phiArray = phiArray ? phiArray : image->GetPointData()->GetScalars();
   }
   vtkNew<vtkLevelSetSampler> sampler;
   if (!phiArray)
   {
-    vtkErrorMacro(<< vtkLevelSetSampler::Validate(image, name));
+    vtkErrorMacro(<< vtkLevelSetSampler::Validate(image, name ? name : "SignedDistance"));
     return 0;
   }
   if (!sampler->SetLevelSet(image, phiArray))
@@ -146,40 +204,19 @@ int vtkBCCLatticeSource::RequestData(
   // Lattice box: the inside region's bounds grown by one cube on every side.
   double inside[6];
   sampler->GetInsideBounds(inside);
-  double longest = 0;
-  for (int a = 0; a < 3; ++a)
-  {
-    longest = std::max(longest, inside[2 * a + 1] - inside[2 * a]);
-  }
-  const double H = this->CellSize > 0 ? this->CellSize : longest / this->NumberOfCells;
   NodeIndex index;
+  double H = 0;
+  const std::string refusal = PlanLattice(
+    inside, this->CellSize, this->NumberOfCells, this->MemoryLimit, index.N, H);
+  if (!refusal.empty())
+  {
+    vtkErrorMacro(<< refusal);
+    return 0;
+  }
   double origin[3];
   for (int a = 0; a < 3; ++a)
   {
-    const double length = inside[2 * a + 1] - inside[2 * a];
-    const double cubes = std::ceil(length / H) + 2;
-    if (cubes > 1 << 20)
-    {
-      vtkErrorMacro("a cube size of " << H << " gives " << cubes
-                                      << " cubes along one axis; use a larger CellSize");
-      return 0;
-    }
-    index.N[a] = static_cast<int>(cubes);
-    origin[a] = inside[2 * a] + 0.5 * length - 0.5 * index.N[a] * H;
-  }
-  const double limit =
-    this->MemoryLimit > 0 ? this->MemoryLimit : 0.8 * crystalmesh::PhysicalMemoryBytes();
-  const double need = EstimateBytes(index.N[0], index.N[1], index.N[2]);
-  if (need > limit)
-  {
-    const double scale = std::cbrt(limit / need);
-    const int maxN = std::max({ index.N[0], index.N[1], index.N[2] });
-    vtkErrorMacro("a lattice of " << index.N[0] << " x " << index.N[1] << " x " << index.N[2]
-      << " cubes would need about " << need / 1073741824.0 << " GiB, more than the "
-      << limit / 1073741824.0 << " GiB allowed; use at most about "
-      << std::max(1, static_cast<int>((maxN - 2) * scale * 0.9))
-      << " cells along the longest side (a coarser NumberOfCells or larger CellSize)");
-    return 0;
+    origin[a] = 0.5 * (inside[2 * a] + inside[2 * a + 1]) - 0.5 * index.N[a] * H;
   }
 
   // Phi at every node of the box.

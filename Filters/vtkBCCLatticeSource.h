@@ -27,6 +27,8 @@
 #include "CrystalMeshFiltersModule.h"
 #include "vtkUnstructuredGridAlgorithm.h"
 
+#include <string>
+
 class CRYSTALMESHFILTERS_EXPORT vtkBCCLatticeSource : public vtkUnstructuredGridAlgorithm
 {
 public:
@@ -63,7 +65,17 @@ public:
   ///@}
 
   /** Bytes a lattice of nx x ny x nz cubes needs, before discard. */
-  static double EstimateBytes(int nx, int ny, int nz);
+  static double EstimateBytes(double nx, double ny, double nz);
+
+  /**
+   * Plan the lattice over a shape with `bounds`: the cube size H and the
+   * cubes per axis (the bounds grown by one cube on every side). Returns an
+   * empty string, or a refusal for a user when the sizes are not finite and
+   * positive or the lattice would exceed `memoryLimit` bytes (0 = 80% of
+   * physical memory), naming a resolution that fits.
+   */
+  static std::string PlanLattice(const double bounds[6], double cellSize, int numberOfCells,
+    double memoryLimit, int cubes[3], double& cubeSize);
 
 protected:
   vtkBCCLatticeSource();

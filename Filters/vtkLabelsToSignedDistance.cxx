@@ -1,6 +1,8 @@
 #include "vtkLabelsToSignedDistance.h"
 
-#include "vtkCallbackCommand.h"
+#include "vtkAlgorithmOutput.h"
+#include "vtkCrystalMeshOpenVDB.h"
+#include "vtkCrystalMeshSMP.h"
 #include "vtkDataArray.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkFloatArray.h"
@@ -14,9 +16,10 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkSurfaceToSignedDistance.h"
+#include "vtkSMPThreadLocal.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -43,97 +46,83 @@ int vtkLabelsToSignedDistance::FillInputPortInformation(int, vtkInformation* inf
 }
 
 //------------------------------------------------------------------------------
-int vtkLabelsToSignedDistance::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+bool vtkLabelsToSignedDistance::IsInside(double value) const
 {
-  // The output box follows the labelled region, known only in RequestData.
-  outputVector->GetInformationObject(0)->Remove(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
-  return 1;
+  return this->Mode == LABEL ? value == this->LabelValue : value >= this->Threshold;
 }
 
 //------------------------------------------------------------------------------
-int vtkLabelsToSignedDistance::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
-{
-  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
-  return 1;
-}
-
-//------------------------------------------------------------------------------
-int vtkLabelsToSignedDistance::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+bool vtkLabelsToSignedDistance::ComputeRegion(vtkInformationVector** inputVector, int lo[3],
+  int hi[3], crystalmesh::DistanceBox& box)
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
-  vtkImageData* output = vtkImageData::GetData(outputVector);
-  output->Initialize();
   if (!input || input->GetNumberOfPoints() == 0)
   {
     vtkErrorMacro("the label image is empty: connect a vtkImageData of labels or a mask");
-    return 0;
+    return false;
   }
   vtkDataArray* labels = this->GetInputArrayToProcess(0, inputVector);
   if (!labels)
   {
+    vtkInformation* arrayInfo = this->GetInputArrayInformation(0);
+    const char* wanted = arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME())
+      ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
+      : nullptr;
     std::ostringstream names;
     vtkPointData* pd = input->GetPointData();
     for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
     {
       names << (a ? ", '" : "'") << (pd->GetArrayName(a) ? pd->GetArrayName(a) : "") << "'";
     }
-    vtkErrorMacro("the label image has no such point array; its point arrays are: "
+    vtkErrorMacro("the label image has no point array "
+      << (wanted ? std::string("named '") + wanted + "'" : std::string("of scalars"))
+      << "; its point arrays are: "
       << (pd->GetNumberOfArrays() ? names.str() : std::string("(none)"))
       << ". Choose the label array with SetInputArrayToProcess (or --array NAME)");
-    return 0;
+    return false;
   }
-  if (!(this->VoxelSize >= 0) || this->Padding < 0 || !(this->SmoothingSigma >= 0))
+  if (!std::isfinite(this->SmoothingSigma) || this->SmoothingSigma < 0 || this->SmoothingSigma > 20)
   {
-    vtkErrorMacro("VoxelSize and SmoothingSigma must not be negative and Padding not negative");
-    return 0;
+    vtkErrorMacro("SmoothingSigma must be between 0 and 20 voxels, got " << this->SmoothingSigma);
+    return false;
   }
 
-  // Mask, padded with two empty voxels so its isosurface is closed.
+  // Index box of the selected voxels.
   int dims[3];
   input->GetDimensions(dims);
-  const int pad = 2;
-  vtkNew<vtkImageData> mask;
-  double spacing[3], origin[3];
-  input->GetSpacing(spacing);
-  input->GetOrigin(origin);
-  int extent[6];
-  input->GetExtent(extent);
-  for (int a = 0; a < 3; ++a)
+  std::atomic<vtkIdType> count(0);
+  struct Box
   {
-    origin[a] += (extent[2 * a] - pad) * spacing[a];
-  }
-  mask->SetOrigin(origin);
-  mask->SetSpacing(spacing);
-  mask->SetDimensions(dims[0] + 2 * pad, dims[1] + 2 * pad, dims[2] + 2 * pad);
-  vtkNew<vtkFloatArray> maskValues;
-  maskValues->SetName("Mask");
-  maskValues->SetNumberOfTuples(mask->GetNumberOfPoints());
-  maskValues->Fill(0.0f);
-  const int mx = dims[0] + 2 * pad, my = dims[1] + 2 * pad;
-  vtkIdType insideCount = 0;
-  for (int k = 0; k < dims[2]; ++k)
-  {
-    for (int j = 0; j < dims[1]; ++j)
+    int Lo[3] = { VTK_INT_MAX, VTK_INT_MAX, VTK_INT_MAX };
+    int Hi[3] = { -1, -1, -1 };
+  };
+  vtkSMPThreadLocal<Box> local;
+  vtkSMPTools::For(0, dims[2], [&](vtkIdType k0, vtkIdType k1) {
+    Box& b = local.Local();
+    vtkIdType n = 0;
+    for (vtkIdType k = k0; k < k1; ++k)
     {
-      for (int i = 0; i < dims[0]; ++i)
+      for (int j = 0; j < dims[1]; ++j)
       {
-        const double v = labels->GetComponent(i + dims[0] * (j + static_cast<vtkIdType>(dims[1]) * k), 0);
-        const bool in = this->Mode == LABEL ? v == this->LabelValue : v >= this->Threshold;
-        if (in)
+        const vtkIdType row = dims[0] * (j + static_cast<vtkIdType>(dims[1]) * k);
+        for (int i = 0; i < dims[0]; ++i)
         {
-          maskValues->SetValue((i + pad) + mx * ((j + pad) + static_cast<vtkIdType>(my) * (k + pad)), 1.0f);
-          ++insideCount;
+          if (this->IsInside(labels->GetComponent(row + i, 0)))
+          {
+            const int ijk[3] = { i, j, static_cast<int>(k) };
+            for (int a = 0; a < 3; ++a)
+            {
+              b.Lo[a] = std::min(b.Lo[a], ijk[a]);
+              b.Hi[a] = std::max(b.Hi[a], ijk[a]);
+            }
+            ++n;
+          }
         }
       }
     }
-  }
-  if (insideCount == 0)
+    count += n;
+  });
+  if (count == 0)
   {
     std::ostringstream found;
     std::set<double> values;
@@ -157,8 +146,141 @@ int vtkLabelsToSignedDistance::RequestData(
       vtkErrorMacro("no voxel reaches the threshold " << this->Threshold << "; values range from "
         << range[0] << " to " << range[1] << ". Lower the threshold (--threshold T)");
     }
+    return false;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    lo[a] = VTK_INT_MAX;
+    hi[a] = -1;
+  }
+  for (const Box& b : local)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = std::min(lo[a], b.Lo[a]);
+      hi[a] = std::max(hi[a], b.Hi[a]);
+    }
+  }
+
+  // The 0.5 isosurface lies within half a voxel of the selected voxels.
+  double spacing[3], origin[3], bounds[6];
+  input->GetSpacing(spacing);
+  input->GetOrigin(origin);
+  int extent[6];
+  input->GetExtent(extent);
+  for (int a = 0; a < 3; ++a)
+  {
+    bounds[2 * a] = origin[a] + (extent[2 * a] + lo[a] - 0.5) * spacing[a];
+    bounds[2 * a + 1] = origin[a] + (extent[2 * a] + hi[a] + 0.5) * spacing[a];
+  }
+  const double voxel =
+    this->VoxelSize > 0 ? this->VoxelSize : std::min({ spacing[0], spacing[1], spacing[2] });
+  std::string error;
+  if (!std::isfinite(this->VoxelSize) || this->VoxelSize < 0 ||
+    !crystalmesh::MakeDistanceBox(bounds, voxel, 0, this->Padding, this->MemoryLimit, box, error))
+  {
+    vtkErrorMacro(<< (error.empty() ? "VoxelSize must be finite and not negative" : error)
+                  << " (VoxelSize " << this->VoxelSize << ", Padding " << this->Padding << ")");
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkLabelsToSignedDistance::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // The output box follows the labelled region, so the labels must be up to
+  // date before the pipeline can be told the extent.
+  if (vtkAlgorithm* upstream = this->GetInputAlgorithm(0, 0))
+  {
+    upstream->Update(this->GetInputConnection(0, 0)->GetIndex());
+  }
+  int lo[3], hi[3];
+  crystalmesh::DistanceBox box;
+  if (!this->ComputeRegion(inputVector, lo, hi, box))
+  {
+    vtkImageData::GetData(outputVector)->Initialize(); // no stale image after an error
     return 0;
   }
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), box.Extent, 6);
+  outInfo->Set(vtkDataObject::ORIGIN(), box.Origin, 3);
+  const double spacing[3] = { box.VoxelSize, box.VoxelSize, box.VoxelSize };
+  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkLabelsToSignedDistance::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkLabelsToSignedDistance::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  crystalmesh::UseAllCores();
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  output->Initialize();
+  int lo[3], hi[3];
+  crystalmesh::DistanceBox box;
+  if (!this->ComputeRegion(inputVector, lo, hi, box))
+  {
+    return 0;
+  }
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkDataArray* labels = this->GetInputArrayToProcess(0, inputVector);
+  this->UpdateProgress(0.05);
+
+  // The mask over the selected voxels' box, grown so that smoothing has room
+  // and the isosurface closes (the margin is empty).
+  const int margin = 2 + static_cast<int>(std::ceil(3 * this->SmoothingSigma));
+  int dims[3], extent[6];
+  double spacing[3], origin[3];
+  input->GetDimensions(dims);
+  input->GetExtent(extent);
+  input->GetSpacing(spacing);
+  input->GetOrigin(origin);
+  int m[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    m[a] = hi[a] - lo[a] + 1 + 2 * margin;
+    origin[a] += (extent[2 * a] + lo[a] - margin) * spacing[a];
+  }
+  vtkNew<vtkImageData> mask;
+  mask->SetOrigin(origin);
+  mask->SetSpacing(spacing);
+  mask->SetDimensions(m);
+  vtkNew<vtkFloatArray> maskValues;
+  maskValues->SetName("Mask");
+  maskValues->SetNumberOfTuples(mask->GetNumberOfPoints());
+  maskValues->Fill(0.0f);
+  vtkSMPTools::For(lo[2], hi[2] + 1, [&](vtkIdType k0, vtkIdType k1) {
+    for (vtkIdType k = k0; k < k1; ++k)
+    {
+      for (int j = lo[1]; j <= hi[1]; ++j)
+      {
+        const vtkIdType row = dims[0] * (j + static_cast<vtkIdType>(dims[1]) * k);
+        const vtkIdType maskRow =
+          m[0] * ((j - lo[1] + margin) + static_cast<vtkIdType>(m[1]) * (k - lo[2] + margin));
+        for (int i = lo[0]; i <= hi[0]; ++i)
+        {
+          if (this->IsInside(labels->GetComponent(row + i, 0)))
+          {
+            maskValues->SetValue(maskRow + i - lo[0] + margin, 1.0f);
+          }
+        }
+      }
+    }
+  });
   mask->GetPointData()->SetScalars(maskValues);
   this->UpdateProgress(0.1);
 
@@ -181,45 +303,33 @@ int vtkLabelsToSignedDistance::RequestData(
   contour->ComputeGradientsOff();
   contour->ComputeScalarsOff();
   contour->Update();
-  vtkPolyData* surface = contour->GetOutput();
-  if (surface->GetNumberOfPolys() == 0)
+  if (contour->GetOutput()->GetNumberOfPolys() == 0)
   {
     vtkErrorMacro("the selected region is too thin to survive smoothing; lower SmoothingSigma");
     return 0;
   }
   this->UpdateProgress(0.3);
 
-  vtkNew<vtkSurfaceToSignedDistance> distance;
-  distance->SetInputData(surface);
-  distance->SetVoxelSize(
-    this->VoxelSize > 0 ? this->VoxelSize : std::min({ spacing[0], spacing[1], spacing[2] }));
-  distance->SetPadding(this->Padding);
-  distance->SetOutputArrayName(this->OutputArrayName);
-  distance->SetMemoryLimit(this->MemoryLimit);
-  // Forward errors and progress from the inner filter to this one.
-  vtkNew<vtkCallbackCommand> forward;
-  forward->SetClientData(this);
-  forward->SetCallback([](vtkObject* caller, unsigned long event, void* client, void* data) {
-    auto self = static_cast<vtkLabelsToSignedDistance*>(client);
-    if (event == vtkCommand::ProgressEvent)
-    {
-      self->UpdateProgress(0.3 + 0.7 * *static_cast<double*>(data));
-      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(self->GetAbortExecute());
-    }
-    else if (event == vtkCommand::ErrorEvent)
-    {
-      vtkErrorWithObjectMacro(self, << static_cast<const char*>(data));
-    }
-  });
-  distance->AddObserver(vtkCommand::ProgressEvent, forward);
-  distance->AddObserver(vtkCommand::ErrorEvent, forward);
-  distance->Update();
-  vtkImageData* result = distance->GetOutput();
-  if (result->GetNumberOfPoints() == 0)
+  crystalmesh::DistanceMesh mesh;
+  std::string error, warning;
+  if (!crystalmesh::PolyDataToDistanceMesh(contour->GetOutput(), false, mesh, error, warning))
   {
+    vtkErrorMacro(<< error);
     return 0;
   }
-  output->ShallowCopy(result);
+  auto progress = [this](double f) {
+    if (f >= 0)
+    {
+      this->UpdateProgress(0.3 + 0.7 * f);
+    }
+    return this->GetAbortExecute() != 0;
+  };
+  if (!crystalmesh::MeshToDistanceImage(mesh, box, this->OutputArrayName, output, progress, error))
+  {
+    vtkErrorMacro(<< error);
+    output->Initialize();
+    return 0;
+  }
   return 1;
 }
 

@@ -7,8 +7,9 @@
  * with SetInputArrayToProcess. The mask is smoothed with a Gaussian of
  * `SmoothingSigma` voxels (segmentations are staircases; the paper smooths
  * fine level sets by mean-curvature motion for the same reason), its 0.5
- * isosurface is extracted, and the exact distance to that surface is sampled
- * by the same OpenVDB path as vtkSurfaceToSignedDistance.
+ * isosurface is extracted, and the distance to that surface is sampled by
+ * the same OpenVDB path as vtkSurfaceToSignedDistance, over the selected
+ * region's bounds plus `Padding` voxels.
  *
  * The output voxel size is `VoxelSize` when positive, else the input's
  * smallest spacing.
@@ -18,6 +19,11 @@
 
 #include "CrystalMeshFiltersModule.h"
 #include "vtkImageAlgorithm.h"
+
+namespace crystalmesh
+{
+struct DistanceBox;
+}
 
 class CRYSTALMESHFILTERS_EXPORT vtkLabelsToSignedDistance : public vtkImageAlgorithm
 {
@@ -92,6 +98,11 @@ protected:
   double MemoryLimit = 0.0;
 
 private:
+  bool IsInside(double value) const;
+  // Index box of the selected voxels and the output's box; false after an error.
+  bool ComputeRegion(vtkInformationVector** inputVector, int lo[3], int hi[3],
+    crystalmesh::DistanceBox& box);
+
   vtkLabelsToSignedDistance(const vtkLabelsToSignedDistance&) = delete;
   void operator=(const vtkLabelsToSignedDistance&) = delete;
 };

@@ -45,12 +45,112 @@ int vtkOpenVDBReader::CanReadFile(const char* fileName)
   }
 }
 
+namespace
+{
+// The chosen float grid (only its metadata when `metadataOnly` and the file
+// records its bounding box) and the output's box; null after an error.
+openvdb::GridBase::Ptr ReadGrid(
+  vtkOpenVDBReader* self, bool metadataOnly, crystalmesh::DistanceBox& box)
+{
+  const char* fileName = self->GetFileName();
+  const char* gridName = self->GetGridName();
+  if (!fileName || !*fileName)
+  {
+    vtkErrorWithObjectMacro(self, "no FileName: set the .vdb file to read");
+    return nullptr;
+  }
+  openvdb::initialize();
+  openvdb::GridBase::Ptr grid;
+  try
+  {
+    openvdb::io::File file(fileName);
+    file.open(false);
+    openvdb::GridPtrVecPtr grids = file.readAllGridMetadata();
+    std::string names, chosen;
+    for (const auto& g : *grids)
+    {
+      names += (names.empty() ? "" : ", ") + g->getName() + " (" + g->valueType() + ")";
+      if (chosen.empty() && g->isType<openvdb::FloatGrid>() &&
+        (!gridName || !*gridName || g->getName() == gridName))
+      {
+        chosen = g->getName();
+        grid = g;
+      }
+    }
+    if (!grid)
+    {
+      vtkErrorWithObjectMacro(self, "'" << fileName << "' has no float grid"
+                        << (gridName && *gridName ? std::string(" named ") + gridName : "")
+                        << "; its grids are: " << (names.empty() ? "(none)" : names));
+      return nullptr;
+    }
+    // Without the bounding-box metadata the tree is needed to find the box.
+    if (!metadataOnly || !grid->getMetadata<openvdb::Vec3IMetadata>(openvdb::GridBase::META_FILE_BBOX_MIN))
+    {
+      grid = file.readGrid(chosen);
+    }
+    file.close();
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorWithObjectMacro(self, "cannot read '" << fileName << "' as an OpenVDB file: " << e.what());
+    return nullptr;
+  }
+
+  const openvdb::Vec3d voxel = grid->voxelSize();
+  if (!grid->transform().isLinear() || std::abs(voxel[0] - voxel[1]) > 1e-9 * voxel[0] ||
+    std::abs(voxel[0] - voxel[2]) > 1e-9 * voxel[0])
+  {
+    vtkErrorWithObjectMacro(self, "grid '" << grid->getName() << "' has a non-uniform or non-linear transform; "
+                           << "resample it to cubic voxels first");
+    return nullptr;
+  }
+  openvdb::CoordBBox active;
+  auto bboxMin = grid->getMetadata<openvdb::Vec3IMetadata>(openvdb::GridBase::META_FILE_BBOX_MIN);
+  auto bboxMax = grid->getMetadata<openvdb::Vec3IMetadata>(openvdb::GridBase::META_FILE_BBOX_MAX);
+  if (bboxMin && bboxMax)
+  {
+    active = openvdb::CoordBBox(openvdb::Coord(bboxMin->value()), openvdb::Coord(bboxMax->value()));
+  }
+  else
+  {
+    active = grid->evalActiveVoxelBoundingBox();
+  }
+  if (active.empty())
+  {
+    vtkErrorWithObjectMacro(self, "grid '" << grid->getName() << "' has no active voxels: nothing to read");
+    return nullptr;
+  }
+  // The band's world bounds; the box is those plus Padding voxels.
+  const openvdb::Vec3d lo = grid->indexToWorld(active.min().asVec3d());
+  const openvdb::Vec3d hi = grid->indexToWorld(active.max().asVec3d());
+  const double bounds[6] = { lo[0], hi[0], lo[1], hi[1], lo[2], hi[2] };
+  std::string error;
+  if (!crystalmesh::MakeDistanceBox(bounds, voxel[0], 0, self->GetPadding(), 0, box, error))
+  {
+    vtkErrorWithObjectMacro(self, << error);
+    return nullptr;
+  }
+  return grid;
+}
+}
+
 //------------------------------------------------------------------------------
 int vtkOpenVDBReader::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  // The box follows the grid's band, known once the file is read.
-  outputVector->GetInformationObject(0)->Remove(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+  crystalmesh::DistanceBox box;
+  if (!ReadGrid(this, true, box))
+  {
+    vtkImageData::GetData(outputVector)->Initialize(); // no stale image after an error
+    return 0;
+  }
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), box.Extent, 6);
+  outInfo->Set(vtkDataObject::ORIGIN(), box.Origin, 3);
+  const double spacing[3] = { box.VoxelSize, box.VoxelSize, box.VoxelSize };
+  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 1);
   return 1;
 }
 
@@ -61,58 +161,20 @@ int vtkOpenVDBReader::RequestData(
   crystalmesh::UseAllCores();
   vtkImageData* output = vtkImageData::GetData(outputVector);
   output->Initialize();
-  if (!this->FileName || !*this->FileName)
+  crystalmesh::DistanceBox box;
+  openvdb::FloatGrid::Ptr grid = openvdb::gridPtrCast<openvdb::FloatGrid>(ReadGrid(this, false, box));
+  if (!grid)
   {
-    vtkErrorMacro("no FileName: set the .vdb file to read");
-    return 0;
-  }
-  openvdb::initialize();
-  openvdb::FloatGrid::Ptr grid;
-  try
-  {
-    openvdb::io::File file(this->FileName);
-    file.open(false);
-    openvdb::GridPtrVecPtr grids = file.getGrids();
-    file.close();
-    std::string names;
-    for (const auto& g : *grids)
-    {
-      names += (names.empty() ? "" : ", ") + g->getName() + " (" + g->valueType() + ")";
-      auto fg = openvdb::gridPtrCast<openvdb::FloatGrid>(g);
-      if (fg && !grid && (!this->GridName || !*this->GridName || g->getName() == this->GridName))
-      {
-        grid = fg;
-      }
-    }
-    if (!grid)
-    {
-      vtkErrorMacro("'" << this->FileName << "' has no float grid"
-                        << (this->GridName && *this->GridName ? std::string(" named ") + this->GridName : "")
-                        << "; its grids are: " << (names.empty() ? "(none)" : names));
-      return 0;
-    }
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro("cannot read '" << this->FileName << "' as an OpenVDB file: " << e.what());
     return 0;
   }
   this->UpdateProgress(0.1);
-
-  const openvdb::Vec3d voxel = grid->voxelSize();
-  if (!grid->transform().isLinear() || std::abs(voxel[0] - voxel[1]) > 1e-9 * voxel[0] ||
-    std::abs(voxel[0] - voxel[2]) > 1e-9 * voxel[0])
-  {
-    vtkErrorMacro("grid '" << grid->getName() << "' has a non-uniform or non-linear transform; "
-                           << "resample it to cubic voxels first");
-    return 0;
-  }
   if (grid->getGridClass() != openvdb::GRID_LEVEL_SET)
   {
     vtkWarningMacro("grid '" << grid->getName() << "' is not marked as a level set; its zero "
                              << "isosurface is taken as the shape all the same");
   }
 
+  // The zero isosurface, in world coordinates.
   std::vector<openvdb::Vec3s> points;
   std::vector<openvdb::Vec3I> triangles;
   std::vector<openvdb::Vec4I> quads;
@@ -131,19 +193,11 @@ int vtkOpenVDBReader::RequestData(
                            << "set must be negative inside and positive outside");
     return 0;
   }
-
   crystalmesh::DistanceMesh mesh;
-  double bounds[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN,
-    VTK_DOUBLE_MAX, VTK_DOUBLE_MIN };
   mesh.Points.reserve(points.size());
   for (const auto& p : points)
   {
     mesh.Points.push_back({ p[0], p[1], p[2] });
-    for (int a = 0; a < 3; ++a)
-    {
-      bounds[2 * a] = std::min(bounds[2 * a], static_cast<double>(p[a]));
-      bounds[2 * a + 1] = std::max(bounds[2 * a + 1], static_cast<double>(p[a]));
-    }
   }
   for (const auto& t : triangles)
   {
@@ -153,7 +207,6 @@ int vtkOpenVDBReader::RequestData(
   {
     mesh.Quads.push_back({ q[0], q[1], q[2], q[3] });
   }
-  crystalmesh::DistanceBox box = crystalmesh::MakeDistanceBox(bounds, voxel[0], 0, this->Padding);
   std::string error;
   auto progress = [this](double f) {
     if (f >= 0)

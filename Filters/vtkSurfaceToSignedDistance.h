@@ -4,13 +4,17 @@
  *
  * Samples the exact signed distance to a closed surface on a regular image
  * that covers the surface's bounds plus `Padding` voxels, with OpenVDB's
- * mesh-to-volume conversion widened to the whole box (true distances
- * everywhere, not +-background outside a narrow band). The sign comes from
+ * mesh-to-volume conversion, extended to the whole box by fast sweeping
+ * (distances everywhere, not +-background outside a narrow band). The sign comes from
  * OpenVDB's flood fill, which copes with self-intersecting input.
  *
  * The voxel size is `VoxelSize` when positive, else the longest side of the
  * bounds divided by `Dimension`. Input that is empty or not closed (an edge
- * not shared by exactly two triangles) is refused with an error.
+ * not shared by exactly two triangles) is refused with an error, and so is a
+ * box whose memory estimate exceeds `MemoryLimit`.
+ *
+ * Distances are exact within three voxels of the surface and a fast-sweeping
+ * (first-order) estimate beyond, a few percent high far from the surface.
  *
  * Output: vtkImageData with the float point array `OutputArrayName`
  * (default "SignedDistance").
@@ -22,6 +26,10 @@
 #include "vtkImageAlgorithm.h"
 
 class vtkPolyData;
+namespace crystalmesh
+{
+struct DistanceBox;
+}
 
 class CRYSTALMESHFILTERS_EXPORT vtkSurfaceToSignedDistance : public vtkImageAlgorithm
 {
@@ -69,7 +77,6 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double VoxelSize = 0.0;
@@ -79,6 +86,9 @@ protected:
   double MemoryLimit = 0.0;
 
 private:
+  // The output's box for this input and these properties; false after an error.
+  bool ComputeBox(vtkPolyData* input, crystalmesh::DistanceBox& box);
+
   vtkSurfaceToSignedDistance(const vtkSurfaceToSignedDistance&) = delete;
   void operator=(const vtkSurfaceToSignedDistance&) = delete;
 };

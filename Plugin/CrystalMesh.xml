@@ -104,7 +104,7 @@
       </InputProperty>
       <StringVectorProperty name="SelectInputScalars" label="Signed Distance" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2" animateable="0"
-                            default_values="0 0 0 0 SignedDistance">
+                           >
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
         </ArrayListDomain>

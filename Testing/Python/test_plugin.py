@@ -1,0 +1,62 @@
+"""The ParaView plugin loads in pvpython and its proxies run the pipeline on
+Data/bunny.ply; the Python package imports; the XML enumerations match the
+C++ enums."""
+import os
+import xml.etree.ElementTree as ET
+
+import cmtest
+from cmtest import check
+
+# The Python package of the VTK module.
+import crystalmesh
+for name in ("vtkSurfaceToSignedDistance", "vtkLabelsToSignedDistance", "vtkOpenVDBReader",
+             "vtkBCCLatticeSource", "vtkLevelSetSampler", "vtkTetQuality", "vtkOFFReader"):
+    check(hasattr(crystalmesh, name), f"crystalmesh.{name} importable")
+
+from paraview import simple as pv  # noqa: E402
+from paraview import servermanager as sm  # noqa: E402
+
+pv.LoadPlugin(cmtest.PLUGIN, remote=False)
+# paraview.simple names each proxy after its label.
+for proxy in ("SurfaceToSignedDistance", "LabelsToSignedDistance", "BCCLattice",
+              "OpenVDBLevelSetReader", "OFFSurfaceReader"):
+    check(hasattr(pv, proxy), f"paraview.simple.{proxy} after LoadPlugin")
+
+bunny = pv.PLYReader(FileNames=[cmtest.data("bunny.ply")])
+sdf = pv.SurfaceToSignedDistance(Input=bunny, Dimension=64)
+lat = pv.BCCLattice(Input=sdf, NumberOfCells=12)
+lat.UpdatePipeline()
+info = lat.GetDataInformation()
+print(f"plugin pipeline: {info.GetNumberOfCells()} tets, {info.GetNumberOfPoints()} points")
+check(info.GetNumberOfCells() > 1000, "BCC lattice has tets")
+arrays = [lat.CellData[i].Name for i in range(len(lat.CellData))]
+for a in ("AspectRatio", "MinDihedralAngle", "MaxDihedralAngle", "Volume", "RefinementLevel", "RedGreen"):
+    check(a in arrays, f"cell array {a} in ParaView")
+check(lat.CellData["AspectRatio"].GetRange() == lat.CellData["AspectRatio"].GetRange()
+      and abs(lat.CellData["AspectRatio"].GetRange()[1] - 2 ** 0.5) < 1e-9, "aspect sqrt 2 via proxy")
+check("LatticeCoordinates" in [lat.PointData[i].Name for i in range(len(lat.PointData))],
+      "LatticeCoordinates point array")
+sdf_range = sdf.PointData["SignedDistance"].GetRange()
+check(sdf_range[0] < 0 < sdf_range[1], f"SignedDistance range {sdf_range}")
+
+# Shipped OFF shapes open through the plugin's reader.
+off = pv.OFFSurfaceReader(FileName=cmtest.data("eight.off"))
+off.UpdatePipeline()
+check(off.GetDataInformation().GetNumberOfCells() == 634, "eight.off has 634 faces")
+
+# Enumerations in the XML match the C++ enum values.
+xml = ET.parse(os.path.join(cmtest.SOURCE, "Plugin", "CrystalMesh.xml"))
+mode = xml.find(".//SourceProxy[@name='LabelsToSignedDistance']/IntVectorProperty[@name='Mode']")
+entries = {e.get("text"): int(e.get("value")) for e in mode.iter("Entry")}
+check(entries == {"Label": crystalmesh.vtkLabelsToSignedDistance.LABEL,
+                  "Threshold": crystalmesh.vtkLabelsToSignedDistance.THRESHOLD},
+      f"Mode enumeration {entries}")
+# Every XML proxy names a class the module exports, and every property's command exists.
+for proxy in xml.iter("SourceProxy"):
+    cls = getattr(crystalmesh, proxy.get("class"), None)
+    check(cls is not None, f"proxy {proxy.get('name')} class {proxy.get('class')}")
+    for prop in proxy:
+        cmd = prop.get("command")
+        if cmd and cls is not None:
+            check(hasattr(cls, cmd), f"{proxy.get('class')}.{cmd} exists")
+cmtest.finish()
