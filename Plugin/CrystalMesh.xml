@@ -124,7 +124,7 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="CrystalMesh"/>
-        <Representation view="RenderView" type="Surface With Edges"/>
+        <RepresentationType view="RenderView" type="Surface With Edges"/>
       </Hints>
     </SourceProxy>
 
