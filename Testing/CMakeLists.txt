@@ -48,3 +48,14 @@ if (PARAVIEW_EXECUTABLE)
     WORKING_DIRECTORY "${workdir}")
   set_tests_properties(GUI.smoke PROPERTIES ENVIRONMENT "${crystalmesh_test_env}" TIMEOUT 300)
 endif ()
+
+# pvbatch finds the plugin through PV_PLUGIN_PATH alone.
+find_program(PVBATCH_EXECUTABLE pvbatch)
+if (PVBATCH_EXECUTABLE)
+  add_test(NAME Python.pvbatch_plugin_path
+    COMMAND "${PVBATCH_EXECUTABLE}" --force-offscreen-rendering
+            "${CMAKE_CURRENT_SOURCE_DIR}/Python/pvbatch/plugin_path.py")
+  set_tests_properties(Python.pvbatch_plugin_path PROPERTIES
+    ENVIRONMENT "${crystalmesh_test_env};PV_PLUGIN_PATH=$<TARGET_FILE_DIR:CrystalMesh>"
+    TIMEOUT 300)
+endif ()

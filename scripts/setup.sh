@@ -1,0 +1,6 @@
+#!/usr/bin/env bash
+# Everything a fresh Debian 12 machine needs: packages, then the build.
+set -euo pipefail
+here="$(dirname "$0")"
+bash "$here/install-deps.sh"
+bash "$here/build.sh"

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Build if needed, then run every test (C++ units, pvpython, image, GUI) with
+# ctest under a virtual X display: rendering needs one.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+[ -f build/build.ninja ] || bash scripts/build.sh
+cmake --build build -j "$(nproc)"
+xvfb-run -a -s "-screen 0 1280x1024x24" \
+  ctest --test-dir build --output-on-failure -j "$(nproc)" "$@"
