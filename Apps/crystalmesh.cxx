@@ -26,6 +26,7 @@
 #include "vtkPLYReader.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkRedGreenRefiner.h"
 #include "vtkSMPTools.h"
 #include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
@@ -68,12 +69,16 @@ Options
   -o, --output FILE      output mesh (.vtu)
   --cells N              coarse cubes along the longest side of the shape (default 16)
   --cell-size H          coarse cube size in world units (overrides --cells)
-  --levels L             refinement levels (default 0; refinement is not built yet,
-                         so L > 0 is refused)
-  --stop-after STAGE     lattice | refine | select | compress (default: lattice, the
-                         last stage built so far)
+  --levels L             red-green refinement levels below the lattice (default 0)
+  --refine CRITERION     interface (default: every tet the surface crosses, to L
+                         levels) | curvature (only where the longest edge exceeds
+                         C / (|k1| + |k2|))
+  --curvature-factor C   the C of --refine curvature (default 1)
+  --stop-after STAGE     lattice | refine | select | compress (default: refine when
+                         --levels > 0, else lattice; select and compress are not
+                         built yet)
   --voxels N             level-set voxels along the longest side for surfaces
-                         (default max(64, 4 x cells x 2^levels), at most 512)
+                         (default 2 x cells x 2^levels, between 64 and 384)
   --voxel-size D         level-set voxel size (overrides --voxels)
   --array NAME           signed distance (or label) array of an image input
   --label L              label image: the shape is the voxels equal to L
@@ -89,9 +94,9 @@ Options
 
 struct Options
 {
-  std::string Input, Output, StopAfter = "lattice", Array, Grid, SaveLevelSet, Stats;
+  std::string Input, Output, StopAfter, Array, Grid, SaveLevelSet, Stats, Refine = "interface";
   int Cells = 16, Levels = 0, Voxels = 0, Threads = 0;
-  double CellSize = 0, VoxelSize = 0, Smoothing = 1.0;
+  double CellSize = 0, VoxelSize = 0, Smoothing = 1.0, CurvatureFactor = 1.0;
   bool HasLabel = false, HasThreshold = false, Quiet = false;
   double Label = 0, Threshold = 0;
 };
@@ -164,6 +169,10 @@ Options Parse(int argc, char* argv[])
     }
     else if (a == "--levels")
       o.Levels = ParseInt(a, value());
+    else if (a == "--refine")
+      o.Refine = value();
+    else if (a == "--curvature-factor")
+      o.CurvatureFactor = ParseNumber(a, value());
     else if (a == "--stop-after")
       o.StopAfter = value();
     else if (a == "--voxels")
@@ -217,14 +226,19 @@ Options Parse(int argc, char* argv[])
     Fail("--threads must not be negative");
   if (o.HasLabel && o.HasThreshold)
     Fail("give --label or --threshold, not both");
+  if (o.Levels > 12)
+    Fail("--levels must be at most 12, got " + std::to_string(o.Levels));
+  if (o.Refine != "interface" && o.Refine != "curvature")
+    Fail("--refine must be interface or curvature, got '" + o.Refine + "'");
+  if (!(o.CurvatureFactor > 0))
+    Fail("--curvature-factor must be positive");
+  if (o.StopAfter.empty())
+    o.StopAfter = o.Levels > 0 ? "refine" : "lattice";
   const std::vector<std::string> stages = { "lattice", "refine", "select", "compress" };
   if (std::find(stages.begin(), stages.end(), o.StopAfter) == stages.end())
     Fail("--stop-after must be lattice, refine, select or compress, got '" + o.StopAfter + "'");
-  if (o.StopAfter != "lattice")
-    Fail("stage '" + o.StopAfter + "' is not built yet; this version stops after 'lattice'");
-  if (o.Levels > 0)
-    Fail("--levels " + std::to_string(o.Levels) +
-      ": refinement (vtkRedGreenRefiner) is not built yet; use --levels 0");
+  if (o.StopAfter == "select" || o.StopAfter == "compress")
+    Fail("stage '" + o.StopAfter + "' is not built yet; this version stops after 'refine'");
   return o;
 }
 
@@ -410,6 +424,25 @@ vtkSmartPointer<vtkImageData> ReadImage(const std::string& file, Watch& watch)
   return copy;
 }
 
+// Tets, points, speed and the quality summary of a stage's output.
+void AddMeshFigures(vtkUnstructuredGrid* mesh, Stage& stage)
+{
+  stage.Figures["tets"] = static_cast<double>(mesh->GetNumberOfCells());
+  stage.Figures["points"] = static_cast<double>(mesh->GetNumberOfPoints());
+  stage.Figures["tets_per_second"] = mesh->GetNumberOfCells() / std::max(stage.Seconds, 1e-9);
+  for (const char* q :
+    { "AspectRatioStats", "MinDihedralAngleStats", "MaxDihedralAngleStats", "VolumeStats" })
+  {
+    vtkDataArray* s = mesh->GetFieldData()->GetArray(q);
+    if (!s)
+      continue;
+    const std::string base(q, std::string(q).size() - 5);
+    stage.Figures[base + "_min"] = s->GetComponent(0, 0);
+    stage.Figures[base + "_max"] = s->GetComponent(0, 1);
+    stage.Figures[base + "_mean"] = s->GetComponent(0, 2);
+  }
+}
+
 std::string JsonNumber(double v)
 {
   if (!std::isfinite(v))
@@ -467,7 +500,7 @@ int main(int argc, char* argv[])
       sdf->SetInputData(surface);
       const int voxels = opt.Voxels > 0
         ? opt.Voxels
-        : static_cast<int>(std::clamp(4.0 * opt.Cells * std::pow(2.0, opt.Levels), 64.0, 512.0));
+        : static_cast<int>(std::clamp(2.0 * opt.Cells * std::pow(2.0, opt.Levels), 64.0, 384.0));
       sdf->SetDimension(voxels);
       sdf->SetVoxelSize(opt.VoxelSize);
       watch.Run(sdf, "signed distance of '" + opt.Input + "'");
@@ -555,20 +588,30 @@ int main(int argc, char* argv[])
     watch.Run(lattice, "lattice");
     mesh = lattice->GetOutput();
     stage.Seconds = line.End();
-    stage.Figures["tets"] = static_cast<double>(mesh->GetNumberOfCells());
-    stage.Figures["points"] = static_cast<double>(mesh->GetNumberOfPoints());
-    stage.Figures["tets_per_second"] = mesh->GetNumberOfCells() / std::max(stage.Seconds, 1e-9);
-    for (const char* q : { "AspectRatioStats", "MinDihedralAngleStats", "MaxDihedralAngleStats",
-           "VolumeStats" })
-    {
-      vtkDataArray* s = mesh->GetFieldData()->GetArray(q);
-      if (!s)
-        continue;
-      std::string base(q, std::string(q).size() - 5);
-      stage.Figures[base + "_min"] = s->GetComponent(0, 0);
-      stage.Figures[base + "_max"] = s->GetComponent(0, 1);
-      stage.Figures[base + "_mean"] = s->GetComponent(0, 2);
-    }
+    AddMeshFigures(mesh, stage);
+    stages.push_back(stage);
+  }
+
+  // ---- Red-green refinement ---------------------------------------------------
+  if (opt.StopAfter != "lattice")
+  {
+    Stage stage;
+    stage.Name = "refine";
+    line.Begin("refine");
+    Watch watch{ &line, {} };
+    vtkNew<vtkRedGreenRefiner> refiner;
+    refiner->SetInputData(0, mesh);
+    refiner->SetInputData(1, levelSet);
+    refiner->SetInputArrayToProcess(
+      0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, arrayName.c_str());
+    refiner->SetMaxLevel(opt.Levels);
+    refiner->SetRefineInterface(opt.Refine == "interface");
+    refiner->SetRefineCurvature(opt.Refine == "curvature");
+    refiner->SetCurvatureFactor(opt.CurvatureFactor);
+    watch.Run(refiner, "refine");
+    mesh = refiner->GetOutput();
+    stage.Seconds = line.End();
+    AddMeshFigures(mesh, stage);
     stages.push_back(stage);
   }
 

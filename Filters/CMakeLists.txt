@@ -4,15 +4,20 @@ set(classes
   vtkLevelSetSampler
   vtkOFFReader
   vtkOpenVDBReader
+  vtkRedGreenRefiner
   vtkSurfaceToSignedDistance
   vtkTetQuality)
 
 # Plain C++ shared by the classes above, not wrapped.
 set(private_sources
+  vtkCrystalMeshLatticeGrid.cxx
   vtkCrystalMeshOpenVDB.cxx
+  vtkCrystalMeshRedGreen.cxx
   vtkCrystalMeshSMP.cxx)
 set(private_headers
+  vtkCrystalMeshLatticeGrid.h
   vtkCrystalMeshOpenVDB.h
+  vtkCrystalMeshRedGreen.h
   vtkCrystalMeshSMP.h)
 
 vtk_module_add_module(CrystalMesh::Filters

@@ -1,0 +1,194 @@
+#include "vtkCrystalMeshLatticeGrid.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
+#include "vtkLevelSetSampler.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkSMPTools.h"
+#include "vtkTetQuality.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace crystalmesh
+{
+//------------------------------------------------------------------------------
+int LatticeFrame::FinestLevel() const
+{
+  return static_cast<int>(std::lround(std::log2(this->CoarseCellSize / this->Unit))) - 1;
+}
+
+//------------------------------------------------------------------------------
+void BuildLatticeGrid(const std::vector<EmittedTet>& tets, const LatticeFrame& frame,
+  const vtkLevelSetSampler* sampler, vtkUnstructuredGrid* out)
+{
+  const vtkIdType numTets = static_cast<vtkIdType>(tets.size());
+  std::vector<uint64_t> keys(4 * tets.size());
+  vtkSMPTools::For(0, numTets, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType t = b; t < e; ++t)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        keys[4 * t + k] = RedGreenHierarchy::Key(tets[t].V[k]);
+      }
+    }
+  });
+  std::vector<uint64_t> nodes(keys);
+  vtkSMPTools::Sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  const vtkIdType numPoints = static_cast<vtkIdType>(nodes.size());
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(numPoints);
+  vtkNew<vtkIntArray> coords;
+  coords->SetName("LatticeCoordinates");
+  coords->SetNumberOfComponents(3);
+  coords->SetNumberOfTuples(numPoints);
+  vtkNew<vtkFloatArray> phi;
+  phi->SetName("SignedDistance");
+  phi->SetNumberOfTuples(numPoints);
+  const uint64_t mask = (uint64_t(1) << 21) - 1;
+  vtkSMPTools::For(0, numPoints, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType p = b; p < e; ++p)
+    {
+      const int c[3] = { static_cast<int>(nodes[p] & mask),
+        static_cast<int>((nodes[p] >> 21) & mask), static_cast<int>(nodes[p] >> 42) };
+      double x[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        x[a] = frame.Origin[a] + frame.Unit * c[a];
+      }
+      points->SetPoint(p, x);
+      coords->SetTypedTuple(p, c);
+      phi->SetValue(p, sampler ? static_cast<float>(sampler->EvaluatePhi(x)) : 0.0f);
+    }
+  });
+
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfTuples(4 * numTets);
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfTuples(numTets + 1);
+  vtkNew<vtkIntArray> level;
+  level->SetName("RefinementLevel");
+  level->SetNumberOfTuples(numTets);
+  vtkNew<vtkUnsignedCharArray> redGreen;
+  redGreen->SetName("RedGreen");
+  redGreen->SetNumberOfTuples(numTets);
+  vtkNew<vtkIdTypeArray> family;
+  family->SetName("GreenParent");
+  family->SetNumberOfTuples(numTets);
+  vtkSMPTools::For(0, numTets, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType t = b; t < e; ++t)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        const auto it = std::lower_bound(nodes.begin(), nodes.end(), keys[4 * t + k]);
+        connectivity->SetValue(4 * t + k, static_cast<vtkIdType>(it - nodes.begin()));
+      }
+      offsets->SetValue(t, 4 * t);
+      level->SetValue(t, tets[t].Level);
+      redGreen->SetValue(t, tets[t].Green ? 1 : 0);
+      family->SetValue(t, static_cast<vtkIdType>(tets[t].Family));
+    }
+  });
+  offsets->SetValue(numTets, 4 * numTets);
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, connectivity);
+
+  out->Initialize();
+  out->SetPoints(points);
+  out->SetCells(VTK_TETRA, cells);
+  out->GetPointData()->AddArray(coords);
+  out->GetPointData()->AddArray(phi);
+  out->GetPointData()->SetActiveScalars("SignedDistance");
+  out->GetCellData()->AddArray(level);
+  out->GetCellData()->AddArray(redGreen);
+  out->GetCellData()->AddArray(family);
+
+  vtkNew<vtkDoubleArray> origin;
+  origin->SetName("LatticeOrigin");
+  origin->SetNumberOfComponents(3);
+  origin->InsertNextTuple(frame.Origin);
+  vtkNew<vtkDoubleArray> unit;
+  unit->SetName("LatticeUnit");
+  unit->InsertNextValue(frame.Unit);
+  vtkNew<vtkDoubleArray> coarse;
+  coarse->SetName("CoarseCellSize");
+  coarse->InsertNextValue(frame.CoarseCellSize);
+  out->GetFieldData()->AddArray(origin);
+  out->GetFieldData()->AddArray(unit);
+  out->GetFieldData()->AddArray(coarse);
+  vtkTetQuality::AddQualityArrays(out);
+}
+
+//------------------------------------------------------------------------------
+bool ReadLatticeFrame(vtkUnstructuredGrid* mesh, LatticeFrame& frame, std::string& error)
+{
+  if (!mesh || mesh->GetNumberOfCells() == 0)
+  {
+    error = "the input mesh is empty: connect the output of BCC Lattice (vtkBCCLatticeSource) "
+            "or of an earlier CrystalMesh stage";
+    return false;
+  }
+  vtkDataArray* coords = mesh->GetPointData()->GetArray("LatticeCoordinates");
+  vtkDataArray* origin = mesh->GetFieldData()->GetArray("LatticeOrigin");
+  vtkDataArray* unit = mesh->GetFieldData()->GetArray("LatticeUnit");
+  vtkDataArray* coarse = mesh->GetFieldData()->GetArray("CoarseCellSize");
+  if (!coords || coords->GetNumberOfComponents() != 3 || !origin || !unit || !coarse)
+  {
+    error = "the input mesh has no lattice hierarchy (point array LatticeCoordinates and field "
+            "arrays LatticeOrigin, LatticeUnit, CoarseCellSize): it must come from BCC Lattice "
+            "or an earlier CrystalMesh stage, written to disk with its arrays (.vtu)";
+    return false;
+  }
+  for (const char* name : { "RefinementLevel", "RedGreen", "GreenParent" })
+  {
+    if (!mesh->GetCellData()->GetArray(name))
+    {
+      error = std::string("the input mesh has no cell array ") + name +
+        "; it must come from BCC Lattice or an earlier CrystalMesh stage";
+      return false;
+    }
+  }
+  origin->GetTuple(0, frame.Origin);
+  frame.Unit = unit->GetComponent(0, 0);
+  frame.CoarseCellSize = coarse->GetComponent(0, 0);
+  const double ratio = frame.CoarseCellSize / frame.Unit;
+  if (!(frame.Unit > 0) || !(ratio >= 2) || std::abs(std::exp2(frame.FinestLevel() + 1) - ratio) > 1e-6 * ratio)
+  {
+    error = "the input mesh's LatticeUnit and CoarseCellSize do not describe a BCC hierarchy";
+    return false;
+  }
+  // Nodes must sit at their lattice positions (a compressed mesh cannot be refined).
+  double worst = 0;
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  for (vtkIdType p = 0; p < n; p += std::max<vtkIdType>(1, n / 1000))
+  {
+    double x[3], c[3];
+    mesh->GetPoint(p, x);
+    coords->GetTuple(p, c);
+    for (int a = 0; a < 3; ++a)
+    {
+      worst = std::max(worst, std::abs(frame.Origin[a] + frame.Unit * c[a] - x[a]));
+    }
+  }
+  if (worst > 1e-6 * frame.CoarseCellSize)
+  {
+    error = "the input mesh's points are not at their LatticeCoordinates (moved by " +
+      std::to_string(worst) + "); refine the mesh before compression, not after";
+    return false;
+  }
+  return true;
+}
+}

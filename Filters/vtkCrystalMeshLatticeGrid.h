@@ -1,0 +1,46 @@
+// Private to CrystalMesh::Filters: the data contract between stages, in one
+// place. Every stage that outputs lattice tets builds its vtkUnstructuredGrid
+// here, and every stage that reads one takes its lattice frame from here.
+#ifndef vtkCrystalMeshLatticeGrid_h
+#define vtkCrystalMeshLatticeGrid_h
+
+#include "vtkCrystalMeshRedGreen.h"
+
+#include <string>
+#include <vector>
+
+class vtkLevelSetSampler;
+class vtkUnstructuredGrid;
+
+namespace crystalmesh
+{
+// Position = Origin + Unit * LatticeCoordinates; CoarseCellSize is H, the
+// edge of the level-0 cubes, so H / Unit = 2^(finest level + 1).
+struct LatticeFrame
+{
+  double Origin[3] = { 0, 0, 0 };
+  double Unit = 1;
+  double CoarseCellSize = 2;
+  /** The finest level the unit expresses: log2(H / Unit) - 1. */
+  int FinestLevel() const;
+};
+
+/**
+ * Fill `out` with `tets`: points numbered in increasing lattice-key order,
+ * VTK_TETRA cells, point arrays LatticeCoordinates and SignedDistance (from
+ * `sampler`), cell arrays RefinementLevel, RedGreen, GreenParent, the quality
+ * arrays, and the frame as field data (LatticeOrigin, LatticeUnit,
+ * CoarseCellSize).
+ */
+void BuildLatticeGrid(const std::vector<EmittedTet>& tets, const LatticeFrame& frame,
+  const vtkLevelSetSampler* sampler, vtkUnstructuredGrid* out);
+
+/**
+ * Read the frame of a stage's output; false with a message for a user when
+ * the mesh lacks the data contract's arrays or its points have left their
+ * lattice positions.
+ */
+bool ReadLatticeFrame(vtkUnstructuredGrid* mesh, LatticeFrame& frame, std::string& error);
+}
+
+#endif
