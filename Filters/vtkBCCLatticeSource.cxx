@@ -1,26 +1,17 @@
 #include "vtkBCCLatticeSource.h"
 
-#include "vtkCellArray.h"
-#include "vtkCellData.h"
+#include "vtkCrystalMeshLatticeGrid.h"
 #include "vtkCrystalMeshOpenVDB.h"
 #include "vtkCrystalMeshSMP.h"
 #include "vtkDataArray.h"
-#include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
-#include "vtkFloatArray.h"
-#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkIntArray.h"
 #include "vtkLevelSetSampler.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkSMPTools.h"
-#include "vtkTetQuality.h"
-#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
@@ -306,121 +297,30 @@ int vtkBCCLatticeSource::RequestData(
     return 0;
   }
 
-  // Keep only the nodes some tet uses, numbered in lattice order.
-  std::vector<vtkIdType> newId(numNodes, -1);
-  vtkIdType numTets = 0;
+  std::vector<crystalmesh::EmittedTet> emitted;
   for (const auto& slab : perSlab)
   {
-    numTets += static_cast<vtkIdType>(slab.size());
     for (const Tet& t : slab)
     {
-      for (vtkIdType v : t)
+      crystalmesh::EmittedTet e{ {}, 0, false, -1 };
+      for (int m = 0; m < 4; ++m)
       {
-        newId[v] = 0;
+        index.Coordinates(t[m], e.V[m].data());
       }
+      emitted.push_back(e);
     }
   }
-  if (numTets == 0)
+  if (emitted.empty())
   {
     vtkErrorMacro("every lattice tet lies outside the shape; the level set has no inside region "
                   "the lattice can cover");
     return 0;
   }
-  vtkIdType numPoints = 0;
-  for (vtkIdType v = 0; v < numNodes; ++v)
-  {
-    if (newId[v] == 0)
-    {
-      newId[v] = numPoints++;
-    }
-  }
-
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(numPoints);
-  vtkNew<vtkIntArray> coords;
-  coords->SetName("LatticeCoordinates");
-  coords->SetNumberOfComponents(3);
-  coords->SetNumberOfTuples(numPoints);
-  vtkNew<vtkFloatArray> nodePhi;
-  nodePhi->SetName("SignedDistance");
-  nodePhi->SetNumberOfTuples(numPoints);
-  vtkSMPTools::For(0, numNodes, [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType v = b; v < e; ++v)
-    {
-      const vtkIdType id = newId[v];
-      if (id < 0)
-      {
-        continue;
-      }
-      int c[3];
-      index.Coordinates(v, c);
-      points->SetPoint(
-        id, origin[0] + unit * c[0], origin[1] + unit * c[1], origin[2] + unit * c[2]);
-      coords->SetTypedTuple(id, c);
-      nodePhi->SetValue(id, phi[v]);
-    }
-  });
-
-  vtkNew<vtkIdTypeArray> connectivity;
-  connectivity->SetNumberOfTuples(4 * numTets);
-  vtkNew<vtkIdTypeArray> offsets;
-  offsets->SetNumberOfTuples(numTets + 1);
-  vtkIdType cell = 0;
-  for (const auto& slab : perSlab)
-  {
-    for (const Tet& t : slab)
-    {
-      for (int m = 0; m < 4; ++m)
-      {
-        connectivity->SetValue(4 * cell + m, newId[t[m]]);
-      }
-      offsets->SetValue(cell, 4 * cell);
-      ++cell;
-    }
-  }
-  offsets->SetValue(numTets, 4 * numTets);
-  vtkNew<vtkCellArray> cells;
-  cells->SetData(offsets, connectivity);
-
-  output->SetPoints(points);
-  output->SetCells(VTK_TETRA, cells);
-  output->GetPointData()->AddArray(coords);
-  output->GetPointData()->AddArray(nodePhi);
-  output->GetPointData()->SetActiveScalars("SignedDistance");
-
-  vtkNew<vtkIntArray> level;
-  level->SetName("RefinementLevel");
-  level->SetNumberOfTuples(numTets);
-  level->Fill(0);
-  vtkNew<vtkUnsignedCharArray> redGreen;
-  redGreen->SetName("RedGreen");
-  redGreen->SetNumberOfTuples(numTets);
-  redGreen->Fill(0);
-  vtkNew<vtkIdTypeArray> greenParent;
-  greenParent->SetName("GreenParent");
-  greenParent->SetNumberOfTuples(numTets);
-  greenParent->Fill(-1);
-  output->GetCellData()->AddArray(level);
-  output->GetCellData()->AddArray(redGreen);
-  output->GetCellData()->AddArray(greenParent);
-
-  vtkNew<vtkDoubleArray> latticeOrigin;
-  latticeOrigin->SetName("LatticeOrigin");
-  latticeOrigin->SetNumberOfComponents(3);
-  latticeOrigin->InsertNextTuple(origin);
-  vtkNew<vtkDoubleArray> latticeUnit;
-  latticeUnit->SetName("LatticeUnit");
-  latticeUnit->InsertNextValue(unit);
-  vtkNew<vtkDoubleArray> coarse;
-  coarse->SetName("CoarseCellSize");
-  coarse->InsertNextValue(H);
-  output->GetFieldData()->AddArray(latticeOrigin);
-  output->GetFieldData()->AddArray(latticeUnit);
-  output->GetFieldData()->AddArray(coarse);
-  this->UpdateProgress(0.8);
-
-  vtkTetQuality::AddQualityArrays(output);
+  crystalmesh::LatticeFrame frame;
+  std::copy(origin, origin + 3, frame.Origin);
+  frame.Unit = unit;
+  frame.CoarseCellSize = H;
+  crystalmesh::BuildLatticeGrid(emitted, frame, sampler, output);
   this->UpdateProgress(1.0);
   return 1;
 }
