@@ -473,6 +473,17 @@ bool RedGreenHierarchy::Refine(const std::function<bool(const RedTet&)>& wantsSp
 //------------------------------------------------------------------------------
 void RedGreenHierarchy::Canonicalize()
 {
+  // Corners in key order (then oriented), so that a leaf's children and its
+  // emitted cells do not depend on how the leaf was reached.
+  vtkSMPTools::For(0, static_cast<vtkIdType>(this->Leaves.size()), [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      auto& v = this->Leaves[i].V;
+      std::sort(v.begin(), v.end(),
+        [](const LatticePoint& p, const LatticePoint& q) { return Key(p) < Key(q); });
+      Orient(v);
+    }
+  });
   auto sortedKeys = [](const RedTet& t) {
     std::array<uint64_t, 4> k = { Key(t.V[0]), Key(t.V[1]), Key(t.V[2]), Key(t.V[3]) };
     std::sort(k.begin(), k.end());

@@ -10,7 +10,8 @@ from cmtest import check
 # The Python package of the VTK module.
 import crystalmesh
 for name in ("vtkSurfaceToSignedDistance", "vtkLabelsToSignedDistance", "vtkOpenVDBReader",
-             "vtkBCCLatticeSource", "vtkLevelSetSampler", "vtkTetQuality", "vtkOFFReader"):
+             "vtkBCCLatticeSource", "vtkRedGreenRefiner", "vtkLevelSetSampler", "vtkTetQuality",
+             "vtkOFFReader"):
     check(hasattr(crystalmesh, name), f"crystalmesh.{name} importable")
 
 from paraview import simple as pv  # noqa: E402
@@ -18,7 +19,7 @@ from paraview import servermanager as sm  # noqa: E402
 
 pv.LoadPlugin(cmtest.PLUGIN, remote=False)
 # paraview.simple names each proxy after its label.
-for proxy in ("SurfaceToSignedDistance", "LabelsToSignedDistance", "BCCLattice",
+for proxy in ("SurfaceToSignedDistance", "LabelsToSignedDistance", "BCCLattice", "RedGreenRefiner",
               "OpenVDBLevelSetReader", "OFFSurfaceReader"):
     check(hasattr(pv, proxy), f"paraview.simple.{proxy} after LoadPlugin")
 
@@ -36,6 +37,12 @@ check(lat.CellData["AspectRatio"].GetRange() == lat.CellData["AspectRatio"].GetR
       and abs(lat.CellData["AspectRatio"].GetRange()[1] - 2 ** 0.5) < 1e-9, "aspect sqrt 2 via proxy")
 check("LatticeCoordinates" in [lat.PointData[i].Name for i in range(len(lat.PointData))],
       "LatticeCoordinates point array")
+refined = pv.RedGreenRefiner(Input=lat, LevelSet=sdf, MaxLevel=1)
+refined.UpdatePipeline()
+n_refined = refined.GetDataInformation().GetNumberOfCells()
+print(f"plugin refiner: {n_refined} tets at 1 level")
+check(n_refined > info.GetNumberOfCells(), "Red Green Refiner adds tets")
+check(refined.CellData["RefinementLevel"].GetRange()[1] == 1, "refined to level 1")
 sdf_range = sdf.PointData["SignedDistance"].GetRange()
 check(sdf_range[0] < 0 < sdf_range[1], f"SignedDistance range {sdf_range}")
 
