@@ -3,10 +3,12 @@
 
     python3 scripts/benchmark.py [--shapes bunny.ply dragon.ply] [--threads N] [--markdown]
 
-For each shape and resolution it runs `build/bin/crystalmesh ... --stats` in a
-fresh process and prints: level-set voxels and time, lattice time, tets, tets
-per second (lattice stage) and the process's peak memory. Not a test: it
-asserts nothing, it measures. Uses only the standard library.
+Two tables, each run in fresh `build/bin/crystalmesh ... --stats` processes:
+1. level set + lattice at three resolutions: voxels and time, lattice time,
+   tets, tets per second and the process's peak memory;
+2. red-green refinement (--cells 16, interface criterion) at levels 2, 3, 4:
+   refinement time, tets out, tets per second and peak memory.
+Not a test: it asserts nothing, it measures. Uses only the standard library.
 """
 import argparse
 import json
@@ -20,11 +22,16 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RESOLUTIONS = [(16, 64), (32, 128), (64, 256)]
 
 
-def run(shape, cells, voxels, threads, tmp):
+LEVELS = [2, 3, 4]
+
+
+def run(shape, cells, voxels, threads, tmp, levels=0):
     stats = os.path.join(tmp, "stats.json")
     cmd = [os.path.join(ROOT, "build", "bin", "crystalmesh"), os.path.join(ROOT, "Data", shape),
-           "-o", os.path.join(tmp, "out.vtu"), "--cells", str(cells), "--voxels", str(voxels),
-           "--stop-after", "lattice", "--stats", stats, "--quiet"]
+           "-o", os.path.join(tmp, "out.vtu"), "--cells", str(cells), "--stats", stats, "--quiet",
+           "--levels", str(levels)]
+    if voxels:
+        cmd += ["--voxels", str(voxels)]
     if threads:
         cmd += ["--threads", str(threads)]
     subprocess.run(cmd, check=True)
@@ -52,7 +59,27 @@ def main():
                              f"{lat['tets'] / (ls['seconds'] + lat['seconds']):.3g}",
                              f"{s['peak_memory_mib']:.0f}", s["threads"]])
                 print("  ".join(map(str, rows[-1])), file=sys.stderr, flush=True)
-    if args.markdown:
+    show(header, rows, args.markdown)
+    print()
+    header = ["shape", "levels", "voxels", "level set s", "refine s", "tets in", "tets out",
+              "tets/s (refine)", "peak MiB", "threads"]
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for shape in args.shapes:
+            for levels in LEVELS:
+                s = run(shape, 16, 0, args.threads, tmp, levels)
+                st = {x["name"]: x for x in s["stages"]}
+                ls, lat, ref = st["level_set"], st["lattice"], st["refine"]
+                rows.append([shape, levels, int(ls["voxels"]), f"{ls['seconds']:.2f}",
+                             f"{ref['seconds']:.2f}", int(lat["tets"]), int(ref["tets"]),
+                             f"{ref['tets_per_second']:.3g}", f"{s['peak_memory_mib']:.0f}",
+                             s["threads"]])
+                print("  ".join(map(str, rows[-1])), file=sys.stderr, flush=True)
+    show(header, rows, args.markdown)
+
+
+def show(header, rows, markdown):
+    if markdown:
         print("| " + " | ".join(header) + " |")
         print("|" + "---|" * len(header))
         for r in rows:

@@ -75,6 +75,29 @@ check(same, "2 levels read from .vtu, refined to 3, equals one 3-level run")
 again, _ = refine(three, sdf, 3)
 check(np.array_equal(lc.arrays(again)["tets"], a["tets"]), "refining to the level it has changes nothing")
 
+# ---- A user's indicator array (a-posteriori refinement) ------------------------
+from vtkmodules.vtkCommonCore import vtkFloatArray  # noqa: E402
+marked = vtkUnstructuredGrid()
+marked.DeepCopy(lattice)
+ind = vtkFloatArray()
+ind.SetName("ErrorEstimate")
+ind.SetNumberOfTuples(marked.GetNumberOfCells())
+ind.Fill(0.0)
+chosen = list(range(0, marked.GetNumberOfCells(), 97))
+for c in chosen:
+    ind.SetValue(c, 1.0)
+marked.GetCellData().AddArray(ind)
+byarray, msgs = refine(marked, sdf, 3, RefineInterface=False, IndicatorArrayName="ErrorEstimate",
+                       IndicatorThreshold=0.5)
+check(not msgs, f"indicator refinement: {msgs}")
+m = lc.arrays(byarray)
+red1 = int(((m["level"] == 1) & ~m["green"]).sum())
+print(f"indicator: {len(chosen)} of {marked.GetNumberOfCells()} cells above the threshold -> "
+      f"{len(m['tets'])} tets, {red1} red level-1 tets, deepest level {m['level'].max()}")
+check(red1 >= 8 * len(chosen), "every indicated cell was refined red")
+check(m["level"].max() == 1, "indicators ask for one level per run, not down to MaxLevel")
+check(lc.level_jumps(m) <= 1 and not lc.green_patterns(m)[1], "indicator refinement stays graded and closed")
+
 # ---- Curvature criterion on a torus --------------------------------------------
 R, r = 0.6, 0.25
 n = 121
