@@ -1,10 +1,13 @@
 #include "vtkCrystalMeshOpenVDB.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCleanPolyData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -141,6 +144,28 @@ bool MakeDistanceBox(const double bounds[6], double voxelSize, int voxelsAlongLo
     box.Extent[2 * a + 1] = box.Dimensions[a] - 1;
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+void PublishBox(vtkInformation* outInfo, const DistanceBox& box)
+{
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), box.Extent, 6);
+  outInfo->Set(vtkDataObject::ORIGIN(), box.Origin, 3);
+  const double spacing[3] = { box.VoxelSize, box.VoxelSize, box.VoxelSize };
+  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 1);
+}
+
+//------------------------------------------------------------------------------
+std::function<bool(double)> AlgorithmProgress(vtkAlgorithm* algorithm, double from, double to)
+{
+  return [algorithm, from, to](double f) {
+    if (f >= 0)
+    {
+      algorithm->UpdateProgress(from + (to - from) * f);
+    }
+    return algorithm->GetAbortExecute() != 0;
+  };
 }
 
 //------------------------------------------------------------------------------

@@ -12,7 +12,9 @@
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkImageData;
+class vtkInformation;
 class vtkPolyData;
 
 namespace crystalmesh
@@ -48,6 +50,18 @@ double EffectiveMemoryLimit(double limit);
  */
 bool MakeDistanceBox(const double bounds[6], double voxelSize, int voxelsAlongLongestSide,
   int padding, double memoryLimit, DistanceBox& box, std::string& error);
+
+/**
+ * Tell the pipeline the image `box` will fill (whole extent, origin,
+ * spacing, one float scalar), from a level-set source's RequestInformation.
+ */
+void PublishBox(vtkInformation* outInfo, const DistanceBox& box);
+
+/**
+ * A progress callback for MeshToDistanceImage that maps its fraction onto
+ * [from, to] of `algorithm`'s progress and reports its abort flag.
+ */
+std::function<bool(double)> AlgorithmProgress(vtkAlgorithm* algorithm, double from, double to);
 
 /** Bounds of the points that `surface`'s polygons use (unused points do not count). */
 bool PolygonBounds(vtkPolyData* surface, double bounds[6]);

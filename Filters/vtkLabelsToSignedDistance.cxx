@@ -203,12 +203,7 @@ int vtkLabelsToSignedDistance::RequestInformation(
     vtkImageData::GetData(outputVector)->Initialize(); // no stale image after an error
     return 0;
   }
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), box.Extent, 6);
-  outInfo->Set(vtkDataObject::ORIGIN(), box.Origin, 3);
-  const double spacing[3] = { box.VoxelSize, box.VoxelSize, box.VoxelSize };
-  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
-  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 1);
+  crystalmesh::PublishBox(outputVector->GetInformationObject(0), box);
   return 1;
 }
 
@@ -317,14 +312,8 @@ int vtkLabelsToSignedDistance::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
-  auto progress = [this](double f) {
-    if (f >= 0)
-    {
-      this->UpdateProgress(0.3 + 0.7 * f);
-    }
-    return this->GetAbortExecute() != 0;
-  };
-  if (!crystalmesh::MeshToDistanceImage(mesh, box, this->OutputArrayName, output, progress, error))
+  if (!crystalmesh::MeshToDistanceImage(mesh, box, this->OutputArrayName, output,
+        crystalmesh::AlgorithmProgress(this, 0.3, 1), error))
   {
     vtkErrorMacro(<< error);
     output->Initialize();

@@ -6,7 +6,6 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/VolumeToMesh.h>
@@ -145,12 +144,7 @@ int vtkOpenVDBReader::RequestInformation(
     vtkImageData::GetData(outputVector)->Initialize(); // no stale image after an error
     return 0;
   }
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), box.Extent, 6);
-  outInfo->Set(vtkDataObject::ORIGIN(), box.Origin, 3);
-  const double spacing[3] = { box.VoxelSize, box.VoxelSize, box.VoxelSize };
-  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
-  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 1);
+  crystalmesh::PublishBox(outputVector->GetInformationObject(0), box);
   return 1;
 }
 
@@ -208,14 +202,8 @@ int vtkOpenVDBReader::RequestData(
     mesh.Quads.push_back({ q[0], q[1], q[2], q[3] });
   }
   std::string error;
-  auto progress = [this](double f) {
-    if (f >= 0)
-    {
-      this->UpdateProgress(0.1 + 0.9 * f);
-    }
-    return this->GetAbortExecute() != 0;
-  };
-  if (!crystalmesh::MeshToDistanceImage(mesh, box, this->OutputArrayName, output, progress, error))
+  if (!crystalmesh::MeshToDistanceImage(mesh, box, this->OutputArrayName, output,
+        crystalmesh::AlgorithmProgress(this, 0.1, 1), error))
   {
     vtkErrorMacro(<< error);
     output->Initialize();

@@ -9,7 +9,6 @@
 #include "vtkObjectFactory.h"
 #include "vtkAlgorithmOutput.h"
 #include "vtkPolyData.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
 #include <cmath>
@@ -75,12 +74,7 @@ int vtkSurfaceToSignedDistance::RequestInformation(
     vtkImageData::GetData(outputVector)->Initialize(); // no stale image after an error
     return 0;
   }
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), box.Extent, 6);
-  outInfo->Set(vtkDataObject::ORIGIN(), box.Origin, 3);
-  const double spacing[3] = { box.VoxelSize, box.VoxelSize, box.VoxelSize };
-  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
-  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 1);
+  crystalmesh::PublishBox(outputVector->GetInformationObject(0), box);
   return 1;
 }
 
@@ -111,14 +105,8 @@ int vtkSurfaceToSignedDistance::RequestData(
   }
   this->UpdateProgress(0.05);
 
-  auto progress = [this](double f) {
-    if (f >= 0)
-    {
-      this->UpdateProgress(0.05 + 0.95 * f);
-    }
-    return this->GetAbortExecute() != 0;
-  };
-  if (!crystalmesh::MeshToDistanceImage(mesh, box, this->OutputArrayName, output, progress, error))
+  if (!crystalmesh::MeshToDistanceImage(mesh, box, this->OutputArrayName, output,
+        crystalmesh::AlgorithmProgress(this, 0.05, 1), error))
   {
     vtkErrorMacro(<< error);
     output->Initialize();

@@ -38,7 +38,7 @@ hold no Python traceback, no crash report and no stack trace.
 A watchdog (faulthandler) ends the script with a traceback if any single
 case, including one stuck inside C++, runs longer than 300 s.
 """
-import faulthandler
+import cmtest
 import math
 import os
 import re
@@ -46,7 +46,6 @@ import subprocess
 import sys
 import tempfile
 import time
-import traceback
 
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.vtkConstants import VTK_STRING
@@ -80,19 +79,7 @@ CLI_TIMEOUT_S = 120
 MEMORY_REFUSAL_MAX_S = 60
 ARRAY = "SignedDistance"
 
-failures = []
-# pvpython replaces sys.stderr by an object without a file descriptor; the
-# watchdog writes to a duplicate of the real one.
-WATCHDOG_STREAM = os.fdopen(os.dup(2), "w")
-
-
-class CheckFailed(Exception):
-    pass
-
-
-def require(condition, message):
-    if not condition:
-        raise CheckFailed(message)
+from cmtest import CheckFailed, require  # noqa: E402,F401
 
 
 def one_line(text, limit=400):
@@ -102,21 +89,7 @@ def one_line(text, limit=400):
 
 def run(name, check):
     """Run one case; print PASS/FAIL with what was fed and what came back."""
-    faulthandler.dump_traceback_later(CASE_WATCHDOG_S, exit=True, file=WATCHDOG_STREAM)
-    start = time.time()
-    try:
-        fed, answer = check()
-        print(f"PASS {name}: fed {fed} -> {answer!r} ({time.time() - start:.1f} s)", flush=True)
-    except CheckFailed as e:
-        failures.append(name)
-        print(f"FAIL {name}: {e} ({time.time() - start:.1f} s)", flush=True)
-    except Exception:  # an exception in a check is a failure too, with its trace
-        failures.append(name)
-        print(f"FAIL {name}: exception", flush=True)
-        traceback.print_exc()
-        sys.stdout.flush()
-    finally:
-        faulthandler.cancel_dump_traceback_later()
+    cmtest.run_case(name, check, lambda r: f"fed {r[0]} -> {r[1]!r}", CASE_WATCHDOG_S)
 
 
 # ---------------------------------------------------------------------------
@@ -617,9 +590,8 @@ def main():
         run("i.cli --cells 100000 memory refusal", lambda: case_cli_memory_refusal(tmp))
         run("j.cli good run", lambda: case_cli_good_run(tmp))
 
-    print(f"test_bad_input: {len(failures)} failure(s) in {time.time() - start:.1f} s", flush=True)
-    if failures:
-        sys.exit("test_bad_input: FAILED: " + ", ".join(failures))
+    print(f"test_bad_input: {time.time() - start:.1f} s", flush=True)
+    cmtest.finish()
 
 
 if __name__ == "__main__":

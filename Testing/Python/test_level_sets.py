@@ -23,7 +23,6 @@ themselves, never against our image alone.
 import os
 import sys
 import time
-import traceback
 
 import numpy as np
 
@@ -52,31 +51,12 @@ if not DATA or not os.path.isdir(DATA):
              f"(got {DATA!r})")
 
 ARRAY = "SignedDistance"
-failures = []
-
-
-class CheckFailed(Exception):
-    pass
-
-
-def require(condition, message):
-    if not condition:
-        raise CheckFailed(message)
+import cmtest  # noqa: E402
+from cmtest import CheckFailed, require  # noqa: E402,F401
 
 
 def run(name, check):
-    start = time.time()
-    try:
-        figures = check()
-        print(f"PASS {name}: {figures} ({time.time() - start:.1f} s)", flush=True)
-    except CheckFailed as e:
-        failures.append(name)
-        print(f"FAIL {name}: {e} ({time.time() - start:.1f} s)", flush=True)
-    except Exception:  # a crash in a check is a failure too, with its trace
-        failures.append(name)
-        print(f"FAIL {name}: exception", flush=True)
-        traceback.print_exc()
-        sys.stdout.flush()
+    cmtest.run_case(name, check)
 
 
 # --------------------------------------------------------------------------- helpers
@@ -447,7 +427,4 @@ def check_liver():
 
 run("liver label 255 signed distance", check_liver)
 
-if failures:
-    print(f"test_level_sets: {len(failures)} check(s) failed: {', '.join(failures)}")
-    sys.exit(1)
-print("test_level_sets: all checks passed")
+cmtest.finish()

@@ -2,7 +2,6 @@
 comment lines added). Where the shared original is present (a team checkout),
 the two must not drift; a user's clone has no shared/ and skips the compare."""
 import os
-import sys
 
 import cmtest
 from cmtest import check

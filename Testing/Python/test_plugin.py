@@ -15,7 +15,6 @@ for name in ("vtkSurfaceToSignedDistance", "vtkLabelsToSignedDistance", "vtkOpen
     check(hasattr(crystalmesh, name), f"crystalmesh.{name} importable")
 
 from paraview import simple as pv  # noqa: E402
-from paraview import servermanager as sm  # noqa: E402
 
 pv.LoadPlugin(cmtest.PLUGIN, remote=False)
 # paraview.simple names each proxy after its label.

@@ -1,9 +1,12 @@
 """Small helpers shared by the pvpython tests: paths from ctest's environment,
 running the CLI, checking with the independent meshcheck, and failing loudly."""
+import faulthandler
 import json
 import os
 import subprocess
 import sys
+import time
+import traceback
 
 DATA = os.environ.get("CRYSTALMESH_DATA", "")
 BIN = os.environ.get("CRYSTALMESH_BIN", "crystalmesh")
@@ -24,6 +27,41 @@ def check(cond, what):
         print("FAILED: " + what, flush=True)
         _failures.append(what)
     return cond
+
+
+class CheckFailed(Exception):
+    """A property a case checks does not hold."""
+
+
+def require(condition, message):
+    if not condition:
+        raise CheckFailed(message)
+
+
+# pvpython replaces sys.stderr by an object without a file descriptor; the
+# watchdog writes to a duplicate of the real one.
+_watchdog_stream = os.fdopen(os.dup(2), "w")
+
+
+def run_case(name, case, describe=str, watchdog_s=300):
+    """Run one case (a function that returns what it measured, or raises
+    CheckFailed); print PASS/FAIL with its figures. A case still running after
+    `watchdog_s` ends the script with a traceback, so nothing can hang."""
+    faulthandler.dump_traceback_later(watchdog_s, exit=True, file=_watchdog_stream)
+    start = time.time()
+    try:
+        result = case()
+        print(f"PASS {name}: {describe(result)} ({time.time() - start:.1f} s)", flush=True)
+    except CheckFailed as e:
+        _failures.append(name)
+        print(f"FAIL {name}: {e} ({time.time() - start:.1f} s)", flush=True)
+    except Exception:  # an exception in a case is a failure too, with its trace
+        _failures.append(name)
+        print(f"FAIL {name}: exception", flush=True)
+        traceback.print_exc()
+        sys.stdout.flush()
+    finally:
+        faulthandler.cancel_dump_traceback_later()
 
 
 def finish():
