@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+class vtkDataArray;
 class vtkLevelSetSampler;
 class vtkUnstructuredGrid;
 
@@ -41,6 +42,16 @@ void BuildLatticeGrid(const std::vector<EmittedTet>& tets, const LatticeFrame& f
  * lattice positions.
  */
 bool ReadLatticeFrame(vtkUnstructuredGrid* mesh, LatticeFrame& frame, std::string& error);
+
+/**
+ * The red leaves of a stage's output: its red tets, and the red parent of
+ * each green family (the family's nodes that are no midpoint of two others).
+ * `indicator` (optional) gives each leaf a value (a family's largest).
+ * `deepest` is the deepest RefinementLevel found. Leaves keep the mesh's
+ * coordinates; set `hierarchy.MaxLevel` from the frame.
+ */
+bool LeavesFromGrid(vtkUnstructuredGrid* mesh, vtkDataArray* indicator,
+  RedGreenHierarchy& hierarchy, int& deepest, std::string& error);
 }
 
 #endif

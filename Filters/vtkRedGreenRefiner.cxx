@@ -213,10 +213,6 @@ int vtkRedGreenRefiner::RequestData(
   // green family (its corners are the family's nodes that are no midpoint).
   crystalmesh::RedGreenHierarchy hierarchy;
   const int inLevel = inFrame.FinestLevel();
-  vtkDataArray* levels = input->GetCellData()->GetArray("RefinementLevel");
-  vtkDataArray* redGreen = input->GetCellData()->GetArray("RedGreen");
-  vtkDataArray* family = input->GetCellData()->GetArray("GreenParent");
-  vtkDataArray* coords = input->GetPointData()->GetArray("LatticeCoordinates");
   vtkDataArray* indicator = this->IndicatorArrayName && *this->IndicatorArrayName
     ? input->GetCellData()->GetArray(this->IndicatorArrayName)
     : nullptr;
@@ -227,86 +223,10 @@ int vtkRedGreenRefiner::RequestData(
     return 0;
   }
   int deepest = 0;
-  std::map<vtkIdType, std::vector<vtkIdType>> families;
-  vtkNew<vtkIdList> ids;
-  auto corner = [&](vtkIdType point) {
-    double c[3];
-    coords->GetTuple(point, c);
-    return LatticePoint{ static_cast<int32_t>(c[0]), static_cast<int32_t>(c[1]),
-      static_cast<int32_t>(c[2]) };
-  };
-  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  if (!crystalmesh::LeavesFromGrid(input, indicator, hierarchy, deepest, error))
   {
-    const int level = static_cast<int>(levels->GetComponent(c, 0));
-    deepest = std::max(deepest, level);
-    if (redGreen->GetComponent(c, 0) != 0)
-    {
-      families[static_cast<vtkIdType>(family->GetComponent(c, 0))].push_back(c);
-      continue;
-    }
-    RedTet t;
-    input->GetCellPoints(c, ids);
-    for (int k = 0; k < 4; ++k)
-    {
-      t.V[k] = corner(ids->GetId(k));
-    }
-    t.Level = level;
-    if (indicator)
-    {
-      t.Indicator = static_cast<float>(indicator->GetComponent(c, 0));
-    }
-    hierarchy.Leaves.push_back(t);
-  }
-  for (const auto& f : families)
-  {
-    std::vector<LatticePoint> nodes;
-    float value = std::numeric_limits<float>::quiet_NaN();
-    for (vtkIdType c : f.second)
-    {
-      input->GetCellPoints(c, ids);
-      for (int k = 0; k < 4; ++k)
-      {
-        nodes.push_back(corner(ids->GetId(k)));
-      }
-      if (indicator)
-      {
-        const float v = static_cast<float>(indicator->GetComponent(c, 0));
-        value = std::isnan(value) ? v : std::max(value, v);
-      }
-    }
-    std::sort(nodes.begin(), nodes.end());
-    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-    std::set<LatticePoint> midpoints;
-    for (size_t i = 0; i < nodes.size(); ++i)
-    {
-      for (size_t j = i + 1; j < nodes.size(); ++j)
-      {
-        LatticePoint sum = { nodes[i][0] + nodes[j][0], nodes[i][1] + nodes[j][1], nodes[i][2] + nodes[j][2] };
-        if (sum[0] % 2 == 0 && sum[1] % 2 == 0 && sum[2] % 2 == 0)
-        {
-          midpoints.insert({ sum[0] / 2, sum[1] / 2, sum[2] / 2 });
-        }
-      }
-    }
-    RedTet parent;
-    int n = 0;
-    for (const auto& p : nodes)
-    {
-      if (!midpoints.count(p) && n < 4)
-      {
-        parent.V[n++] = p;
-      }
-    }
-    if (n != 4)
-    {
-      vtkErrorMacro("green family " << f.first << " does not outline a red parent (a family with "
-                                    << "missing siblings cannot be refined again)");
-      return 0;
-    }
-    crystalmesh::RedGreenHierarchy::Orient(parent.V);
-    parent.Level = static_cast<int>(levels->GetComponent(f.second[0], 0));
-    parent.Indicator = value;
-    hierarchy.Leaves.push_back(parent);
+    vtkErrorMacro(<< error);
+    return 0;
   }
 
   // ---- Express every level up to the target in integer coordinates.
