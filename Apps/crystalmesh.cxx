@@ -10,6 +10,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkEnvelopedNodeSelector.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
@@ -74,9 +75,10 @@ Options
                          levels) | curvature (only where the longest edge exceeds
                          C / (|k1| + |k2|))
   --curvature-factor C   the C of --refine curvature (default 1)
-  --stop-after STAGE     lattice | refine | select | compress (default: refine when
-                         --levels > 0, else lattice; select and compress are not
-                         built yet)
+  --stop-after STAGE     lattice | refine | select | compress (default: select;
+                         compress is not built yet)
+  --envelope-fraction F  select: how far inside, as a fraction of each incident
+                         edge, a node must be to be enveloped (default 0.25)
   --voxels N             level-set voxels along the longest side for surfaces
                          (default 2 x cells x 2^levels, between 64 and 384)
   --voxel-size D         level-set voxel size (overrides --voxels)
@@ -96,7 +98,7 @@ struct Options
 {
   std::string Input, Output, StopAfter, Array, Grid, SaveLevelSet, Stats, Refine = "interface";
   int Cells = 16, Levels = 0, Voxels = 0, Threads = 0;
-  double CellSize = 0, VoxelSize = 0, Smoothing = 1.0, CurvatureFactor = 1.0;
+  double CellSize = 0, VoxelSize = 0, Smoothing = 1.0, CurvatureFactor = 1.0, EnvelopeFraction = 0.25;
   bool HasLabel = false, HasThreshold = false, Quiet = false;
   double Label = 0, Threshold = 0;
 };
@@ -173,6 +175,8 @@ Options Parse(int argc, char* argv[])
       o.Refine = value();
     else if (a == "--curvature-factor")
       o.CurvatureFactor = ParseNumber(a, value());
+    else if (a == "--envelope-fraction")
+      o.EnvelopeFraction = ParseNumber(a, value());
     else if (a == "--stop-after")
       o.StopAfter = value();
     else if (a == "--voxels")
@@ -232,13 +236,15 @@ Options Parse(int argc, char* argv[])
     Fail("--refine must be interface or curvature, got '" + o.Refine + "'");
   if (!(o.CurvatureFactor > 0))
     Fail("--curvature-factor must be positive");
+  if (!(o.EnvelopeFraction >= 0 && o.EnvelopeFraction < 1))
+    Fail("--envelope-fraction must be at least 0 and below 1");
   if (o.StopAfter.empty())
-    o.StopAfter = o.Levels > 0 ? "refine" : "lattice";
+    o.StopAfter = "select";
   const std::vector<std::string> stages = { "lattice", "refine", "select", "compress" };
   if (std::find(stages.begin(), stages.end(), o.StopAfter) == stages.end())
     Fail("--stop-after must be lattice, refine, select or compress, got '" + o.StopAfter + "'");
-  if (o.StopAfter == "select" || o.StopAfter == "compress")
-    Fail("stage '" + o.StopAfter + "' is not built yet; this version stops after 'refine'");
+  if (o.StopAfter == "compress")
+    Fail("stage 'compress' is not built yet; this version stops after 'select'");
   return o;
 }
 
@@ -593,7 +599,7 @@ int main(int argc, char* argv[])
   }
 
   // ---- Red-green refinement ---------------------------------------------------
-  if (opt.StopAfter != "lattice")
+  if (opt.StopAfter != "lattice" && opt.Levels > 0)
   {
     Stage stage;
     stage.Name = "refine";
@@ -612,6 +618,32 @@ int main(int argc, char* argv[])
     mesh = refiner->GetOutput();
     stage.Seconds = line.End();
     AddMeshFigures(mesh, stage);
+    stages.push_back(stage);
+  }
+
+  // ---- Topology selection ---------------------------------------------------------
+  if (opt.StopAfter == "select")
+  {
+    Stage stage;
+    stage.Name = "select";
+    line.Begin("select");
+    Watch watch{ &line, {} };
+    vtkNew<vtkEnvelopedNodeSelector> selector;
+    selector->SetInputData(0, mesh);
+    selector->SetInputData(1, levelSet);
+    selector->SetInputArrayToProcess(
+      0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, arrayName.c_str());
+    selector->SetEnvelopeFraction(opt.EnvelopeFraction);
+    watch.Run(selector, "select");
+    mesh = selector->GetOutput();
+    stage.Seconds = line.End();
+    AddMeshFigures(mesh, stage);
+    for (const char* f : { "SelectionPasses", "EdgesBisected", "NodesAdded", "Manifold",
+           "NoTetWithFourBoundaryNodes", "NoInteriorEdgeJoiningBoundaryNodes" })
+    {
+      if (vtkDataArray* a = mesh->GetFieldData()->GetArray(f))
+        stage.Figures[f] = a->GetComponent(0, 0);
+    }
     stages.push_back(stage);
   }
 

@@ -1,5 +1,6 @@
 set(classes
   vtkBCCLatticeSource
+  vtkEnvelopedNodeSelector
   vtkLabelsToSignedDistance
   vtkLevelSetSampler
   vtkOFFReader

@@ -302,7 +302,7 @@ int vtkBCCLatticeSource::RequestData(
   {
     for (const Tet& t : slab)
     {
-      crystalmesh::EmittedTet e{ {}, 0, false, -1 };
+      crystalmesh::EmittedTet e{ {}, 0, false, -1, -1 };
       for (int m = 0; m < 4; ++m)
       {
         index.Coordinates(t[m], e.V[m].data());

@@ -62,12 +62,11 @@ void BuildLatticeGrid(const std::vector<EmittedTet>& tets, const LatticeFrame& f
   vtkNew<vtkFloatArray> phi;
   phi->SetName("SignedDistance");
   phi->SetNumberOfTuples(numPoints);
-  const uint64_t mask = (uint64_t(1) << 21) - 1;
   vtkSMPTools::For(0, numPoints, [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType p = b; p < e; ++p)
     {
-      const int c[3] = { static_cast<int>(nodes[p] & mask),
-        static_cast<int>((nodes[p] >> 21) & mask), static_cast<int>(nodes[p] >> 42) };
+      const LatticePoint lp = RedGreenHierarchy::Unkey(nodes[p]);
+      const int c[3] = { lp[0], lp[1], lp[2] };
       double x[3];
       for (int a = 0; a < 3; ++a)
       {

@@ -39,6 +39,15 @@ int64_t Distance2(const LatticePoint& a, const LatticePoint& b)
   return d;
 }
 
+LatticePoint Scaled(LatticePoint p, int32_t factor)
+{
+  for (auto& c : p)
+  {
+    c *= factor;
+  }
+  return p;
+}
+
 int PopCount(uint8_t m)
 {
   int n = 0;
@@ -235,6 +244,12 @@ void RedGreenHierarchy::RefineUnits(int levels)
       }
     }
   }
+  std::unordered_set<uint64_t> forced;
+  for (uint64_t k : this->Forced)
+  {
+    forced.insert(Key(Scaled(Unkey(k), factor)));
+  }
+  this->Forced.swap(forced);
   this->MaxLevel += levels;
 }
 
@@ -350,7 +365,11 @@ size_t RedGreenHierarchy::Grade(const std::unordered_set<uint64_t>* extra)
 size_t RedGreenHierarchy::Close(std::vector<uint8_t>& masks)
 {
   size_t total = 0;
-  std::unordered_set<uint64_t> added; // midpoints the closure introduced
+  std::unordered_set<uint64_t> added(this->Forced); // midpoints the closure introduced
+  if (!added.empty())
+  {
+    total += this->Grade(&added); // a forced midpoint may be a coarser leaf's quarter point
+  }
   for (;;)
   {
     std::unordered_set<uint64_t> vertices = this->Vertices();
@@ -513,14 +532,14 @@ std::vector<EmittedTet> RedGreenHierarchy::Emit(const std::vector<uint8_t>& mask
     const RedTet& t = this->Leaves[i];
     if (masks[i] == 0)
     {
-      out.push_back({ t.V, t.Level, false, -1 });
+      out.push_back({ t.V, t.Level, false, -1, static_cast<int64_t>(i) });
       continue;
     }
     std::array<LatticePoint, 4> children[4];
     const int n = GreenChildren(t, masks[i], children);
     for (int c = 0; c < n; ++c)
     {
-      out.push_back({ children[c], t.Level, true, static_cast<int64_t>(i) });
+      out.push_back({ children[c], t.Level, true, static_cast<int64_t>(i), static_cast<int64_t>(i) });
     }
   }
   return out;

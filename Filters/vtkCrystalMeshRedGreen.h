@@ -39,6 +39,7 @@ struct EmittedTet
   int Level;
   bool Green;
   int64_t Family; // index of the red parent among the leaves, -1 for red tets
+  int64_t Leaf;   // index of the leaf it comes from (itself, or its red parent)
 };
 
 class RedGreenHierarchy
@@ -46,11 +47,20 @@ class RedGreenHierarchy
 public:
   std::vector<RedTet> Leaves;
   int MaxLevel = 0; // the finest level the coordinates can express
+  // Edge midpoints that must be nodes whatever the leaves say (the
+  // selector's bisections); grading and closure treat them as vertices.
+  std::unordered_set<uint64_t> Forced;
 
   static uint64_t Key(const LatticePoint& p)
   {
     return static_cast<uint64_t>(p[0]) | (static_cast<uint64_t>(p[1]) << 21) |
       (static_cast<uint64_t>(p[2]) << 42);
+  }
+  static LatticePoint Unkey(uint64_t k)
+  {
+    const uint64_t m = (uint64_t(1) << 21) - 1;
+    return { static_cast<int32_t>(k & m), static_cast<int32_t>((k >> 21) & m),
+      static_cast<int32_t>(k >> 42) };
   }
   static LatticePoint Midpoint(const LatticePoint& a, const LatticePoint& b)
   {

@@ -1,0 +1,92 @@
+/**
+ * @class   vtkEnvelopedNodeSelector
+ * @brief   Stage 3: the topology for large deformation (paper section 6).
+ *
+ * Input port 0: the refined lattice (vtkRedGreenRefiner or vtkBCCLatticeSource).
+ * Input port 1: the level set. Output: the candidate mesh for compression,
+ * every tet incident on an "enveloped" node: phi < 0 and each incident edge at
+ * least EnvelopeFraction inside the zero isocontour (linear interpolation of
+ * phi along the edge). Every kept tet then has an interior node, so no tet
+ * has four boundary nodes.
+ *
+ * Where the lattice under-resolves the shape the boundary can be
+ * non-manifold, or an interior edge can join two boundary nodes. Then, for
+ * BisectionPasses passes, those interior edges and every edge at a
+ * non-manifold node are bisected through the red-green hierarchy (shared with
+ * vtkRedGreenRefiner; green families are replaced by their red parent's
+ * refinement where needed) and the selection is recomputed. After that the
+ * remaining non-manifold nodes and the deeper endpoint of each bad interior
+ * edge are added to the enveloped set (AddProblemNodes), and, as an option,
+ * boundary nodes of surface degree three (AddDegreeThreeNodes), until all
+ * three requirements hold or MaxIterations passes have run. If one still
+ * fails, the mesh is output with an error saying which.
+ *
+ * Output arrays: those of the data contract, point `BoundaryNode` (1 on the
+ * boundary), and field data `SelectionPasses`, `EdgesBisected`,
+ * `NodesAdded`, `Manifold`, `NoTetWithFourBoundaryNodes`,
+ * `NoInteriorEdgeJoiningBoundaryNodes` (1 = holds).
+ */
+#ifndef vtkEnvelopedNodeSelector_h
+#define vtkEnvelopedNodeSelector_h
+
+#include "CrystalMeshFiltersModule.h"
+#include "vtkUnstructuredGridAlgorithm.h"
+
+class CRYSTALMESHFILTERS_EXPORT vtkEnvelopedNodeSelector : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkEnvelopedNodeSelector* New();
+  vtkTypeMacro(vtkEnvelopedNodeSelector, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** How far inside, as a fraction of each incident edge, an enveloped node must be (default 0.25). */
+  vtkSetClampMacro(EnvelopeFraction, double, 0.0, 0.95);
+  vtkGetMacro(EnvelopeFraction, double);
+  ///@}
+
+  ///@{
+  /** Passes that bisect bad edges before nodes are added instead (default 2). */
+  vtkSetClampMacro(BisectionPasses, int, 0, 10);
+  vtkGetMacro(BisectionPasses, int);
+  ///@}
+
+  ///@{
+  /** Add remaining non-manifold nodes and the deeper endpoint of bad interior edges (default on). */
+  vtkSetMacro(AddProblemNodes, bool);
+  vtkGetMacro(AddProblemNodes, bool);
+  vtkBooleanMacro(AddProblemNodes, bool);
+  ///@}
+
+  ///@{
+  /** Add boundary nodes of surface degree three (their triangles have angles over 120 degrees; default on). */
+  vtkSetMacro(AddDegreeThreeNodes, bool);
+  vtkGetMacro(AddDegreeThreeNodes, bool);
+  vtkBooleanMacro(AddDegreeThreeNodes, bool);
+  ///@}
+
+  ///@{
+  /** Most selection passes (default 20). */
+  vtkSetClampMacro(MaxIterations, int, 1, 1000);
+  vtkGetMacro(MaxIterations, int);
+  ///@}
+
+protected:
+  vtkEnvelopedNodeSelector();
+  ~vtkEnvelopedNodeSelector() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double EnvelopeFraction = 0.25;
+  int BisectionPasses = 2;
+  bool AddProblemNodes = true;
+  bool AddDegreeThreeNodes = true;
+  int MaxIterations = 20;
+
+private:
+  vtkEnvelopedNodeSelector(const vtkEnvelopedNodeSelector&) = delete;
+  void operator=(const vtkEnvelopedNodeSelector&) = delete;
+};
+
+#endif
