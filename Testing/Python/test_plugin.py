@@ -10,7 +10,8 @@ from cmtest import check
 # The Python package of the VTK module.
 import crystalmesh
 for name in ("vtkSurfaceToSignedDistance", "vtkLabelsToSignedDistance", "vtkOpenVDBReader",
-             "vtkBCCLatticeSource", "vtkRedGreenRefiner", "vtkLevelSetSampler", "vtkTetQuality",
+             "vtkBCCLatticeSource", "vtkRedGreenRefiner", "vtkEnvelopedNodeSelector",
+             "vtkLevelSetSampler", "vtkTetQuality",
              "vtkOFFReader"):
     check(hasattr(crystalmesh, name), f"crystalmesh.{name} importable")
 
@@ -19,6 +20,7 @@ from paraview import simple as pv  # noqa: E402
 pv.LoadPlugin(cmtest.PLUGIN, remote=False)
 # paraview.simple names each proxy after its label.
 for proxy in ("SurfaceToSignedDistance", "LabelsToSignedDistance", "BCCLattice", "RedGreenRefiner",
+              "EnvelopedNodeSelector",
               "OpenVDBLevelSetReader", "OFFSurfaceReader"):
     check(hasattr(pv, proxy), f"paraview.simple.{proxy} after LoadPlugin")
 
@@ -42,6 +44,13 @@ n_refined = refined.GetDataInformation().GetNumberOfCells()
 print(f"plugin refiner: {n_refined} tets at 1 level")
 check(n_refined > info.GetNumberOfCells(), "Red Green Refiner adds tets")
 check(refined.CellData["RefinementLevel"].GetRange()[1] == 1, "refined to level 1")
+selected = pv.EnvelopedNodeSelector(Input=refined, LevelSet=sdf)
+selected.UpdatePipeline()
+n_selected = selected.GetDataInformation().GetNumberOfCells()
+print(f"plugin selector: {n_selected} tets kept")
+check(0 < n_selected < n_refined, "Enveloped Node Selector keeps part of the mesh")
+check("BoundaryNode" in [selected.PointData[i].Name for i in range(len(selected.PointData))],
+      "BoundaryNode point array")
 sdf_range = sdf.PointData["SignedDistance"].GetRange()
 check(sdf_range[0] < 0 < sdf_range[1], f"SignedDistance range {sdf_range}")
 
