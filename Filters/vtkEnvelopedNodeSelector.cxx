@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <array>
 #include <map>
+#include <set>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -374,24 +375,18 @@ int vtkEnvelopedNodeSelector::RequestData(
       {
         badNode[v] = 1;
       }
-      std::map<Edge, size_t> toBisect; // edge -> a kept tet holding it
-      std::map<Edge, size_t> owner;
+      // Edge -> a kept tet holding it, for just the edges to bisect.
+      std::set<Edge> bad(topo.BadEdges.begin(), topo.BadEdges.end());
+      std::map<Edge, size_t> toBisect;
       for (size_t k = 0; k < kept.size(); ++k)
       {
         for (const auto& e : TetEdges)
         {
-          owner.emplace(MakeEdge(kept[k][e[0]], kept[k][e[1]]), k);
-        }
-      }
-      for (const Edge& e : topo.BadEdges)
-      {
-        toBisect.emplace(e, owner[e]);
-      }
-      for (const auto& o : owner)
-      {
-        if (badNode[o.first.first] || badNode[o.first.second])
-        {
-          toBisect.emplace(o.first, o.second);
+          const Edge edge = MakeEdge(kept[k][e[0]], kept[k][e[1]]);
+          if (badNode[edge.first] || badNode[edge.second] || bad.count(edge))
+          {
+            toBisect.emplace(edge, k);
+          }
         }
       }
       auto pointOf = [&](vtkIdType v) {
