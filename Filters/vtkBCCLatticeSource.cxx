@@ -167,25 +167,9 @@ int vtkBCCLatticeSource::RequestData(
   vtkImageData* image = vtkImageData::GetData(inputVector[0]);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
 
-  vtkDataArray* phiArray = this->GetInputArrayToProcess(0, inputVector);
-  vtkInformation* arrayInfo = this->GetInputArrayInformation(0);
-  const char* name = arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME())
-    ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
-    : nullptr;
-  if (!phiArray && (!name || !*name) && image)
-  {
-    // No array chosen (e.g. a proxy made before its input ran): take
-    // "SignedDistance", else the active point scalars.
-    phiArray = image->GetPointData()->GetArray("SignedDistance");
-    phiArray = phiArray ? phiArray : image->GetPointData()->GetScalars();
-  }
   vtkNew<vtkLevelSetSampler> sampler;
-  if (!phiArray)
-  {
-    vtkErrorMacro(<< vtkLevelSetSampler::Validate(image, name ? name : "SignedDistance"));
-    return 0;
-  }
-  if (!sampler->SetLevelSet(image, phiArray))
+  if (!sampler->SetLevelSetFromInput(image, this->GetInputArrayToProcess(0, inputVector),
+        crystalmesh::RequestedArrayName(this)))
   {
     vtkErrorMacro(<< sampler->GetLastError());
     return 0;

@@ -1,6 +1,8 @@
 #include "vtkCrystalMeshLatticeGrid.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
+#include "vtkInformation.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -30,6 +32,14 @@ namespace crystalmesh
 int LatticeFrame::FinestLevel() const
 {
   return static_cast<int>(std::lround(std::log2(this->CoarseCellSize / this->Unit))) - 1;
+}
+
+//------------------------------------------------------------------------------
+const char* RequestedArrayName(vtkAlgorithm* algorithm)
+{
+  vtkInformation* info = algorithm->GetInputArrayInformation(0);
+  return info && info->Has(vtkDataObject::FIELD_NAME()) ? info->Get(vtkDataObject::FIELD_NAME())
+                                                        : nullptr;
 }
 
 //------------------------------------------------------------------------------

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkDataArray;
 class vtkLevelSetSampler;
 class vtkUnstructuredGrid;
@@ -25,6 +26,9 @@ struct LatticeFrame
   /** The finest level the unit expresses: log2(H / Unit) - 1. */
   int FinestLevel() const;
 };
+
+/** The array name `algorithm`'s input array 0 asks for, or null when none is set. */
+const char* RequestedArrayName(vtkAlgorithm* algorithm);
 
 /**
  * Fill `out` with `tets`: points numbered in increasing lattice-key order,

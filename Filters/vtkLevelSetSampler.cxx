@@ -161,6 +161,24 @@ bool vtkLevelSetSampler::SetLevelSet(vtkImageData* image, vtkDataArray* values)
 }
 
 //------------------------------------------------------------------------------
+bool vtkLevelSetSampler::SetLevelSetFromInput(
+  vtkImageData* image, vtkDataArray* chosen, const char* requestedName)
+{
+  const bool unnamed = !requestedName || !*requestedName;
+  if (!chosen && unnamed && image)
+  {
+    chosen = image->GetPointData()->GetArray("SignedDistance");
+    chosen = chosen ? chosen : image->GetPointData()->GetScalars();
+  }
+  if (!chosen)
+  {
+    this->LastError = Validate(image, unnamed ? "SignedDistance" : requestedName);
+    return false;
+  }
+  return this->SetLevelSet(image, chosen);
+}
+
+//------------------------------------------------------------------------------
 double vtkLevelSetSampler::Value(int i, int j, int k) const
 {
   i = std::clamp(i, 0, this->Dimensions[0] - 1);

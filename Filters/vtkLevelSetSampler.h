@@ -42,6 +42,14 @@ public:
   bool SetLevelSet(vtkImageData* image, vtkDataArray* values);
 
   /**
+   * Like SetLevelSet(), for a filter's level-set input: `chosen` is the array
+   * the user selected (may be null, e.g. for a proxy made before its input
+   * ran), else "SignedDistance", else the active point scalars. On failure
+   * GetLastError() explains, naming `requestedName`.
+   */
+  bool SetLevelSetFromInput(vtkImageData* image, vtkDataArray* chosen, const char* requestedName);
+
+  /**
    * The reason the last SetLevelSet() failed, written for a user: what is
    * wrong and what to do.
    */

@@ -173,19 +173,9 @@ int vtkRedGreenRefiner::RequestData(
     }
   }
 
-  vtkDataArray* phiArray = this->GetInputArrayToProcess(0, inputVector);
-  if (!phiArray && image)
-  {
-    phiArray = image->GetPointData()->GetArray("SignedDistance");
-    phiArray = phiArray ? phiArray : image->GetPointData()->GetScalars();
-  }
   vtkNew<vtkLevelSetSampler> sampler;
-  if (!phiArray)
-  {
-    vtkErrorMacro("no level set on input port 1: " << vtkLevelSetSampler::Validate(image, "SignedDistance"));
-    return 0;
-  }
-  if (!sampler->SetLevelSet(image, phiArray))
+  if (!sampler->SetLevelSetFromInput(image, this->GetInputArrayToProcess(0, inputVector),
+        crystalmesh::RequestedArrayName(this)))
   {
     vtkErrorMacro(<< sampler->GetLastError());
     return 0;

@@ -25,11 +25,11 @@ RESOLUTIONS = [(16, 64), (32, 128), (64, 256)]
 LEVELS = [2, 3, 4]
 
 
-def run(shape, cells, voxels, threads, tmp, levels=0):
+def run(shape, cells, voxels, threads, tmp, levels=0, stop="lattice"):
     stats = os.path.join(tmp, "stats.json")
     cmd = [os.path.join(ROOT, "build", "bin", "crystalmesh"), os.path.join(ROOT, "Data", shape),
            "-o", os.path.join(tmp, "out.vtu"), "--cells", str(cells), "--stats", stats, "--quiet",
-           "--levels", str(levels)]
+           "--levels", str(levels), "--stop-after", stop]
     if voxels:
         cmd += ["--voxels", str(voxels)]
     if threads:
@@ -67,7 +67,7 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         for shape in args.shapes:
             for levels in LEVELS:
-                s = run(shape, 16, 0, args.threads, tmp, levels)
+                s = run(shape, 16, 0, args.threads, tmp, levels, "refine")
                 st = {x["name"]: x for x in s["stages"]}
                 ls, lat, ref = st["level_set"], st["lattice"], st["refine"]
                 rows.append([shape, levels, int(ls["voxels"]), f"{ls['seconds']:.2f}",

@@ -64,7 +64,8 @@ for shape, cells in [("bunny.ply", 16), ("dragon.ply", 8), ("elephant.off", 8), 
 
 # Growth: twice the cells, about eight times the tets.
 a = cmtest.meshcheck("bunny.ply.16.lattice.vtu")["tets"]
-p = cmtest.run_cli(cmtest.data("bunny.ply"), "-o", "bunny32.vtu", "--cells", 32, "--quiet")
+p = cmtest.run_cli(cmtest.data("bunny.ply"), "-o", "bunny32.vtu", "--cells", 32, "--stop-after",
+                   "lattice", "--quiet")
 if check(p.returncode == 0, f"bunny --cells 32: {p.stderr}"):
     b = cmtest.meshcheck("bunny32.vtu")["tets"]
     print(f"bunny tets: {a} at 16 cells, {b} at 32 cells (x{b / a:.2f})")

@@ -14,7 +14,8 @@ GREEN_ASPECT_BOUND = 3.17  # measured sqrt(10) = 3.162; the paper reports about 
 for shape in ("bunny.ply", "dragon.ply", "elephant.off", "eight.off"):
     out = f"{shape}.refined.vtu"
     t0 = time.time()
-    p = cmtest.run_cli(cmtest.data(shape), "-o", out, "--cells", 16, "--levels", 3, "--quiet")
+    p = cmtest.run_cli(cmtest.data(shape), "-o", out, "--cells", 16, "--levels", 3,
+                       "--stop-after", "refine", "--quiet")
     if not check(p.returncode == 0, f"{shape}: crystalmesh exited {p.returncode}: {p.stderr}"):
         continue
     seconds = time.time() - t0
