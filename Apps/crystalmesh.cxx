@@ -449,6 +449,28 @@ void AddMeshFigures(vtkUnstructuredGrid* mesh, Stage& stage)
   }
 }
 
+// Runs one mesh stage under its progress line and records its figures.
+vtkSmartPointer<vtkUnstructuredGrid> RunMeshStage(
+  const std::string& name, vtkAlgorithm* stage, Progress& line, std::vector<Stage>& stages)
+{
+  Stage record;
+  record.Name = name;
+  line.Begin(name);
+  Watch watch{ &line, {} };
+  watch.Run(stage, name);
+  vtkSmartPointer<vtkUnstructuredGrid> mesh = vtkUnstructuredGrid::SafeDownCast(stage->GetOutputDataObject(0));
+  record.Seconds = line.End();
+  AddMeshFigures(mesh, record);
+  for (const char* f : { "SelectionPasses", "EdgesBisected", "NodesAdded", "Manifold",
+         "NoTetWithFourBoundaryNodes", "NoInteriorEdgeJoiningBoundaryNodes" })
+  {
+    if (vtkDataArray* a = mesh->GetFieldData()->GetArray(f))
+      record.Figures[f] = a->GetComponent(0, 0);
+  }
+  stages.push_back(record);
+  return mesh;
+}
+
 std::string JsonNumber(double v)
 {
   if (!std::isfinite(v))
@@ -578,33 +600,17 @@ int main(int argc, char* argv[])
     }
   }
 
-  // ---- Lattice ------------------------------------------------------------
-  vtkSmartPointer<vtkUnstructuredGrid> mesh;
-  {
-    Stage stage;
-    stage.Name = "lattice";
-    line.Begin("lattice");
-    Watch watch{ &line, {} };
-    vtkNew<vtkBCCLatticeSource> lattice;
-    lattice->SetInputData(levelSet);
-    lattice->SetInputArrayToProcess(
-      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, arrayName.c_str());
-    lattice->SetNumberOfCells(opt.Cells);
-    lattice->SetCellSize(opt.CellSize);
-    watch.Run(lattice, "lattice");
-    mesh = lattice->GetOutput();
-    stage.Seconds = line.End();
-    AddMeshFigures(mesh, stage);
-    stages.push_back(stage);
-  }
+  // ---- Lattice, red-green refinement, topology selection ------------------------
+  vtkNew<vtkBCCLatticeSource> lattice;
+  lattice->SetInputData(levelSet);
+  lattice->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, arrayName.c_str());
+  lattice->SetNumberOfCells(opt.Cells);
+  lattice->SetCellSize(opt.CellSize);
+  vtkSmartPointer<vtkUnstructuredGrid> mesh = RunMeshStage("lattice", lattice, line, stages);
 
-  // ---- Red-green refinement ---------------------------------------------------
   if (opt.StopAfter != "lattice" && opt.Levels > 0)
   {
-    Stage stage;
-    stage.Name = "refine";
-    line.Begin("refine");
-    Watch watch{ &line, {} };
     vtkNew<vtkRedGreenRefiner> refiner;
     refiner->SetInputData(0, mesh);
     refiner->SetInputData(1, levelSet);
@@ -614,37 +620,18 @@ int main(int argc, char* argv[])
     refiner->SetRefineInterface(opt.Refine == "interface");
     refiner->SetRefineCurvature(opt.Refine == "curvature");
     refiner->SetCurvatureFactor(opt.CurvatureFactor);
-    watch.Run(refiner, "refine");
-    mesh = refiner->GetOutput();
-    stage.Seconds = line.End();
-    AddMeshFigures(mesh, stage);
-    stages.push_back(stage);
+    mesh = RunMeshStage("refine", refiner, line, stages);
   }
 
-  // ---- Topology selection ---------------------------------------------------------
   if (opt.StopAfter == "select")
   {
-    Stage stage;
-    stage.Name = "select";
-    line.Begin("select");
-    Watch watch{ &line, {} };
     vtkNew<vtkEnvelopedNodeSelector> selector;
     selector->SetInputData(0, mesh);
     selector->SetInputData(1, levelSet);
     selector->SetInputArrayToProcess(
       0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, arrayName.c_str());
     selector->SetEnvelopeFraction(opt.EnvelopeFraction);
-    watch.Run(selector, "select");
-    mesh = selector->GetOutput();
-    stage.Seconds = line.End();
-    AddMeshFigures(mesh, stage);
-    for (const char* f : { "SelectionPasses", "EdgesBisected", "NodesAdded", "Manifold",
-           "NoTetWithFourBoundaryNodes", "NoInteriorEdgeJoiningBoundaryNodes" })
-    {
-      if (vtkDataArray* a = mesh->GetFieldData()->GetArray(f))
-        stage.Figures[f] = a->GetComponent(0, 0);
-    }
-    stages.push_back(stage);
+    mesh = RunMeshStage("select", selector, line, stages);
   }
 
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
