@@ -154,6 +154,14 @@ bool ReadLatticeFrame(vtkUnstructuredGrid* mesh, LatticeFrame& frame, std::strin
             "or of an earlier CrystalMesh stage";
     return false;
   }
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    if (mesh->GetCellType(c) != VTK_TETRA)
+    {
+      error = "cell " + std::to_string(c) + " of the input mesh is not a tetrahedron";
+      return false;
+    }
+  }
   vtkDataArray* coords = mesh->GetPointData()->GetArray("LatticeCoordinates");
   vtkDataArray* origin = mesh->GetFieldData()->GetArray("LatticeOrigin");
   vtkDataArray* unit = mesh->GetFieldData()->GetArray("LatticeUnit");
@@ -206,9 +214,10 @@ bool ReadLatticeFrame(vtkUnstructuredGrid* mesh, LatticeFrame& frame, std::strin
 }
 
 //------------------------------------------------------------------------------
-bool LeavesFromGrid(vtkUnstructuredGrid* mesh, vtkDataArray* indicator,
+bool LeavesFromGrid(vtkUnstructuredGrid* mesh, const LatticeFrame& frame, vtkDataArray* indicator,
   RedGreenHierarchy& hierarchy, int& deepest, std::string& error)
 {
+  hierarchy.MaxLevel = frame.FinestLevel();
   deepest = 0;
   vtkDataArray* levels = mesh->GetCellData()->GetArray("RefinementLevel");
   vtkDataArray* redGreen = mesh->GetCellData()->GetArray("RedGreen");

@@ -42,8 +42,8 @@ void BuildLatticeGrid(const std::vector<EmittedTet>& tets, const LatticeFrame& f
 
 /**
  * Read the frame of a stage's output; false with a message for a user when
- * the mesh lacks the data contract's arrays or its points have left their
- * lattice positions.
+ * the mesh is not all tets, lacks the data contract's arrays, or its points
+ * have left their lattice positions.
  */
 bool ReadLatticeFrame(vtkUnstructuredGrid* mesh, LatticeFrame& frame, std::string& error);
 
@@ -52,9 +52,9 @@ bool ReadLatticeFrame(vtkUnstructuredGrid* mesh, LatticeFrame& frame, std::strin
  * each green family (the family's nodes that are no midpoint of two others).
  * `indicator` (optional) gives each leaf a value (a family's largest).
  * `deepest` is the deepest RefinementLevel found. Leaves keep the mesh's
- * coordinates; set `hierarchy.MaxLevel` from the frame.
+ * coordinates, and `hierarchy.MaxLevel` is the frame's finest level.
  */
-bool LeavesFromGrid(vtkUnstructuredGrid* mesh, vtkDataArray* indicator,
+bool LeavesFromGrid(vtkUnstructuredGrid* mesh, const LatticeFrame& frame, vtkDataArray* indicator,
   RedGreenHierarchy& hierarchy, int& deepest, std::string& error);
 }
 

@@ -22,7 +22,6 @@
 #include <array>
 #include <map>
 #include <set>
-#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -262,12 +261,11 @@ int vtkEnvelopedNodeSelector::RequestData(
   // The hierarchy of the input, so that bisections can go through red-green.
   crystalmesh::RedGreenHierarchy hierarchy;
   int deepest = 0;
-  if (!crystalmesh::LeavesFromGrid(input, nullptr, hierarchy, deepest, error))
+  if (!crystalmesh::LeavesFromGrid(input, frame, nullptr, hierarchy, deepest, error))
   {
     vtkErrorMacro(<< error);
     return 0;
   }
-  hierarchy.MaxLevel = frame.FinestLevel();
   std::vector<uint8_t> masks;
   std::vector<crystalmesh::EmittedTet> emitted;
   vtkNew<vtkUnstructuredGrid> current;

@@ -19,8 +19,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <set>
 #include <sstream>
 
 vtkStandardNewMacro(vtkRedGreenRefiner);
@@ -164,15 +162,6 @@ int vtkRedGreenRefiner::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
-  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
-  {
-    if (input->GetCellType(c) != VTK_TETRA)
-    {
-      vtkErrorMacro("cell " << c << " of the input mesh is not a tetrahedron");
-      return 0;
-    }
-  }
-
   vtkNew<vtkLevelSetSampler> sampler;
   if (!sampler->SetLevelSetFromInput(image, this->GetInputArrayToProcess(0, inputVector),
         crystalmesh::RequestedArrayName(this)))
@@ -213,7 +202,7 @@ int vtkRedGreenRefiner::RequestData(
     return 0;
   }
   int deepest = 0;
-  if (!crystalmesh::LeavesFromGrid(input, indicator, hierarchy, deepest, error))
+  if (!crystalmesh::LeavesFromGrid(input, inFrame, indicator, hierarchy, deepest, error))
   {
     vtkErrorMacro(<< error);
     return 0;
@@ -221,7 +210,6 @@ int vtkRedGreenRefiner::RequestData(
 
   // ---- Express every level up to the target in integer coordinates.
   const int target = std::max({ this->MaxLevel, inLevel, deepest });
-  hierarchy.MaxLevel = inLevel;
   hierarchy.RefineUnits(target - inLevel);
   crystalmesh::LatticeFrame frame = inFrame;
   frame.Unit = H / std::exp2(target + 1);
