@@ -7,6 +7,7 @@
 // stages up to --stop-after. See --help.
 
 #include "vtkBCCLatticeSource.h"
+#include "vtkBoundaryCompressor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -239,12 +240,10 @@ Options Parse(int argc, char* argv[])
   if (!(o.EnvelopeFraction >= 0 && o.EnvelopeFraction < 1))
     Fail("--envelope-fraction must be at least 0 and below 1");
   if (o.StopAfter.empty())
-    o.StopAfter = "select";
+    o.StopAfter = "compress";
   const std::vector<std::string> stages = { "lattice", "refine", "select", "compress" };
   if (std::find(stages.begin(), stages.end(), o.StopAfter) == stages.end())
     Fail("--stop-after must be lattice, refine, select or compress, got '" + o.StopAfter + "'");
-  if (o.StopAfter == "compress")
-    Fail("stage 'compress' is not built yet; this version stops after 'select'");
   return o;
 }
 
@@ -506,6 +505,7 @@ int main(int argc, char* argv[])
 
   // ---- Level set --------------------------------------------------------
   vtkSmartPointer<vtkImageData> levelSet;
+  vtkSmartPointer<vtkPolyData> surface; // a surface input: the boundary fits it exactly
   std::string arrayName = "SignedDistance";
   {
     Stage stage;
@@ -514,7 +514,7 @@ int main(int argc, char* argv[])
     Watch watch{ &line, {} };
     if (isSurface)
     {
-      auto surface = ReadSurface(opt.Input, watch);
+      surface = ReadSurface(opt.Input, watch);
       // Refuse an oversized lattice before spending time on the level set.
       double bounds[6];
       surface->GetBounds(bounds);
@@ -623,7 +623,7 @@ int main(int argc, char* argv[])
     mesh = RunMeshStage("refine", refiner, line, stages);
   }
 
-  if (opt.StopAfter == "select")
+  if (opt.StopAfter == "select" || opt.StopAfter == "compress")
   {
     vtkNew<vtkEnvelopedNodeSelector> selector;
     selector->SetInputData(0, mesh);
@@ -632,6 +632,18 @@ int main(int argc, char* argv[])
       0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, arrayName.c_str());
     selector->SetEnvelopeFraction(opt.EnvelopeFraction);
     mesh = RunMeshStage("select", selector, line, stages);
+  }
+
+  if (opt.StopAfter == "compress")
+  {
+    vtkNew<vtkBoundaryCompressor> compressor;
+    compressor->SetInputData(0, mesh);
+    compressor->SetInputData(1, levelSet);
+    compressor->SetInputArrayToProcess(
+      0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, arrayName.c_str());
+    if (surface)
+      compressor->SetInputData(2, surface);
+    mesh = RunMeshStage("compress", compressor, line, stages);
   }
 
   vtkNew<vtkXMLUnstructuredGridWriter> writer;

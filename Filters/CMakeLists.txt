@@ -1,5 +1,6 @@
 set(classes
   vtkBCCLatticeSource
+  vtkBoundaryCompressor
   vtkEnvelopedNodeSelector
   vtkLabelsToSignedDistance
   vtkLevelSetSampler
@@ -11,11 +12,13 @@ set(classes
 
 # Plain C++ shared by the classes above, not wrapped.
 set(private_sources
+  vtkCrystalMeshCompression.cxx
   vtkCrystalMeshLatticeGrid.cxx
   vtkCrystalMeshOpenVDB.cxx
   vtkCrystalMeshRedGreen.cxx
   vtkCrystalMeshSMP.cxx)
 set(private_headers
+  vtkCrystalMeshCompression.h
   vtkCrystalMeshLatticeGrid.h
   vtkCrystalMeshOpenVDB.h
   vtkCrystalMeshRedGreen.h

@@ -31,6 +31,8 @@ namespace
 {
 // Half-width of the exactly computed band, in voxels.
 constexpr int NarrowBandVoxels = 3;
+// Within this many voxels of the surface the distance is exact (not renormalized).
+constexpr float ExactBandVoxels = 2.0f;
 
 // Lets OpenVDB report progress and ask whether the user aborted.
 struct Interrupter
@@ -325,11 +327,33 @@ bool MeshToDistanceImage(const DistanceMesh& mesh, const DistanceBox& box, const
   try
   {
     // Exact distances to the polygons within the band, then OpenVDB's
-    // renormalization of the voxels that straddle the surface (measured on
-    // the bunny: mean error 0.008 voxels, at most 0.4 voxels, fewer sign
+    // renormalization of the voxels that straddle the surface (fewer sign
     // flips than without it).
     grid = openvdb::tools::meshToSignedDistanceField<openvdb::FloatGrid>(
       interrupter, *xform, points, triangles, quads, band, band);
+    // Renormalization moves the voxels next to the surface by up to 0.45
+    // voxel (measured on the bunny), which the compressed boundary would
+    // inherit: near the surface, keep its sign but take the exact unsigned
+    // distance.
+    if (!interrupter.Interrupted && grid)
+    {
+      openvdb::FloatGrid::Ptr exact = openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(
+        interrupter, *xform, points, triangles, quads, ExactBandVoxels);
+      if (!interrupter.Interrupted && exact)
+      {
+        openvdb::FloatGrid::ConstAccessor acc = exact->getConstAccessor();
+        for (auto v = grid->tree().beginValueOn(); v; ++v)
+        {
+          float u;
+          // A renormalized value far below the exact distance marks a voxel
+          // whose sign is in doubt: keep that small value there.
+          if (acc.probeValue(v.getCoord(), u) && u < ExactBandVoxels && std::abs(*v) >= 0.5f * u)
+          {
+            v.setValue(std::copysign(u, *v));
+          }
+        }
+      }
+    }
     if (!interrupter.Interrupted && grid)
     {
       openvdb::BoolGrid mask(false);

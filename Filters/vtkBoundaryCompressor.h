@@ -1,0 +1,139 @@
+/**
+ * @class   vtkBoundaryCompressor
+ * @brief   Stage 4: compress the candidate mesh onto the zero isocontour.
+ *
+ * Input port 0: the candidate mesh (vtkEnvelopedNodeSelector's output).
+ * Input port 1: the level set image (signed distance chosen with
+ * SetInputArrayToProcess on port 1). Input port 2 (optional): the closed
+ * surface the level set was made from; when connected, the boundary lands on
+ * its closest points, which removes the level set's voxel error. Output: the same tets with their nodes
+ * moved so that the boundary nodes lie on phi = 0, with the quality arrays of
+ * vtkTetQuality recomputed and `SignedDistance` re-sampled.
+ *
+ * Method Optimization (paper section 8): for PartialSweeps sweeps the
+ * boundary nodes move PartialFraction of phi along the mean normal of their
+ * boundary triangles, then for FullSweeps sweeps the whole way (landing on
+ * phi = 0). After each move every node whose tets are not well above the
+ * current worst (SkipFraction) is optimized by a pattern search on
+ * min a/L + cos(theta_M)/4 over its tets (plus a_t/L_t + 1/psi_M over its
+ * boundary triangles for boundary nodes, which move only along the level
+ * set). Nodes are swept from the boundary inward, then back. No move ever
+ * inverts a tet. Sweeps run in parallel over independent node sets, so the
+ * result does not depend on the number of threads.
+ *
+ * Field data added: `CompressionMethod`, `CompressionSweeps`,
+ * `OptimizedNodeFraction` (mean per sweep), `FinestEdge` (the input's
+ * shortest edge), `BoundaryDistanceMax` (max |phi| at a boundary node, world
+ * units; the distance to the surface when port 2 is connected) and `BoundaryFits` (1 when that is within FitTolerance x FinestEdge).
+ */
+#ifndef vtkBoundaryCompressor_h
+#define vtkBoundaryCompressor_h
+
+#include "CrystalMeshFiltersModule.h"
+#include "vtkUnstructuredGridAlgorithm.h"
+
+class CRYSTALMESHFILTERS_EXPORT vtkBoundaryCompressor : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkBoundaryCompressor* New();
+  vtkTypeMacro(vtkBoundaryCompressor, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Methods
+  {
+    OPTIMIZATION = 0,
+    NONE = 1 // leave the candidate mesh as it is (quality arrays only)
+  };
+
+  ///@{
+  /** Compression method (default OPTIMIZATION). */
+  vtkSetClampMacro(Method, int, OPTIMIZATION, NONE);
+  vtkGetMacro(Method, int);
+  void SetMethodToOptimization() { this->SetMethod(OPTIMIZATION); }
+  void SetMethodToNone() { this->SetMethod(NONE); }
+  ///@}
+
+  ///@{
+  /** Sweeps that move the boundary PartialFraction of phi (default 5, 1/3). */
+  vtkSetClampMacro(PartialSweeps, int, 0, 1000);
+  vtkGetMacro(PartialSweeps, int);
+  vtkSetClampMacro(PartialFraction, double, 0.01, 1.0);
+  vtkGetMacro(PartialFraction, double);
+  ///@}
+
+  ///@{
+  /** Sweeps that move the boundary the full phi (default 8; at least 1). */
+  vtkSetClampMacro(FullSweeps, int, 1, 1000);
+  vtkGetMacro(FullSweeps, int);
+  ///@}
+
+  ///@{
+  /**
+   * Optimize only nodes whose worst tet is below worst + SkipFraction x
+   * (BCC quality - worst); 1 optimizes every node (default 0.8).
+   */
+  vtkSetClampMacro(SkipFraction, double, 0.0, 1.0);
+  vtkGetMacro(SkipFraction, double);
+  ///@}
+
+  ///@{
+  /**
+   * Weight of a term that penalizes large dihedral angles (minus the cosine
+   * of the smallest angle between face normals), added to the paper's
+   * metric; 0 is the paper's metric (default 0.25).
+   */
+  vtkSetClampMacro(CapWeight, double, 0.0, 10.0);
+  vtkGetMacro(CapWeight, double);
+  ///@}
+
+  ///@{
+  /**
+   * Sharpness p of the soft minimum -log(sum exp(-p q)) / p that a node
+   * maximizes over its tets' metrics q. The plain minimum (0, the paper's)
+   * has ridges where two tets are equally bad, on which a pattern search
+   * stalls; the soft minimum climbs them (default 20).
+   */
+  vtkSetClampMacro(SoftMinSharpness, double, 0.0, 1000.0);
+  vtkGetMacro(SoftMinSharpness, double);
+  ///@}
+
+  ///@{
+  /** Most accepted pattern-search moves per node and sweep (default 30). */
+  vtkSetClampMacro(MaxMovesPerNode, int, 1, 1000);
+  vtkGetMacro(MaxMovesPerNode, int);
+  ///@}
+
+  ///@{
+  /** The boundary fits when max |phi| at its nodes is within this fraction of the finest edge (default 0.05). */
+  vtkSetClampMacro(FitTolerance, double, 0.0, 1.0);
+  vtkGetMacro(FitTolerance, double);
+  ///@}
+
+  /** Connect the level set (port 1). */
+  void SetLevelSetConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  /** Connect the surface the level set was made from (port 2, optional). */
+  void SetSurfaceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
+
+protected:
+  vtkBoundaryCompressor();
+  ~vtkBoundaryCompressor() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Method = OPTIMIZATION;
+  int PartialSweeps = 5;
+  double PartialFraction = 1.0 / 3.0;
+  int FullSweeps = 8;
+  double SkipFraction = 0.8;
+  double CapWeight = 0.25;
+  double SoftMinSharpness = 20;
+  int MaxMovesPerNode = 30;
+  double FitTolerance = 0.05;
+
+private:
+  vtkBoundaryCompressor(const vtkBoundaryCompressor&) = delete;
+  void operator=(const vtkBoundaryCompressor&) = delete;
+};
+
+#endif

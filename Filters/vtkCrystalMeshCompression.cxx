@@ -1,0 +1,1066 @@
+#include "vtkCrystalMeshCompression.h"
+
+#include "vtkLevelSetSampler.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+
+namespace crystalmesh
+{
+namespace
+{
+constexpr double Infinity = std::numeric_limits<double>::infinity();
+// Face k is opposite corner k, its corners ordered so that the normal points
+// out of a positive tet (as in vtkTetQuality).
+constexpr int TetFaces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
+constexpr int TetEdges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
+
+inline void Sub(const double* a, const double* b, double* c)
+{
+  c[0] = a[0] - b[0];
+  c[1] = a[1] - b[1];
+  c[2] = a[2] - b[2];
+}
+inline double Dot(const double* a, const double* b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+inline void Cross(const double* a, const double* b, double* c)
+{
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+inline double Volume6(const double* p0, const double* p1, const double* p2, const double* p3)
+{
+  double a[3], b[3], c[3], n[3];
+  Sub(p1, p0, a);
+  Sub(p2, p0, b);
+  Sub(p3, p0, c);
+  Cross(a, b, n);
+  return Dot(n, c);
+}
+
+// splitmix64: a per-(node, sweep) seed, so pattern directions do not depend
+// on which thread runs a node.
+uint64_t Mix(uint64_t x)
+{
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+double Uniform(uint64_t& state) // in [0, 1)
+{
+  state = Mix(state);
+  return static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0);
+}
+
+// The regular BCC tet's metric: the reference "good" quality.
+double ReferenceQuality(double capWeight)
+{
+  const double p[4][3] = { { 0, 0, 0 }, { 2, 0, 0 }, { 1, 1, 1 }, { 1, 1, -1 } };
+  const double q = TetOptimizationQuality(p[0], p[1], p[2], p[3], capWeight);
+  return std::isfinite(q) ? q : TetOptimizationQuality(p[0], p[1], p[3], p[2], capWeight);
+}
+}
+
+//------------------------------------------------------------------------------
+double TetOptimizationQuality(
+  const double* p0, const double* p1, const double* p2, const double* p3, double capWeight)
+{
+  const double* p[4] = { p0, p1, p2, p3 };
+  const double vol6 = Volume6(p0, p1, p2, p3);
+  if (!(vol6 > 0))
+  {
+    return -Infinity;
+  }
+  double longest2 = 0;
+  for (const auto& e : TetEdges)
+  {
+    double d[3];
+    Sub(p[e[1]], p[e[0]], d);
+    longest2 = std::max(longest2, Dot(d, d));
+  }
+  double n[4][3], len[4], largestArea2 = 0;
+  for (int f = 0; f < 4; ++f)
+  {
+    double e1[3], e2[3];
+    Sub(p[TetFaces[f][1]], p[TetFaces[f][0]], e1);
+    Sub(p[TetFaces[f][2]], p[TetFaces[f][0]], e2);
+    Cross(e1, e2, n[f]);
+    len[f] = std::sqrt(Dot(n[f], n[f]));
+    largestArea2 = std::max(largestArea2, len[f]);
+  }
+  // The largest angle between outward face normals has the smallest cosine.
+  // The largest dihedral angle has the largest cosine between normals.
+  double cosMax = 1, cosMin = -1;
+  for (int f = 0; f < 4; ++f)
+  {
+    for (int g = f + 1; g < 4; ++g)
+    {
+      const double c = Dot(n[f], n[g]) / (len[f] * len[g]);
+      cosMax = std::min(cosMax, c);
+      cosMin = std::max(cosMin, c);
+    }
+  }
+  const double altitude = vol6 / largestArea2;
+  return altitude / std::sqrt(longest2) + 0.25 * cosMax - capWeight * cosMin;
+}
+
+//------------------------------------------------------------------------------
+double TriangleOptimizationQuality(const double* p0, const double* p1, const double* p2)
+{
+  double e[3][3];
+  Sub(p2, p1, e[0]); // opposite p0
+  Sub(p0, p2, e[1]);
+  Sub(p1, p0, e[2]);
+  double l2[3] = { Dot(e[0], e[0]), Dot(e[1], e[1]), Dot(e[2], e[2]) };
+  const int k = static_cast<int>(std::max_element(l2, l2 + 3) - l2);
+  double n[3];
+  Cross(e[2], e[1], n);
+  const double area2 = std::sqrt(Dot(n, n));
+  const double longest = std::sqrt(l2[k]);
+  if (!(area2 > 0) || !(longest > 0))
+  {
+    return 1.0 / M_PI;
+  }
+  // Largest angle, opposite the longest edge.
+  const double b2 = l2[(k + 1) % 3], c2 = l2[(k + 2) % 3];
+  const double cosPsi = std::clamp((b2 + c2 - l2[k]) / (2 * std::sqrt(b2 * c2)), -1.0, 1.0);
+  return (area2 / longest) / longest + 1.0 / std::acos(cosPsi);
+}
+
+//------------------------------------------------------------------------------
+void ProjectToLevel(
+  const vtkLevelSetSampler* sampler, double x[3], double target, double tolerance, int iterations)
+{
+  for (int it = 0; it < iterations; ++it)
+  {
+    const double p = sampler->EvaluatePhi(x) - target;
+    if (std::abs(p) <= tolerance)
+    {
+      return;
+    }
+    double g[3];
+    sampler->EvaluateGradient(x, g);
+    const double g2 = Dot(g, g);
+    if (!(g2 > 1e-12))
+    {
+      return;
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      x[c] -= p * g[c] / g2;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+bool CompressionMesh::Build(std::vector<std::array<double, 3>> points,
+  const std::vector<std::array<vtkIdType, 4>>& tets, std::string& error)
+{
+  this->X = std::move(points);
+  this->Tets = tets;
+  const vtkIdType n = this->NumberOfNodes();
+  for (auto& t : this->Tets)
+  {
+    for (vtkIdType v : t)
+    {
+      if (v < 0 || v >= n)
+      {
+        error = "a tet refers to a point that does not exist";
+        return false;
+      }
+    }
+    const double v6 = Volume6(this->X[t[0]].data(), this->X[t[1]].data(), this->X[t[2]].data(),
+      this->X[t[3]].data());
+    if (v6 == 0 || !std::isfinite(v6))
+    {
+      error = "the input has a degenerate (zero-volume) tet; compress the output of "
+              "vtkEnvelopedNodeSelector, whose tets are all well shaped";
+      return false;
+    }
+    if (v6 < 0)
+    {
+      std::swap(t[2], t[3]);
+    }
+  }
+
+  // Boundary faces: those of one tet only, kept with that tet's outward order.
+  struct FaceRef
+  {
+    std::array<vtkIdType, 3> Key;
+    std::array<vtkIdType, 3> Oriented;
+  };
+  std::vector<FaceRef> faces;
+  faces.reserve(4 * this->Tets.size());
+  for (const auto& t : this->Tets)
+  {
+    for (const auto& f : TetFaces)
+    {
+      FaceRef r;
+      r.Oriented = { t[f[0]], t[f[1]], t[f[2]] };
+      r.Key = r.Oriented;
+      std::sort(r.Key.begin(), r.Key.end());
+      faces.push_back(r);
+    }
+  }
+  vtkSMPTools::Sort(faces.begin(), faces.end(),
+    [](const FaceRef& a, const FaceRef& b) { return a.Key < b.Key; });
+  this->Faces.clear();
+  for (size_t i = 0; i < faces.size();)
+  {
+    size_t j = i + 1;
+    while (j < faces.size() && faces[j].Key == faces[i].Key)
+    {
+      ++j;
+    }
+    if (j - i == 1)
+    {
+      this->Faces.push_back(faces[i].Oriented);
+    }
+    i = j;
+  }
+  this->Boundary.assign(n, 0);
+  for (const auto& f : this->Faces)
+  {
+    for (vtkIdType v : f)
+    {
+      this->Boundary[v] = 1;
+    }
+  }
+
+  auto fill = [n](Adjacency& adj, auto forEachPair) {
+    adj.Start.assign(n + 1, 0);
+    forEachPair([&](vtkIdType node, vtkIdType) { ++adj.Start[node + 1]; });
+    std::partial_sum(adj.Start.begin(), adj.Start.end(), adj.Start.begin());
+    adj.Items.resize(adj.Start[n]);
+    std::vector<vtkIdType> cursor(adj.Start.begin(), adj.Start.end() - 1);
+    forEachPair([&](vtkIdType node, vtkIdType item) { adj.Items[cursor[node]++] = item; });
+  };
+  fill(this->NodeTets, [this](auto emit) {
+    for (size_t c = 0; c < this->Tets.size(); ++c)
+      for (vtkIdType v : this->Tets[c])
+        emit(v, static_cast<vtkIdType>(c));
+  });
+  fill(this->NodeFaces, [this](auto emit) {
+    for (size_t f = 0; f < this->Faces.size(); ++f)
+      for (vtkIdType v : this->Faces[f])
+        emit(v, static_cast<vtkIdType>(f));
+  });
+  fill(this->NodeNodes, [this](auto emit) {
+    for (const auto& t : this->Tets)
+      for (const auto& e : TetEdges)
+      {
+        emit(t[e[0]], t[e[1]]);
+        emit(t[e[1]], t[e[0]]);
+      }
+  });
+  // Each edge was listed once per tet around it: keep it once.
+  Adjacency unique;
+  unique.Start.assign(n + 1, 0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    std::vector<vtkIdType> row(this->NodeNodes.Begin(i), this->NodeNodes.End(i));
+    std::sort(row.begin(), row.end());
+    row.erase(std::unique(row.begin(), row.end()), row.end());
+    unique.Items.insert(unique.Items.end(), row.begin(), row.end());
+    unique.Start[i + 1] = static_cast<vtkIdType>(unique.Items.size());
+  }
+  this->NodeNodes = std::move(unique);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void CompressionMesh::BoundaryNormal(vtkIdType i, double n[3]) const
+{
+  n[0] = n[1] = n[2] = 0;
+  for (const vtkIdType* f = this->NodeFaces.Begin(i); f != this->NodeFaces.End(i); ++f)
+  {
+    const auto& t = this->Faces[*f];
+    double e1[3], e2[3], c[3];
+    Sub(this->X[t[1]].data(), this->X[t[0]].data(), e1);
+    Sub(this->X[t[2]].data(), this->X[t[0]].data(), e2);
+    Cross(e1, e2, c);
+    for (int k = 0; k < 3; ++k)
+    {
+      n[k] += c[k];
+    }
+  }
+  const double len = std::sqrt(Dot(n, n));
+  if (len > 0)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      n[k] /= len;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+std::vector<std::vector<vtkIdType>> CompressionMesh::SweepGroups() const
+{
+  const vtkIdType n = this->NumberOfNodes();
+  // Rings by breadth-first distance from the boundary.
+  std::vector<int> ring(n, -1);
+  std::vector<std::vector<vtkIdType>> rings(1);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (this->Boundary[i])
+    {
+      ring[i] = 0;
+      rings[0].push_back(i);
+    }
+  }
+  while (!rings.back().empty())
+  {
+    std::vector<vtkIdType> next;
+    for (vtkIdType i : rings.back())
+    {
+      for (const vtkIdType* j = this->NodeNodes.Begin(i); j != this->NodeNodes.End(i); ++j)
+      {
+        if (ring[*j] < 0)
+        {
+          ring[*j] = static_cast<int>(rings.size());
+          next.push_back(*j);
+        }
+      }
+    }
+    std::sort(next.begin(), next.end());
+    rings.push_back(std::move(next));
+  }
+  rings.pop_back();
+  // Greedy colouring within each ring.
+  std::vector<int> colour(n, -1);
+  std::vector<std::vector<vtkIdType>> groups;
+  for (const auto& r : rings)
+  {
+    std::vector<std::vector<vtkIdType>> byColour;
+    for (vtkIdType i : r)
+    {
+      std::vector<char> used;
+      for (const vtkIdType* j = this->NodeNodes.Begin(i); j != this->NodeNodes.End(i); ++j)
+      {
+        if (ring[*j] == ring[i] && colour[*j] >= 0)
+        {
+          if (static_cast<size_t>(colour[*j]) >= used.size())
+          {
+            used.resize(colour[*j] + 1, 0);
+          }
+          used[colour[*j]] = 1;
+        }
+      }
+      int c = 0;
+      while (c < static_cast<int>(used.size()) && used[c])
+      {
+        ++c;
+      }
+      colour[i] = c;
+      if (static_cast<size_t>(c) >= byColour.size())
+      {
+        byColour.resize(c + 1);
+      }
+      byColour[c].push_back(i);
+    }
+    for (auto& g : byColour)
+    {
+      groups.push_back(std::move(g));
+    }
+  }
+  return groups;
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+// One sweep's work on the nodes of a group (an independent set): each node
+// is moved by only one thread, and no other node of the group shares a tet
+// with it, so writing X[i] in place is race-free and order-independent.
+struct Optimizer
+{
+  CompressionMesh& Mesh;
+  const vtkLevelSetSampler* Sampler;
+  const SurfaceProjector* Surface; // null: fit the level set's zero
+  const OptimizationSettings& Settings;
+  double Tolerance; // level-set projection accuracy
+
+  // Put a boundary position onto the shape, or within FitTolerance of it:
+  // towards the surface's closest point, or along grad phi towards phi = 0.
+  // The slack lets the boundary smooth over features finer than the mesh.
+  void Land(double x[3]) const
+  {
+    const double slack = this->Settings.FitTolerance;
+    if (this->Surface)
+    {
+      double c[3];
+      const double d = this->Surface->Closest(x, c);
+      const double keep = d > slack ? slack / d : 1.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        x[k] = c[k] + keep * (x[k] - c[k]);
+      }
+    }
+    else
+    {
+      const double phi = this->Sampler->EvaluatePhi(x);
+      if (std::abs(phi) > slack)
+      {
+        ProjectToLevel(this->Sampler, x, std::copysign(slack, phi), this->Tolerance, 3);
+      }
+    }
+  }
+
+  double MinTetQuality(vtkIdType i) const
+  {
+    double q = Infinity;
+    for (const vtkIdType* c = this->Mesh.NodeTets.Begin(i); c != this->Mesh.NodeTets.End(i); ++c)
+    {
+      const auto& t = this->Mesh.Tets[*c];
+      q = std::min(q,
+        TetOptimizationQuality(this->Mesh.X[t[0]].data(), this->Mesh.X[t[1]].data(),
+          this->Mesh.X[t[2]].data(), this->Mesh.X[t[3]].data(), this->Settings.CapWeight));
+      if (q == -Infinity)
+      {
+        break;
+      }
+    }
+    return q;
+  }
+
+  double MinTriangleQuality(vtkIdType i) const
+  {
+    double q = Infinity;
+    for (const vtkIdType* f = this->Mesh.NodeFaces.Begin(i); f != this->Mesh.NodeFaces.End(i); ++f)
+    {
+      const auto& t = this->Mesh.Faces[*f];
+      q = std::min(q,
+        TriangleOptimizationQuality(
+          this->Mesh.X[t[0]].data(), this->Mesh.X[t[1]].data(), this->Mesh.X[t[2]].data()));
+    }
+    return q;
+  }
+
+  // Soft minimum of the node's tet metrics: smooth where the plain minimum
+  // has ridges that a pattern search cannot climb.
+  double SoftTetQuality(vtkIdType i) const
+  {
+    const double p = this->Settings.SoftMinSharpness;
+    if (p <= 0)
+    {
+      return this->MinTetQuality(i);
+    }
+    double qs[64];
+    int n = 0;
+    double m = Infinity;
+    for (const vtkIdType* c = this->Mesh.NodeTets.Begin(i); c != this->Mesh.NodeTets.End(i) && n < 64; ++c)
+    {
+      const auto& t = this->Mesh.Tets[*c];
+      qs[n] = TetOptimizationQuality(this->Mesh.X[t[0]].data(), this->Mesh.X[t[1]].data(),
+        this->Mesh.X[t[2]].data(), this->Mesh.X[t[3]].data(), this->Settings.CapWeight);
+      if (qs[n] == -Infinity)
+      {
+        return -Infinity;
+      }
+      m = std::min(m, qs[n]);
+      ++n;
+    }
+    double sum = 0;
+    for (int k = 0; k < n; ++k)
+    {
+      sum += std::exp(-p * (qs[k] - m));
+    }
+    return m - std::log(sum) / p;
+  }
+
+  // The node's objective at its current position.
+  double Objective(vtkIdType i) const
+  {
+    const double q = this->SoftTetQuality(i);
+    if (q == -Infinity || !this->Mesh.Boundary[i])
+    {
+      return q;
+    }
+    return q + this->MinTriangleQuality(i);
+  }
+
+  // The smallest distance from node i to the opposite face of its tets.
+  double SmallestAltitude(vtkIdType i) const
+  {
+    double h = Infinity;
+    for (const vtkIdType* c = this->Mesh.NodeTets.Begin(i); c != this->Mesh.NodeTets.End(i); ++c)
+    {
+      const auto& t = this->Mesh.Tets[*c];
+      const int k = static_cast<int>(std::find(t.begin(), t.end(), i) - t.begin());
+      const double* a = this->Mesh.X[t[TetFaces[k][0]]].data();
+      const double* b = this->Mesh.X[t[TetFaces[k][1]]].data();
+      const double* d = this->Mesh.X[t[TetFaces[k][2]]].data();
+      double e1[3], e2[3], nrm[3];
+      Sub(b, a, e1);
+      Sub(d, a, e2);
+      Cross(e1, e2, nrm);
+      const double area2 = std::sqrt(Dot(nrm, nrm));
+      const double v6 = Volume6(this->Mesh.X[t[0]].data(), this->Mesh.X[t[1]].data(),
+        this->Mesh.X[t[2]].data(), this->Mesh.X[t[3]].data());
+      if (area2 > 0)
+      {
+        h = std::min(h, std::abs(v6) / area2);
+      }
+    }
+    return std::isfinite(h) ? h : 0;
+  }
+
+  // Move boundary node i by `fraction` of phi along the mesh normal, halving
+  // the move while it would invert a tet or push one below the quality floor.
+  // The full move lands on the shape itself (closest surface point, or along
+  // grad phi onto phi = 0) and is taken whenever it inverts nothing: the
+  // pattern search then repairs the quality.
+  void MoveBoundaryNode(vtkIdType i, double fraction) const
+  {
+    auto& x = this->Mesh.X[i];
+    const std::array<double, 3> start = x;
+    if (fraction >= 1)
+    {
+      this->Land(x.data());
+      if (this->MinTetQuality(i) > -Infinity)
+      {
+        return;
+      }
+      x = start;
+    }
+    const double phi = this->Sampler->EvaluatePhi(start.data());
+    if (std::abs(phi) <= this->Tolerance)
+    {
+      return;
+    }
+    double n[3];
+    this->Mesh.BoundaryNormal(i, n);
+    const double floor = std::min(this->MinTetQuality(i), 0.0);
+    double amount = fraction;
+    for (int attempt = 0; attempt < 5; ++attempt, amount *= 0.5)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        x[c] = start[c] - amount * phi * n[c];
+      }
+      const double q = this->MinTetQuality(i);
+      if (q > -Infinity && q >= floor)
+      {
+        return;
+      }
+    }
+    x = start;
+  }
+
+  // Pattern search (paper section 8): first improving direction wins; no
+  // improvement at a step size is a strike and halves the step.
+  // Returns true when the node was examined (not skipped).
+  bool Search(vtkIdType i, int sweep, double threshold, bool onShape, int scale = 1) const
+  {
+    if (this->MinTetQuality(i) >= threshold)
+    {
+      return false;
+    }
+    const bool boundary = this->Mesh.Boundary[i] != 0;
+    auto& x = this->Mesh.X[i];
+    uint64_t seed = Mix(static_cast<uint64_t>(i) * 0x100000001b3ULL + static_cast<uint64_t>(sweep));
+
+    // Directions: interior, a Fibonacci spiral of points on the sphere under
+    // a per-node rotation; boundary, equally spaced in the tangent plane.
+    std::array<std::array<double, 3>, 32> dirs;
+    int count = 0;
+    double level = 0;
+    if (boundary)
+    {
+      double n[3], t1[3], t2[3];
+      this->Mesh.BoundaryNormal(i, n);
+      const double helper[3] = { std::abs(n[0]) < 0.6 ? 1.0 : 0.0, std::abs(n[0]) < 0.6 ? 0.0 : 1.0, 0 };
+      Cross(n, helper, t1);
+      const double l1 = std::sqrt(Dot(t1, t1));
+      for (double& v : t1)
+      {
+        v /= l1;
+      }
+      Cross(n, t1, t2);
+      count = std::min(scale * this->Settings.PatternDirectionsBoundary, 32);
+      const double offset = Uniform(seed) * 2 * M_PI;
+      for (int k = 0; k < count; ++k)
+      {
+        const double a = offset + 2 * M_PI * k / count;
+        for (int c = 0; c < 3; ++c)
+        {
+          dirs[k][c] = std::cos(a) * t1[c] + std::sin(a) * t2[c];
+        }
+      }
+      level = this->Sampler->EvaluatePhi(x.data());
+    }
+    else
+    {
+      count = std::min(scale * this->Settings.PatternDirectionsInterior, 32);
+      // A random unit quaternion rotates the spiral.
+      double q[4], norm = 0;
+      do
+      {
+        norm = 0;
+        for (double& v : q)
+        {
+          v = 2 * Uniform(seed) - 1;
+          norm += v * v;
+        }
+      } while (norm > 1 || norm < 1e-6);
+      norm = std::sqrt(norm);
+      for (double& v : q)
+      {
+        v /= norm;
+      }
+      const double w = q[0], a = q[1], b = q[2], c = q[3];
+      const double R[3][3] = { { 1 - 2 * (b * b + c * c), 2 * (a * b - w * c), 2 * (a * c + w * b) },
+        { 2 * (a * b + w * c), 1 - 2 * (a * a + c * c), 2 * (b * c - w * a) },
+        { 2 * (a * c - w * b), 2 * (b * c + w * a), 1 - 2 * (a * a + b * b) } };
+      for (int k = 0; k < count; ++k)
+      {
+        const double z = 1 - (2 * k + 1.0) / count;
+        const double r = std::sqrt(std::max(0.0, 1 - z * z));
+        const double phi = k * M_PI * (3 - std::sqrt(5.0));
+        const double d[3] = { r * std::cos(phi), r * std::sin(phi), z };
+        for (int row = 0; row < 3; ++row)
+        {
+          dirs[k][row] = Dot(R[row], d);
+        }
+      }
+    }
+
+    double best = this->Objective(i);
+    // Smart Laplacian first: the centroid of the neighbours (the boundary
+    // neighbours, landed on the shape, for a boundary node) when it is better.
+    // It makes the long moves that small pattern steps would take many sweeps for.
+    if (this->Settings.Laplacian)
+    {
+      const std::array<double, 3> from = x;
+      double c[3] = { 0, 0, 0 };
+      int n = 0;
+      for (const vtkIdType* j = this->Mesh.NodeNodes.Begin(i); j != this->Mesh.NodeNodes.End(i); ++j)
+      {
+        if (!boundary || this->Mesh.Boundary[*j])
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            c[k] += this->Mesh.X[*j][k];
+          }
+          ++n;
+        }
+      }
+      if (n > 0)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          x[k] = c[k] / n;
+        }
+        if (boundary && onShape)
+        {
+          this->Land(x.data());
+        }
+        else if (boundary)
+        {
+          ProjectToLevel(this->Sampler, x.data(), level, this->Tolerance, 2);
+        }
+        const double q = this->Objective(i);
+        if (q > best)
+        {
+          best = q;
+        }
+        else
+        {
+          x = from;
+        }
+      }
+    }
+    double step = this->Settings.InitialStepFraction * this->SmallestAltitude(i);
+    int strikes = 0, moves = 0, next = 0;
+    while (strikes < this->Settings.Strikes && moves < scale * this->Settings.MaxMovesPerNode && step > 0)
+    {
+      const std::array<double, 3> from = x;
+      bool improved = false;
+      std::array<double, 3> bestX = from;
+      for (int k = 0; k < count && !improved; ++k)
+      {
+        const auto& d = dirs[(next + k) % count];
+        for (int c = 0; c < 3; ++c)
+        {
+          x[c] = from[c] + step * d[c];
+        }
+        if (boundary && onShape)
+        {
+          this->Land(x.data()); // the full sweeps keep the boundary on the shape
+        }
+        else if (boundary)
+        {
+          ProjectToLevel(this->Sampler, x.data(), level, this->Tolerance, 2);
+        }
+        const double q = this->Objective(i);
+        if (q > best)
+        {
+          best = q;
+          improved = true;
+          bestX = x;
+          next = (next + k) % count;
+        }
+      }
+      if (improved)
+      {
+        x = bestX;
+        ++moves;
+      }
+      else
+      {
+        x = from;
+        ++strikes;
+        step *= 0.5;
+      }
+    }
+    return true;
+  }
+};
+
+// Minimum tet metric over the mesh.
+double WorstQuality(const CompressionMesh& mesh, double capWeight)
+{
+  vtkSMPThreadLocal<double> local(Infinity);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(mesh.Tets.size()), [&](vtkIdType b, vtkIdType e) {
+    double& w = local.Local();
+    for (vtkIdType c = b; c < e; ++c)
+    {
+      const auto& t = mesh.Tets[c];
+      w = std::min(w,
+        TetOptimizationQuality(
+          mesh.X[t[0]].data(), mesh.X[t[1]].data(), mesh.X[t[2]].data(), mesh.X[t[3]].data(),
+          capWeight));
+    }
+  });
+  double w = Infinity;
+  for (double v : local)
+  {
+    w = std::min(w, v);
+  }
+  return w;
+}
+}
+
+//------------------------------------------------------------------------------
+bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sampler,
+  const SurfaceProjector* surface, const OptimizationSettings& settings, const std::function<bool(double)>& progress,
+  CompressionReport& report, std::string& error)
+{
+  report = CompressionReport();
+  const double tolerance = 1e-3 * sampler->GetVoxelSize();
+  Optimizer opt{ mesh, sampler, surface, settings, tolerance };
+  const std::vector<std::vector<vtkIdType>> groups = mesh.SweepGroups();
+  size_t boundaryGroups = 0; // the first groups are the boundary ring
+  while (boundaryGroups < groups.size() && !groups[boundaryGroups].empty() &&
+    mesh.Boundary[groups[boundaryGroups][0]])
+  {
+    ++boundaryGroups;
+  }
+  const double reference = ReferenceQuality(settings.CapWeight);
+  const int sweeps = settings.PartialSweeps + settings.FullSweeps;
+  double optimizedSum = 0;
+  for (int s = 0; s < sweeps; ++s)
+  {
+    if (progress && progress(static_cast<double>(s) / sweeps))
+    {
+      error = "compression aborted";
+      return false;
+    }
+    const double fraction = s < settings.PartialSweeps ? settings.PartialFraction : 1.0;
+    for (size_t g = 0; g < boundaryGroups; ++g)
+    {
+      const auto& group = groups[g];
+      vtkSMPTools::For(0, static_cast<vtkIdType>(group.size()), [&](vtkIdType b, vtkIdType e) {
+        for (vtkIdType k = b; k < e; ++k)
+        {
+          opt.MoveBoundaryNode(group[k], fraction);
+        }
+      });
+    }
+    const double worst = WorstQuality(mesh, settings.CapWeight);
+    if (worst == -Infinity)
+    {
+      error = "a tet inverted during compression (a bug: please report it with the input)";
+      return false;
+    }
+    const double threshold = worst + settings.SkipFraction * (reference - worst);
+    vtkIdType optimized = 0;
+    for (size_t k = 0; k < groups.size(); ++k)
+    {
+      const auto& group = groups[s % 2 == 0 ? k : groups.size() - 1 - k];
+      vtkSMPThreadLocal<vtkIdType> count(0);
+      vtkSMPTools::For(0, static_cast<vtkIdType>(group.size()), [&](vtkIdType b, vtkIdType e) {
+        vtkIdType& n = count.Local();
+        for (vtkIdType j = b; j < e; ++j)
+        {
+          n += opt.Search(group[j], s, threshold, fraction >= 1) ? 1 : 0;
+        }
+      });
+      for (vtkIdType n : count)
+      {
+        optimized += n;
+      }
+    }
+    optimizedSum += static_cast<double>(optimized) / std::max<vtkIdType>(1, mesh.NumberOfNodes());
+    ++report.Sweeps;
+  }
+  report.MeanOptimizedFraction = report.Sweeps ? optimizedSum / report.Sweeps : 0;
+
+  // Polish: the nodes of the worst tets and their neighbours, searched with
+  // twice the directions and moves, boundary kept on the shape.
+  for (int p = 0; p < settings.PolishSweeps; ++p)
+  {
+    if (progress && progress(static_cast<double>(sweeps + p) / (sweeps + settings.PolishSweeps)))
+    {
+      error = "compression aborted";
+      return false;
+    }
+    const double worst = WorstQuality(mesh, settings.CapWeight);
+    const double threshold = worst + 0.25 * (reference - worst);
+    std::vector<char> mark(mesh.NumberOfNodes(), 0);
+    for (const auto& t : mesh.Tets)
+    {
+      if (TetOptimizationQuality(mesh.X[t[0]].data(), mesh.X[t[1]].data(), mesh.X[t[2]].data(),
+            mesh.X[t[3]].data(), settings.CapWeight) < threshold)
+      {
+        for (vtkIdType v : t)
+        {
+          mark[v] = 1;
+        }
+      }
+    }
+    std::vector<char> ring = mark;
+    for (vtkIdType i = 0; i < mesh.NumberOfNodes(); ++i)
+    {
+      if (mark[i])
+      {
+        for (const vtkIdType* j = mesh.NodeNodes.Begin(i); j != mesh.NodeNodes.End(i); ++j)
+        {
+          ring[*j] = 1;
+        }
+      }
+    }
+    for (size_t k = 0; k < groups.size(); ++k)
+    {
+      std::vector<vtkIdType> members;
+      for (vtkIdType i : groups[p % 2 == 0 ? k : groups.size() - 1 - k])
+      {
+        if (ring[i])
+        {
+          members.push_back(i);
+        }
+      }
+      vtkSMPTools::For(0, static_cast<vtkIdType>(members.size()), [&](vtkIdType b, vtkIdType e) {
+        for (vtkIdType j = b; j < e; ++j)
+        {
+          opt.Search(members[j], sweeps + p, Infinity, true, 2);
+        }
+      });
+    }
+  }
+  for (vtkIdType i = 0; i < mesh.NumberOfNodes(); ++i)
+  {
+    if (mesh.Boundary[i])
+    {
+      double c[3];
+      const double d = surface ? surface->Closest(mesh.X[i].data(), c)
+                               : std::abs(sampler->EvaluatePhi(mesh.X[i].data()));
+      report.MaxBoundaryDistance = std::max(report.MaxBoundaryDistance, d);
+      report.BoundaryNodesOff += d > settings.FitTolerance ? 1 : 0;
+    }
+  }
+  report.WorstQuality = WorstQuality(mesh, settings.CapWeight);
+  if (progress)
+  {
+    progress(1.0);
+  }
+  return true;
+}
+}
+
+//------------------------------------------------------------------------------
+namespace crystalmesh
+{
+namespace
+{
+// Closest point on triangle abc to p (Ericson, Real-Time Collision Detection 5.1.5).
+void ClosestOnTriangle(const double* p, const double* a, const double* b, const double* c, double* out)
+{
+  double ab[3], ac[3], ap[3];
+  Sub(b, a, ab);
+  Sub(c, a, ac);
+  Sub(p, a, ap);
+  const double d1 = Dot(ab, ap), d2 = Dot(ac, ap);
+  auto set = [out](const double* q, double s, const double* u, double t, const double* v) {
+    for (int k = 0; k < 3; ++k)
+    {
+      out[k] = q[k] + s * u[k] + t * v[k];
+    }
+  };
+  if (d1 <= 0 && d2 <= 0)
+    return set(a, 0, ab, 0, ac);
+  double bp[3];
+  Sub(p, b, bp);
+  const double d3 = Dot(ab, bp), d4 = Dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3)
+    return set(b, 0, ab, 0, ac);
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0)
+    return set(a, d1 / (d1 - d3), ab, 0, ac);
+  double cp[3];
+  Sub(p, c, cp);
+  const double d5 = Dot(ab, cp), d6 = Dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6)
+    return set(c, 0, ab, 0, ac);
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0)
+    return set(a, 0, ab, d2 / (d2 - d6), ac);
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+  {
+    double bc[3];
+    Sub(c, b, bc);
+    return set(b, (d4 - d3) / ((d4 - d3) + (d5 - d6)), bc, 0, ac);
+  }
+  const double denom = 1.0 / (va + vb + vc);
+  set(a, vb * denom, ab, vc * denom, ac);
+}
+}
+
+bool SurfaceProjector::Build(const std::vector<std::array<double, 3>>& points,
+  const std::vector<std::array<vtkIdType, 3>>& triangles, double binSize)
+{
+  this->Points = points;
+  this->Triangles = triangles;
+  if (triangles.empty() || points.empty())
+  {
+    return false;
+  }
+  double lo[3] = { Infinity, Infinity, Infinity }, hi[3] = { -Infinity, -Infinity, -Infinity };
+  for (const auto& p : points)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+  }
+  const double extent = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-30 });
+  this->Bin = std::max(binSize, extent / 200); // at most about 8 million bins
+  for (int k = 0; k < 3; ++k)
+  {
+    this->Origin[k] = lo[k];
+    this->Dims[k] = std::max(1, static_cast<int>(std::ceil((hi[k] - lo[k]) / this->Bin)) + 1);
+  }
+  auto binRange = [this](const std::array<vtkIdType, 3>& t, int b0[3], int b1[3]) {
+    for (int k = 0; k < 3; ++k)
+    {
+      double mn = Infinity, mx = -Infinity;
+      for (vtkIdType v : t)
+      {
+        mn = std::min(mn, this->Points[v][k]);
+        mx = std::max(mx, this->Points[v][k]);
+      }
+      b0[k] = std::clamp(static_cast<int>((mn - this->Origin[k]) / this->Bin), 0, this->Dims[k] - 1);
+      b1[k] = std::clamp(static_cast<int>((mx - this->Origin[k]) / this->Bin), 0, this->Dims[k] - 1);
+    }
+  };
+  const size_t bins = static_cast<size_t>(this->Dims[0]) * this->Dims[1] * this->Dims[2];
+  this->Start.assign(bins + 1, 0);
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    std::vector<vtkIdType> cursor;
+    if (pass == 1)
+    {
+      std::partial_sum(this->Start.begin(), this->Start.end(), this->Start.begin());
+      this->Items.resize(this->Start[bins]);
+      cursor.assign(this->Start.begin(), this->Start.end() - 1);
+    }
+    for (size_t t = 0; t < triangles.size(); ++t)
+    {
+      int b0[3], b1[3];
+      binRange(triangles[t], b0, b1);
+      for (int k = b0[2]; k <= b1[2]; ++k)
+        for (int j = b0[1]; j <= b1[1]; ++j)
+          for (int i = b0[0]; i <= b1[0]; ++i)
+          {
+            const size_t b = (static_cast<size_t>(k) * this->Dims[1] + j) * this->Dims[0] + i;
+            if (pass == 0)
+              ++this->Start[b + 1];
+            else
+              this->Items[cursor[b]++] = static_cast<vtkIdType>(t);
+          }
+    }
+  }
+  return true;
+}
+
+double SurfaceProjector::Closest(const double x[3], double c[3]) const
+{
+  int home[3];
+  double outside2 = 0; // squared distance from x to the binned box
+  for (int k = 0; k < 3; ++k)
+  {
+    const double f = (x[k] - this->Origin[k]) / this->Bin;
+    home[k] = std::clamp(static_cast<int>(std::floor(f)), 0, this->Dims[k] - 1);
+    const double d = std::max({ 0.0, this->Origin[k] - x[k],
+      x[k] - (this->Origin[k] + this->Dims[k] * this->Bin) });
+    outside2 += d * d;
+  }
+  double best2 = Infinity;
+  const int maxRing = std::max({ this->Dims[0], this->Dims[1], this->Dims[2] });
+  for (int r = 0; r <= maxRing; ++r)
+  {
+    for (int k = home[2] - r; k <= home[2] + r; ++k)
+    {
+      if (k < 0 || k >= this->Dims[2])
+        continue;
+      for (int j = home[1] - r; j <= home[1] + r; ++j)
+      {
+        if (j < 0 || j >= this->Dims[1])
+          continue;
+        const bool faceKJ = std::abs(k - home[2]) == r || std::abs(j - home[1]) == r;
+        for (int i = home[0] - r; i <= home[0] + r; i += (faceKJ || r == 0) ? 1 : 2 * r)
+        {
+          if (i < 0 || i >= this->Dims[0])
+            continue;
+          const size_t b = (static_cast<size_t>(k) * this->Dims[1] + j) * this->Dims[0] + i;
+          for (vtkIdType n = this->Start[b]; n < this->Start[b + 1]; ++n)
+          {
+            const auto& t = this->Triangles[this->Items[n]];
+            double q[3], d[3];
+            ClosestOnTriangle(x, this->Points[t[0]].data(), this->Points[t[1]].data(),
+              this->Points[t[2]].data(), q);
+            Sub(q, x, d);
+            const double d2 = Dot(d, d);
+            if (d2 < best2)
+            {
+              best2 = d2;
+              c[0] = q[0];
+              c[1] = q[1];
+              c[2] = q[2];
+            }
+          }
+        }
+      }
+    }
+    // Every bin beyond ring r is at least r bins (plus the gap to the box) away.
+    const double reach = std::sqrt(outside2) + r * this->Bin;
+    if (best2 <= reach * reach)
+    {
+      break;
+    }
+  }
+  return std::sqrt(best2);
+}
+}

@@ -1,0 +1,145 @@
+// Private to CrystalMesh::Filters: what every compression method of
+// vtkBoundaryCompressor shares (the tet mesh with its boundary and
+// adjacency, the quality metric, the level-set projection), and the
+// optimization method of paper section 8.
+#ifndef vtkCrystalMeshCompression_h
+#define vtkCrystalMeshCompression_h
+
+#include "vtkType.h"
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+class vtkLevelSetSampler;
+
+namespace crystalmesh
+{
+/** Compressed sparse rows: the items of row i are Items[Start[i] .. Start[i+1]). */
+struct Adjacency
+{
+  std::vector<vtkIdType> Start;
+  std::vector<vtkIdType> Items;
+  vtkIdType Size(vtkIdType i) const { return this->Start[i + 1] - this->Start[i]; }
+  const vtkIdType* Begin(vtkIdType i) const { return this->Items.data() + this->Start[i]; }
+  const vtkIdType* End(vtkIdType i) const { return this->Items.data() + this->Start[i + 1]; }
+};
+
+/**
+ * A tet mesh being compressed: positions, tets oriented to positive volume,
+ * the boundary triangles oriented outward, and node-to-tet, node-to-triangle
+ * and node-to-node adjacency.
+ */
+struct CompressionMesh
+{
+  std::vector<std::array<double, 3>> X;
+  std::vector<std::array<vtkIdType, 4>> Tets;
+  std::vector<std::array<vtkIdType, 3>> Faces;
+  std::vector<char> Boundary;
+  Adjacency NodeTets, NodeFaces, NodeNodes;
+
+  /**
+   * Build from points and tets (any consistent orientation). False with a
+   * message when a tet is degenerate or the orientations disagree.
+   */
+  bool Build(std::vector<std::array<double, 3>> points,
+    const std::vector<std::array<vtkIdType, 4>>& tets, std::string& error);
+
+  vtkIdType NumberOfNodes() const { return static_cast<vtkIdType>(this->X.size()); }
+
+  /** Area-weighted mean outward normal of the boundary triangles at node i (unit). */
+  void BoundaryNormal(vtkIdType i, double n[3]) const;
+
+  /**
+   * Groups of nodes for Gauss-Seidel sweeps that can run in parallel: the
+   * boundary first, then each ring of interior neighbours inward; within a
+   * ring, greedy colours, so no two nodes of a group share a tet.
+   */
+  std::vector<std::vector<vtkIdType>> SweepGroups() const;
+};
+
+/**
+ * a/L + cos(theta_M)/4 of a tet (paper section 8), minus capWeight x the
+ * cosine of the smallest angle between face normals (which grows with the
+ * largest dihedral angle; the paper's metric has capWeight 0); -infinity if
+ * the tet is not positive.
+ */
+double TetOptimizationQuality(
+  const double* p0, const double* p1, const double* p2, const double* p3, double capWeight = 0);
+
+/** a_t/L_t + 1/psi_M of a triangle (psi_M its largest angle, radians). */
+double TriangleOptimizationQuality(const double* p0, const double* p1, const double* p2);
+
+/**
+ * Move x along grad phi until phi(x) = target (Newton steps on the level
+ * set; at most `iterations`, stopping within `tolerance`).
+ */
+void ProjectToLevel(
+  const vtkLevelSetSampler* sampler, double x[3], double target, double tolerance, int iterations);
+
+/**
+ * Closest points on a triangle surface, for fitting the boundary to the
+ * surface a level set was made from (the level set alone is only as exact as
+ * its voxels). Const queries are thread-safe.
+ */
+class SurfaceProjector
+{
+public:
+  /** Bin the triangles into cubes of about `binSize`; false if there are none. */
+  bool Build(const std::vector<std::array<double, 3>>& points,
+    const std::vector<std::array<vtkIdType, 3>>& triangles, double binSize);
+  bool Empty() const { return this->Triangles.empty(); }
+  /** The closest point c on the surface to x; returns the distance. */
+  double Closest(const double x[3], double c[3]) const;
+
+private:
+  std::vector<std::array<double, 3>> Points;
+  std::vector<std::array<vtkIdType, 3>> Triangles;
+  double Origin[3] = { 0, 0, 0 };
+  double Bin = 1;
+  int Dims[3] = { 0, 0, 0 };
+  std::vector<vtkIdType> Start, Items; // triangles of each bin
+};
+
+struct OptimizationSettings
+{
+  int PartialSweeps = 5;          // boundary moved PartialFraction of phi each
+  double PartialFraction = 1.0 / 3.0;
+  int FullSweeps = 8;             // boundary moved the full phi each
+  int PolishSweeps = 2;           // then the worst tets' nodes, searched harder
+  int PatternDirectionsInterior = 7;
+  int PatternDirectionsBoundary = 5;
+  double InitialStepFraction = 0.05; // of the smallest distance to an opposite face
+  int Strikes = 4;
+  int MaxMovesPerNode = 30;
+  double SkipFraction = 0.5;
+  double CapWeight = 0.25;         // weight of the large-dihedral term
+  double SoftMinSharpness = 20;    // p of the soft minimum over a node's tets (0: plain minimum)
+  bool Laplacian = true;           // try the neighbours' centroid before the pattern       // optimize nodes below worst + f (reference - worst)
+  double FitTolerance = 0;         // |phi| the boundary must reach (world units)
+};
+
+struct CompressionReport
+{
+  int Sweeps = 0;
+  double MeanOptimizedFraction = 0;  // nodes pattern-searched per sweep / nodes
+  double MaxBoundaryDistance = 0;    // max |phi| (or surface distance) at boundary nodes
+  vtkIdType BoundaryNodesOff = 0;    // boundary nodes still beyond FitTolerance
+  double WorstQuality = 0;           // min tet metric afterwards
+};
+
+/**
+ * Paper section 8: boundary nodes move along the mesh normal by a fraction of
+ * phi, each move followed by a pattern-search sweep of the nodes. Never
+ * inverts a tet. `progress` gets the fraction done and returns true to abort.
+ * Deterministic for any thread count (groups are independent sets). With a
+ * `surface` (may be null), the full moves and the boundary's tangential
+ * moves land on its closest point instead of the level set's zero.
+ */
+bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sampler,
+  const SurfaceProjector* surface, const OptimizationSettings& settings, const std::function<bool(double)>& progress,
+  CompressionReport& report, std::string& error);
+}
+
+#endif
