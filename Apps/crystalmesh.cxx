@@ -8,10 +8,11 @@
 
 #include "vtkBCCLatticeSource.h"
 #include "vtkBoundaryCompressor.h"
+#include "vtkCrystallineMesher.h"
+#include "vtkStringArray.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
-#include "vtkEnvelopedNodeSelector.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
@@ -28,7 +29,6 @@
 #include "vtkPLYReader.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkRedGreenRefiner.h"
 #include "vtkSMPTools.h"
 #include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
@@ -76,8 +76,10 @@ Options
                          levels) | curvature (only where the longest edge exceeds
                          C / (|k1| + |k2|))
   --curvature-factor C   the C of --refine curvature (default 1)
-  --stop-after STAGE     lattice | refine | select | compress (default: select;
-                         compress is not built yet)
+  --stop-after STAGE     lattice | refine | select | compress (default compress)
+  --compression METHOD   optimization (default: fit the boundary to the shape,
+                         optimizing quality, paper section 8) | none (the
+                         candidate mesh as selected)
   --envelope-fraction F  select: how far inside, as a fraction of each incident
                          edge, a node must be to be enveloped (default 0.25)
   --voxels N             level-set voxels along the longest side for surfaces
@@ -97,7 +99,8 @@ Options
 
 struct Options
 {
-  std::string Input, Output, StopAfter, Array, Grid, SaveLevelSet, Stats, Refine = "interface";
+  std::string Input, Output, StopAfter, Array, Grid, SaveLevelSet, Stats, Refine = "interface",
+    Compression = "optimization";
   int Cells = 16, Levels = 0, Voxels = 0, Threads = 0;
   double CellSize = 0, VoxelSize = 0, Smoothing = 1.0, CurvatureFactor = 1.0, EnvelopeFraction = 0.25;
   bool HasLabel = false, HasThreshold = false, Quiet = false;
@@ -180,6 +183,8 @@ Options Parse(int argc, char* argv[])
       o.EnvelopeFraction = ParseNumber(a, value());
     else if (a == "--stop-after")
       o.StopAfter = value();
+    else if (a == "--compression")
+      o.Compression = value();
     else if (a == "--voxels")
       o.Voxels = ParseInt(a, value());
     else if (a == "--voxel-size")
@@ -239,6 +244,8 @@ Options Parse(int argc, char* argv[])
     Fail("--curvature-factor must be positive");
   if (!(o.EnvelopeFraction >= 0 && o.EnvelopeFraction < 1))
     Fail("--envelope-fraction must be at least 0 and below 1");
+  if (o.Compression != "optimization" && o.Compression != "none")
+    Fail("--compression must be optimization or none, got '" + o.Compression + "'");
   if (o.StopAfter.empty())
     o.StopAfter = "compress";
   const std::vector<std::string> stages = { "lattice", "refine", "select", "compress" };
@@ -429,45 +436,57 @@ vtkSmartPointer<vtkImageData> ReadImage(const std::string& file, Watch& watch)
   return copy;
 }
 
-// Tets, points, speed and the quality summary of a stage's output.
-void AddMeshFigures(vtkUnstructuredGrid* mesh, Stage& stage)
+// The mesher's record of each stage, plus the figures its stages left on the
+// output (selection and compression), and the final quality summary.
+void AddStageFigures(vtkUnstructuredGrid* mesh, std::vector<Stage>& stages)
 {
-  stage.Figures["tets"] = static_cast<double>(mesh->GetNumberOfCells());
-  stage.Figures["points"] = static_cast<double>(mesh->GetNumberOfPoints());
-  stage.Figures["tets_per_second"] = mesh->GetNumberOfCells() / std::max(stage.Seconds, 1e-9);
-  for (const char* q :
-    { "AspectRatioStats", "MinDihedralAngleStats", "MaxDihedralAngleStats", "VolumeStats" })
+  vtkFieldData* fd = mesh->GetFieldData();
+  auto names = vtkStringArray::SafeDownCast(fd->GetAbstractArray("StageNames"));
+  if (!names)
+    return;
+  for (vtkIdType s = 0; s < names->GetNumberOfValues(); ++s)
   {
-    vtkDataArray* s = mesh->GetFieldData()->GetArray(q);
-    if (!s)
-      continue;
-    const std::string base(q, std::string(q).size() - 5);
-    stage.Figures[base + "_min"] = s->GetComponent(0, 0);
-    stage.Figures[base + "_max"] = s->GetComponent(0, 1);
-    stage.Figures[base + "_mean"] = s->GetComponent(0, 2);
+    Stage record;
+    record.Name = names->GetValue(s) == "level set" ? "level_set" : names->GetValue(s);
+    auto value = [&](const char* array) {
+      vtkDataArray* a = fd->GetArray(array);
+      return a && s < a->GetNumberOfTuples() ? a->GetComponent(s, 0) : std::nan("");
+    };
+    record.Seconds = value("StageSeconds");
+    record.Figures["tets"] = value("StageTets");
+    record.Figures["points"] = value("StagePoints");
+    record.Figures["tets_per_second"] = value("StageTets") / std::max(record.Seconds, 1e-9);
+    record.Figures["AspectRatio_max"] = value("StageMaxAspectRatio");
+    record.Figures["MinDihedralAngle_min"] = value("StageMinDihedralAngle");
+    record.Figures["MaxDihedralAngle_max"] = value("StageMaxDihedralAngle");
+    std::vector<const char*> own;
+    if (record.Name == "select")
+      own = { "SelectionPasses", "EdgesBisected", "NodesAdded", "Manifold",
+        "NoTetWithFourBoundaryNodes", "NoInteriorEdgeJoiningBoundaryNodes" };
+    if (record.Name == "compress")
+      own = { "CompressionSweeps", "OptimizedNodeFraction", "FinestEdge", "BoundaryDistanceMax",
+        "BoundaryFits" };
+    for (const char* f : own)
+    {
+      if (vtkDataArray* a = fd->GetArray(f))
+        record.Figures[f] = a->GetComponent(0, 0);
+    }
+    if (s + 1 == names->GetNumberOfValues())
+    {
+      for (const char* q :
+        { "AspectRatioStats", "MinDihedralAngleStats", "MaxDihedralAngleStats", "VolumeStats" })
+      {
+        vtkDataArray* st = fd->GetArray(q);
+        if (!st)
+          continue;
+        const std::string base(q, std::string(q).size() - 5);
+        record.Figures[base + "_min"] = st->GetComponent(0, 0);
+        record.Figures[base + "_max"] = st->GetComponent(0, 1);
+        record.Figures[base + "_mean"] = st->GetComponent(0, 2);
+      }
+    }
+    stages.push_back(record);
   }
-}
-
-// Runs one mesh stage under its progress line and records its figures.
-vtkSmartPointer<vtkUnstructuredGrid> RunMeshStage(
-  const std::string& name, vtkAlgorithm* stage, Progress& line, std::vector<Stage>& stages)
-{
-  Stage record;
-  record.Name = name;
-  line.Begin(name);
-  Watch watch{ &line, {} };
-  watch.Run(stage, name);
-  vtkSmartPointer<vtkUnstructuredGrid> mesh = vtkUnstructuredGrid::SafeDownCast(stage->GetOutputDataObject(0));
-  record.Seconds = line.End();
-  AddMeshFigures(mesh, record);
-  for (const char* f : { "SelectionPasses", "EdgesBisected", "NodesAdded", "Manifold",
-         "NoTetWithFourBoundaryNodes", "NoInteriorEdgeJoiningBoundaryNodes" })
-  {
-    if (vtkDataArray* a = mesh->GetFieldData()->GetArray(f))
-      record.Figures[f] = a->GetComponent(0, 0);
-  }
-  stages.push_back(record);
-  return mesh;
 }
 
 std::string JsonNumber(double v)
@@ -526,9 +545,8 @@ int main(int argc, char* argv[])
         Fail("lattice: " + refusal);
       vtkNew<vtkSurfaceToSignedDistance> sdf;
       sdf->SetInputData(surface);
-      const int voxels = opt.Voxels > 0
-        ? opt.Voxels
-        : static_cast<int>(std::clamp(2.0 * opt.Cells * std::pow(2.0, opt.Levels), 64.0, 384.0));
+      const int voxels =
+        opt.Voxels > 0 ? opt.Voxels : vtkCrystallineMesher::AutomaticVoxels(opt.Cells, opt.Levels);
       sdf->SetDimension(voxels);
       sdf->SetVoxelSize(opt.VoxelSize);
       watch.Run(sdf, "signed distance of '" + opt.Input + "'");
@@ -600,52 +618,61 @@ int main(int argc, char* argv[])
     }
   }
 
-  // ---- Lattice, red-green refinement, topology selection ------------------------
-  vtkNew<vtkBCCLatticeSource> lattice;
-  lattice->SetInputData(levelSet);
-  lattice->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, arrayName.c_str());
-  lattice->SetNumberOfCells(opt.Cells);
-  lattice->SetCellSize(opt.CellSize);
-  vtkSmartPointer<vtkUnstructuredGrid> mesh = RunMeshStage("lattice", lattice, line, stages);
-
-  if (opt.StopAfter != "lattice" && opt.Levels > 0)
+  // ---- Lattice, refinement, selection, compression: one vtkCrystallineMesher,
+  // one progress line per stage (the mesher names the stage it runs).
+  vtkNew<vtkCrystallineMesher> mesher;
+  mesher->SetInputData(0, levelSet);
+  if (surface)
+    mesher->SetInputData(1, surface);
+  mesher->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, arrayName.c_str());
+  mesher->SetNumberOfCells(opt.Cells);
+  mesher->SetCellSize(opt.CellSize);
+  mesher->SetLevels(opt.Levels);
+  mesher->SetRefinementCriterion(
+    opt.Refine == "curvature" ? vtkCrystallineMesher::CURVATURE : vtkCrystallineMesher::INTERFACE);
+  mesher->SetCurvatureFactor(opt.CurvatureFactor);
+  mesher->SetEnvelopeFraction(opt.EnvelopeFraction);
+  mesher->SetCompressionMethod(
+    opt.Compression == "none" ? vtkBoundaryCompressor::NONE : vtkBoundaryCompressor::OPTIMIZATION);
+  const std::vector<std::string> stageNames = { "lattice", "refine", "select", "compress" };
+  mesher->SetLastStage(static_cast<int>(
+    std::find(stageNames.begin(), stageNames.end(), opt.StopAfter) - stageNames.begin()));
+  struct StageLines
   {
-    vtkNew<vtkRedGreenRefiner> refiner;
-    refiner->SetInputData(0, mesh);
-    refiner->SetInputData(1, levelSet);
-    refiner->SetInputArrayToProcess(
-      0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, arrayName.c_str());
-    refiner->SetMaxLevel(opt.Levels);
-    refiner->SetRefineInterface(opt.Refine == "interface");
-    refiner->SetRefineCurvature(opt.Refine == "curvature");
-    refiner->SetCurvatureFactor(opt.CurvatureFactor);
-    mesh = RunMeshStage("refine", refiner, line, stages);
-  }
-
-  if (opt.StopAfter == "select" || opt.StopAfter == "compress")
+    Progress* Line;
+    vtkCrystallineMesher* Mesher;
+    bool Open = false;
+    static void OnProgress(vtkObject*, unsigned long, void* client, void*)
+    {
+      auto self = static_cast<StageLines*>(client);
+      const char* text = self->Mesher->GetProgressText();
+      if (!text)
+        return;
+      if (!self->Open || self->Line->Stage != text)
+      {
+        if (self->Open)
+          self->Line->End();
+        self->Line->Begin(text);
+        self->Open = true;
+      }
+      self->Line->Show(self->Mesher->GetStageProgress());
+    }
+  } lines{ &line, mesher };
+  vtkNew<vtkCallbackCommand> onProgress;
+  onProgress->SetCallback(&StageLines::OnProgress);
+  onProgress->SetClientData(&lines);
+  mesher->AddObserver(vtkCommand::ProgressEvent, onProgress);
   {
-    vtkNew<vtkEnvelopedNodeSelector> selector;
-    selector->SetInputData(0, mesh);
-    selector->SetInputData(1, levelSet);
-    selector->SetInputArrayToProcess(
-      0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, arrayName.c_str());
-    selector->SetEnvelopeFraction(opt.EnvelopeFraction);
-    mesh = RunMeshStage("select", selector, line, stages);
+    Watch watch{ &line, {} };
+    watch.Attach(mesher, false);
+    mesher->Update();
+    if (lines.Open)
+      line.End();
+    if (!watch.Errors.empty())
+      Fail(watch.Errors);
   }
-
-  if (opt.StopAfter == "compress")
-  {
-    vtkNew<vtkBoundaryCompressor> compressor;
-    compressor->SetInputData(0, mesh);
-    compressor->SetInputData(1, levelSet);
-    compressor->SetInputArrayToProcess(
-      0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, arrayName.c_str());
-    if (surface)
-      compressor->SetInputData(2, surface);
-    mesh = RunMeshStage("compress", compressor, line, stages);
-  }
-
+  vtkUnstructuredGrid* mesh = mesher->GetOutput();
+  AddStageFigures(mesh, stages);
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
   writer->SetFileName(opt.Output.c_str());
   writer->SetInputData(mesh);

@@ -1,6 +1,7 @@
 set(classes
   vtkBCCLatticeSource
   vtkBoundaryCompressor
+  vtkCrystallineMesher
   vtkEnvelopedNodeSelector
   vtkLabelsToSignedDistance
   vtkLevelSetSampler

@@ -389,6 +389,21 @@ struct Optimizer
   const SurfaceProjector* Surface; // null: fit the level set's zero
   const OptimizationSettings& Settings;
   double Tolerance; // level-set projection accuracy
+  // When each node last moved and was last searched to a standstill, in
+  // group steps: a node none of whose neighbours moved since is skipped.
+  // Each stamp is written only by its node's thread.
+  mutable std::vector<int64_t> Moved, Settled;
+  int64_t Clock = 0;
+
+  bool Unsettled(vtkIdType i) const
+  {
+    int64_t latest = this->Moved[i];
+    for (const vtkIdType* j = this->Mesh.NodeNodes.Begin(i); j != this->Mesh.NodeNodes.End(i); ++j)
+    {
+      latest = std::max(latest, this->Moved[*j]);
+    }
+    return latest >= this->Settled[i];
+  }
 
   // Put a boundary position onto the shape, or within FitTolerance of it:
   // towards the surface's closest point, or along grad phi towards phi = 0.
@@ -524,6 +539,7 @@ struct Optimizer
   {
     auto& x = this->Mesh.X[i];
     const std::array<double, 3> start = x;
+    this->Moved[i] = this->Clock; // (moved or not: a neighbour may have been)
     if (fraction >= 1)
     {
       this->Land(x.data());
@@ -562,7 +578,7 @@ struct Optimizer
   // Returns true when the node was examined (not skipped).
   bool Search(vtkIdType i, int sweep, double threshold, bool onShape, int scale = 1) const
   {
-    if (this->MinTetQuality(i) >= threshold)
+    if (!this->Unsettled(i) || this->MinTetQuality(i) >= threshold)
     {
       return false;
     }
@@ -639,6 +655,7 @@ struct Optimizer
     // Smart Laplacian first: the centroid of the neighbours (the boundary
     // neighbours, landed on the shape, for a boundary node) when it is better.
     // It makes the long moves that small pattern steps would take many sweeps for.
+    bool movedByLaplacian = false;
     if (this->Settings.Laplacian)
     {
       const std::array<double, 3> from = x;
@@ -673,6 +690,7 @@ struct Optimizer
         if (q > best)
         {
           best = q;
+          movedByLaplacian = true;
         }
         else
         {
@@ -723,6 +741,13 @@ struct Optimizer
         step *= 0.5;
       }
     }
+    if (moves > 0 || movedByLaplacian)
+    {
+      this->Moved[i] = this->Clock;
+    }
+    // Stopped by strikes: settled until a neighbour moves. Stopped by the
+    // move cap: search again next sweep.
+    this->Settled[i] = strikes >= this->Settings.Strikes ? this->Clock + 1 : -1;
     return true;
   }
 };
@@ -758,7 +783,9 @@ bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sample
 {
   report = CompressionReport();
   const double tolerance = 1e-3 * sampler->GetVoxelSize();
-  Optimizer opt{ mesh, sampler, surface, settings, tolerance };
+  Optimizer opt{ mesh, sampler, surface, settings, tolerance, {}, {} };
+  opt.Moved.assign(mesh.NumberOfNodes(), 0);
+  opt.Settled.assign(mesh.NumberOfNodes(), -1);
   const std::vector<std::vector<vtkIdType>> groups = mesh.SweepGroups();
   size_t boundaryGroups = 0; // the first groups are the boundary ring
   while (boundaryGroups < groups.size() && !groups[boundaryGroups].empty() &&
@@ -779,6 +806,7 @@ bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sample
     const double fraction = s < settings.PartialSweeps ? settings.PartialFraction : 1.0;
     for (size_t g = 0; g < boundaryGroups; ++g)
     {
+      ++opt.Clock;
       const auto& group = groups[g];
       vtkSMPTools::For(0, static_cast<vtkIdType>(group.size()), [&](vtkIdType b, vtkIdType e) {
         for (vtkIdType k = b; k < e; ++k)
@@ -798,6 +826,7 @@ bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sample
     for (size_t k = 0; k < groups.size(); ++k)
     {
       const auto& group = groups[s % 2 == 0 ? k : groups.size() - 1 - k];
+      ++opt.Clock;
       vtkSMPThreadLocal<vtkIdType> count(0);
       vtkSMPTools::For(0, static_cast<vtkIdType>(group.size()), [&](vtkIdType b, vtkIdType e) {
         vtkIdType& n = count.Local();
@@ -860,9 +889,11 @@ bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sample
           members.push_back(i);
         }
       }
+      ++opt.Clock;
       vtkSMPTools::For(0, static_cast<vtkIdType>(members.size()), [&](vtkIdType b, vtkIdType e) {
         for (vtkIdType j = b; j < e; ++j)
         {
+          opt.Settled[members[j]] = -1; // polish searches them regardless
           opt.Search(members[j], sweeps + p, Infinity, true, 2);
         }
       });
@@ -956,7 +987,16 @@ bool SurfaceProjector::Build(const std::vector<std::array<double, 3>>& points,
     }
   }
   const double extent = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-30 });
-  this->Bin = std::max(binSize, extent / 200); // at most about 8 million bins
+  // About one triangle per bin keeps a query near the surface to ~30 tests.
+  double meanEdge = 0;
+  for (const auto& t : triangles)
+  {
+    double d[3];
+    Sub(this->Points[t[0]].data(), this->Points[t[1]].data(), d);
+    meanEdge += std::sqrt(Dot(d, d));
+  }
+  meanEdge /= static_cast<double>(triangles.size());
+  this->Bin = std::max({ std::min(binSize, meanEdge), extent / 300, 1e-30 }); // <= ~27 M bins
   for (int k = 0; k < 3; ++k)
   {
     this->Origin[k] = lo[k];

@@ -227,6 +227,190 @@
       </Hints>
     </SourceProxy>
 
+    <!-- ============================================================== -->
+    <SourceProxy name="BoundaryCompressor" class="vtkBoundaryCompressor" label="Boundary Compressor">
+      <Documentation short_help="Compress the candidate mesh onto the surface, optimizing tet quality."
+                     long_help="Stage 4 of the crystalline mesher: moves the boundary nodes onto the zero isocontour (or the given surface) in gradual sweeps, each followed by a pattern search that optimizes the quality of every poorly shaped node's tets. No tet is ever inverted.">
+        Moves the boundary nodes of the candidate mesh onto the shape: for
+        Partial Sweeps sweeps by a third of phi along the mesh normal, then for
+        Full Sweeps sweeps all the way. After each move a pattern search
+        optimizes the nodes whose tets are poorly shaped (paper section 8,
+        with a term against large dihedral angles). With a Surface connected,
+        the boundary lands on it exactly. No move inverts a tet.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
+        <Documentation>The candidate mesh (Enveloped Node Selector).</Documentation>
+      </InputProperty>
+      <InputProperty name="LevelSet" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkImageData"/></DataTypeDomain>
+        <Documentation>The level set image the candidate mesh was built from.</Documentation>
+      </InputProperty>
+      <InputProperty name="Surface" port_index="2" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Hints><Optional/></Hints>
+        <Documentation>Optional: the closed surface the level set was made from; the boundary is fitted to it exactly.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Optimization"/>
+          <Entry value="1" text="None"/>
+        </EnumerationDomain>
+        <Documentation>Optimization: move and optimize (paper section 8). None: keep the candidate mesh.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PartialSweeps" command="SetPartialSweeps" number_of_elements="1" default_values="5">
+        <IntRangeDomain name="range" min="0" max="50"/>
+        <Documentation>Sweeps that move the boundary a Partial Fraction of phi.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="FullSweeps" command="SetFullSweeps" number_of_elements="1" default_values="8">
+        <IntRangeDomain name="range" min="1" max="50"/>
+        <Documentation>Sweeps that move the boundary all the way onto the shape.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="PartialFraction" command="SetPartialFraction" number_of_elements="1" default_values="0.3333333333" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="1"/>
+        <Documentation>The fraction of phi a partial sweep moves the boundary.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SkipFraction" command="SetSkipFraction" number_of_elements="1" default_values="0.8" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Optimize only nodes whose worst tet is below worst + this fraction of the way to the BCC tet's quality (1 = every node).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CapWeight" command="SetCapWeight" number_of_elements="1" default_values="0.25" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="2"/>
+        <Documentation>Weight of the term against large dihedral angles (0 = the paper's metric).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SoftMinSharpness" command="SetSoftMinSharpness" number_of_elements="1" default_values="20" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>Sharpness of the soft minimum over a node's tets (0 = the plain minimum, on whose ridges the search stalls).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaxMovesPerNode" command="SetMaxMovesPerNode" number_of_elements="1" default_values="30" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="1000"/>
+        <Documentation>The most accepted pattern-search moves per node and sweep.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FitTolerance" command="SetFitTolerance" number_of_elements="1" default_values="0.05" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>How far from the shape a boundary node may stay, as a fraction of the finest edge.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="CrystalMesh"/>
+        <RepresentationType view="RenderView" type="Surface With Edges"/>
+      </Hints>
+    </SourceProxy>
+
+    <!-- ============================================================== -->
+    <SourceProxy name="CrystallineMesher" class="vtkCrystallineMesher" label="Crystalline Mesher">
+      <Documentation short_help="Mesh a surface or a level set with well-shaped tetrahedra for large deformation."
+                     long_help="The whole CrystalMesh pipeline (Molino, Bridson, Teran, Fedkiw 2003) in one filter: BCC lattice, red-green refinement near the surface, topology selection, and compression onto the surface by optimization.">
+        Meshes the inside of a closed surface or a level set image: a BCC
+        lattice of Number Of Cells cubes along the longest side, refined Levels
+        times red-green near the surface, the tets around enveloped nodes
+        selected for a robust topology, and the boundary compressed onto the
+        shape by optimization. Apply it straight to a loaded surface such as
+        Data/bunny.ply.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" optional="1"/>
+        <Documentation>A closed triangle surface, or a level set image (signed distance, negative inside).</Documentation>
+      </InputProperty>
+      <InputProperty name="Surface" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Hints><Optional/></Hints>
+        <Documentation>Optional, for a level set input: the surface it was made from, fitted exactly.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputScalars" label="Signed Distance" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2" animateable="0" panel_visibility="advanced">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>For a level set input: the signed distance point array.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="NumberOfCells" command="SetNumberOfCells" number_of_elements="1" default_values="16">
+        <IntRangeDomain name="range" min="1" max="256"/>
+        <Documentation>Coarse lattice cubes along the longest side of the shape.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Levels" command="SetLevels" number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="0" max="8"/>
+        <Documentation>Red-green refinement levels near the surface (each halves the edge there).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RefinementCriterion" command="SetRefinementCriterion" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Interface"/>
+          <Entry value="1" text="Curvature"/>
+        </EnumerationDomain>
+        <Documentation>Interface: refine every tet the surface crosses, to Levels. Curvature: only where the longest edge exceeds Curvature Factor / (|k1| + |k2|).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CurvatureFactor" command="SetCurvatureFactor" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0.01" max="10"/>
+        <Documentation>Longest edge allowed, in units of the radius of curvature.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="RefinementCriterion" value="1"/></Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="CompressionMethod" command="SetCompressionMethod" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Optimization"/>
+          <Entry value="1" text="None"/>
+        </EnumerationDomain>
+        <Documentation>Optimization: fit the boundary to the shape, optimizing quality. None: the candidate mesh.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CellSize" command="SetCellSize" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Coarse cube size in world units; overrides Number Of Cells when positive.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="EnvelopeFraction" command="SetEnvelopeFraction" number_of_elements="1" default_values="0.25" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.95"/>
+        <Documentation>How far inside, as a fraction of each incident edge, a node must lie to be kept as interior.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="PartialSweeps" command="SetPartialSweeps" number_of_elements="1" default_values="5" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="50"/>
+        <Documentation>Compression sweeps that move the boundary a third of the way.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="FullSweeps" command="SetFullSweeps" number_of_elements="1" default_values="8" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="50"/>
+        <Documentation>Compression sweeps that move the boundary all the way.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Voxels" command="SetVoxels" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+        <Documentation>Level-set voxels along the longest side of a surface input (0 = 2 per finest cube, 64 to 384).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LastStage" command="SetLastStage" number_of_elements="1" default_values="3" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Lattice"/>
+          <Entry value="1" text="Refine"/>
+          <Entry value="2" text="Select"/>
+          <Entry value="3" text="Compress"/>
+        </EnumerationDomain>
+        <Documentation>Stop after this stage, to inspect the pipeline.</Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Lattice and refinement">
+        <Property name="NumberOfCells"/>
+        <Property name="CellSize"/>
+        <Property name="Levels"/>
+        <Property name="RefinementCriterion"/>
+        <Property name="CurvatureFactor"/>
+      </PropertyGroup>
+      <PropertyGroup label="Selection and compression">
+        <Property name="EnvelopeFraction"/>
+        <Property name="CompressionMethod"/>
+        <Property name="PartialSweeps"/>
+        <Property name="FullSweeps"/>
+      </PropertyGroup>
+      <PropertyGroup label="Level set">
+        <Property name="SelectInputScalars"/>
+        <Property name="Voxels"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="CrystalMesh"/>
+        <RepresentationType view="RenderView" type="Surface With Edges"/>
+      </Hints>
+    </SourceProxy>
+
   </ProxyGroup>
 
   <ProxyGroup name="sources">

@@ -1,0 +1,112 @@
+"""The four stages built one by one in pvpython give exactly the mesh
+vtkCrystallineMesher gives in one step (same points, tets and quality), on a
+surface (bunny) and on a level-set image with the surface for the fit
+(elephant); and compression gives the same mesh on 1 and 2 threads."""
+import os
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOPLY import vtkPLYReader
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+from crystalmesh import (vtkBCCLatticeSource, vtkBoundaryCompressor, vtkCrystallineMesher,
+                         vtkEnvelopedNodeSelector, vtkOFFReader, vtkRedGreenRefiner,
+                         vtkSurfaceToSignedDistance)
+
+import cmtest
+from cmtest import CheckFailed, require, run_case
+
+CELLS, LEVELS = 10, 2
+
+
+def read_surface(name):
+    reader = vtkPLYReader() if name.endswith(".ply") else vtkOFFReader()
+    reader.SetFileName(cmtest.data(name))
+    reader.Update()
+    return reader.GetOutput()
+
+
+def stage_by_stage(surface):
+    sdf = vtkSurfaceToSignedDistance()
+    sdf.SetInputData(surface)
+    sdf.SetDimension(vtkCrystallineMesher.AutomaticVoxels(CELLS, LEVELS))
+    lattice = vtkBCCLatticeSource()
+    lattice.SetInputConnection(sdf.GetOutputPort())
+    lattice.SetNumberOfCells(CELLS)
+    refiner = vtkRedGreenRefiner()
+    refiner.SetInputConnection(0, lattice.GetOutputPort())
+    refiner.SetLevelSetConnection(sdf.GetOutputPort())
+    refiner.SetMaxLevel(LEVELS)
+    selector = vtkEnvelopedNodeSelector()
+    selector.SetInputConnection(0, refiner.GetOutputPort())
+    selector.SetInputConnection(1, sdf.GetOutputPort())
+    compressor = vtkBoundaryCompressor()
+    compressor.SetInputConnection(0, selector.GetOutputPort())
+    compressor.SetLevelSetConnection(sdf.GetOutputPort())
+    compressor.SetInputData(2, surface)
+    compressor.Update()
+    sdf.Update()
+    return compressor.GetOutput(), sdf.GetOutput()
+
+
+def same_mesh(a, b, what):
+    require(a.GetNumberOfCells() > 1000, f"{what}: only {a.GetNumberOfCells()} tets")
+    require(a.GetNumberOfCells() == b.GetNumberOfCells(),
+            f"{what}: {a.GetNumberOfCells()} tets against {b.GetNumberOfCells()}")
+    require(a.GetNumberOfPoints() == b.GetNumberOfPoints(),
+            f"{what}: {a.GetNumberOfPoints()} points against {b.GetNumberOfPoints()}")
+    pa, pb = (vtk_to_numpy(m.GetPoints().GetData()) for m in (a, b))
+    ca, cb = (vtk_to_numpy(m.GetCells().GetConnectivityArray()) for m in (a, b))
+    require(np.array_equal(ca, cb), f"{what}: the tets differ")
+    worst = float(np.abs(pa - pb).max())
+    require(worst == 0.0, f"{what}: points differ by up to {worst:g}")
+    qa, qb = (vtk_to_numpy(m.GetCellData().GetArray("AspectRatio")) for m in (a, b))
+    require(np.array_equal(qa, qb), f"{what}: AspectRatio differs")
+    return f"{a.GetNumberOfCells()} tets, {a.GetNumberOfPoints()} points identical"
+
+
+def case_surface():
+    surface = read_surface("bunny.ply")
+    staged, _ = stage_by_stage(surface)
+    mesher = vtkCrystallineMesher()
+    mesher.SetInputData(surface)
+    mesher.SetNumberOfCells(CELLS)
+    mesher.SetLevels(LEVELS)
+    mesher.Update()
+    out = mesher.GetOutput()
+    names = out.GetFieldData().GetAbstractArray("StageNames")
+    stages = [names.GetValue(i) for i in range(names.GetNumberOfValues())]
+    require(stages == ["level set", "lattice", "refine", "select", "compress"],
+            f"stage record {stages}")
+    return same_mesh(staged, out, "bunny") + f"; stages {stages}"
+
+
+def case_level_set_with_surface():
+    surface = read_surface("elephant.off")
+    staged, level_set = stage_by_stage(surface)
+    mesher = vtkCrystallineMesher()
+    mesher.SetInputData(0, level_set)
+    mesher.SetInputData(1, surface)
+    mesher.SetNumberOfCells(CELLS)
+    mesher.SetLevels(LEVELS)
+    mesher.Update()
+    return same_mesh(staged, mesher.GetOutput(), "elephant level set")
+
+
+def case_threads():
+    outs = []
+    for threads in (1, 2):
+        out = f"threads{threads}.vtu"
+        p = cmtest.run_cli(cmtest.data("bunny.ply"), "-o", out, "--cells", 14, "--levels", 1,
+                           "--threads", threads, "--quiet")
+        require(p.returncode == 0, f"--threads {threads}: {p.stderr.strip()[-300:]}")
+        reader = vtkXMLUnstructuredGridReader()
+        reader.SetFileName(out)
+        reader.Update()
+        outs.append(reader.GetOutput())
+    return same_mesh(outs[0], outs[1], "1 against 2 threads")
+
+
+run_case("stage by stage = vtkCrystallineMesher (surface)", case_surface)
+run_case("stage by stage = vtkCrystallineMesher (level set + surface)", case_level_set_with_surface)
+run_case("1 thread = 2 threads", case_threads)
+cmtest.finish()
