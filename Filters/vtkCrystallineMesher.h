@@ -45,14 +45,14 @@ public:
   };
 
   ///@{
-  /** Coarse cubes along the longest side of the shape (default 16). */
-  vtkSetClampMacro(NumberOfCells, int, 1, 100000);
+  /** Coarse cubes along the longest side of the shape (default 16; checked by the lattice stage). */
+  vtkSetMacro(NumberOfCells, int);
   vtkGetMacro(NumberOfCells, int);
   ///@}
 
   ///@{
-  /** Coarse cube size in world units; overrides NumberOfCells when positive (default 0). */
-  vtkSetClampMacro(CellSize, double, 0.0, VTK_DOUBLE_MAX);
+  /** Coarse cube size in world units; overrides NumberOfCells when not 0 (default 0). */
+  vtkSetMacro(CellSize, double);
   vtkGetMacro(CellSize, double);
   ///@}
 

@@ -49,8 +49,9 @@ import time
 
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.vtkConstants import VTK_STRING
-from vtkmodules.vtkCommonCore import vtkFloatArray, vtkUnsignedCharArray
-from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPolyData
+from vtkmodules.vtkCommonCore import vtkFloatArray, vtkPoints, vtkUnsignedCharArray
+from vtkmodules.vtkCommonDataModel import (VTK_HEXAHEDRON, vtkImageData, vtkPolyData,
+                                            vtkUnstructuredGrid)
 from vtkmodules.vtkFiltersSources import vtkPlaneSource, vtkSphereSource
 from vtkmodules.vtkIOGeometry import vtkSTLWriter
 from vtkmodules.vtkIOXML import (
@@ -61,6 +62,8 @@ from vtkmodules.vtkIOXML import (
 
 from crystalmesh import (
     vtkBCCLatticeSource,
+    vtkBoundaryCompressor,
+    vtkCrystallineMesher,
     vtkLabelsToSignedDistance,
     vtkSurfaceToSignedDistance,
 )
@@ -394,6 +397,84 @@ def case_h_threshold_too_high():
                                "label image of 0 and 1, Threshold mode, SetThreshold(5)")
 
 
+def ball_lattice():
+    """The lattice of a radius-4 ball: a small valid tet mesh."""
+    alg = lattice(level_set_image(ball(4.0)), NumberOfCells=4)
+    alg.Update()
+    return alg.GetOutput()
+
+
+def compressor(mesh, image, surface=None):
+    alg = vtkBoundaryCompressor()
+    alg.SetInputData(0, mesh)
+    alg.SetInputData(1, image)
+    if surface is not None:
+        alg.SetInputData(2, surface)
+    return alg
+
+
+def case_k_compress_empty():
+    return expect_filter_error(compressor(vtkUnstructuredGrid(), level_set_image(ball(4.0))),
+                               ["candidate mesh is empty", "vtkEnvelopedNodeSelector"],
+                               "empty vtkUnstructuredGrid -> vtkBoundaryCompressor")
+
+
+def case_k_compress_hexahedron():
+    grid = vtkUnstructuredGrid()
+    points = vtkPoints()
+    for k in range(8):
+        points.InsertNextPoint(k & 1, (k >> 1) & 1, (k >> 2) & 1)
+    grid.SetPoints(points)
+    grid.InsertNextCell(VTK_HEXAHEDRON, 8, [0, 1, 3, 2, 4, 5, 7, 6])
+    return expect_filter_error(compressor(grid, level_set_image(ball(4.0))),
+                               ["not a tetrahedron", "cell 0"],
+                               "one hexahedron -> vtkBoundaryCompressor")
+
+
+def case_k_compress_nan():
+    return expect_filter_error(compressor(ball_lattice(), ball_with(float("nan"))),
+                               ["NaN", ARRAY], "ball lattice + level set with a NaN -> "
+                               "vtkBoundaryCompressor")
+
+
+def case_k_compress_surface_without_polygons():
+    return expect_filter_error(
+        compressor(ball_lattice(), level_set_image(ball(4.0)), vtkPolyData()),
+        ["surface on port 2 has no polygons"],
+        "ball lattice + empty vtkPolyData on the surface port -> vtkBoundaryCompressor")
+
+
+def mesher(data, **settings):
+    alg = vtkCrystallineMesher()
+    alg.SetInputData(data)
+    for key, value in settings.items():
+        getattr(alg, "Set" + key)(value)
+    return alg
+
+
+def case_l_mesher_empty_polydata():
+    return expect_filter_error(mesher(vtkPolyData()), ["level set", "no polygons"],
+                               "empty vtkPolyData -> vtkCrystallineMesher")
+
+
+def case_l_mesher_open_surface():
+    return expect_filter_error(mesher(open_sphere(), NumberOfCells=4, Levels=0),
+                               ["level set", "not closed"],
+                               "sphere minus one triangle -> vtkCrystallineMesher")
+
+
+def case_l_mesher_cells_zero():
+    return expect_filter_error(mesher(level_set_image(ball(4.0)), NumberOfCells=0),
+                               ["lattice", "NumberOfCells", "at least 1"],
+                               "ball level set -> vtkCrystallineMesher SetNumberOfCells(0)")
+
+
+def case_l_mesher_no_zero_crossing():
+    image = level_set_image(lambda x, y, z: 1.0 + x * x + y * y + z * z)
+    return expect_filter_error(mesher(image), ["lattice", "zero crossing"],
+                               "all-positive level set -> vtkCrystallineMesher")
+
+
 def case_stale_output_cleared():
     """A filter that succeeded, then fails, must not keep its old output."""
     alg = lattice(level_set_image(ball(4.0)), NumberOfCells=4)
@@ -514,6 +595,8 @@ def cli_cases(tmp, files):
         ("i.cli no zero crossing .vti", [files["positive_vti"], "-o", out], ["zero crossing"]),
         ("i.cli --array NoSuchArray", [files["good_vti"], "--array", "NoSuchArray", "-o", out],
          ["NoSuchArray", "'SignedDistance'", "'Other'"]),
+        ("i.cli --compression bogus", [BUNNY, "--compression", "bogus", "-o", out],
+         ["--compression", "optimization or none", "bogus"]),
         ("i.cli --label 7 missing", [files["labels_vti"], "--label", "7", "-o", out],
          ["label 7", "values 0 1"]),
     ]
@@ -571,6 +654,14 @@ def main():
         ("h.labels missing label", case_h_missing_label),
         ("h.labels threshold too high", case_h_threshold_too_high),
         ("stale output cleared on failure", case_stale_output_cleared),
+        ("k.compress empty mesh", case_k_compress_empty),
+        ("k.compress hexahedron", case_k_compress_hexahedron),
+        ("k.compress NaN level set", case_k_compress_nan),
+        ("k.compress surface without polygons", case_k_compress_surface_without_polygons),
+        ("l.mesher empty polydata", case_l_mesher_empty_polydata),
+        ("l.mesher open surface", case_l_mesher_open_surface),
+        ("l.mesher NumberOfCells 0", case_l_mesher_cells_zero),
+        ("l.mesher no zero crossing", case_l_mesher_no_zero_crossing),
     ]
     for name, check in filter_cases:
         run(name, check)
