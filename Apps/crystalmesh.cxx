@@ -71,7 +71,7 @@ Options
   -o, --output FILE      output mesh (.vtu)
   --cells N              coarse cubes along the longest side of the shape (default 16)
   --cell-size H          coarse cube size in world units (overrides --cells)
-  --levels L             red-green refinement levels below the lattice (default 0)
+  --levels L             red-green refinement levels below the lattice (default 1)
   --refine CRITERION     interface (default: every tet the surface crosses, to L
                          levels) | curvature (only where the longest edge exceeds
                          C / (|k1| + |k2|))
@@ -148,6 +148,13 @@ int ParseInt(const std::string& flag, const char* text)
 Options Parse(int argc, char* argv[])
 {
   Options o;
+  {
+    // The defaults are the mesher's, so the CLI, pvpython and the GUI agree.
+    vtkNew<vtkCrystallineMesher> defaults;
+    o.Cells = defaults->GetNumberOfCells();
+    o.Levels = defaults->GetLevels();
+    o.EnvelopeFraction = defaults->GetEnvelopeFraction();
+  }
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];

@@ -573,6 +573,24 @@ struct Optimizer
     x = start;
   }
 
+  // A boundary node's trial position goes back onto the shape (in the full
+  // sweeps) or onto its own level of phi (before them); interior nodes are free.
+  void Constrain(vtkIdType i, double x[3], bool onShape, double level) const
+  {
+    if (!this->Mesh.Boundary[i])
+    {
+      return;
+    }
+    if (onShape)
+    {
+      this->Land(x);
+    }
+    else
+    {
+      ProjectToLevel(this->Sampler, x, level, this->Tolerance, 2);
+    }
+  }
+
   // Pattern search (paper section 8): first improving direction wins; no
   // improvement at a step size is a strike and halves the step.
   // Returns true when the node was examined (not skipped).
@@ -678,14 +696,7 @@ struct Optimizer
         {
           x[k] = c[k] / n;
         }
-        if (boundary && onShape)
-        {
-          this->Land(x.data());
-        }
-        else if (boundary)
-        {
-          ProjectToLevel(this->Sampler, x.data(), level, this->Tolerance, 2);
-        }
+        this->Constrain(i, x.data(), onShape, level);
         const double q = this->Objective(i);
         if (q > best)
         {
@@ -712,14 +723,7 @@ struct Optimizer
         {
           x[c] = from[c] + step * d[c];
         }
-        if (boundary && onShape)
-        {
-          this->Land(x.data()); // the full sweeps keep the boundary on the shape
-        }
-        else if (boundary)
-        {
-          ProjectToLevel(this->Sampler, x.data(), level, this->Tolerance, 2);
-        }
+        this->Constrain(i, x.data(), onShape, level);
         const double q = this->Objective(i);
         if (q > best)
         {

@@ -57,7 +57,7 @@ public:
   ///@}
 
   ///@{
-  /** Red-green refinement levels below the lattice (default 2). */
+  /** Red-green refinement levels below the lattice (default 1). */
   vtkSetClampMacro(Levels, int, 0, 12);
   vtkGetMacro(Levels, int);
   ///@}
@@ -123,7 +123,7 @@ protected:
 
   int NumberOfCells = 16;
   double CellSize = 0;
-  int Levels = 2;
+  int Levels = 1;
   int RefinementCriterion = INTERFACE;
   double CurvatureFactor = 1.0;
   double EnvelopeFraction = 0.25;

@@ -336,7 +336,7 @@
         <IntRangeDomain name="range" min="1" max="256"/>
         <Documentation>Coarse lattice cubes along the longest side of the shape.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="Levels" command="SetLevels" number_of_elements="1" default_values="2">
+      <IntVectorProperty name="Levels" command="SetLevels" number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="0" max="8"/>
         <Documentation>Red-green refinement levels near the surface (each halves the edge there).</Documentation>
       </IntVectorProperty>

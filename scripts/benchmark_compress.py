@@ -1,0 +1,117 @@
+#!/usr/bin/env pvpython
+"""Compression benchmark: quality beside the paper's Table 1, and speed.
+
+    pvpython scripts/benchmark_compress.py [--markdown] [--quality-only | --speed-only]
+
+Quality: every shipped surface at --cells 32 --levels 0 (uniform) and
+--cells 8 --levels 3 (adaptive), surface in, compressed mesh out with
+`build/bin/crystalmesh ... --stats`, each checked by the independent meshcheck
+(Testing/Python/lib/meshcheck.py) against the true surface. "fit" is
+meshcheck's boundary_to_surface_max in units of the finest edge (the
+candidate mesh's shortest edge).
+
+Speed: the bunny, uniform, at --cells 18 and --cells 38 (about 16,000 and
+140,000 tets), each stage's seconds and tets per second, the total, and the
+peak memory, in fresh processes on all cores. Measures; asserts nothing.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "Testing", "Python", "lib"))
+import meshcheck  # noqa: E402
+from benchmark import show  # noqa: E402  (scripts/benchmark.py: one table printer)
+
+BIN = os.path.join(ROOT, "build", "bin", "crystalmesh")
+SHAPES = ["bunny.ply", "dragon.ply", "elephant.off", "fandisk.off", "eight.off"]
+SETTINGS = [("uniform", 32, 0), ("adaptive", 8, 3)]
+SPEED_CELLS = [18, 38]
+
+
+def run(shape, cells, levels, tmp):
+    out, stats = os.path.join(tmp, "out.vtu"), os.path.join(tmp, "stats.json")
+    start = time.time()
+    subprocess.run([BIN, os.path.join(ROOT, "Data", shape), "-o", out, "--cells", str(cells),
+                    "--levels", str(levels), "--stats", stats, "--quiet"], check=True)
+    wall = time.time() - start
+    with open(stats) as f:
+        return out, json.load(f), wall
+
+
+def check(out, shape, tmp):
+    rep = os.path.join(tmp, "rep.json")
+    with open(os.devnull, "w") as devnull:
+        old, sys.stdout = sys.stdout, devnull
+        try:
+            meshcheck.main([out, "--surface", os.path.join(ROOT, "Data", shape), "--json", rep])
+        finally:
+            sys.stdout = old
+    with open(rep) as f:
+        return json.load(f)
+
+
+def quality(markdown):
+    header = ["shape", "setting", "tets", "min dihedral", "max dihedral", "max aspect",
+              "mean aspect", "max/min edge", "volume ratio", "fit (finest edges)", "inverted",
+              "manifold", "4-bnd tets", "bad int. edges", "seconds"]
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for shape in SHAPES:
+            for name, cells, levels in SETTINGS:
+                out, s, wall = run(shape, cells, levels, tmp)
+                c = {x["name"]: x for x in s["stages"]}["compress"]
+                r = check(out, shape, tmp)
+                fit = r["boundary_to_surface_max"] * r["surface_bbox_diagonal"] / c["FinestEdge"]
+                rows.append([shape, f"{name} {cells}/{levels}", r["tets"],
+                             f"{r['min_dihedral']:.1f}", f"{r['max_dihedral']:.1f}",
+                             f"{r['max_aspect']:.2f}", f"{r['mean_aspect']:.2f}",
+                             f"{r['max_over_min_edge']:.1f}", f"{r['volume_ratio']:.3f}",
+                             f"{fit:.3f}", r["inverted"], r["manifold"],
+                             r["tets_with_4_boundary_nodes"],
+                             r["interior_edges_joining_boundary_nodes"], f"{wall:.1f}"])
+                print("  ".join(map(str, rows[-1])), file=sys.stderr, flush=True)
+    rows.append(["paper Table 1 (cranium, dragon, buddha)", "optimization, adaptive", "", "16-18",
+                 "145-150", "4.5-5.9", "2.3", "94-100", "", "", "", "", "", "", ""])
+    show(header, rows, markdown)
+
+
+def speed(markdown):
+    header = ["cells", "tets", "level set s", "lattice s", "select s", "compress s",
+              "compress tets/s", "total s", "total tets/s", "wall s", "peak MiB", "threads"]
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for cells in SPEED_CELLS:
+            _, s, wall = run("bunny.ply", cells, 0, tmp)
+            st = {x["name"]: x for x in s["stages"]}
+            total = sum(x["seconds"] for x in s["stages"])
+            tets = int(st["compress"]["tets"])
+            rows.append([cells, tets, f"{st['level_set']['seconds']:.2f}",
+                         f"{st['lattice']['seconds']:.2f}", f"{st['select']['seconds']:.2f}",
+                         f"{st['compress']['seconds']:.2f}",
+                         f"{st['compress']['tets_per_second']:.3g}", f"{total:.2f}",
+                         f"{tets / total:.3g}", f"{wall:.2f}", f"{s['peak_memory_mib']:.0f}",
+                         s["threads"]])
+            print("  ".join(map(str, rows[-1])), file=sys.stderr, flush=True)
+    show(header, rows, markdown)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--markdown", action="store_true")
+    ap.add_argument("--quality-only", action="store_true")
+    ap.add_argument("--speed-only", action="store_true")
+    args = ap.parse_args()
+    if not args.speed_only:
+        quality(args.markdown)
+        print()
+    if not args.quality_only:
+        speed(args.markdown)
+
+
+if __name__ == "__main__":
+    main()
