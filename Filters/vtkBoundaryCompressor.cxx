@@ -173,7 +173,10 @@ int vtkBoundaryCompressor::RequestData(
     settings.PartialFraction = this->PartialFraction;
     settings.FullSweeps = this->FullSweeps;
     settings.SkipFraction = this->SkipFraction;
-    settings.CapWeight = this->CapWeight;
+    settings.Metric.CapWeight = this->CapWeight;
+    settings.PolishSweeps = this->PolishSweeps;
+    settings.PolishMetric.MinDihedral = this->PolishDihedralRange[0];
+    settings.PolishMetric.MaxDihedral = this->PolishDihedralRange[1];
     settings.SoftMinSharpness = this->SoftMinSharpness;
     settings.MaxMovesPerNode = this->MaxMovesPerNode;
     settings.FitTolerance = this->FitTolerance * finestEdge;
@@ -273,6 +276,9 @@ void vtkBoundaryCompressor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FullSweeps: " << this->FullSweeps << "\n";
   os << indent << "SkipFraction: " << this->SkipFraction << "\n";
   os << indent << "CapWeight: " << this->CapWeight << "\n";
+  os << indent << "PolishSweeps: " << this->PolishSweeps << "\n";
+  os << indent << "PolishDihedralRange: " << this->PolishDihedralRange[0] << " "
+     << this->PolishDihedralRange[1] << "\n";
   os << indent << "SoftMinSharpness: " << this->SoftMinSharpness << "\n";
   os << indent << "MaxMovesPerNode: " << this->MaxMovesPerNode << "\n";
   os << indent << "FitTolerance: " << this->FitTolerance << "\n";

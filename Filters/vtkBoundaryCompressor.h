@@ -17,7 +17,8 @@
  * current worst (SkipFraction) is optimized by a pattern search on
  * min a/L + cos(theta_M)/4 over its tets (plus a_t/L_t + 1/psi_M over its
  * boundary triangles for boundary nodes, which move only along the level
- * set). Nodes are swept from the boundary inward, then back. No move ever
+ * set). Nodes are swept from the boundary inward, then back; PolishSweeps
+ * then work on the worst tets' neighbourhoods for the best aspect ratio. No move ever
  * inverts a tet. Sweeps run in parallel over independent node sets, so the
  * result does not depend on the number of threads.
  *
@@ -98,6 +99,19 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Polish sweeps after the full ones: the nodes of the worst tets and their
+   * neighbours, searched with twice the directions for the largest a/L (the
+   * inverse aspect ratio) while dihedral angles stay within
+   * PolishDihedralRange degrees (default 4 sweeps, 20 to 133).
+   */
+  vtkSetClampMacro(PolishSweeps, int, 0, 100);
+  vtkGetMacro(PolishSweeps, int);
+  vtkSetVector2Macro(PolishDihedralRange, double);
+  vtkGetVector2Macro(PolishDihedralRange, double);
+  ///@}
+
+  ///@{
   /** Most accepted pattern-search moves per node and sweep (default 30). */
   vtkSetClampMacro(MaxMovesPerNode, int, 1, 1000);
   vtkGetMacro(MaxMovesPerNode, int);
@@ -128,6 +142,8 @@ protected:
   double SkipFraction = 0.8;
   double CapWeight = 0.25;
   double SoftMinSharpness = 20;
+  int PolishSweeps = 4;
+  double PolishDihedralRange[2] = { 20, 133 };
   int MaxMovesPerNode = 30;
   double FitTolerance = 0.05;
 

@@ -1,6 +1,7 @@
 #include "vtkCrystalMeshCompression.h"
 
 #include "vtkLevelSetSampler.h"
+#include "vtkMath.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 
@@ -62,17 +63,17 @@ double Uniform(uint64_t& state) // in [0, 1)
 }
 
 // The regular BCC tet's metric: the reference "good" quality.
-double ReferenceQuality(double capWeight)
+double ReferenceQuality(const QualityMetric& metric)
 {
   const double p[4][3] = { { 0, 0, 0 }, { 2, 0, 0 }, { 1, 1, 1 }, { 1, 1, -1 } };
-  const double q = TetOptimizationQuality(p[0], p[1], p[2], p[3], capWeight);
-  return std::isfinite(q) ? q : TetOptimizationQuality(p[0], p[1], p[3], p[2], capWeight);
+  const double q = TetOptimizationQuality(p[0], p[1], p[2], p[3], metric);
+  return std::isfinite(q) ? q : TetOptimizationQuality(p[0], p[1], p[3], p[2], metric);
 }
 }
 
 //------------------------------------------------------------------------------
-double TetOptimizationQuality(
-  const double* p0, const double* p1, const double* p2, const double* p3, double capWeight)
+double TetOptimizationQuality(const double* p0, const double* p1, const double* p2,
+  const double* p3, const QualityMetric& metric)
 {
   const double* p[4] = { p0, p1, p2, p3 };
   const double vol6 = Volume6(p0, p1, p2, p3);
@@ -110,7 +111,16 @@ double TetOptimizationQuality(
     }
   }
   const double altitude = vol6 / largestArea2;
-  return altitude / std::sqrt(longest2) + 0.25 * cosMax - capWeight * cosMin;
+  if (metric.AspectWithBounds)
+  {
+    // a/L, with a steep penalty past the dihedral bounds (in terms of the
+    // normals' angles, which are 180 degrees minus the dihedral ones).
+    const double lo = -std::cos(vtkMath::RadiansFromDegrees(metric.MinDihedral));
+    const double hi = -std::cos(vtkMath::RadiansFromDegrees(metric.MaxDihedral));
+    return altitude / std::sqrt(longest2) - 4 * std::max(0.0, cosMin - hi) -
+      4 * std::max(0.0, lo - cosMax);
+  }
+  return altitude / std::sqrt(longest2) + metric.AngleWeight * cosMax - metric.CapWeight * cosMin;
 }
 
 //------------------------------------------------------------------------------
@@ -388,7 +398,8 @@ struct Optimizer
   const vtkLevelSetSampler* Sampler;
   const SurfaceProjector* Surface; // null: fit the level set's zero
   const OptimizationSettings& Settings;
-  double Tolerance; // level-set projection accuracy
+  QualityMetric Metric; // what the search maximizes
+  double Tolerance;     // level-set projection accuracy
   // When each node last moved and was last searched to a standstill, in
   // group steps: a node none of whose neighbours moved since is skipped.
   // Each stamp is written only by its node's thread.
@@ -439,7 +450,7 @@ struct Optimizer
       const auto& t = this->Mesh.Tets[*c];
       q = std::min(q,
         TetOptimizationQuality(this->Mesh.X[t[0]].data(), this->Mesh.X[t[1]].data(),
-          this->Mesh.X[t[2]].data(), this->Mesh.X[t[3]].data(), this->Settings.CapWeight));
+          this->Mesh.X[t[2]].data(), this->Mesh.X[t[3]].data(), this->Metric));
       if (q == -Infinity)
       {
         break;
@@ -477,7 +488,7 @@ struct Optimizer
     {
       const auto& t = this->Mesh.Tets[*c];
       qs[n] = TetOptimizationQuality(this->Mesh.X[t[0]].data(), this->Mesh.X[t[1]].data(),
-        this->Mesh.X[t[2]].data(), this->Mesh.X[t[3]].data(), this->Settings.CapWeight);
+        this->Mesh.X[t[2]].data(), this->Mesh.X[t[3]].data(), this->Metric);
       if (qs[n] == -Infinity)
       {
         return -Infinity;
@@ -542,10 +553,22 @@ struct Optimizer
     this->Moved[i] = this->Clock; // (moved or not: a neighbour may have been)
     if (fraction >= 1)
     {
-      this->Land(x.data());
-      if (this->MinTetQuality(i) > -Infinity)
+      // All the way if that inverts nothing, else as far towards it as the
+      // quality floor allows (a later sweep goes on from there).
+      std::array<double, 3> landed = start;
+      this->Land(landed.data());
+      const double floor = std::min(this->MinTetQuality(i), 0.0);
+      for (const double t : { 1.0, 0.5, 0.25 })
       {
-        return;
+        for (int c = 0; c < 3; ++c)
+        {
+          x[c] = start[c] + t * (landed[c] - start[c]);
+        }
+        const double q = this->MinTetQuality(i);
+        if (q > -Infinity && (t == 1.0 || q >= floor))
+        {
+          return;
+        }
       }
       x = start;
     }
@@ -757,7 +780,7 @@ struct Optimizer
 };
 
 // Minimum tet metric over the mesh.
-double WorstQuality(const CompressionMesh& mesh, double capWeight)
+double WorstQuality(const CompressionMesh& mesh, const QualityMetric& metric)
 {
   vtkSMPThreadLocal<double> local(Infinity);
   vtkSMPTools::For(0, static_cast<vtkIdType>(mesh.Tets.size()), [&](vtkIdType b, vtkIdType e) {
@@ -768,7 +791,7 @@ double WorstQuality(const CompressionMesh& mesh, double capWeight)
       w = std::min(w,
         TetOptimizationQuality(
           mesh.X[t[0]].data(), mesh.X[t[1]].data(), mesh.X[t[2]].data(), mesh.X[t[3]].data(),
-          capWeight));
+          metric));
     }
   });
   double w = Infinity;
@@ -787,7 +810,7 @@ bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sample
 {
   report = CompressionReport();
   const double tolerance = 1e-3 * sampler->GetVoxelSize();
-  Optimizer opt{ mesh, sampler, surface, settings, tolerance, {}, {} };
+  Optimizer opt{ mesh, sampler, surface, settings, settings.Metric, tolerance, {}, {} };
   opt.Moved.assign(mesh.NumberOfNodes(), 0);
   opt.Settled.assign(mesh.NumberOfNodes(), -1);
   const std::vector<std::vector<vtkIdType>> groups = mesh.SweepGroups();
@@ -797,7 +820,7 @@ bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sample
   {
     ++boundaryGroups;
   }
-  const double reference = ReferenceQuality(settings.CapWeight);
+  const double reference = ReferenceQuality(settings.Metric);
   const int sweeps = settings.PartialSweeps + settings.FullSweeps;
   double optimizedSum = 0;
   for (int s = 0; s < sweeps; ++s)
@@ -819,7 +842,7 @@ bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sample
         }
       });
     }
-    const double worst = WorstQuality(mesh, settings.CapWeight);
+    const double worst = WorstQuality(mesh, settings.Metric);
     if (worst == -Infinity)
     {
       error = "a tet inverted during compression (a bug: please report it with the input)";
@@ -851,6 +874,9 @@ bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sample
 
   // Polish: the nodes of the worst tets and their neighbours, searched with
   // twice the directions and moves, boundary kept on the shape.
+  Optimizer polish{ mesh, sampler, surface, settings, settings.PolishMetric, tolerance, opt.Moved,
+    opt.Settled };
+  polish.Clock = opt.Clock;
   for (int p = 0; p < settings.PolishSweeps; ++p)
   {
     if (progress && progress(static_cast<double>(sweeps + p) / (sweeps + settings.PolishSweeps)))
@@ -858,13 +884,13 @@ bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sample
       error = "compression aborted";
       return false;
     }
-    const double worst = WorstQuality(mesh, settings.CapWeight);
-    const double threshold = worst + 0.25 * (reference - worst);
+    const double worst = WorstQuality(mesh, settings.PolishMetric);
+    const double threshold = worst + 0.25 * (ReferenceQuality(settings.PolishMetric) - worst);
     std::vector<char> mark(mesh.NumberOfNodes(), 0);
     for (const auto& t : mesh.Tets)
     {
       if (TetOptimizationQuality(mesh.X[t[0]].data(), mesh.X[t[1]].data(), mesh.X[t[2]].data(),
-            mesh.X[t[3]].data(), settings.CapWeight) < threshold)
+            mesh.X[t[3]].data(), settings.PolishMetric) < threshold)
       {
         for (vtkIdType v : t)
         {
@@ -893,12 +919,12 @@ bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sample
           members.push_back(i);
         }
       }
-      ++opt.Clock;
+      ++polish.Clock;
       vtkSMPTools::For(0, static_cast<vtkIdType>(members.size()), [&](vtkIdType b, vtkIdType e) {
         for (vtkIdType j = b; j < e; ++j)
         {
-          opt.Settled[members[j]] = -1; // polish searches them regardless
-          opt.Search(members[j], sweeps + p, Infinity, true, 2);
+          polish.Settled[members[j]] = -1; // polish searches them regardless
+          polish.Search(members[j], sweeps + p, Infinity, true, 2);
         }
       });
     }
@@ -914,7 +940,7 @@ bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sample
       report.BoundaryNodesOff += d > settings.FitTolerance ? 1 : 0;
     }
   }
-  report.WorstQuality = WorstQuality(mesh, settings.CapWeight);
+  report.WorstQuality = WorstQuality(mesh, settings.Metric);
   if (progress)
   {
     progress(1.0);

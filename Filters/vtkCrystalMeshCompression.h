@@ -60,13 +60,26 @@ struct CompressionMesh
 };
 
 /**
- * a/L + cos(theta_M)/4 of a tet (paper section 8), minus capWeight x the
- * cosine of the smallest angle between face normals (which grows with the
- * largest dihedral angle; the paper's metric has capWeight 0); -infinity if
- * the tet is not positive.
+ * What the pattern search maximizes per tet. By default the paper's
+ * a/L + AngleWeight cos(theta_M) (a smallest altitude, L longest edge,
+ * theta_M largest angle between face normals, so small dihedral angles
+ * score low), minus CapWeight x the cosine of the smallest angle between
+ * face normals (large dihedral angles score low; the paper's metric has
+ * CapWeight 0). With AspectWithBounds: a/L alone, steeply penalized beyond
+ * MinDihedral..MaxDihedral degrees (the polish sweeps' metric).
  */
-double TetOptimizationQuality(
-  const double* p0, const double* p1, const double* p2, const double* p3, double capWeight = 0);
+struct QualityMetric
+{
+  double AngleWeight = 0.25;
+  double CapWeight = 0.25;
+  bool AspectWithBounds = false;
+  double MinDihedral = 20;
+  double MaxDihedral = 133;
+};
+
+/** The metric of a tet; -infinity if it is not positive. */
+double TetOptimizationQuality(const double* p0, const double* p1, const double* p2,
+  const double* p3, const QualityMetric& metric = QualityMetric());
 
 /** a_t/L_t + 1/psi_M of a triangle (psi_M its largest angle, radians). */
 double TriangleOptimizationQuality(const double* p0, const double* p1, const double* p2);
@@ -107,14 +120,15 @@ struct OptimizationSettings
   int PartialSweeps = 5;          // boundary moved PartialFraction of phi each
   double PartialFraction = 1.0 / 3.0;
   int FullSweeps = 8;             // boundary moved the full phi each
-  int PolishSweeps = 2;           // then the worst tets' nodes, searched harder
+  int PolishSweeps = 4;           // then the worst tets' nodes, searched harder
   int PatternDirectionsInterior = 7;
   int PatternDirectionsBoundary = 5;
   double InitialStepFraction = 0.05; // of the smallest distance to an opposite face
   int Strikes = 4;
   int MaxMovesPerNode = 30;
   double SkipFraction = 0.5;
-  double CapWeight = 0.25;         // weight of the large-dihedral term
+  QualityMetric Metric;            // the sweeps' metric
+  QualityMetric PolishMetric{ 0.25, 0.25, true, 20, 133 }; // the polish sweeps'
   double SoftMinSharpness = 20;    // p of the soft minimum over a node's tets (0: plain minimum)
   bool Laplacian = true;           // try the neighbours' centroid before the pattern       // optimize nodes below worst + f (reference - worst)
   double FitTolerance = 0;         // |phi| the boundary must reach (world units)

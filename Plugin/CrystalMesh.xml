@@ -285,6 +285,14 @@
         <DoubleRangeDomain name="range" min="0" max="1000"/>
         <Documentation>Sharpness of the soft minimum over a node's tets (0 = the plain minimum, on whose ridges the search stalls).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="PolishSweeps" command="SetPolishSweeps" number_of_elements="1" default_values="4" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Sweeps after the full ones over the worst tets' neighbourhoods, for the best aspect ratio within Polish Dihedral Range.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="PolishDihedralRange" command="SetPolishDihedralRange" number_of_elements="2" default_values="20 133" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>Dihedral angles (degrees) the polish sweeps keep tets within while they improve the aspect ratio.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="MaxMovesPerNode" command="SetMaxMovesPerNode" number_of_elements="1" default_values="30" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="1000"/>
         <Documentation>The most accepted pattern-search moves per node and sweep.</Documentation>
