@@ -358,8 +358,18 @@ struct Stage
   std::map<std::string, double> Figures;
 };
 
+// The high-water mark of this process's resident memory. (getrusage's
+// ru_maxrss survives exec on Linux, so a process started by a big parent
+// would report the parent's peak.)
 long PeakMemoryKiB()
 {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+  {
+    if (line.rfind("VmHWM:", 0) == 0)
+      return std::atol(line.c_str() + 6);
+  }
   struct rusage usage;
   getrusage(RUSAGE_SELF, &usage);
   return usage.ru_maxrss;

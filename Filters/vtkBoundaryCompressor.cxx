@@ -175,8 +175,8 @@ int vtkBoundaryCompressor::RequestData(
     settings.SkipFraction = this->SkipFraction;
     settings.Metric.CapWeight = this->CapWeight;
     settings.PolishSweeps = this->PolishSweeps;
-    settings.PolishMetric.MinDihedral = this->PolishDihedralRange[0];
-    settings.PolishMetric.MaxDihedral = this->PolishDihedralRange[1];
+    settings.PolishMetric =
+      crystalmesh::QualityMetric::AspectWithin(this->PolishDihedralRange[0], this->PolishDihedralRange[1]);
     settings.SoftMinSharpness = this->SoftMinSharpness;
     settings.MaxMovesPerNode = this->MaxMovesPerNode;
     settings.FitTolerance = this->FitTolerance * finestEdge;

@@ -71,7 +71,7 @@ public:
   ///@{
   /**
    * Optimize only nodes whose worst tet is below worst + SkipFraction x
-   * (BCC quality - worst); 1 optimizes every node (default 0.8).
+   * (BCC quality - worst); 1 optimizes every node (default 0.5).
    */
   vtkSetClampMacro(SkipFraction, double, 0.0, 1.0);
   vtkGetMacro(SkipFraction, double);
@@ -139,7 +139,7 @@ protected:
   int PartialSweeps = 5;
   double PartialFraction = 1.0 / 3.0;
   int FullSweeps = 8;
-  double SkipFraction = 0.8;
+  double SkipFraction = 0.5;
   double CapWeight = 0.25;
   double SoftMinSharpness = 20;
   int PolishSweeps = 4;

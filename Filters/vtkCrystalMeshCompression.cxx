@@ -75,52 +75,53 @@ double ReferenceQuality(const QualityMetric& metric)
 double TetOptimizationQuality(const double* p0, const double* p1, const double* p2,
   const double* p3, const QualityMetric& metric)
 {
-  const double* p[4] = { p0, p1, p2, p3 };
-  const double vol6 = Volume6(p0, p1, p2, p3);
+  // This runs for every trial of the pattern search: edges once, no acos.
+  double e01[3], e02[3], e03[3], e12[3], e13[3], e23[3];
+  Sub(p1, p0, e01);
+  Sub(p2, p0, e02);
+  Sub(p3, p0, e03);
+  Sub(p2, p1, e12);
+  Sub(p3, p1, e13);
+  Sub(p3, p2, e23);
+  double n[4][3]; // outward face normals of a positive tet, face k opposite corner k
+  Cross(e12, e13, n[0]);
+  Cross(e03, e02, n[1]);
+  Cross(e01, e03, n[2]);
+  Cross(e02, e01, n[3]);
+  const double vol6 = -Dot(n[3], e03);
   if (!(vol6 > 0))
   {
     return -Infinity;
   }
-  double longest2 = 0;
-  for (const auto& e : TetEdges)
-  {
-    double d[3];
-    Sub(p[e[1]], p[e[0]], d);
-    longest2 = std::max(longest2, Dot(d, d));
-  }
-  double n[4][3], len[4], largestArea2 = 0;
+  const double longest2 = std::max({ Dot(e01, e01), Dot(e02, e02), Dot(e03, e03), Dot(e12, e12),
+    Dot(e13, e13), Dot(e23, e23) });
+  double inv[4], largestArea2 = 0;
   for (int f = 0; f < 4; ++f)
   {
-    double e1[3], e2[3];
-    Sub(p[TetFaces[f][1]], p[TetFaces[f][0]], e1);
-    Sub(p[TetFaces[f][2]], p[TetFaces[f][0]], e2);
-    Cross(e1, e2, n[f]);
-    len[f] = std::sqrt(Dot(n[f], n[f]));
-    largestArea2 = std::max(largestArea2, len[f]);
+    const double len = std::sqrt(Dot(n[f], n[f]));
+    largestArea2 = std::max(largestArea2, len);
+    inv[f] = 1.0 / len;
   }
-  // The largest angle between outward face normals has the smallest cosine.
-  // The largest dihedral angle has the largest cosine between normals.
+  // The smallest cosine between outward normals is the smallest dihedral
+  // angle's, the largest cosine the largest dihedral angle's.
   double cosMax = 1, cosMin = -1;
   for (int f = 0; f < 4; ++f)
   {
     for (int g = f + 1; g < 4; ++g)
     {
-      const double c = Dot(n[f], n[g]) / (len[f] * len[g]);
+      const double c = Dot(n[f], n[g]) * inv[f] * inv[g];
       cosMax = std::min(cosMax, c);
       cosMin = std::max(cosMin, c);
     }
   }
-  const double altitude = vol6 / largestArea2;
+  const double aOverL = vol6 / (largestArea2 * std::sqrt(longest2));
   if (metric.AspectWithBounds)
   {
-    // a/L, with a steep penalty past the dihedral bounds (in terms of the
-    // normals' angles, which are 180 degrees minus the dihedral ones).
-    const double lo = -std::cos(vtkMath::RadiansFromDegrees(metric.MinDihedral));
-    const double hi = -std::cos(vtkMath::RadiansFromDegrees(metric.MaxDihedral));
-    return altitude / std::sqrt(longest2) - 4 * std::max(0.0, cosMin - hi) -
-      4 * std::max(0.0, lo - cosMax);
+    // a/L, with a steep penalty past the dihedral bounds.
+    return aOverL - 4 * std::max(0.0, cosMin - metric.NormalCosHigh) -
+      4 * std::max(0.0, metric.NormalCosLow - cosMax);
   }
-  return altitude / std::sqrt(longest2) + metric.AngleWeight * cosMax - metric.CapWeight * cosMin;
+  return aOverL + metric.AngleWeight * cosMax - metric.CapWeight * cosMin;
 }
 
 //------------------------------------------------------------------------------
@@ -1017,7 +1018,6 @@ bool SurfaceProjector::Build(const std::vector<std::array<double, 3>>& points,
     }
   }
   const double extent = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-30 });
-  // About one triangle per bin keeps a query near the surface to ~30 tests.
   double meanEdge = 0;
   for (const auto& t : triangles)
   {
@@ -1026,7 +1026,8 @@ bool SurfaceProjector::Build(const std::vector<std::array<double, 3>>& points,
     meanEdge += std::sqrt(Dot(d, d));
   }
   meanEdge /= static_cast<double>(triangles.size());
-  this->Bin = std::max({ std::min(binSize, meanEdge), extent / 300, 1e-30 }); // <= ~27 M bins
+  // Bins of a few triangles: a query near the surface mostly ends in its own bin.
+  this->Bin = std::max({ std::min(binSize, 2 * meanEdge), extent / 300, 1e-30 }); // <= ~27 M bins
   for (int k = 0; k < 3; ++k)
   {
     this->Origin[k] = lo[k];
@@ -1078,59 +1079,62 @@ bool SurfaceProjector::Build(const std::vector<std::array<double, 3>>& points,
 double SurfaceProjector::Closest(const double x[3], double c[3]) const
 {
   int home[3];
-  double outside2 = 0; // squared distance from x to the binned box
   for (int k = 0; k < 3; ++k)
   {
     const double f = (x[k] - this->Origin[k]) / this->Bin;
     home[k] = std::clamp(static_cast<int>(std::floor(f)), 0, this->Dims[k] - 1);
-    const double d = std::max({ 0.0, this->Origin[k] - x[k],
-      x[k] - (this->Origin[k] + this->Dims[k] * this->Bin) });
-    outside2 += d * d;
   }
   double best2 = Infinity;
-  const int maxRing = std::max({ this->Dims[0], this->Dims[1], this->Dims[2] });
-  for (int r = 0; r <= maxRing; ++r)
-  {
-    for (int k = home[2] - r; k <= home[2] + r; ++k)
+  auto searchBin = [&](int i, int j, int k) {
+    const size_t b = (static_cast<size_t>(k) * this->Dims[1] + j) * this->Dims[0] + i;
+    for (vtkIdType n = this->Start[b]; n < this->Start[b + 1]; ++n)
     {
-      if (k < 0 || k >= this->Dims[2])
-        continue;
-      for (int j = home[1] - r; j <= home[1] + r; ++j)
+      const auto& t = this->Triangles[this->Items[n]];
+      double q[3], d[3];
+      ClosestOnTriangle(
+        x, this->Points[t[0]].data(), this->Points[t[1]].data(), this->Points[t[2]].data(), q);
+      Sub(q, x, d);
+      const double d2 = Dot(d, d);
+      if (d2 < best2)
       {
-        if (j < 0 || j >= this->Dims[1])
-          continue;
-        const bool faceKJ = std::abs(k - home[2]) == r || std::abs(j - home[1]) == r;
-        for (int i = home[0] - r; i <= home[0] + r; i += (faceKJ || r == 0) ? 1 : 2 * r)
-        {
-          if (i < 0 || i >= this->Dims[0])
-            continue;
-          const size_t b = (static_cast<size_t>(k) * this->Dims[1] + j) * this->Dims[0] + i;
-          for (vtkIdType n = this->Start[b]; n < this->Start[b + 1]; ++n)
-          {
-            const auto& t = this->Triangles[this->Items[n]];
-            double q[3], d[3];
-            ClosestOnTriangle(x, this->Points[t[0]].data(), this->Points[t[1]].data(),
-              this->Points[t[2]].data(), q);
-            Sub(q, x, d);
-            const double d2 = Dot(d, d);
-            if (d2 < best2)
-            {
-              best2 = d2;
-              c[0] = q[0];
-              c[1] = q[1];
-              c[2] = q[2];
-            }
-          }
-        }
+        best2 = d2;
+        c[0] = q[0];
+        c[1] = q[1];
+        c[2] = q[2];
       }
     }
-    // Every bin beyond ring r is at least r bins (plus the gap to the box) away.
-    const double reach = std::sqrt(outside2) + r * this->Bin;
-    if (best2 <= reach * reach)
-    {
-      break;
-    }
+  };
+  // A first candidate: the home bin, else growing rings of bins around it.
+  const int maxRing = std::max({ this->Dims[0], this->Dims[1], this->Dims[2] });
+  for (int r = 0; r <= maxRing && best2 == Infinity; ++r)
+  {
+    for (int k = std::max(0, home[2] - r); k <= std::min(this->Dims[2] - 1, home[2] + r); ++k)
+      for (int j = std::max(0, home[1] - r); j <= std::min(this->Dims[1] - 1, home[1] + r); ++j)
+        for (int i = std::max(0, home[0] - r); i <= std::min(this->Dims[0] - 1, home[0] + r); ++i)
+        {
+          if (std::max({ std::abs(i - home[0]), std::abs(j - home[1]), std::abs(k - home[2]) }) == r)
+          {
+            searchBin(i, j, k);
+          }
+        }
   }
+  // Then every bin the ball through that candidate reaches: a closer
+  // triangle has a point in the ball, so it is listed in one of them.
+  const double radius = std::sqrt(best2);
+  int lo[3], hi[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    lo[k] = std::clamp(static_cast<int>(std::floor((x[k] - radius - this->Origin[k]) / this->Bin)),
+      0, this->Dims[k] - 1);
+    hi[k] = std::clamp(static_cast<int>(std::floor((x[k] + radius - this->Origin[k]) / this->Bin)),
+      0, this->Dims[k] - 1);
+  }
+  for (int k = lo[2]; k <= hi[2]; ++k)
+    for (int j = lo[1]; j <= hi[1]; ++j)
+      for (int i = lo[0]; i <= hi[0]; ++i)
+      {
+        searchBin(i, j, k); // the first bins again: cheap, and keeps this simple
+      }
   return std::sqrt(best2);
 }
 }

@@ -8,6 +8,7 @@
 #include "vtkType.h"
 
 #include <array>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -73,8 +74,20 @@ struct QualityMetric
   double AngleWeight = 0.25;
   double CapWeight = 0.25;
   bool AspectWithBounds = false;
-  double MinDihedral = 20;
-  double MaxDihedral = 133;
+  // The dihedral bounds (degrees) as cosines between outward normals, whose
+  // angles are 180 degrees minus the dihedral ones.
+  double NormalCosLow = -std::cos(20 * M_PI / 180);
+  double NormalCosHigh = -std::cos(133 * M_PI / 180);
+
+  /** The polish metric: a/L within minDihedral..maxDihedral degrees. */
+  static QualityMetric AspectWithin(double minDihedral, double maxDihedral)
+  {
+    QualityMetric m;
+    m.AspectWithBounds = true;
+    m.NormalCosLow = -std::cos(minDihedral * M_PI / 180);
+    m.NormalCosHigh = -std::cos(maxDihedral * M_PI / 180);
+    return m;
+  }
 };
 
 /** The metric of a tet; -infinity if it is not positive. */
@@ -128,7 +141,7 @@ struct OptimizationSettings
   int MaxMovesPerNode = 30;
   double SkipFraction = 0.5;
   QualityMetric Metric;            // the sweeps' metric
-  QualityMetric PolishMetric{ 0.25, 0.25, true, 20, 133 }; // the polish sweeps'
+  QualityMetric PolishMetric = QualityMetric::AspectWithin(20, 133); // the polish sweeps'
   double SoftMinSharpness = 20;    // p of the soft minimum over a node's tets (0: plain minimum)
   bool Laplacian = true;           // try the neighbours' centroid before the pattern       // optimize nodes below worst + f (reference - worst)
   double FitTolerance = 0;         // |phi| the boundary must reach (world units)

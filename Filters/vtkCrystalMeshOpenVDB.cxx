@@ -16,6 +16,7 @@
 
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/FastSweeping.h>
+#include <openvdb/math/Proximity.h>
 #include <openvdb/tools/MeshToVolume.h>
 
 #include <algorithm>
@@ -329,28 +330,49 @@ bool MeshToDistanceImage(const DistanceMesh& mesh, const DistanceBox& box, const
     // Exact distances to the polygons within the band, then OpenVDB's
     // renormalization of the voxels that straddle the surface (fewer sign
     // flips than without it).
-    grid = openvdb::tools::meshToSignedDistanceField<openvdb::FloatGrid>(
-      interrupter, *xform, points, triangles, quads, band, band);
+    // One pass gives the signed band and, per voxel, its closest polygon.
+    std::vector<openvdb::Vec4I> polygons;
+    polygons.reserve(triangles.size() + quads.size());
+    for (const auto& t : triangles)
+    {
+      polygons.emplace_back(t[0], t[1], t[2], openvdb::util::INVALID_IDX);
+    }
+    polygons.insert(polygons.end(), quads.begin(), quads.end());
+    openvdb::tools::QuadAndTriangleDataAdapter<openvdb::Vec3s, openvdb::Vec4I> adapter(
+      points, polygons);
+    openvdb::Int32Grid closest(0);
+    grid = openvdb::tools::meshToVolume<openvdb::FloatGrid>(
+      interrupter, adapter, *xform, band, band, 0, &closest);
     // Renormalization moves the voxels next to the surface by up to 0.45
     // voxel (measured on the bunny), which the compressed boundary would
-    // inherit: near the surface, keep its sign but take the exact unsigned
-    // distance.
+    // inherit: near the surface, keep its sign but take the exact distance
+    // to the closest polygon.
     if (!interrupter.Interrupted && grid)
     {
-      openvdb::FloatGrid::Ptr exact = openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(
-        interrupter, *xform, points, triangles, quads, ExactBandVoxels);
-      if (!interrupter.Interrupted && exact)
+      openvdb::Int32Grid::ConstAccessor index = closest.getConstAccessor();
+      for (auto v = grid->tree().beginValueOn(); v; ++v)
       {
-        openvdb::FloatGrid::ConstAccessor acc = exact->getConstAccessor();
-        for (auto v = grid->tree().beginValueOn(); v; ++v)
+        int p;
+        if (!index.probeValue(v.getCoord(), p) || p < 0 || static_cast<size_t>(p) >= polygons.size())
         {
-          float u;
-          // A renormalized value far below the exact distance marks a voxel
-          // whose sign is in doubt: keep that small value there.
-          if (acc.probeValue(v.getCoord(), u) && u < ExactBandVoxels && std::abs(*v) >= 0.5f * u)
-          {
-            v.setValue(std::copysign(u, *v));
-          }
+          continue;
+        }
+        const openvdb::Vec3d x = v.getCoord().asVec3d();
+        const openvdb::Vec4I& q = polygons[p];
+        openvdb::Vec3d uvw;
+        auto corner = [&](int k) { return openvdb::Vec3d(points[q[k]]); };
+        double u = (openvdb::math::closestPointOnTriangleToPoint(
+                      corner(0), corner(1), corner(2), x, uvw) - x).length();
+        if (q[3] != openvdb::util::INVALID_IDX)
+        {
+          u = std::min(u, (openvdb::math::closestPointOnTriangleToPoint(
+                             corner(0), corner(2), corner(3), x, uvw) - x).length());
+        }
+        // A renormalized value far below the exact distance marks a voxel
+        // whose sign is in doubt: keep that small value there.
+        if (u < ExactBandVoxels && std::abs(*v) >= 0.5f * u)
+        {
+          v.setValue(std::copysign(static_cast<float>(u), *v));
         }
       }
     }

@@ -273,7 +273,7 @@
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
         <Documentation>The fraction of phi a partial sweep moves the boundary.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="SkipFraction" command="SetSkipFraction" number_of_elements="1" default_values="0.8" panel_visibility="advanced">
+      <DoubleVectorProperty name="SkipFraction" command="SetSkipFraction" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Optimize only nodes whose worst tet is below worst + this fraction of the way to the BCC tet's quality (1 = every node).</Documentation>
       </DoubleVectorProperty>
