@@ -18,6 +18,7 @@
 #include <openvdb/tools/FastSweeping.h>
 #include <openvdb/math/Proximity.h>
 #include <openvdb/tools/MeshToVolume.h>
+#include <openvdb/tree/LeafManager.h>
 
 #include <algorithm>
 #include <cmath>
@@ -349,32 +350,40 @@ bool MeshToDistanceImage(const DistanceMesh& mesh, const DistanceBox& box, const
     // to the closest polygon.
     if (!interrupter.Interrupted && grid)
     {
-      openvdb::Int32Grid::ConstAccessor index = closest.getConstAccessor();
-      for (auto v = grid->tree().beginValueOn(); v; ++v)
-      {
-        int p;
-        if (!index.probeValue(v.getCoord(), p) || p < 0 || static_cast<size_t>(p) >= polygons.size())
+      // Leaf by leaf in parallel (LeafManager::foreach is threaded).
+      openvdb::tree::LeafManager<openvdb::FloatTree> leaves(grid->tree());
+      leaves.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+        const auto* indexLeaf = closest.tree().probeConstLeaf(leaf.origin());
+        if (!indexLeaf)
         {
-          continue;
+          return;
         }
-        const openvdb::Vec3d x = v.getCoord().asVec3d();
-        const openvdb::Vec4I& q = polygons[p];
-        openvdb::Vec3d uvw;
-        auto corner = [&](int k) { return openvdb::Vec3d(points[q[k]]); };
-        double u = (openvdb::math::closestPointOnTriangleToPoint(
-                      corner(0), corner(1), corner(2), x, uvw) - x).length();
-        if (q[3] != openvdb::util::INVALID_IDX)
+        for (auto v = leaf.beginValueOn(); v; ++v)
         {
-          u = std::min(u, (openvdb::math::closestPointOnTriangleToPoint(
-                             corner(0), corner(2), corner(3), x, uvw) - x).length());
+          const int p = indexLeaf->getValue(v.pos());
+          if (p < 0 || static_cast<size_t>(p) >= polygons.size())
+          {
+            continue;
+          }
+          const openvdb::Vec3d x = v.getCoord().asVec3d();
+          const openvdb::Vec4I& q = polygons[p];
+          openvdb::Vec3d uvw;
+          auto corner = [&](int k) { return openvdb::Vec3d(points[q[k]]); };
+          double u = (openvdb::math::closestPointOnTriangleToPoint(
+                        corner(0), corner(1), corner(2), x, uvw) - x).length();
+          if (q[3] != openvdb::util::INVALID_IDX)
+          {
+            u = std::min(u, (openvdb::math::closestPointOnTriangleToPoint(
+                               corner(0), corner(2), corner(3), x, uvw) - x).length());
+          }
+          // A renormalized value far below the exact distance marks a voxel
+          // whose sign is in doubt: keep that small value there.
+          if (u < ExactBandVoxels && std::abs(*v) >= 0.5f * u)
+          {
+            v.setValue(std::copysign(static_cast<float>(u), *v));
+          }
         }
-        // A renormalized value far below the exact distance marks a voxel
-        // whose sign is in doubt: keep that small value there.
-        if (u < ExactBandVoxels && std::abs(*v) >= 0.5f * u)
-        {
-          v.setValue(std::copysign(static_cast<float>(u), *v));
-        }
-      }
+      });
     }
     if (!interrupter.Interrupted && grid)
     {

@@ -11,8 +11,10 @@ meshcheck's boundary_to_surface_max in units of the finest edge (the
 candidate mesh's shortest edge).
 
 Speed: the bunny, uniform, at --cells 18 and --cells 38 (about 16,000 and
-140,000 tets), each stage's seconds and tets per second, the total, and the
-peak memory, in fresh processes on all cores. Measures; asserts nothing.
+140,000 tets), each stage's seconds and tets per second, the total, the wall
+time of the whole command (surface file in, mesh file out) and the peak
+memory, in fresh processes on all cores; each the run of median wall time
+out of three. Measures; asserts nothing.
 """
 import argparse
 import json
@@ -86,7 +88,9 @@ def speed(markdown):
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for cells in SPEED_CELLS:
-            _, s, wall = run("bunny.ply", cells, 0, tmp)
+            runs = sorted((run("bunny.ply", cells, 0, tmp)[1:] for _ in range(3)),
+                          key=lambda r: r[1])
+            s, wall = runs[1]
             st = {x["name"]: x for x in s["stages"]}
             total = sum(x["seconds"] for x in s["stages"])
             tets = int(st["compress"]["tets"])
