@@ -12,7 +12,7 @@ import crystalmesh
 for name in ("vtkSurfaceToSignedDistance", "vtkLabelsToSignedDistance", "vtkOpenVDBReader",
              "vtkBCCLatticeSource", "vtkRedGreenRefiner", "vtkEnvelopedNodeSelector",
              "vtkLevelSetSampler", "vtkTetQuality",
-             "vtkOFFReader"):
+             "vtkOFFReader", "vtkBoundaryCompressor", "vtkCrystallineMesher"):
     check(hasattr(crystalmesh, name), f"crystalmesh.{name} importable")
 
 from paraview import simple as pv  # noqa: E402
@@ -20,7 +20,7 @@ from paraview import simple as pv  # noqa: E402
 pv.LoadPlugin(cmtest.PLUGIN, remote=False)
 # paraview.simple names each proxy after its label.
 for proxy in ("SurfaceToSignedDistance", "LabelsToSignedDistance", "BCCLattice", "RedGreenRefiner",
-              "EnvelopedNodeSelector",
+              "EnvelopedNodeSelector", "BoundaryCompressor", "CrystallineMesher",
               "OpenVDBLevelSetReader", "OFFSurfaceReader"):
     check(hasattr(pv, proxy), f"paraview.simple.{proxy} after LoadPlugin")
 
@@ -51,6 +51,21 @@ print(f"plugin selector: {n_selected} tets kept")
 check(0 < n_selected < n_refined, "Enveloped Node Selector keeps part of the mesh")
 check("BoundaryNode" in [selected.PointData[i].Name for i in range(len(selected.PointData))],
       "BoundaryNode point array")
+compressed = pv.BoundaryCompressor(Input=selected, LevelSet=sdf, Surface=bunny)
+compressed.UpdatePipeline()
+n_compressed = compressed.GetDataInformation().GetNumberOfCells()
+print(f"plugin compressor: {n_compressed} tets")
+check(n_compressed == n_selected, "Boundary Compressor keeps every tet")
+check(compressed.CellData["Volume"].GetRange()[0] > 0, "no compressed tet is inverted")
+# The one-step mesher with its defaults, straight on the loaded surface.
+mesher = pv.CrystallineMesher(Input=bunny)
+mesher.UpdatePipeline()
+n_mesher = mesher.GetDataInformation().GetNumberOfCells()
+print(f"plugin mesher (defaults): {n_mesher} tets, aspect ratio up to "
+      f"{mesher.CellData['AspectRatio'].GetRange()[1]:.2f}")
+check(n_mesher > 10000, "Crystalline Mesher with its defaults meshes the bunny")
+check(mesher.CellData["Volume"].GetRange()[0] > 0, "no mesher tet is inverted")
+check(mesher.CellData["AspectRatio"].GetRange()[1] < 5, "the default mesh is well shaped")
 sdf_range = sdf.PointData["SignedDistance"].GetRange()
 check(sdf_range[0] < 0 < sdf_range[1], f"SignedDistance range {sdf_range}")
 
@@ -66,6 +81,29 @@ entries = {e.get("text"): int(e.get("value")) for e in mode.iter("Entry")}
 check(entries == {"Label": crystalmesh.vtkLabelsToSignedDistance.LABEL,
                   "Threshold": crystalmesh.vtkLabelsToSignedDistance.THRESHOLD},
       f"Mode enumeration {entries}")
+def enum(proxy, prop):
+    node = xml.find(f".//SourceProxy[@name='{proxy}']/IntVectorProperty[@name='{prop}']")
+    return {e.get("text"): int(e.get("value")) for e in node.iter("Entry")}
+
+
+BC, CM = crystalmesh.vtkBoundaryCompressor, crystalmesh.vtkCrystallineMesher
+for proxy, prop, want in (
+        ("BoundaryCompressor", "Method", {"Optimization": BC.OPTIMIZATION, "None": BC.NONE}),
+        ("CrystallineMesher", "CompressionMethod", {"Optimization": BC.OPTIMIZATION, "None": BC.NONE}),
+        ("CrystallineMesher", "RefinementCriterion", {"Interface": CM.INTERFACE,
+                                                      "Curvature": CM.CURVATURE}),
+        ("CrystallineMesher", "LastStage", {"Lattice": CM.LATTICE, "Refine": CM.REFINE,
+                                            "Select": CM.SELECT, "Compress": CM.COMPRESS})):
+    got = enum(proxy, prop)
+    check(got == want, f"{proxy}.{prop} enumeration {got}")
+# The XML defaults of the mesher are the class's own (one set of defaults).
+defaults = CM()
+for prop, getter in (("NumberOfCells", "GetNumberOfCells"), ("Levels", "GetLevels"),
+                     ("EnvelopeFraction", "GetEnvelopeFraction"),
+                     ("PartialSweeps", "GetPartialSweeps"), ("FullSweeps", "GetFullSweeps")):
+    node = xml.find(f".//SourceProxy[@name='CrystallineMesher']/*[@name='{prop}']")
+    check(float(node.get("default_values")) == getattr(defaults, getter)(),
+          f"CrystallineMesher {prop} XML default {node.get('default_values')} is the class's")
 # Every XML proxy names a class the module exports, and every property's command exists.
 for proxy in xml.iter("SourceProxy"):
     cls = getattr(crystalmesh, proxy.get("class"), None)
