@@ -91,18 +91,7 @@ int vtkBoundaryCompressor::RequestData(
   {
     input->GetPoint(i, points[i].data());
   }
-  std::vector<std::array<vtkIdType, 4>> tets(numCells);
-  {
-    vtkNew<vtkIdList> ids;
-    for (vtkIdType c = 0; c < numCells; ++c)
-    {
-      input->GetCellPoints(c, ids);
-      for (int k = 0; k < 4; ++k)
-      {
-        tets[c][k] = ids->GetId(k);
-      }
-    }
-  }
+  const std::vector<std::array<vtkIdType, 4>> tets = crystalmesh::TetsOf(input);
   double finestEdge = VTK_DOUBLE_MAX;
   for (const auto& t : tets)
   {

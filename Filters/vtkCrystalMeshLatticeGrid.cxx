@@ -35,6 +35,22 @@ int LatticeFrame::FinestLevel() const
 }
 
 //------------------------------------------------------------------------------
+std::vector<std::array<vtkIdType, 4>> TetsOf(vtkUnstructuredGrid* grid)
+{
+  std::vector<std::array<vtkIdType, 4>> tets(grid->GetNumberOfCells());
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    grid->GetCellPoints(c, ids);
+    for (int k = 0; k < 4; ++k)
+    {
+      tets[c][k] = ids->GetId(k);
+    }
+  }
+  return tets;
+}
+
+//------------------------------------------------------------------------------
 const char* RequestedArrayName(vtkAlgorithm* algorithm)
 {
   vtkInformation* info = algorithm->GetInputArrayInformation(0);

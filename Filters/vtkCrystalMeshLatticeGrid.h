@@ -5,7 +5,9 @@
 #define vtkCrystalMeshLatticeGrid_h
 
 #include "vtkCrystalMeshRedGreen.h"
+#include "vtkType.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,9 @@ struct LatticeFrame
   /** The finest level the unit expresses: log2(H / Unit) - 1. */
   int FinestLevel() const;
 };
+
+/** The corners of every cell of a tet-only grid (callers check the cell types). */
+std::vector<std::array<vtkIdType, 4>> TetsOf(vtkUnstructuredGrid* grid);
 
 /** The array name `algorithm`'s input array 0 asks for, or null when none is set. */
 const char* RequestedArrayName(vtkAlgorithm* algorithm);

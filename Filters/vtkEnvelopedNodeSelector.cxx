@@ -217,20 +217,6 @@ Topology Analyze(vtkIdType numPoints, const std::vector<Tet>& tets)
   return topo;
 }
 
-std::vector<Tet> CellsOf(vtkUnstructuredGrid* grid)
-{
-  std::vector<Tet> tets(grid->GetNumberOfCells());
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
-  {
-    grid->GetCellPoints(c, ids);
-    for (int k = 0; k < 4; ++k)
-    {
-      tets[c][k] = ids->GetId(k);
-    }
-  }
-  return tets;
-}
 }
 
 //------------------------------------------------------------------------------
@@ -294,7 +280,7 @@ int vtkEnvelopedNodeSelector::RequestData(
     const vtkIdType numPoints = current->GetNumberOfPoints();
     vtkDataArray* phi = current->GetPointData()->GetArray("SignedDistance");
     vtkDataArray* coords = current->GetPointData()->GetArray("LatticeCoordinates");
-    const std::vector<Tet> tets = CellsOf(current);
+    const std::vector<Tet> tets = crystalmesh::TetsOf(current);
 
     // Enveloped: inside, and every incident edge at least EnvelopeFraction inside.
     std::vector<char> enveloped(numPoints);
@@ -466,7 +452,7 @@ int vtkEnvelopedNodeSelector::RequestData(
     keptTets.push_back(emitted[k]);
   }
   crystalmesh::BuildLatticeGrid(keptTets, frame, sampler, output);
-  const Topology final = Analyze(output->GetNumberOfPoints(), CellsOf(output));
+  const Topology final = Analyze(output->GetNumberOfPoints(), crystalmesh::TetsOf(output));
   vtkNew<vtkUnsignedCharArray> boundary;
   boundary->SetName("BoundaryNode");
   boundary->SetNumberOfTuples(output->GetNumberOfPoints());
