@@ -178,14 +178,8 @@ int vtkBoundaryCompressor::RequestData(
   }
   else
   {
-    for (vtkIdType i = 0; i < mesh.NumberOfNodes(); ++i)
-    {
-      if (mesh.Boundary[i])
-      {
-        report.MaxBoundaryDistance =
-          std::max(report.MaxBoundaryDistance, std::abs(sampler->EvaluatePhi(mesh.X[i].data())));
-      }
-    }
+    crystalmesh::MeasureBoundaryFit(mesh, sampler, surface ? &projector : nullptr,
+      this->FitTolerance * finestEdge, report);
   }
 
   // ---- Output: the input's arrays, the moved points, tets oriented positive.
@@ -248,7 +242,7 @@ int vtkBoundaryCompressor::RequestData(
   if (this->Method != NONE && !fits)
   {
     vtkWarningMacro("the boundary is up to " << report.MaxBoundaryDistance / finestEdge
-      << " finest edges from phi = 0 (tolerance " << this->FitTolerance << "): add FullSweeps, "
+      << " finest edges from the shape (tolerance " << this->FitTolerance << "): add FullSweeps, "
       << "or refine more (--levels) where the shape has thin or sharp parts");
   }
   this->UpdateProgress(1.0);

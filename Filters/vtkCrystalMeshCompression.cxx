@@ -805,6 +805,25 @@ double WorstQuality(const CompressionMesh& mesh, const QualityMetric& metric)
 }
 
 //------------------------------------------------------------------------------
+void MeasureBoundaryFit(const CompressionMesh& mesh, const vtkLevelSetSampler* sampler,
+  const SurfaceProjector* surface, double tolerance, CompressionReport& report)
+{
+  report.MaxBoundaryDistance = 0;
+  report.BoundaryNodesOff = 0;
+  for (vtkIdType i = 0; i < mesh.NumberOfNodes(); ++i)
+  {
+    if (mesh.Boundary[i])
+    {
+      double c[3];
+      const double d = surface ? surface->Closest(mesh.X[i].data(), c)
+                               : std::abs(sampler->EvaluatePhi(mesh.X[i].data()));
+      report.MaxBoundaryDistance = std::max(report.MaxBoundaryDistance, d);
+      report.BoundaryNodesOff += d > tolerance ? 1 : 0;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
 bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sampler,
   const SurfaceProjector* surface, const OptimizationSettings& settings, const std::function<bool(double)>& progress,
   CompressionReport& report, std::string& error)
@@ -930,17 +949,7 @@ bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sample
       });
     }
   }
-  for (vtkIdType i = 0; i < mesh.NumberOfNodes(); ++i)
-  {
-    if (mesh.Boundary[i])
-    {
-      double c[3];
-      const double d = surface ? surface->Closest(mesh.X[i].data(), c)
-                               : std::abs(sampler->EvaluatePhi(mesh.X[i].data()));
-      report.MaxBoundaryDistance = std::max(report.MaxBoundaryDistance, d);
-      report.BoundaryNodesOff += d > settings.FitTolerance ? 1 : 0;
-    }
-  }
+  MeasureBoundaryFit(mesh, sampler, surface, settings.FitTolerance, report);
   report.WorstQuality = WorstQuality(mesh, settings.Metric);
   if (progress)
   {

@@ -157,6 +157,14 @@ struct CompressionReport
 };
 
 /**
+ * How far the boundary nodes are from the shape: the surface's closest
+ * point when `surface` is given, else |phi|. Fills the report's
+ * MaxBoundaryDistance and BoundaryNodesOff (those beyond `tolerance`).
+ */
+void MeasureBoundaryFit(const CompressionMesh& mesh, const vtkLevelSetSampler* sampler,
+  const SurfaceProjector* surface, double tolerance, CompressionReport& report);
+
+/**
  * Paper section 8: boundary nodes move along the mesh normal by a fraction of
  * phi, each move followed by a pattern-search sweep of the nodes. Never
  * inverts a tet. `progress` gets the fraction done and returns true to abort.
