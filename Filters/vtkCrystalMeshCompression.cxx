@@ -780,27 +780,24 @@ struct Optimizer
   }
 };
 
-// Minimum tet metric over the mesh.
-double WorstQuality(const CompressionMesh& mesh, const QualityMetric& metric)
+// Every tet's metric, in parallel.
+std::vector<double> TetQualities(const CompressionMesh& mesh, const QualityMetric& metric)
 {
-  vtkSMPThreadLocal<double> local(Infinity);
+  std::vector<double> q(mesh.Tets.size());
   vtkSMPTools::For(0, static_cast<vtkIdType>(mesh.Tets.size()), [&](vtkIdType b, vtkIdType e) {
-    double& w = local.Local();
     for (vtkIdType c = b; c < e; ++c)
     {
       const auto& t = mesh.Tets[c];
-      w = std::min(w,
-        TetOptimizationQuality(
-          mesh.X[t[0]].data(), mesh.X[t[1]].data(), mesh.X[t[2]].data(), mesh.X[t[3]].data(),
-          metric));
+      q[c] = TetOptimizationQuality(
+        mesh.X[t[0]].data(), mesh.X[t[1]].data(), mesh.X[t[2]].data(), mesh.X[t[3]].data(), metric);
     }
   });
-  double w = Infinity;
-  for (double v : local)
-  {
-    w = std::min(w, v);
-  }
-  return w;
+  return q;
+}
+
+double Worst(const std::vector<double>& qualities)
+{
+  return qualities.empty() ? Infinity : *std::min_element(qualities.begin(), qualities.end());
 }
 }
 
@@ -862,7 +859,7 @@ bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sample
         }
       });
     }
-    const double worst = WorstQuality(mesh, settings.Metric);
+    const double worst = Worst(TetQualities(mesh, settings.Metric));
     if (worst == -Infinity)
     {
       error = "a tet inverted during compression (a bug: please report it with the input)";
@@ -894,9 +891,10 @@ bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sample
 
   // Polish: the nodes of the worst tets and their neighbours, searched with
   // twice the directions and moves, boundary kept on the shape.
-  Optimizer polish{ mesh, sampler, surface, settings, settings.PolishMetric, tolerance, opt.Moved,
-    opt.Settled };
+  Optimizer polish{ mesh, sampler, surface, settings, settings.PolishMetric, tolerance,
+    std::move(opt.Moved), std::move(opt.Settled) };
   polish.Clock = opt.Clock;
+  const double polishReference = ReferenceQuality(settings.PolishMetric);
   for (int p = 0; p < settings.PolishSweeps; ++p)
   {
     if (progress && progress(static_cast<double>(sweeps + p) / (sweeps + settings.PolishSweeps)))
@@ -904,15 +902,15 @@ bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sample
       error = "compression aborted";
       return false;
     }
-    const double worst = WorstQuality(mesh, settings.PolishMetric);
-    const double threshold = worst + 0.25 * (ReferenceQuality(settings.PolishMetric) - worst);
+    const std::vector<double> qualities = TetQualities(mesh, settings.PolishMetric);
+    const double worst = Worst(qualities);
+    const double threshold = worst + 0.25 * (polishReference - worst);
     std::vector<char> mark(mesh.NumberOfNodes(), 0);
-    for (const auto& t : mesh.Tets)
+    for (size_t c = 0; c < mesh.Tets.size(); ++c)
     {
-      if (TetOptimizationQuality(mesh.X[t[0]].data(), mesh.X[t[1]].data(), mesh.X[t[2]].data(),
-            mesh.X[t[3]].data(), settings.PolishMetric) < threshold)
+      if (qualities[c] < threshold)
       {
-        for (vtkIdType v : t)
+        for (vtkIdType v : mesh.Tets[c])
         {
           mark[v] = 1;
         }
@@ -950,7 +948,7 @@ bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sample
     }
   }
   MeasureBoundaryFit(mesh, sampler, surface, settings.FitTolerance, report);
-  report.WorstQuality = WorstQuality(mesh, settings.Metric);
+  report.WorstQuality = Worst(TetQualities(mesh, settings.Metric));
   if (progress)
   {
     progress(1.0);

@@ -180,14 +180,9 @@ int vtkCrystallineMesher::RequestData(
       }
       return false;
     }
-    if (auto mesh = vtkUnstructuredGrid::SafeDownCast(alg->GetOutputDataObject(0)))
-    {
-      records.push_back({ name, timer->GetElapsedTime(), mesh });
-    }
-    else
-    {
-      records.push_back({ name, timer->GetElapsedTime(), nullptr });
-    }
+    // The level set's record has no mesh (its output is an image).
+    records.push_back({ name, timer->GetElapsedTime(),
+      vtkUnstructuredGrid::SafeDownCast(alg->GetOutputDataObject(0)) });
     return true;
   };
 
