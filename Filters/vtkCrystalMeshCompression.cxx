@@ -5,6 +5,8 @@
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 
+#include <openvdb/math/Proximity.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -960,52 +962,6 @@ bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sample
 //------------------------------------------------------------------------------
 namespace crystalmesh
 {
-namespace
-{
-// Closest point on triangle abc to p (Ericson, Real-Time Collision Detection 5.1.5).
-void ClosestOnTriangle(const double* p, const double* a, const double* b, const double* c, double* out)
-{
-  double ab[3], ac[3], ap[3];
-  Sub(b, a, ab);
-  Sub(c, a, ac);
-  Sub(p, a, ap);
-  const double d1 = Dot(ab, ap), d2 = Dot(ac, ap);
-  auto set = [out](const double* q, double s, const double* u, double t, const double* v) {
-    for (int k = 0; k < 3; ++k)
-    {
-      out[k] = q[k] + s * u[k] + t * v[k];
-    }
-  };
-  if (d1 <= 0 && d2 <= 0)
-    return set(a, 0, ab, 0, ac);
-  double bp[3];
-  Sub(p, b, bp);
-  const double d3 = Dot(ab, bp), d4 = Dot(ac, bp);
-  if (d3 >= 0 && d4 <= d3)
-    return set(b, 0, ab, 0, ac);
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0)
-    return set(a, d1 / (d1 - d3), ab, 0, ac);
-  double cp[3];
-  Sub(p, c, cp);
-  const double d5 = Dot(ab, cp), d6 = Dot(ac, cp);
-  if (d6 >= 0 && d5 <= d6)
-    return set(c, 0, ab, 0, ac);
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0)
-    return set(a, 0, ab, d2 / (d2 - d6), ac);
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-  {
-    double bc[3];
-    Sub(c, b, bc);
-    return set(b, (d4 - d3) / ((d4 - d3) + (d5 - d6)), bc, 0, ac);
-  }
-  const double denom = 1.0 / (va + vb + vc);
-  set(a, vb * denom, ab, vc * denom, ac);
-}
-}
-
 bool SurfaceProjector::Build(const std::vector<std::array<double, 3>>& points,
   const std::vector<std::array<vtkIdType, 3>>& triangles, double binSize)
 {
@@ -1097,9 +1053,13 @@ double SurfaceProjector::Closest(const double x[3], double c[3]) const
     for (vtkIdType n = this->Start[b]; n < this->Start[b + 1]; ++n)
     {
       const auto& t = this->Triangles[this->Items[n]];
-      double q[3], d[3];
-      ClosestOnTriangle(
-        x, this->Points[t[0]].data(), this->Points[t[1]].data(), this->Points[t[2]].data(), q);
+      // OpenVDB's closest point on a triangle (the level set uses it too).
+      openvdb::Vec3d uvw;
+      const openvdb::Vec3d qv = openvdb::math::closestPointOnTriangleToPoint(
+        openvdb::Vec3d(this->Points[t[0]].data()), openvdb::Vec3d(this->Points[t[1]].data()),
+        openvdb::Vec3d(this->Points[t[2]].data()), openvdb::Vec3d(x), uvw);
+      const double q[3] = { qv[0], qv[1], qv[2] };
+      double d[3];
       Sub(q, x, d);
       const double d2 = Dot(d, d);
       if (d2 < best2)
