@@ -217,6 +217,7 @@ int vtkBoundaryCompressor::RequestData(
   cells->SetData(offsets, connectivity);
   output->SetCells(VTK_TETRA, cells);
   vtkTetQuality::AddQualityArrays(output);
+  vtkTetQuality::MakeAspectRatioActive(output); // ParaView shows it coloured by AspectRatio
 
   vtkNew<vtkStringArray> method;
   method->SetName("CompressionMethod");

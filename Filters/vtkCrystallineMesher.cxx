@@ -18,6 +18,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkSurfaceToSignedDistance.h"
+#include "vtkTetQuality.h"
 #include "vtkTimerLog.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -287,6 +288,8 @@ int vtkCrystallineMesher::RequestData(
   }
 
   output->ShallowCopy(mesh);
+  // Whatever the last stage, the GUI colours the mesh by AspectRatio.
+  vtkTetQuality::MakeAspectRatioActive(output);
   // ---- The record of every stage.
   vtkNew<vtkStringArray> names;
   names->SetName("StageNames");

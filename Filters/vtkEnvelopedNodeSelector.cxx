@@ -15,6 +15,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
+#include "vtkTetQuality.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -461,6 +462,7 @@ int vtkEnvelopedNodeSelector::RequestData(
     boundary->SetValue(v, final.Boundary[v] ? 1 : 0);
   }
   output->GetPointData()->AddArray(boundary);
+  vtkTetQuality::MakeAspectRatioActive(output); // ParaView shows it coloured by AspectRatio
   auto addFigure = [&](const char* name, double value) {
     vtkNew<vtkIntArray> a;
     a->SetName(name);

@@ -5,9 +5,11 @@
 #include "vtkCellType.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
@@ -41,6 +43,7 @@ struct QualityFunctor
     double Max[4] = { VTK_DOUBLE_MIN, VTK_DOUBLE_MIN, VTK_DOUBLE_MIN, VTK_DOUBLE_MIN };
     double Sum[4] = { 0, 0, 0, 0 };
     vtkIdType FiniteAspect = 0;
+    vtkIdType Inverted = 0; // signed volume <= 0
   };
   vtkSMPThreadLocal<Summary> Local;
   Summary Total;
@@ -78,6 +81,7 @@ struct QualityFunctor
         s.Sum[m] += q[m];
       }
       s.FiniteAspect += std::isfinite(q[0]) ? 1 : 0;
+      s.Inverted += q[3] > 0 ? 0 : 1;
     }
   }
 
@@ -92,6 +96,7 @@ struct QualityFunctor
         this->Total.Sum[m] += s.Sum[m];
       }
       this->Total.FiniteAspect += s.FiniteAspect;
+      this->Total.Inverted += s.Inverted;
     }
   }
 };
@@ -233,6 +238,44 @@ bool vtkTetQuality::AddQualityArrays(vtkUnstructuredGrid* grid)
     stats->InsertNextTuple(t);
     grid->GetFieldData()->AddArray(stats);
   }
+
+  // The same figures as single values with plain names, for ParaView's
+  // Information panel (it shows field data, one range per component).
+  auto addCount = [grid](const char* name, vtkIdType value) {
+    vtkNew<vtkIdTypeArray> a;
+    a->SetName(name);
+    a->InsertNextValue(value);
+    grid->GetFieldData()->AddArray(a);
+  };
+  auto addValue = [grid](const char* name, double value) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->InsertNextValue(value);
+    grid->GetFieldData()->AddArray(a);
+  };
+  const bool any = n > 0;
+  addCount("MeshTets", n);
+  addCount("MeshPoints", grid->GetNumberOfPoints());
+  addCount("MeshInvertedTets", functor.Total.Inverted);
+  addValue("MeshMinDihedralAngle", any ? functor.Total.Min[1] : 0.0);
+  addValue("MeshMaxDihedralAngle", any ? functor.Total.Max[2] : 0.0);
+  addValue("MeshMaxAspectRatio", functor.Total.FiniteAspect > 0 ? functor.Total.Max[0] : 0.0);
+  addValue("MeshMeanAspectRatio",
+    functor.Total.FiniteAspect > 0
+      ? functor.Total.Sum[0] / static_cast<double>(functor.Total.FiniteAspect)
+      : 0.0);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkTetQuality::MakeAspectRatioActive(vtkUnstructuredGrid* grid)
+{
+  if (!grid->GetCellData()->GetArray("AspectRatio"))
+  {
+    return false;
+  }
+  grid->GetCellData()->SetActiveScalars("AspectRatio");
+  grid->GetPointData()->SetActiveAttribute(-1, vtkDataSetAttributes::SCALARS);
   return true;
 }
 

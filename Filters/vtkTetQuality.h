@@ -6,7 +6,11 @@
  * for a BCC tet), `MinDihedralAngle`, `MaxDihedralAngle` (degrees) and `Volume`
  * (signed: negative means inverted) to a tetrahedral vtkUnstructuredGrid, and
  * the field arrays `AspectRatioStats`, `MinDihedralAngleStats`,
- * `MaxDihedralAngleStats`, `VolumeStats` (components Min, Max, Mean).
+ * `MaxDihedralAngleStats`, `VolumeStats` (components Min, Max, Mean), and
+ * the mesh-wide figures as single values (what ParaView's Information panel
+ * shows best): `MeshTets`, `MeshPoints`, `MeshInvertedTets` (signed volume
+ * <= 0), `MeshMinDihedralAngle`, `MeshMaxDihedralAngle`, `MeshMaxAspectRatio`,
+ * `MeshMeanAspectRatio` (both over tets of finite aspect ratio).
  *
  * The loop over tets runs in vtkSMPTools with Initialize/Reduce, after
  * vtkMeshQuality.
@@ -42,6 +46,14 @@ public:
    * added, if a cell is not a tetrahedron.
    */
   static bool AddQualityArrays(vtkUnstructuredGrid* grid);
+
+  /**
+   * Make `AspectRatio` the grid's active cell scalars and clear its active
+   * point scalars, so that ParaView colours a shown mesh by aspect ratio
+   * (it colours by the active scalars, point data first). Returns false if
+   * the grid has no `AspectRatio` cell array.
+   */
+  static bool MakeAspectRatioActive(vtkUnstructuredGrid* grid);
 
 protected:
   vtkTetQuality() = default;

@@ -66,6 +66,26 @@ print(f"plugin mesher (defaults): {n_mesher} tets, aspect ratio up to "
 check(n_mesher > 10000, "Crystalline Mesher with its defaults meshes the bunny")
 check(mesher.CellData["Volume"].GetRange()[0] > 0, "no mesher tet is inverted")
 check(mesher.CellData["AspectRatio"].GetRange()[1] < 5, "the default mesh is well shaped")
+# The selector's, compressor's and mesher's outputs show as Surface With
+# Edges coloured by AspectRatio (their active cell scalars; no active point
+# scalars), with the mesh-wide figures as single-value field arrays.
+view = pv.CreateRenderView()
+for name, proxy in (("Enveloped Node Selector", selected), ("Boundary Compressor", compressed),
+                    ("Crystalline Mesher", mesher)):
+    shown = pv.Show(proxy, view)
+    check(str(shown.Representation).strip("'") == "Surface With Edges",
+          f"{name} shows as {shown.Representation}")
+    check(list(shown.ColorArrayName) == ["CELLS", "AspectRatio"],
+          f"{name} is coloured by {list(shown.ColorArrayName)}")
+    field = {proxy.FieldData[i].Name: proxy.FieldData[i] for i in range(len(proxy.FieldData))}
+    tets = proxy.GetDataInformation().GetNumberOfCells()
+    for figure, want in (("MeshTets", tets), ("MeshInvertedTets", 0),
+                         ("MeshMaxAspectRatio", proxy.CellData["AspectRatio"].GetRange()[1]),
+                         ("MeshMinDihedralAngle", proxy.CellData["MinDihedralAngle"].GetRange()[0]),
+                         ("MeshMaxDihedralAngle", proxy.CellData["MaxDihedralAngle"].GetRange()[1])):
+        got = field[figure].GetRange() if figure in field else None
+        check(got is not None and abs(got[0] - want) < 1e-9 and got[0] == got[1],
+              f"{name}: field data {figure} = {got}, expected {want}")
 sdf_range = sdf.PointData["SignedDistance"].GetRange()
 check(sdf_range[0] < 0 < sdf_range[1], f"SignedDistance range {sdf_range}")
 
