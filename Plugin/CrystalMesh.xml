@@ -31,6 +31,14 @@
       <StringVectorProperty name="OutputArrayName" command="SetOutputArrayName" number_of_elements="1" default_values="SignedDistance" panel_visibility="advanced">
         <Documentation>Name of the output signed distance array.</Documentation>
       </StringVectorProperty>
+      <PropertyGroup label="Resolution">
+        <Property name="Dimension"/>
+        <Property name="VoxelSize"/>
+        <Property name="Padding"/>
+      </PropertyGroup>
+      <PropertyGroup label="Output">
+        <Property name="OutputArrayName"/>
+      </PropertyGroup>
       <Hints><ShowInMenu category="CrystalMesh"/></Hints>
     </SourceProxy>
 
@@ -64,11 +72,23 @@
         <Documentation>Label: inside is Label Value. Threshold: inside is at least Threshold.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="LabelValue" command="SetLabelValue" number_of_elements="1" default_values="1">
-        <Documentation>The label of the shape (Mode = Label).</Documentation>
+        <ArrayRangeDomain name="range" default_mode="max">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+            <Property name="SelectInputScalars" function="ArraySelection"/>
+          </RequiredProperties>
+        </ArrayRangeDomain>
+        <Documentation>The label of the shape (Mode = Label). Defaults to the largest label of the image (255, the liver, in Data/liver.mha; 1 in a 0/1 mask).</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Mode" value="0"/></Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Threshold" command="SetThreshold" number_of_elements="1" default_values="0.5">
-        <Documentation>Voxels at least this value are inside (Mode = Threshold).</Documentation>
+        <ArrayRangeDomain name="range" default_mode="mid">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+            <Property name="SelectInputScalars" function="ArraySelection"/>
+          </RequiredProperties>
+        </ArrayRangeDomain>
+        <Documentation>Voxels at least this value are inside (Mode = Threshold). Defaults to the middle of the image's range (0.5 in a 0/1 mask).</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Mode" value="1"/></Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="SmoothingSigma" command="SetSmoothingSigma" number_of_elements="1" default_values="1">
@@ -83,6 +103,17 @@
         <IntRangeDomain name="range" min="0" max="64"/>
         <Documentation>Voxels added around the shape on every side.</Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Shape">
+        <Property name="SelectInputScalars"/>
+        <Property name="Mode"/>
+        <Property name="LabelValue"/>
+        <Property name="Threshold"/>
+      </PropertyGroup>
+      <PropertyGroup label="Smoothing and resolution">
+        <Property name="SmoothingSigma"/>
+        <Property name="VoxelSize"/>
+        <Property name="Padding"/>
+      </PropertyGroup>
       <Hints><ShowInMenu category="CrystalMesh"/></Hints>
     </SourceProxy>
 
@@ -122,6 +153,12 @@
         <BooleanDomain name="bool"/>
         <Documentation>Remove tets that certainly lie outside the shape (all four phi above the longest edge).</Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Lattice">
+        <Property name="SelectInputScalars"/>
+        <Property name="NumberOfCells"/>
+        <Property name="CellSize"/>
+        <Property name="Discard"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="CrystalMesh"/>
         <RepresentationType view="RenderView" type="Surface With Edges"/>
@@ -173,6 +210,16 @@
       <DoubleVectorProperty name="IndicatorThreshold" command="SetIndicatorThreshold" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <Documentation>Threshold for the indicator array.</Documentation>
       </DoubleVectorProperty>
+      <PropertyGroup label="Refinement criteria">
+        <Property name="MaxLevel"/>
+        <Property name="RefineInterface"/>
+        <Property name="RefineCurvature"/>
+        <Property name="CurvatureFactor"/>
+      </PropertyGroup>
+      <PropertyGroup label="Refine from a cell array">
+        <Property name="IndicatorArrayName"/>
+        <Property name="IndicatorThreshold"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="CrystalMesh"/>
         <RepresentationType view="RenderView" type="Surface With Edges"/>
@@ -221,6 +268,15 @@
         <IntRangeDomain name="range" min="1" max="1000"/>
         <Documentation>The most selection passes before giving up with an error.</Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Envelope">
+        <Property name="EnvelopeFraction"/>
+        <Property name="AddDegreeThreeNodes"/>
+      </PropertyGroup>
+      <PropertyGroup label="Topology repair">
+        <Property name="AddProblemNodes"/>
+        <Property name="BisectionPasses"/>
+        <Property name="MaxIterations"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="CrystalMesh"/>
         <RepresentationType view="RenderView" type="Surface With Edges"/>
@@ -301,6 +357,21 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>How far from the shape a boundary node may stay, as a fraction of the finest edge.</Documentation>
       </DoubleVectorProperty>
+      <PropertyGroup label="Sweeps">
+        <Property name="Method"/>
+        <Property name="PartialSweeps"/>
+        <Property name="FullSweeps"/>
+        <Property name="PartialFraction"/>
+        <Property name="FitTolerance"/>
+      </PropertyGroup>
+      <PropertyGroup label="Optimization">
+        <Property name="SkipFraction"/>
+        <Property name="CapWeight"/>
+        <Property name="SoftMinSharpness"/>
+        <Property name="MaxMovesPerNode"/>
+        <Property name="PolishSweeps"/>
+        <Property name="PolishDihedralRange"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="CrystalMesh"/>
         <RepresentationType view="RenderView" type="Surface With Edges"/>
@@ -316,7 +387,10 @@
         times red-green near the surface, the tets around enveloped nodes
         selected for a robust topology, and the boundary compressed onto the
         shape by optimization. Apply it straight to a loaded surface such as
-        Data/bunny.ply.
+        Data/bunny.ply. The mesh shows as Surface With Edges coloured by
+        AspectRatio; the Information panel's field data give the mesh-wide
+        figures (MeshTets, MeshMinDihedralAngle, MeshMaxDihedralAngle,
+        MeshMaxAspectRatio, ...) and the record of every stage (Stage*).
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
@@ -412,6 +486,9 @@
       <PropertyGroup label="Level set">
         <Property name="SelectInputScalars"/>
         <Property name="Voxels"/>
+      </PropertyGroup>
+      <PropertyGroup label="Stages">
+        <Property name="LastStage"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="CrystalMesh"/>

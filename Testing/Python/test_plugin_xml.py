@@ -1,0 +1,73 @@
+"""Plugin/CrystalMesh.xml guides a GUI user: every proxy of every group has
+short and long help and a description; every property has documentation;
+every number has a domain (range, boolean, enumeration or array range);
+every filter's properties sit in property groups (each in one group); every
+filter that outputs tets asks for Surface With Edges; and the settings a
+first user should not need are marked advanced."""
+import os
+import xml.etree.ElementTree as ET
+
+import cmtest
+from cmtest import check
+
+NUMBER_DOMAINS = {"IntRangeDomain", "DoubleRangeDomain", "BooleanDomain", "EnumerationDomain",
+                  "ArrayRangeDomain"}
+# Numbers with no meaningful range: the threshold is in the indicator array's
+# own units (the array is named by a free string, so no array range applies).
+UNBOUNDED = {("RedGreenRefiner", "IndicatorThreshold")}
+MESH_FILTERS = {"BCCLattice", "RedGreenRefiner", "EnvelopedNodeSelector", "BoundaryCompressor",
+                "CrystallineMesher"}
+# Expert settings: advanced in the XML (README's table lists them after "advanced:").
+ADVANCED = {
+    "SurfaceToSignedDistance": {"VoxelSize", "Padding", "OutputArrayName"},
+    "LabelsToSignedDistance": {"VoxelSize", "Padding"},
+    "BCCLattice": {"CellSize", "Discard"},
+    "RedGreenRefiner": {"IndicatorArrayName", "IndicatorThreshold"},
+    "EnvelopedNodeSelector": {"AddProblemNodes", "BisectionPasses", "MaxIterations"},
+    "BoundaryCompressor": {"PartialFraction", "SkipFraction", "CapWeight", "SoftMinSharpness",
+                           "PolishSweeps", "PolishDihedralRange", "MaxMovesPerNode", "FitTolerance"},
+    "CrystallineMesher": {"SelectInputScalars", "CellSize", "EnvelopeFraction", "PartialSweeps",
+                          "FullSweeps", "Voxels", "LastStage"},
+}
+
+root = ET.parse(os.path.join(cmtest.SOURCE, "Plugin", "CrystalMesh.xml")).getroot()
+count = 0
+for group in root:
+    for proxy in group:
+        count += 1
+        name = proxy.get("name")
+        doc = proxy.find("Documentation")
+        check(doc is not None and (doc.get("short_help") or "").strip()
+              and (doc.get("long_help") or "").strip() and (doc.text or "").strip(),
+              f"{name}: short_help, long_help and a description")
+        check(bool(proxy.get("label")), f"{name}: a label")
+        props = [p for p in proxy if p.tag.endswith("Property")]
+        grouped = [e.get("name") for g in proxy.iter("PropertyGroup") for e in g.iter("Property")]
+        for prop in props:
+            pname = prop.get("name")
+            pdoc = prop.find("Documentation")
+            check(pdoc is not None and (pdoc.text or "").strip(), f"{name}.{pname}: documentation")
+            if prop.tag in ("IntVectorProperty", "DoubleVectorProperty") and \
+                    prop.get("information_only") != "1" and (name, pname) not in UNBOUNDED:
+                check(any(child.tag in NUMBER_DOMAINS for child in prop),
+                      f"{name}.{pname}: a domain (range, boolean or enumeration)")
+            if group.get("name") == "filters" and prop.tag != "InputProperty":
+                check(grouped.count(pname) == 1,
+                      f"{name}.{pname}: in exactly one property group ({grouped.count(pname)})")
+            advanced = prop.get("panel_visibility") == "advanced"
+            if name in ADVANCED and prop.tag != "InputProperty":
+                check(advanced == (pname in ADVANCED[name]),
+                      f"{name}.{pname}: {'advanced' if advanced else 'default'} in the XML, expected "
+                      f"{'advanced' if pname in ADVANCED[name] else 'default'}")
+        for g in proxy.iter("PropertyGroup"):
+            for e in g.iter("Property"):
+                check(e.get("name") in {p.get("name") for p in props},
+                      f"{name}: group '{g.get('label')}' names a property {e.get('name')}")
+        hints = proxy.find("Hints")
+        if name in MESH_FILTERS:
+            rep = hints.find("RepresentationType") if hints is not None else None
+            check(rep is not None and rep.get("type") == "Surface With Edges",
+                  f"{name}: shows as Surface With Edges")
+print(f"{count} proxies checked")
+check(count >= 9, "the XML has the proxies")
+cmtest.finish()
