@@ -72,9 +72,15 @@ def render(port, png, size=(400, 400), cell_array=None, lut=None, azimuth=30, el
     return grab
 
 
-def compare_with_baseline(grab, png, baseline_dir, threshold=10):
+def compare_with_baseline(grab, png, baseline_dir, threshold=0.15):
     """Compare the image with baseline_dir/png (or, with CRYSTALMESH_NEW_BASELINE
-    set, make it the baseline). Returns (ok, message)."""
+    set, make it the baseline). Returns (ok, message). `grab` is any algorithm
+    whose output is the image (a vtkWindowToImageFilter, a vtkPNGReader).
+
+    The threshold bounds vtkImageDifference's thresholded error; 0.15 is what
+    VTK 9.2's own vtkRegressionTestImage allows. (Its error is not in pixels:
+    on the 600 x 420 GUI screenshot of the bunny mesh a mesh of 15 cubes
+    instead of 16 scores 0.12, the same mesh uncoloured 5.8, the same image 0.)"""
     baseline = os.path.join(baseline_dir, os.path.basename(png))
     if os.environ.get("CRYSTALMESH_NEW_BASELINE"):
         os.replace(png, baseline)
