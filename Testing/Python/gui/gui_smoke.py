@@ -1,6 +1,8 @@
 # Runs inside the real paraview GUI (paraview --script=...), with
 # the plugin auto-loaded from PV_PLUGIN_PATH. Writes what it found to
 # gui_smoke.json in the working directory; run_gui_smoke.py judges it.
+# Every proxy of every ProxyGroup of the plugin's XML is looked up, so
+# filters, readers and writers are all covered as they are added.
 import json
 import os
 import xml.etree.ElementTree as ET
@@ -16,13 +18,20 @@ try:
         for proxy in group:
             name = proxy.get("name")
             proto = pxm.GetPrototypeProxy(group.get("name"), name)
-            entry = {"defined": proto is not None, "group": group.get("name")}
-            if proto is not None and proto.GetHints() is not None:
-                menu = proto.GetHints().FindNestedElementByName("ShowInMenu")
-                entry["category"] = menu.GetAttribute("category") if menu else None
-                reader = proto.GetHints().FindNestedElementByName("ReaderFactory")
-                entry["reader_extensions"] = reader.GetAttribute("extensions") if reader else None
+            entry = {"defined": proto is not None, "group": group.get("name"),
+                     "label": proto.GetXMLLabel() if proto is not None else None}
+            hints = proto.GetHints() if proto is not None else None
+            if hints is not None:
+                for key, tag, attribute in (("category", "ShowInMenu", "category"),
+                                            ("reader_extensions", "ReaderFactory", "extensions"),
+                                            ("writer_extensions", "WriterFactory", "extensions")):
+                    element = hints.FindNestedElementByName(tag)
+                    entry[key] = element.GetAttribute(attribute) if element else None
             result["proxies"][name] = entry
+    # What File > Open offers (the readers' extensions are judged against it).
+    session = sm.ActiveConnection.Session
+    result["open_file_types"] = sm.vtkSMProxyManager.GetProxyManager().GetReaderFactory() \
+        .GetSupportedFileTypes(session)
     # Use the plugin in the GUI session: bunny -> level set -> lattice, shown.
     bunny = pv.PLYReader(FileNames=[os.path.join(os.environ["CRYSTALMESH_DATA"], "bunny.ply")])
     sdf = pv.SurfaceToSignedDistance(Input=bunny, Dimension=48)
@@ -33,6 +42,9 @@ try:
     pv.ResetCamera(view)
     pv.Render(view)
     result["lattice_cells"] = lattice.GetDataInformation().GetNumberOfCells()
+    # What File > Save Data offers for a tet mesh (the writers' extensions are judged against it).
+    result["save_file_types"] = sm.vtkSMProxyManager.GetProxyManager().GetWriterFactory() \
+        .GetSupportedFileTypes(lattice.SMProxy, 0)
     pv.SaveScreenshot("gui_smoke.png", view, ImageResolution=[400, 300])
 except Exception:  # reported, judged by the runner
     import traceback
