@@ -47,6 +47,16 @@ if (PARAVIEW_EXECUTABLE)
             "${CMAKE_CURRENT_SOURCE_DIR}/../Plugin/CrystalMesh.xml"
     WORKING_DIRECTORY "${workdir}")
   set_tests_properties(GUI.smoke PROPERTIES ENVIRONMENT "${crystalmesh_test_env}" TIMEOUT 300)
+
+  # The GUI opens Data/bunny.ply, applies Crystalline Mesher with its defaults
+  # and compares a screenshot with Testing/Data/Baseline/gui_mesher.png.
+  set(workdir "${CMAKE_CURRENT_BINARY_DIR}/work/gui_mesher")
+  file(MAKE_DIRECTORY "${workdir}")
+  add_test(NAME GUI.mesher_screenshot
+    COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/gui/run_gui_mesher.py"
+            "${PARAVIEW_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/gui/gui_mesher.py"
+    WORKING_DIRECTORY "${workdir}")
+  set_tests_properties(GUI.mesher_screenshot PROPERTIES ENVIRONMENT "${crystalmesh_test_env}" TIMEOUT 600)
 endif ()
 
 # pvbatch finds the plugin through PV_PLUGIN_PATH alone.

@@ -1,0 +1,60 @@
+# Runs inside the real paraview GUI (paraview --script=...), with the plugin
+# auto-loaded from PV_PLUGIN_PATH: File > Open Data/bunny.ply, Filters >
+# CrystalMesh > Crystalline Mesher with its defaults, shown the way Apply
+# shows it (the same pipeline controller), then a screenshot of the render
+# view at a fixed size and camera. Writes gui_mesher.json and gui_mesher.png
+# in the working directory; run_gui_mesher.py judges them.
+import json
+import os
+
+from paraview import simple as pv
+
+SIZE = [600, 420]
+result = {"errors": []}
+try:
+    # File > Open: the reader ParaView's reader factory picks for .ply.
+    bunny = pv.OpenDataFile(os.path.join(os.environ["CRYSTALMESH_DATA"], "bunny.ply"))
+    result["reader"] = bunny.GetXMLName()
+    view = pv.GetActiveViewOrCreate("RenderView")
+    pv.Show(bunny, view)
+    # Apply of Crystalline Mesher with the defaults; Apply hides the input.
+    mesher = pv.CrystallineMesher(Input=bunny)
+    display = pv.Show(mesher, view)
+    pv.Hide(bunny, view)
+    result["representation"] = str(display.GetPropertyValue("Representation")).strip("'")
+    result["color_array"] = list(display.ColorArrayName)
+    info = mesher.GetDataInformation()
+    result["cells"] = info.GetNumberOfCells()
+    result["points"] = info.GetNumberOfPoints()
+    result["data_type"] = info.GetDataSetTypeAsString()
+    result["bounds"] = list(info.GetBounds())
+    # The Information panel's field data: single-value arrays.
+    result["field"] = {mesher.FieldData[i].Name: list(mesher.FieldData[i].GetRange())
+                       for i in range(len(mesher.FieldData))}
+    result["aspect_range"] = list(mesher.CellData["AspectRatio"].GetRange())
+    lut = pv.GetColorTransferFunction("AspectRatio")
+    points = lut.RGBPoints
+    result["lut_range"] = [points[0], points[-4]]
+    # A fixed picture: fixed view size, camera, background; no text on it
+    # (orientation axes and colour legend off) so fonts cannot move pixels.
+    pv.GetLayout(view).PreviewMode = SIZE
+    view.OrientationAxesVisibility = 0
+    display.SetScalarBarVisibility(view, False)
+    view.UseColorPaletteForBackground = 0
+    view.Background = [1.0, 1.0, 1.0]
+    pv.Render(view)  # paraview.simple resets the camera on a view's first render
+    view.CameraFocalPoint = [0.0, 0.0, 0.0]
+    view.CameraPosition = [1.36, 0.99, 2.36]
+    view.CameraViewUp = [0.0, 1.0, 0.0]
+    view.CameraViewAngle = 30.0
+    view.CameraParallelProjection = 0
+    pv.Render(view)
+    result["view_size"] = list(view.ViewSize)
+    pv.SaveScreenshot("gui_mesher.png", view, ImageResolution=SIZE, TransparentBackground=0)
+except Exception:  # reported, judged by the runner
+    import traceback
+    result["errors"].append(traceback.format_exc())
+finally:
+    with open("gui_mesher.json", "w") as f:
+        json.dump(result, f, indent=1, default=str)
+    os._exit(0)
