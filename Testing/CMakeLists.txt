@@ -59,6 +59,24 @@ if (PARAVIEW_EXECUTABLE)
   set_tests_properties(GUI.mesher_screenshot PROPERTIES ENVIRONMENT "${crystalmesh_test_env}" TIMEOUT 600)
 endif ()
 
+# Every example script (Examples/*.py but its helper examplelib.py) runs as a
+# test, Example.NAME: it asserts on its own result and exits non-zero when an
+# assertion fails. Its meshes and its picture go to the test's work folder.
+file(GLOB crystalmesh_examples RELATIVE "${CMAKE_SOURCE_DIR}/Examples" "${CMAKE_SOURCE_DIR}/Examples/*.py")
+list(REMOVE_ITEM crystalmesh_examples "examplelib.py")
+foreach (script IN LISTS crystalmesh_examples)
+  get_filename_component(name "${script}" NAME_WE)
+  set(workdir "${CMAKE_CURRENT_BINARY_DIR}/work/example_${name}")
+  file(MAKE_DIRECTORY "${workdir}")
+  add_test(NAME "Example.${name}"
+    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+            "${CMAKE_SOURCE_DIR}/Examples/${script}" "${workdir}" --pictures "${workdir}/pictures"
+    WORKING_DIRECTORY "${workdir}")
+  set_tests_properties("Example.${name}" PROPERTIES
+    ENVIRONMENT "${crystalmesh_test_env}"
+    TIMEOUT 600)
+endforeach ()
+
 # pvbatch finds the plugin through PV_PLUGIN_PATH alone.
 find_program(PVBATCH_EXECUTABLE pvbatch)
 if (PVBATCH_EXECUTABLE)

@@ -1,0 +1,209 @@
+"""What the examples share: where the build and the data are, the command
+line (an output folder, --pictures), checks that say what they checked, the
+independent meshcheck, and headless pictures. Not an example itself.
+
+Run an example from the repository's top after the build:
+
+    PYTHONPATH=build/lib/python3/dist-packages pvpython Examples/mesh_surface.py out/ [--pictures]
+
+(the build folder is found by itself when it is ./build; pictures need a
+display or `xvfb-run -a`)."""
+import argparse
+import json
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+# The shared renderer and the meshcheck copy live with the tests.
+sys.path.insert(0, os.path.join(ROOT, "Testing", "Python", "lib"))
+try:
+    import crystalmesh  # noqa: F401  (on PYTHONPATH)
+except ImportError:  # the default build folder
+    sys.path.insert(0, os.path.join(ROOT, "build", "lib", "python3", "dist-packages"))
+    import crystalmesh  # noqa: F401
+
+PICTURES = os.path.join(ROOT, "Documentation", "examples")
+
+
+def parse_args(doc):
+    """The examples' command line: OUTDIR [--pictures [DIR]]."""
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("outdir", help="folder for the meshes this example writes")
+    ap.add_argument("--pictures", nargs="?", const=PICTURES, default=None, metavar="DIR",
+                    help=f"also render the example's picture into DIR (default {PICTURES})")
+    args = ap.parse_args()
+    os.makedirs(args.outdir, exist_ok=True)
+    if args.pictures:
+        os.makedirs(args.pictures, exist_ok=True)
+    return args
+
+
+def data(name):
+    """A shipped input: Data/NAME (or CRYSTALMESH_DATA/NAME)."""
+    return os.path.join(os.environ.get("CRYSTALMESH_DATA") or os.path.join(ROOT, "Data"), name)
+
+
+def require(condition, what):
+    """Assert one property of the result, printing it either way."""
+    print(("ok:     " if condition else "FAILED: ") + what, flush=True)
+    if not condition:
+        raise AssertionError(what)
+
+
+def field(mesh, name, component=0):
+    """One value of a field data array of a mesh (the Mesh*, Stage* figures)."""
+    array = mesh.GetFieldData().GetArray(name)
+    if array is None:
+        raise AssertionError(f"the mesh has no field array {name}")
+    return array.GetComponent(0, component)
+
+
+def meshcheck(vtu, surface=None):
+    """The independent checker's report (recomputed from points and tets alone)."""
+    import meshcheck as mc
+    out = vtu + ".meshcheck.json"
+    argv = [vtu, "--json", out] + (["--surface", surface] if surface else [])
+    with open(os.devnull, "w") as devnull:
+        stdout, sys.stdout = sys.stdout, devnull
+        try:
+            mc.main(argv)
+        finally:
+            sys.stdout = stdout
+    with open(out) as f:
+        return json.load(f)
+
+
+def require_good_mesh(report, min_dihedral=20.0, max_dihedral=140.0, max_aspect=5.0):
+    """What every finished CrystalMesh mesh must be, checked by meshcheck."""
+    require(report["inverted"] == 0 and report["non_tet_cells"] == 0,
+            f"{report['tets']} tets, none inverted, nothing but tets")
+    require(report["min_dihedral"] > min_dihedral and report["max_dihedral"] < max_dihedral,
+            f"dihedral angles {report['min_dihedral']:.1f}-{report['max_dihedral']:.1f} degrees, "
+            f"within {min_dihedral:g}-{max_dihedral:g}")
+    require(report["max_aspect"] < max_aspect,
+            f"max aspect ratio {report['max_aspect']:.2f} < {max_aspect:g}")
+    require(report["manifold"] == 1 and report["conforming"] == 1,
+            "conforming (no hanging node), the boundary a closed manifold")
+    require(report["tets_with_4_boundary_nodes"] == 0 and report["interior_edges_joining_boundary_nodes"] == 0,
+            "no tet with four boundary nodes, no interior edge joining two boundary nodes")
+
+
+def quality_lut(low, high, reverse=False):
+    """Blue (good) to red (bad); reverse for figures where low is bad (angles)."""
+    import cmrender
+    lut = cmrender.quality_lut(low, high)
+    if reverse:
+        lut.SetHueRange(0.0, 0.66)
+        lut.Build()
+    return lut
+
+
+def level_lut(levels):
+    """One colour per refinement level: blue coarse, yellow, red fine, purple."""
+    from vtkmodules.vtkCommonCore import vtkLookupTable
+    colours = [(0.35, 0.55, 0.85), (0.95, 0.75, 0.35), (0.85, 0.35, 0.30), (0.55, 0.25, 0.60)]
+    lut = vtkLookupTable()
+    lut.SetNumberOfTableValues(levels + 1)
+    for i in range(levels + 1):
+        lut.SetTableValue(i, *colours[min(i, len(colours) - 1)], 1.0)
+    lut.SetTableRange(0, max(levels, 1))
+    return lut
+
+
+def cutaway(port, origin, normal):
+    """The whole tets on one side of a plane: shows the inside of a mesh."""
+    from vtkmodules.vtkCommonDataModel import vtkPlane
+    from vtkmodules.vtkFiltersExtraction import vtkExtractGeometry
+    plane = vtkPlane()
+    plane.SetOrigin(*origin)
+    plane.SetNormal(*normal)
+    cut = vtkExtractGeometry()
+    cut.SetInputConnection(port)
+    cut.SetImplicitFunction(plane)
+    cut.ExtractInsideOn()
+    cut.ExtractBoundaryCellsOn()
+    cut.Update()
+    cut.plane = plane  # keep it alive with the filter
+    return cut
+
+
+def picture(args, name, port, **render_options):
+    """Render the example's picture NAME.png with the tests' renderer, when
+    --pictures was given; returns its path or None."""
+    if not args.pictures:
+        return None
+    import cmrender
+    png = os.path.join(args.pictures, name + ".png")
+    cmrender.render(port, png, **render_options)
+    print("picture:", png)
+    return png
+
+
+def picture_panels(args, name, panels, size=(1200, 330), azimuth=30, elevation=20, zoom=1.0):
+    """Render side-by-side panels, one per (port, title, cell array, lut), into
+    NAME.png, all from the same camera; when --pictures was given."""
+    if not args.pictures:
+        return None
+    from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+    from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderWindow,
+                                             vtkRenderer, vtkTextActor, vtkWindowToImageFilter)
+    import vtkmodules.vtkRenderingFreeType  # noqa: F401
+    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+    win = vtkRenderWindow()
+    win.SetOffScreenRendering(1)
+    win.SetMultiSamples(0)
+    win.SetSize(*size)
+    keep = []
+    camera = None
+    for i, (port, title, array, lut) in enumerate(panels):
+        surface = vtkDataSetSurfaceFilter()
+        surface.SetInputConnection(port)
+        mapper = vtkPolyDataMapper()
+        mapper.SetInputConnection(surface.GetOutputPort())
+        mapper.SetScalarModeToUseCellFieldData()
+        mapper.SelectColorArray(array)
+        mapper.SetLookupTable(lut)
+        mapper.SetScalarRange(lut.GetTableRange())
+        mapper.ScalarVisibilityOn()
+        actor = vtkActor()
+        actor.SetMapper(mapper)
+        actor.GetProperty().EdgeVisibilityOn()
+        actor.GetProperty().SetEdgeColor(0.15, 0.15, 0.3)
+        text = vtkTextActor()
+        text.SetInput(title)
+        text.GetTextProperty().SetFontSize(18)
+        text.GetTextProperty().SetColor(0.1, 0.1, 0.1)
+        text.SetPosition(10, 10)
+        ren = vtkRenderer()
+        ren.SetViewport(i / len(panels), 0, (i + 1) / len(panels), 1)
+        ren.SetBackground(1, 1, 1)
+        ren.AddActor(actor)
+        ren.AddActor2D(text)
+        win.AddRenderer(ren)
+        if camera is None:
+            camera = ren.GetActiveCamera()
+            camera.SetPosition(0, 0, 1)
+            camera.SetFocalPoint(0, 0, 0)
+            camera.SetViewUp(0, 1, 0)
+            ren.ResetCamera()
+            camera.Azimuth(azimuth)
+            camera.Elevation(elevation)
+            camera.Zoom(zoom)
+        else:
+            ren.SetActiveCamera(camera)
+        keep += [surface, mapper, actor, text, ren]
+    for ren in keep[4::5]:
+        ren.ResetCameraClippingRange()
+    win.Render()
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(win)
+    grab.ReadFrontBufferOff()
+    writer = vtkPNGWriter()
+    png = os.path.join(args.pictures, name + ".png")
+    writer.SetFileName(png)
+    writer.SetInputConnection(grab.GetOutputPort())
+    writer.Write()
+    print("picture:", png)
+    return png

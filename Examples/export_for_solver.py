@@ -1,0 +1,135 @@
+"""Example 5: export a mesh for a solver.
+
+Meshes Data/bunny.ply with vtkCrystallineMesher's defaults and writes, for a
+finite element or simulation code:
+
+- OUTDIR/bunny.vtu (VTK XML) and OUTDIR/bunny.vtk (legacy VTK, binary): the
+  tets with every array, `BoundaryNode` (1 on the boundary) among them;
+- OUTDIR/bunny_boundary.vtp: the boundary triangles, each point carrying its
+  id in the tet mesh (`vtkOriginalPointIds`), the set to put boundary
+  conditions on;
+- the solver formats (Gmsh .msh, Medit .mesh, TetGen .node/.ele, Abaqus .inp)
+  through CrystalMesh's writers once the module has them (the SOLVER_WRITERS
+  table below; until then they are listed as skipped).
+
+Every file is read back and asserted on: the same points (bit for bit), the
+same tets, the arrays there, and as many boundary faces and nodes as
+meshcheck finds in the mesh.
+
+    pvpython Examples/export_for_solver.py OUTDIR [--pictures [DIR]]
+"""
+import os
+
+import numpy as np
+
+import examplelib as ex  # first: it finds the build's crystalmesh package and the test helpers
+import crystalmesh
+from crystalmesh import vtkCrystallineMesher
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
+from vtkmodules.vtkIOLegacy import vtkUnstructuredGridReader, vtkUnstructuredGridWriter
+from vtkmodules.vtkIOPLY import vtkPLYReader
+from vtkmodules.vtkIOXML import (vtkXMLPolyDataReader, vtkXMLPolyDataWriter,
+                                 vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter)
+
+args = ex.parse_args(__doc__)
+
+# VTK's own formats: (extension, writer, reader).
+VTK_FORMATS = [("vtu", vtkXMLUnstructuredGridWriter, vtkXMLUnstructuredGridReader),
+               ("vtk", vtkUnstructuredGridWriter, vtkUnstructuredGridReader)]
+# Solver formats: (file the writer is given, CrystalMesh class). Written when
+# the crystalmesh module has the class; read back with meshio when Python has it.
+SOLVER_WRITERS = [("bunny.msh", "vtkGmshWriter"), ("bunny.mesh", "vtkMeditWriter"),
+                  ("bunny.node", "vtkTetGenWriter"), ("bunny.inp", "vtkAbaqusWriter")]
+
+reader = vtkPLYReader()
+reader.SetFileName(ex.data("bunny.ply"))
+mesher = vtkCrystallineMesher()
+mesher.SetInputConnection(reader.GetOutputPort())
+mesher.Update()
+mesh = mesher.GetOutput()
+points = vtk_to_numpy(mesh.GetPoints().GetData())
+tets = vtk_to_numpy(mesh.GetCells().GetConnectivityArray()).reshape(-1, 4)
+boundary_nodes = int(vtk_to_numpy(mesh.GetPointData().GetArray("BoundaryNode")).sum())
+print(f"{len(tets)} tets, {len(points)} points, {boundary_nodes} on the boundary")
+
+written = {}
+for ext, writer_class, _ in VTK_FORMATS:
+    path = os.path.join(args.outdir, "bunny." + ext)
+    writer = writer_class()
+    writer.SetInputData(mesh)
+    writer.SetFileName(path)
+    if ext == "vtk":
+        writer.SetFileTypeToBinary()  # exact doubles, like the .vtu
+    ex.require(writer.Write() == 1, f"wrote {path} ({os.path.getsize(path) // 1024} KiB)")
+    written[ext] = path
+
+# The boundary triangles, with their points' ids in the tet mesh.
+surface = vtkDataSetSurfaceFilter()
+surface.SetInputData(mesh)
+surface.PassThroughPointIdsOn()
+surface.Update()
+boundary_path = os.path.join(args.outdir, "bunny_boundary.vtp")
+writer = vtkXMLPolyDataWriter()
+writer.SetInputConnection(surface.GetOutputPort())
+writer.SetFileName(boundary_path)
+ex.require(writer.Write() == 1, f"wrote {boundary_path}")
+
+# ---- Read everything back.
+report = ex.meshcheck(written["vtu"])
+for ext, _, reader_class in VTK_FORMATS:
+    back = reader_class()
+    back.SetFileName(written[ext])
+    back.Update()
+    grid = back.GetOutput()
+    got_points = vtk_to_numpy(grid.GetPoints().GetData())
+    got_tets = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    ex.require(np.array_equal(got_points, points), f".{ext}: the same {len(got_points)} points, bit for bit")
+    ex.require(np.array_equal(got_tets, tets) and set(np.unique(vtk_to_numpy(grid.GetCellTypesArray())))
+               == {10}, f".{ext}: the same {len(got_tets)} tets (VTK_TETRA)")
+    arrays = {grid.GetCellData().GetArrayName(i) for i in range(grid.GetCellData().GetNumberOfArrays())}
+    arrays |= {grid.GetPointData().GetArrayName(i) for i in range(grid.GetPointData().GetNumberOfArrays())}
+    ex.require({"AspectRatio", "RefinementLevel", "BoundaryNode", "LatticeCoordinates"} <= arrays,
+               f".{ext}: the cell and point arrays are there")
+    ex.require(int(vtk_to_numpy(grid.GetPointData().GetArray("BoundaryNode")).sum()) == boundary_nodes
+               == report["boundary_vertices"],
+               f".{ext}: {boundary_nodes} boundary nodes, as meshcheck finds")
+
+back = vtkXMLPolyDataReader()
+back.SetFileName(boundary_path)
+back.Update()
+faces = back.GetOutput()
+ids = vtk_to_numpy(faces.GetPointData().GetArray("vtkOriginalPointIds"))
+ex.require(faces.GetNumberOfPolys() == report["boundary_faces"],
+           f"boundary: {faces.GetNumberOfPolys()} triangles, as meshcheck finds")
+flags = vtk_to_numpy(mesh.GetPointData().GetArray("BoundaryNode"))
+ex.require(len(np.unique(ids)) == boundary_nodes and flags[ids].all(),
+           "boundary: its points are exactly the BoundaryNode points, by their ids in the mesh")
+
+for filename, class_name in SOLVER_WRITERS:
+    writer_class = getattr(crystalmesh, class_name, None)
+    if writer_class is None:
+        print(f"skipped: {filename} (crystalmesh has no {class_name} yet)")
+        continue
+    path = os.path.join(args.outdir, filename)
+    writer = writer_class()
+    writer.SetInputData(mesh)
+    writer.SetFileName(path)
+    ex.require(writer.Write() == 1 and os.path.getsize(path) > 0, f"wrote {path}")
+    try:
+        import meshio
+    except ImportError:
+        print("  not read back: this Python has no meshio")
+        continue
+    solver_mesh = meshio.read(path)
+    ex.require(len(solver_mesh.points) == len(points)
+               and sum(len(c.data) for c in solver_mesh.cells if c.type == "tetra") == len(tets),
+               f"{filename}: meshio reads {len(points)} points and {len(tets)} tets")
+
+# The picture: the legacy .vtk read back, cut open, tets coloured by their
+# smallest dihedral angle (red 25 degrees to blue 70).
+back = vtkUnstructuredGridReader()
+back.SetFileName(written["vtk"])
+cut = ex.cutaway(back.GetOutputPort(), (0.0, 0.0, 0.0), (0.3, 0.0, 1.0))
+ex.picture(args, "export_for_solver", cut.GetOutputPort(), size=(560, 480), cell_array="MinDihedralAngle",
+           lut=ex.quality_lut(25.0, 70.0, reverse=True), azimuth=10, elevation=30, zoom=1.3)
