@@ -8,6 +8,12 @@ selection, cut open by a plane so the coarse interior and the fine boundary
 show (after the paper's figure 3), tets coloured by RefinementLevel.
 Documentation/bunny_compressed.png: the same mesh after compression, cut open
 the same way, tets coloured by AspectRatio (blue 1.4 to red 4).
+Documentation/bunny_quality_histogram.png: histograms of the tets' aspect
+ratio and of their smallest and largest dihedral angles in the default bunny
+mesh (`crystalmesh Data/bunny.ply`), drawn with matplotlib (headless Agg).
+
+The examples' pictures (Documentation/examples/) come from the examples
+themselves: `xvfb-run -a pvpython Examples/NAME.py OUTDIR --pictures`.
 """
 import os
 import subprocess
@@ -22,6 +28,43 @@ from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "Testing", "Python", "lib"))
 import cmrender  # noqa: E402  (the renderer the image tests use)
+
+
+def quality_histogram(mesh_file, out):
+    """Histograms of AspectRatio, MinDihedralAngle and MaxDihedralAngle (the
+    tets' own arrays), log counts so the worst few tets show."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName(mesh_file)
+    reader.Update()
+    mesh = reader.GetOutput()
+    cells = mesh.GetCellData()
+    aspect = vtk_to_numpy(cells.GetArray("AspectRatio"))
+    low = vtk_to_numpy(cells.GetArray("MinDihedralAngle"))
+    high = vtk_to_numpy(cells.GetArray("MaxDihedralAngle"))
+    fig, (left, right) = plt.subplots(1, 2, figsize=(10, 3.6), dpi=100)
+    left.hist(aspect, bins=60, color="#d08060")
+    left.axvline(2 ** 0.5, color="#3060a0", linestyle="--", label="BCC tet, $\\sqrt{2}$")
+    left.set_xlabel("aspect ratio (longest edge / shortest altitude)")
+    left.set_title(f"aspect ratio: max {aspect.max():.2f}, mean {aspect.mean():.2f}", fontsize=11)
+    right.hist(low, bins=60, range=(0, 180), color="#6090c0", alpha=0.8, label="smallest per tet")
+    right.hist(high, bins=60, range=(0, 180), color="#c06060", alpha=0.8, label="largest per tet")
+    for angle in (60, 90):
+        right.axvline(angle, color="#404040", linestyle="--", linewidth=0.8)
+    right.set_xlabel("dihedral angle (degrees; BCC tet: 60 and 90)")
+    right.set_title(f"dihedral angles: {low.min():.1f}\u00b0 to {high.max():.1f}\u00b0", fontsize=11)
+    for ax in (left, right):
+        ax.set_yscale("log")
+        ax.set_ylabel("tets")
+        ax.legend(fontsize=9)
+    fig.suptitle(f"Default bunny mesh (crystalmesh Data/bunny.ply): {mesh.GetNumberOfCells()} tets",
+                 fontsize=12)
+    fig.tight_layout()
+    fig.savefig(out)
+    plt.close(fig)
 
 
 def cutaway(mesh_file):
@@ -63,3 +106,9 @@ with tempfile.TemporaryDirectory() as tmp:
         cmrender.render(cut.GetOutputPort(), out, size=(640, 560), cell_array=array,
                         lut=lut, azimuth=10, elevation=30, zoom=1.3)
         print("wrote", out)
+    mesh = os.path.join(tmp, "default.vtu")
+    subprocess.run([os.path.join(ROOT, "build", "bin", "crystalmesh"),
+                    os.path.join(ROOT, "Data", "bunny.ply"), "-o", mesh, "--quiet"], check=True)
+    out = os.path.join(ROOT, "Documentation", "bunny_quality_histogram.png")
+    quality_histogram(mesh, out)
+    print("wrote", out)
