@@ -78,8 +78,15 @@ Options
   --curvature-factor C   the C of --refine curvature (default 1)
   --stop-after STAGE     lattice | refine | select | compress (default compress)
   --compression METHOD   optimization (default: fit the boundary to the shape,
-                         optimizing quality, paper section 8) | none (the
+                         optimizing quality, paper section 8) | mass-spring |
+                         fem (compress the mesh as an elastic body of springs
+                         or finite elements, paper section 7) | none (the
                          candidate mesh as selected)
+  --youngs-modulus E     mass-spring, fem: Young's modulus (default 1)
+  --poisson-ratio NU     mass-spring, fem: Poisson ratio, 0 to 0.49 (default 0.3)
+  --damping D            mass-spring, fem: damping, in sound-crossing times of
+                         the body (default 0.3)
+  --max-steps N          mass-spring, fem: most time steps (default 3000)
   --envelope-fraction F  select: how far inside, as a fraction of each incident
                          edge, a node must be to be enveloped (default 0.25)
   --voxels N             level-set voxels along the longest side for surfaces
@@ -105,6 +112,8 @@ struct Options
   double CellSize = 0, VoxelSize = 0, Smoothing = 1.0, CurvatureFactor = 1.0, EnvelopeFraction = 0.25;
   bool HasLabel = false, HasThreshold = false, Quiet = false;
   double Label = 0, Threshold = 0;
+  double YoungsModulus = 1, PoissonRatio = 0.3, Damping = 0.3;
+  int MaxSteps = 3000;
 };
 
 [[noreturn]] void Fail(const std::string& message, int code = 2)
@@ -154,6 +163,10 @@ Options Parse(int argc, char* argv[])
     o.Cells = defaults->GetNumberOfCells();
     o.Levels = defaults->GetLevels();
     o.EnvelopeFraction = defaults->GetEnvelopeFraction();
+    o.YoungsModulus = defaults->GetYoungsModulus();
+    o.PoissonRatio = defaults->GetPoissonRatio();
+    o.Damping = defaults->GetDamping();
+    o.MaxSteps = defaults->GetMaxSteps();
   }
   for (int i = 1; i < argc; ++i)
   {
@@ -192,6 +205,14 @@ Options Parse(int argc, char* argv[])
       o.StopAfter = value();
     else if (a == "--compression")
       o.Compression = value();
+    else if (a == "--youngs-modulus")
+      o.YoungsModulus = ParseNumber(a, value());
+    else if (a == "--poisson-ratio")
+      o.PoissonRatio = ParseNumber(a, value());
+    else if (a == "--damping")
+      o.Damping = ParseNumber(a, value());
+    else if (a == "--max-steps")
+      o.MaxSteps = ParseInt(a, value());
     else if (a == "--voxels")
       o.Voxels = ParseInt(a, value());
     else if (a == "--voxel-size")
@@ -251,8 +272,17 @@ Options Parse(int argc, char* argv[])
     Fail("--curvature-factor must be positive");
   if (!(o.EnvelopeFraction >= 0 && o.EnvelopeFraction < 1))
     Fail("--envelope-fraction must be at least 0 and below 1");
-  if (o.Compression != "optimization" && o.Compression != "none")
-    Fail("--compression must be optimization or none, got '" + o.Compression + "'");
+  if (o.Compression != "optimization" && o.Compression != "mass-spring" && o.Compression != "fem" &&
+    o.Compression != "none")
+    Fail("--compression must be optimization, mass-spring, fem or none, got '" + o.Compression + "'");
+  if (!(o.YoungsModulus > 0 && o.YoungsModulus <= 1e12))
+    Fail("--youngs-modulus must be positive (and at most 1e12)");
+  if (!(o.PoissonRatio >= 0 && o.PoissonRatio <= 0.49))
+    Fail("--poisson-ratio must be between 0 and 0.49");
+  if (!(o.Damping >= 0 && o.Damping <= 1000))
+    Fail("--damping must be between 0 and 1000");
+  if (o.MaxSteps < 1 || o.MaxSteps > 1000000)
+    Fail("--max-steps must be between 1 and 1000000");
   if (o.StopAfter.empty())
     o.StopAfter = "compress";
   const std::vector<std::string> stages = { "lattice", "refine", "select", "compress" };
@@ -482,7 +512,7 @@ void AddStageFigures(vtkUnstructuredGrid* mesh, std::vector<Stage>& stages)
         "NoTetWithFourBoundaryNodes", "NoInteriorEdgeJoiningBoundaryNodes" };
     if (record.Name == "compress")
       own = { "CompressionSweeps", "OptimizedNodeFraction", "FinestEdge", "BoundaryDistanceMax",
-        "BoundaryFits" };
+        "BoundaryFits", "TimeStep", "ForceSteps", "MeanCGIterations", "LimitedAltitudes" };
     for (const char* f : own)
     {
       if (vtkDataArray* a = fd->GetArray(f))
@@ -649,8 +679,14 @@ int main(int argc, char* argv[])
     opt.Refine == "curvature" ? vtkCrystallineMesher::CURVATURE : vtkCrystallineMesher::INTERFACE);
   mesher->SetCurvatureFactor(opt.CurvatureFactor);
   mesher->SetEnvelopeFraction(opt.EnvelopeFraction);
-  mesher->SetCompressionMethod(
-    opt.Compression == "none" ? vtkBoundaryCompressor::NONE : vtkBoundaryCompressor::OPTIMIZATION);
+  mesher->SetCompressionMethod(opt.Compression == "none" ? vtkBoundaryCompressor::NONE
+      : opt.Compression == "mass-spring"                 ? vtkBoundaryCompressor::MASS_SPRING
+      : opt.Compression == "fem"                         ? vtkBoundaryCompressor::FINITE_ELEMENT
+                                                         : vtkBoundaryCompressor::OPTIMIZATION);
+  mesher->SetYoungsModulus(opt.YoungsModulus);
+  mesher->SetPoissonRatio(opt.PoissonRatio);
+  mesher->SetDamping(opt.Damping);
+  mesher->SetMaxSteps(opt.MaxSteps);
   const std::vector<std::string> stageNames = { "lattice", "refine", "select", "compress" };
   mesher->SetLastStage(static_cast<int>(
     std::find(stageNames.begin(), stageNames.end(), opt.StopAfter) - stageNames.begin()));

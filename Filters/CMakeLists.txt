@@ -16,12 +16,14 @@ set(private_sources
   vtkCrystalMeshCompression.cxx
   vtkCrystalMeshLatticeGrid.cxx
   vtkCrystalMeshOpenVDB.cxx
+  vtkCrystalMeshPhysics.cxx
   vtkCrystalMeshRedGreen.cxx
   vtkCrystalMeshSMP.cxx)
 set(private_headers
   vtkCrystalMeshCompression.h
   vtkCrystalMeshLatticeGrid.h
   vtkCrystalMeshOpenVDB.h
+  vtkCrystalMeshPhysics.h
   vtkCrystalMeshRedGreen.h
   vtkCrystalMeshSMP.h)
 

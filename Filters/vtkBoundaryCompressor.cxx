@@ -6,6 +6,7 @@
 #include "vtkCrystalMeshCompression.h"
 #include "vtkCrystalMeshLatticeGrid.h"
 #include "vtkCrystalMeshOpenVDB.h"
+#include "vtkCrystalMeshPhysics.h"
 #include "vtkCrystalMeshSMP.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -153,10 +154,10 @@ int vtkBoundaryCompressor::RequestData(
   }
 
   crystalmesh::CompressionReport report;
-  const char* methodName = "None";
+  crystalmesh::PhysicsReport physics;
+  const bool physical = this->Method == MASS_SPRING || this->Method == FINITE_ELEMENT;
   if (this->Method == OPTIMIZATION)
   {
-    methodName = "Optimization";
     crystalmesh::OptimizationSettings settings;
     settings.PartialSweeps = this->PartialSweeps;
     settings.PartialFraction = this->PartialFraction;
@@ -171,6 +172,28 @@ int vtkBoundaryCompressor::RequestData(
     settings.FitTolerance = this->FitTolerance * finestEdge;
     if (!crystalmesh::OptimizeCompression(mesh, sampler, surface ? &projector : nullptr, settings,
           crystalmesh::AlgorithmProgress(this, 0.0, 0.95), report, error))
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
+  }
+  else if (physical)
+  {
+    crystalmesh::PhysicsSettings settings;
+    settings.FiniteElements = this->Method == FINITE_ELEMENT;
+    settings.Material.YoungsModulus = this->YoungsModulus;
+    settings.Material.PoissonRatio = this->PoissonRatio;
+    settings.Material.Density = this->Density;
+    settings.Material.Damping = this->Damping;
+    settings.TimeStepFraction = this->TimeStepFraction;
+    settings.ForceStiffness = this->ForceStiffness;
+    settings.ForceSteps = this->ForceSteps;
+    settings.VelocityRate = this->VelocityRate;
+    settings.MaxSteps = this->MaxSteps;
+    settings.FitTolerance = this->FitTolerance * finestEdge;
+    settings.FinestEdge = finestEdge;
+    if (!crystalmesh::PhysicsCompression(mesh, sampler, surface ? &projector : nullptr, settings,
+          crystalmesh::AlgorithmProgress(this, 0.0, 0.95), report, physics, error))
     {
       vtkErrorMacro(<< error);
       return 0;
@@ -220,7 +243,7 @@ int vtkBoundaryCompressor::RequestData(
 
   vtkNew<vtkStringArray> method;
   method->SetName("CompressionMethod");
-  method->InsertNextValue(methodName);
+  method->InsertNextValue(GetMethodName(this->Method));
   output->GetFieldData()->AddArray(method);
   auto addFigure = [&](const char* name, double value) {
     vtkNew<vtkDoubleArray> a;
@@ -239,6 +262,22 @@ int vtkBoundaryCompressor::RequestData(
     a->InsertNextValue(fits ? 1 : 0);
     output->GetFieldData()->AddArray(a);
   }
+  if (physical)
+  {
+    vtkNew<vtkStringArray> stop;
+    stop->SetName("CompressionStop");
+    stop->InsertNextValue(physics.Fitted ? "fit" : "step limit");
+    output->GetFieldData()->AddArray(stop);
+    addFigure("TimeStep", physics.TimeStep);
+    addFigure("ForceSteps", physics.ForceSteps);
+    addFigure("MeanCGIterations", physics.MeanCGIterations);
+    addFigure("LimitedAltitudes", static_cast<double>(physics.LimitedAltitudes));
+    if (!physics.Fitted)
+    {
+      vtkWarningMacro("the physics-based compression stopped at MaxSteps (" << this->MaxSteps
+        << ") before the boundary fitted and the mesh settled: raise MaxSteps");
+    }
+  }
   if (this->Method != NONE && !fits)
   {
     vtkWarningMacro("the boundary is up to " << report.MaxBoundaryDistance / finestEdge
@@ -253,7 +292,7 @@ int vtkBoundaryCompressor::RequestData(
 void vtkBoundaryCompressor::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Method: " << (this->Method == OPTIMIZATION ? "Optimization" : "None") << "\n";
+  os << indent << "Method: " << GetMethodName(this->Method) << "\n";
   os << indent << "PartialSweeps: " << this->PartialSweeps << "\n";
   os << indent << "PartialFraction: " << this->PartialFraction << "\n";
   os << indent << "FullSweeps: " << this->FullSweeps << "\n";
@@ -265,4 +304,29 @@ void vtkBoundaryCompressor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SoftMinSharpness: " << this->SoftMinSharpness << "\n";
   os << indent << "MaxMovesPerNode: " << this->MaxMovesPerNode << "\n";
   os << indent << "FitTolerance: " << this->FitTolerance << "\n";
+  os << indent << "YoungsModulus: " << this->YoungsModulus << "\n";
+  os << indent << "PoissonRatio: " << this->PoissonRatio << "\n";
+  os << indent << "Density: " << this->Density << "\n";
+  os << indent << "Damping: " << this->Damping << "\n";
+  os << indent << "TimeStepFraction: " << this->TimeStepFraction << "\n";
+  os << indent << "ForceStiffness: " << this->ForceStiffness << "\n";
+  os << indent << "ForceSteps: " << this->ForceSteps << "\n";
+  os << indent << "VelocityRate: " << this->VelocityRate << "\n";
+  os << indent << "MaxSteps: " << this->MaxSteps << "\n";
+}
+
+//------------------------------------------------------------------------------
+const char* vtkBoundaryCompressor::GetMethodName(int method)
+{
+  switch (method)
+  {
+    case OPTIMIZATION:
+      return "Optimization";
+    case MASS_SPRING:
+      return "MassSpring";
+    case FINITE_ELEMENT:
+      return "FiniteElement";
+    default:
+      return "None";
+  }
 }

@@ -22,6 +22,17 @@
  * inverts a tet. Sweeps run in parallel over independent node sets, so the
  * result does not depend on the number of threads.
  *
+ * Methods MassSpring and FiniteElement (paper section 7): the candidate
+ * mesh becomes a deformable body at rest in its own shape, made of
+ * mass-springs (an edge spring per edge, four altitude springs per tet) or
+ * of linear St. Venant-Kirchhoff finite elements. Its boundary is pulled onto
+ * the shape by forces along the normals, then by velocities, integrated by
+ * central differences with implicit damping (conjugate gradients), each
+ * altitude's strain limited to 50% and its change to 10% per step. The
+ * output's `CompressionStop` is `fit` when the boundary fits and the mesh
+ * has settled, `step limit` when MaxSteps ran out first; `TimeStep`,
+ * `ForceSteps`, `MeanCGIterations` and `LimitedAltitudes` describe the run.
+ *
  * Field data added: `CompressionMethod`, `CompressionSweeps`,
  * `OptimizedNodeFraction` (mean per sweep), `FinestEdge` (the input's
  * shortest edge), `BoundaryDistanceMax` (max |phi| at a boundary node, world
@@ -43,15 +54,21 @@ public:
   enum Methods
   {
     OPTIMIZATION = 0,
-    NONE = 1 // leave the candidate mesh as it is (quality arrays only)
+    NONE = 1,          // leave the candidate mesh as it is (quality arrays only)
+    MASS_SPRING = 2,   // paper 7.1
+    FINITE_ELEMENT = 3 // paper 7.2
   };
 
   ///@{
   /** Compression method (default OPTIMIZATION). */
-  vtkSetClampMacro(Method, int, OPTIMIZATION, NONE);
+  vtkSetClampMacro(Method, int, OPTIMIZATION, FINITE_ELEMENT);
   vtkGetMacro(Method, int);
   void SetMethodToOptimization() { this->SetMethod(OPTIMIZATION); }
   void SetMethodToNone() { this->SetMethod(NONE); }
+  void SetMethodToMassSpring() { this->SetMethod(MASS_SPRING); }
+  void SetMethodToFiniteElement() { this->SetMethod(FINITE_ELEMENT); }
+  /** The method's name as the output's CompressionMethod field says it. */
+  static const char* GetMethodName(int method);
   ///@}
 
   ///@{
@@ -123,6 +140,59 @@ public:
   vtkGetMacro(FitTolerance, double);
   ///@}
 
+  ///@{
+  /**
+   * The material of the physics-based methods (MassSpring, FiniteElement),
+   * at rest in the candidate mesh's shape: Young's modulus, Poisson ratio
+   * (FiniteElement's Lame coefficients come from these; the springs use the
+   * wave speed sqrt(E / density)) and density (defaults 1, 0.3, 1: only
+   * their ratios matter to the mesh, as time is counted in steps).
+   */
+  vtkSetClampMacro(YoungsModulus, double, 1e-12, 1e12);
+  vtkGetMacro(YoungsModulus, double);
+  vtkSetClampMacro(PoissonRatio, double, 0.0, 0.49);
+  vtkGetMacro(PoissonRatio, double);
+  vtkSetClampMacro(Density, double, 1e-12, 1e12);
+  vtkGetMacro(Density, double);
+  ///@}
+
+  ///@{
+  /**
+   * Damping, proportional to stiffness, as a multiple of the time sound
+   * takes to cross the body: 1 damps the slowest mode about critically
+   * (default 0.3). It is integrated implicitly, so any value is stable;
+   * more damping costs conjugate-gradient iterations per step.
+   */
+  vtkSetClampMacro(Damping, double, 0.0, 1000.0);
+  vtkGetMacro(Damping, double);
+  ///@}
+
+  ///@{
+  /** Time step as a fraction of the largest stable explicit one (default 0.5). */
+  vtkSetClampMacro(TimeStepFraction, double, 0.01, 1.0);
+  vtkGetMacro(TimeStepFraction, double);
+  ///@}
+
+  ///@{
+  /**
+   * Force boundary conditions first: each boundary node is pulled along its
+   * normal by ForceStiffness x E x its boundary area x its distance / its
+   * edge length, for at most ForceSteps steps (default 1, 200; fewer when
+   * the boundary stops approaching). Then velocity conditions close
+   * VelocityRate of the remaining distance per step (default 0.1) until the
+   * boundary fits (FitTolerance) and the mesh has settled, or MaxSteps
+   * (default 3000) have run; the output's `CompressionStop` says which.
+   */
+  vtkSetClampMacro(ForceStiffness, double, 0.0, 100.0);
+  vtkGetMacro(ForceStiffness, double);
+  vtkSetClampMacro(ForceSteps, int, 0, 1000000);
+  vtkGetMacro(ForceSteps, int);
+  vtkSetClampMacro(VelocityRate, double, 0.001, 1.0);
+  vtkGetMacro(VelocityRate, double);
+  vtkSetClampMacro(MaxSteps, int, 1, 1000000);
+  vtkGetMacro(MaxSteps, int);
+  ///@}
+
   /** Connect the level set (port 1). */
   void SetLevelSetConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
   /** Connect the surface the level set was made from (port 2, optional). */
@@ -146,6 +216,15 @@ protected:
   double PolishDihedralRange[2] = { 20, 133 };
   int MaxMovesPerNode = 30;
   double FitTolerance = 0.05;
+  double YoungsModulus = 1;
+  double PoissonRatio = 0.3;
+  double Density = 1;
+  double Damping = 0.3;
+  double TimeStepFraction = 0.5;
+  double ForceStiffness = 1;
+  int ForceSteps = 200;
+  double VelocityRate = 0.1;
+  int MaxSteps = 3000;
 
 private:
   vtkBoundaryCompressor(const vtkBoundaryCompressor&) = delete;

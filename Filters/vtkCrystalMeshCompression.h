@@ -5,6 +5,7 @@
 #ifndef vtkCrystalMeshCompression_h
 #define vtkCrystalMeshCompression_h
 
+#include "CrystalMeshFiltersModule.h" // exported for the unit tests
 #include "vtkType.h"
 
 #include <array>
@@ -32,7 +33,7 @@ struct Adjacency
  * the boundary triangles oriented outward, and node-to-tet, node-to-triangle
  * and node-to-node adjacency.
  */
-struct CompressionMesh
+struct CRYSTALMESHFILTERS_EXPORT CompressionMesh
 {
   std::vector<std::array<double, 3>> X;
   std::vector<std::array<vtkIdType, 4>> Tets;

@@ -277,6 +277,10 @@ int vtkCrystallineMesher::RequestData(
       compressor->SetInputData(2, surface);
     }
     compressor->SetMethod(this->CompressionMethod);
+    compressor->SetYoungsModulus(this->YoungsModulus);
+    compressor->SetPoissonRatio(this->PoissonRatio);
+    compressor->SetDamping(this->Damping);
+    compressor->SetMaxSteps(this->MaxSteps);
     compressor->SetPartialSweeps(this->PartialSweeps);
     compressor->SetFullSweeps(this->FullSweeps);
     if (!run(compressor, "compress", 4))
@@ -333,6 +337,10 @@ void vtkCrystallineMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CurvatureFactor: " << this->CurvatureFactor << "\n";
   os << indent << "EnvelopeFraction: " << this->EnvelopeFraction << "\n";
   os << indent << "CompressionMethod: " << this->CompressionMethod << "\n";
+  os << indent << "YoungsModulus: " << this->YoungsModulus << "\n";
+  os << indent << "PoissonRatio: " << this->PoissonRatio << "\n";
+  os << indent << "Damping: " << this->Damping << "\n";
+  os << indent << "MaxSteps: " << this->MaxSteps << "\n";
   os << indent << "PartialSweeps: " << this->PartialSweeps << "\n";
   os << indent << "FullSweeps: " << this->FullSweeps << "\n";
   os << indent << "Voxels: " << this->Voxels << "\n";

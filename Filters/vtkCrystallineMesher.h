@@ -83,6 +83,21 @@ public:
   ///@}
 
   ///@{
+  /**
+   * vtkBoundaryCompressor's material and step limit for the physics-based
+   * methods (defaults 1, 0.3, 0.3, 3000, as the compressor's).
+   */
+  vtkSetClampMacro(YoungsModulus, double, 1e-12, 1e12);
+  vtkGetMacro(YoungsModulus, double);
+  vtkSetClampMacro(PoissonRatio, double, 0.0, 0.49);
+  vtkGetMacro(PoissonRatio, double);
+  vtkSetClampMacro(Damping, double, 0.0, 1000.0);
+  vtkGetMacro(Damping, double);
+  vtkSetClampMacro(MaxSteps, int, 1, 1000000);
+  vtkGetMacro(MaxSteps, int);
+  ///@}
+
+  ///@{
   /** vtkBoundaryCompressor's sweep counts (default 5 partial, 8 full). */
   vtkSetClampMacro(PartialSweeps, int, 0, 1000);
   vtkGetMacro(PartialSweeps, int);
@@ -128,6 +143,10 @@ protected:
   double CurvatureFactor = 1.0;
   double EnvelopeFraction = 0.25;
   int CompressionMethod = 0;
+  double YoungsModulus = 1;
+  double PoissonRatio = 0.3;
+  double Damping = 0.3;
+  int MaxSteps = 3000;
   int PartialSweeps = 5;
   int FullSweeps = 8;
   int Voxels = 0;

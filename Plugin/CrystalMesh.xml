@@ -258,8 +258,10 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Optimization"/>
           <Entry value="1" text="None"/>
+          <Entry value="2" text="MassSpring"/>
+          <Entry value="3" text="FiniteElement"/>
         </EnumerationDomain>
-        <Documentation>Optimization: move and optimize (paper section 8). None: keep the candidate mesh.</Documentation>
+        <Documentation>Optimization: move and optimize (paper section 8). MassSpring, FiniteElement: compress the mesh as an elastic body of springs or of St. Venant-Kirchhoff finite elements (paper section 7). None: keep the candidate mesh.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="PartialSweeps" command="SetPartialSweeps" number_of_elements="1" default_values="5">
         <IntRangeDomain name="range" min="0" max="50"/>
@@ -300,6 +302,46 @@
       <DoubleVectorProperty name="FitTolerance" command="SetFitTolerance" number_of_elements="1" default_values="0.05" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>How far from the shape a boundary node may stay, as a fraction of the finest edge.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="YoungsModulus" command="SetYoungsModulus" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="1e-12" max="1e12"/>
+        <Documentation>MassSpring, FiniteElement: the material's Young's modulus (only its ratio to Density matters to the mesh).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="2 3"/></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="PoissonRatio" command="SetPoissonRatio" number_of_elements="1" default_values="0.3">
+        <DoubleRangeDomain name="range" min="0" max="0.49"/>
+        <Documentation>MassSpring, FiniteElement: the material's Poisson ratio (the Lame coefficients come from it and Young's modulus).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="2 3"/></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Damping" command="SetDamping" number_of_elements="1" default_values="0.3">
+        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>MassSpring, FiniteElement: damping proportional to stiffness, in times sound takes to cross the body (1 damps the slowest mode about critically); integrated implicitly.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="2 3"/></Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaxSteps" command="SetMaxSteps" number_of_elements="1" default_values="3000">
+        <IntRangeDomain name="range" min="1" max="100000"/>
+        <Documentation>MassSpring, FiniteElement: the most time steps; the run stops earlier when the boundary fits and the mesh has settled.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="2 3"/></Hints>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Density" command="SetDensity" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-12" max="1e12"/>
+        <Documentation>MassSpring, FiniteElement: the material's density.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TimeStepFraction" command="SetTimeStepFraction" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="1"/>
+        <Documentation>MassSpring, FiniteElement: the time step as a fraction of the largest stable explicit one.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ForceStiffness" command="SetForceStiffness" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>MassSpring, FiniteElement: strength of the force boundary conditions, relative to the stiffness of the tets under a boundary node.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ForceSteps" command="SetForceSteps" number_of_elements="1" default_values="200" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="100000"/>
+        <Documentation>MassSpring, FiniteElement: the most steps with force boundary conditions before velocity ones (fewer when the boundary stops approaching).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="VelocityRate" command="SetVelocityRate" number_of_elements="1" default_values="0.1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.001" max="1"/>
+        <Documentation>MassSpring, FiniteElement: the fraction of the remaining distance the velocity boundary conditions close per step.</Documentation>
       </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="CrystalMesh"/>
@@ -364,9 +406,32 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Optimization"/>
           <Entry value="1" text="None"/>
+          <Entry value="2" text="MassSpring"/>
+          <Entry value="3" text="FiniteElement"/>
         </EnumerationDomain>
-        <Documentation>Optimization: fit the boundary to the shape, optimizing quality. None: the candidate mesh.</Documentation>
+        <Documentation>Optimization: fit the boundary to the shape, optimizing quality. MassSpring, FiniteElement: compress the mesh as an elastic body (paper section 7). None: the candidate mesh.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="YoungsModulus" command="SetYoungsModulus" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="1e-12" max="1e12"/>
+        <Documentation>MassSpring, FiniteElement: the material's Young's modulus (only its ratio to Density matters to the mesh).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="2 3"/></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="PoissonRatio" command="SetPoissonRatio" number_of_elements="1" default_values="0.3">
+        <DoubleRangeDomain name="range" min="0" max="0.49"/>
+        <Documentation>MassSpring, FiniteElement: the material's Poisson ratio (the Lame coefficients come from it and Young's modulus).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="2 3"/></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Damping" command="SetDamping" number_of_elements="1" default_values="0.3">
+        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>MassSpring, FiniteElement: damping proportional to stiffness, in times sound takes to cross the body (1 damps the slowest mode about critically); integrated implicitly.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="2 3"/></Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaxSteps" command="SetMaxSteps" number_of_elements="1" default_values="3000">
+        <IntRangeDomain name="range" min="1" max="100000"/>
+        <Documentation>MassSpring, FiniteElement: the most time steps; the run stops earlier when the boundary fits and the mesh has settled.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="2 3"/></Hints>
+      </IntVectorProperty>
+
       <DoubleVectorProperty name="CellSize" command="SetCellSize" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Coarse cube size in world units; overrides Number Of Cells when positive.</Documentation>
@@ -408,6 +473,10 @@
         <Property name="CompressionMethod"/>
         <Property name="PartialSweeps"/>
         <Property name="FullSweeps"/>
+        <Property name="YoungsModulus"/>
+        <Property name="PoissonRatio"/>
+        <Property name="Damping"/>
+        <Property name="MaxSteps"/>
       </PropertyGroup>
       <PropertyGroup label="Level set">
         <Property name="SelectInputScalars"/>

@@ -87,23 +87,30 @@ def enum(proxy, prop):
 
 
 BC, CM = crystalmesh.vtkBoundaryCompressor, crystalmesh.vtkCrystallineMesher
+METHODS = {"Optimization": BC.OPTIMIZATION, "None": BC.NONE, "MassSpring": BC.MASS_SPRING,
+           "FiniteElement": BC.FINITE_ELEMENT}
 for proxy, prop, want in (
-        ("BoundaryCompressor", "Method", {"Optimization": BC.OPTIMIZATION, "None": BC.NONE}),
-        ("CrystallineMesher", "CompressionMethod", {"Optimization": BC.OPTIMIZATION, "None": BC.NONE}),
+        ("BoundaryCompressor", "Method", METHODS),
+        ("CrystallineMesher", "CompressionMethod", METHODS),
         ("CrystallineMesher", "RefinementCriterion", {"Interface": CM.INTERFACE,
                                                       "Curvature": CM.CURVATURE}),
         ("CrystallineMesher", "LastStage", {"Lattice": CM.LATTICE, "Refine": CM.REFINE,
                                             "Select": CM.SELECT, "Compress": CM.COMPRESS})):
     got = enum(proxy, prop)
     check(got == want, f"{proxy}.{prop} enumeration {got}")
-# The XML defaults of the mesher are the class's own (one set of defaults).
-defaults = CM()
-for prop, getter in (("NumberOfCells", "GetNumberOfCells"), ("Levels", "GetLevels"),
-                     ("EnvelopeFraction", "GetEnvelopeFraction"),
-                     ("PartialSweeps", "GetPartialSweeps"), ("FullSweeps", "GetFullSweeps")):
-    node = xml.find(f".//SourceProxy[@name='CrystallineMesher']/*[@name='{prop}']")
-    check(float(node.get("default_values")) == getattr(defaults, getter)(),
-          f"CrystallineMesher {prop} XML default {node.get('default_values')} is the class's")
+# The XML defaults of the mesher and the compressor are the classes' own
+# (one set of defaults): every numeric property with a Get method.
+for proxy, cls in (("CrystallineMesher", CM), ("BoundaryCompressor", BC)):
+    instance = cls()
+    for node in xml.findall(f".//SourceProxy[@name='{proxy}']/*[@default_values]"):
+        getter = getattr(instance, "Get" + node.get("name"), None)
+        if getter is None or node.tag not in ("IntVectorProperty", "DoubleVectorProperty"):
+            continue
+        want = [float(v) for v in node.get("default_values").split()]
+        got = getter()
+        got = [float(g) for g in (got if isinstance(got, tuple) else (got,))]
+        check(all(abs(a - b) <= 1e-9 * max(1, abs(b)) for a, b in zip(want, got)),
+              f"{proxy} {node.get('name')} XML default {want} is the class's {got}")
 # Every XML proxy names a class the module exports, and every property's command exists.
 for proxy in xml.iter("SourceProxy"):
     cls = getattr(crystalmesh, proxy.get("class"), None)
