@@ -595,7 +595,11 @@ vtkIdType LimitAltitudeStrain(const DeformableModel& model, const Eigen::VectorX
       }
     }
   });
+  // Fixing one altitude moves its neighbours: a few Gauss-Seidel passes.
   vtkIdType changed = 0;
+  for (int pass = 0; pass < 4; ++pass)
+  {
+  vtkIdType changedInPass = 0;
   for (vtkIdType t = 0; t < numTets; ++t)
   {
     if (!flagged[t])
@@ -642,8 +646,14 @@ vtkIdType LimitAltitudeStrain(const DeformableModel& model, const Eigen::VectorX
       {
         v.segment<3>(3 * tet[Opposite[k][j]]) -= w[j] * J * dj[j];
       }
-      ++changed;
+      ++changedInPass;
     }
+  }
+  changed += changedInPass;
+  if (changedInPass == 0)
+  {
+    break;
+  }
   }
   return changed;
 }

@@ -35,11 +35,11 @@ SETTINGS = [("uniform", 32, 0), ("adaptive", 8, 3)]
 SPEED_CELLS = [18, 38]
 
 
-def run(shape, cells, levels, tmp):
+def run(shape, cells, levels, tmp, extra=()):
     out, stats = os.path.join(tmp, "out.vtu"), os.path.join(tmp, "stats.json")
     start = time.time()
     subprocess.run([BIN, os.path.join(ROOT, "Data", shape), "-o", out, "--cells", str(cells),
-                    "--levels", str(levels), "--stats", stats, "--quiet"], check=True)
+                    "--levels", str(levels), "--stats", stats, "--quiet", *extra], check=True)
     wall = time.time() - start
     with open(stats) as f:
         return out, json.load(f), wall

@@ -2,7 +2,8 @@
 set(crystalmesh_cxx_tests
   TestTetQuality
   TestLevelSetSampler
-  TestOpenVDBReader)
+  TestOpenVDBReader
+  TestPhysicsCompression)
 foreach (test IN LISTS crystalmesh_cxx_tests)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE CrystalMesh::Filters VTK::CommonCore
@@ -12,3 +13,6 @@ foreach (test IN LISTS crystalmesh_cxx_tests)
 endforeach ()
 # Writing the .vdb fixture needs OpenVDB itself.
 target_link_libraries(TestOpenVDBReader PRIVATE OpenVDB::openvdb)
+# The physics test reaches the private compression code (exported for it).
+target_include_directories(TestPhysicsCompression PRIVATE "${CMAKE_SOURCE_DIR}/Filters")
+target_link_libraries(TestPhysicsCompression PRIVATE Eigen3::Eigen)
