@@ -14,8 +14,6 @@ surface at --cells 32 --levels 0 (uniform) and --cells 8 --levels 3
 The uniform aspect-ratio target of 4.0 is not met on every shape yet
 (README's compression table gives the figures); this test holds the line at
 6.5 so that a regression shows."""
-import json
-
 import cmtest
 from cmtest import require, run_case
 
@@ -24,24 +22,10 @@ VOLUME_SHAPES = {"bunny.ply", "dragon.ply", "fandisk.off"}
 
 
 def mesh(shape, cells, levels):
-    out = f"{shape.split('.')[0]}_{cells}_{levels}.vtu"
-    stats = out + ".json"
-    p = cmtest.run_cli(cmtest.data(shape), "-o", out, "--cells", cells, "--levels", levels,
-                       "--stats", stats, "--quiet")
-    require(p.returncode == 0, f"crystalmesh failed: {p.stderr.strip()[-400:]}")
-    with open(stats) as f:
-        compress = {s["name"]: s for s in json.load(f)["stages"]}["compress"]
-    return cmtest.meshcheck(out, cmtest.data(shape)), compress
+    return cmtest.mesh_shape(shape, cells, levels)
 
 
-def always(r, compress):
-    for key, want in (("inverted", 0), ("manifold", 1), ("conforming", 1),
-                      ("tets_with_4_boundary_nodes", 0),
-                      ("interior_edges_joining_boundary_nodes", 0)):
-        require(r[key] == want, f"{key} is {r[key]}, want {want}")
-    fit = r["boundary_to_surface_max"] * r["surface_bbox_diagonal"] / compress["FinestEdge"]
-    require(fit < 0.1, f"boundary up to {fit:.3f} finest edges from the surface (limit 0.1)")
-    return fit
+always = cmtest.require_valid_fitted_mesh
 
 
 def figures(r, fit):

@@ -91,3 +91,30 @@ def meshcheck(vtu, surface=None):
             sys.stdout = old
     with open(out) as f:
         return json.load(f)
+
+
+def mesh_shape(shape, cells, levels, *extra):
+    """Mesh a shipped shape with the CLI; returns meshcheck's report against
+    the true surface and the stats record of the compress stage."""
+    out = f"{shape.split('.')[0]}_{cells}_{levels}{''.join(extra).replace('-', '_')}.vtu"
+    stats = out + ".json"
+    p = run_cli(data(shape), "-o", out, "--cells", cells, "--levels", levels,
+                "--stats", stats, "--quiet", *extra)
+    require(p.returncode == 0, f"crystalmesh failed: {p.stderr.strip()[-400:]}")
+    with open(stats) as f:
+        compress = {s["name"]: s for s in json.load(f)["stages"]}["compress"]
+    return meshcheck(out, data(shape)), compress
+
+
+def require_valid_fitted_mesh(r, compress):
+    """What every compressed mesh must be: no inverted tet, a manifold
+    conforming boundary, the selection's topology rules, and every boundary
+    node within a tenth of the finest edge of the surface. Returns the fit in
+    finest edges."""
+    for key, want in (("inverted", 0), ("manifold", 1), ("conforming", 1),
+                      ("tets_with_4_boundary_nodes", 0),
+                      ("interior_edges_joining_boundary_nodes", 0)):
+        require(r[key] == want, f"{key} is {r[key]}, want {want}")
+    fit = r["boundary_to_surface_max"] * r["surface_bbox_diagonal"] / compress["FinestEdge"]
+    require(fit < 0.1, f"boundary up to {fit:.3f} finest edges from the surface (limit 0.1)")
+    return fit
