@@ -25,6 +25,15 @@ set(private_headers
   vtkCrystalMeshRedGreen.h
   vtkCrystalMeshSMP.h)
 
+# Private helpers of the solver-format writers: the boundary faces, exact
+# text output.
+list(APPEND private_sources
+  vtkCrystalMeshBoundaryFaces.cxx
+  vtkCrystalMeshWriterSupport.cxx)
+list(APPEND private_headers
+  vtkCrystalMeshBoundaryFaces.h
+  vtkCrystalMeshWriterSupport.h)
+
 vtk_module_add_module(CrystalMesh::Filters
   CLASSES ${classes}
   SOURCES ${private_sources}
