@@ -25,8 +25,14 @@ set(private_headers
   vtkCrystalMeshRedGreen.h
   vtkCrystalMeshSMP.h)
 
-# Private helpers of the solver-format writers: the boundary faces, exact
-# text output.
+# Solver-format writers (vtkTetMeshWriter and one subclass per format) and
+# their private helpers: the boundary faces, exact text output.
+list(APPEND classes
+  vtkAbaqusMeshWriter
+  vtkGmshMeshWriter
+  vtkMeditMeshWriter
+  vtkTetGenMeshWriter
+  vtkTetMeshWriter)
 list(APPEND private_sources
   vtkCrystalMeshBoundaryFaces.cxx
   vtkCrystalMeshWriterSupport.cxx)
