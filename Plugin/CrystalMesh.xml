@@ -461,4 +461,105 @@
       </Hints>
     </SourceProxy>
   </ProxyGroup>
+
+  <!-- Solver-format writers (File > Save Data): each writes the tets and the
+       boundary faces with their nodes as a set or tagged surface. -->
+  <ProxyGroup name="writers">
+    <!-- ============================================================== -->
+    <WriterProxy name="GmshMeshWriter" class="vtkGmshMeshWriter" label="Gmsh Mesh Writer">
+      <Documentation short_help="Write a tet mesh as Gmsh 4.1 ASCII (.msh) with physical groups volume and boundary.">
+        Writes the tets and the boundary triangles (the faces of exactly one
+        tet, wound outward) as a Gmsh 4.1 ASCII mesh: physical group "volume"
+        (dimension 3) holds the tets, physical group "boundary" (dimension 2)
+        the triangles, and the boundary nodes are classified on the boundary
+        surface. VTK_TETRA cells only.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type" composite_data_supported="0">
+          <DataType value="vtkUnstructuredGrid"/>
+        </DataTypeDomain>
+        <Documentation>The tet mesh to write.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The file to write.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <Property name="Input" show="0"/>
+        <Property name="FileName" show="0"/>
+        <WriterFactory extensions="msh" file_description="Gmsh mesh 4.1"/>
+      </Hints>
+    </WriterProxy>
+
+    <!-- ============================================================== -->
+    <WriterProxy name="MeditMeshWriter" class="vtkMeditMeshWriter" label="Medit Mesh Writer">
+      <Documentation short_help="Write a tet mesh as a Medit (.mesh) file with the boundary triangles tagged.">
+        Writes Vertices, Triangles and Tetrahedra in Medit ASCII
+        (MeshVersionFormatted 2): tetrahedra with reference 1, the boundary
+        triangles (wound outward) with reference 1, vertices with reference 1
+        on the boundary and 0 inside. VTK_TETRA cells only.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type" composite_data_supported="0">
+          <DataType value="vtkUnstructuredGrid"/>
+        </DataTypeDomain>
+        <Documentation>The tet mesh to write.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The file to write.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <Property name="Input" show="0"/>
+        <Property name="FileName" show="0"/>
+        <WriterFactory extensions="mesh" file_description="Medit mesh"/>
+      </Hints>
+    </WriterProxy>
+
+    <!-- ============================================================== -->
+    <WriterProxy name="TetGenMeshWriter" class="vtkTetGenMeshWriter" label="TetGen Mesh Writer">
+      <Documentation short_help="Write a tet mesh as TetGen .node, .ele and .face files with boundary markers.">
+        Writes NAME.node (points with boundary marker 1 on the boundary, 0
+        inside), NAME.ele (the tets) and NAME.face (the boundary triangles,
+        wound outward, marker 1) beside each other. VTK_TETRA cells only.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type" composite_data_supported="0">
+          <DataType value="vtkUnstructuredGrid"/>
+        </DataTypeDomain>
+        <Documentation>The tet mesh to write.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The file to write.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <Property name="Input" show="0"/>
+        <Property name="FileName" show="0"/>
+        <WriterFactory extensions="node" file_description="TetGen mesh (.node/.ele/.face)"/>
+      </Hints>
+    </WriterProxy>
+
+    <!-- ============================================================== -->
+    <WriterProxy name="AbaqusMeshWriter" class="vtkAbaqusMeshWriter" label="Abaqus Mesh Writer">
+      <Documentation short_help="Write a tet mesh as an Abaqus input file (.inp) with a boundary surface.">
+        Writes *NODE, *ELEMENT TYPE=C3D4 (element set Volume), node set
+        BoundaryNodes and the element-based surface Boundary (element sets
+        Boundary_S1..Boundary_S4 with the C3D4 face numbers of the boundary
+        faces), ready for *INCLUDE in a model. VTK_TETRA cells only.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type" composite_data_supported="0">
+          <DataType value="vtkUnstructuredGrid"/>
+        </DataTypeDomain>
+        <Documentation>The tet mesh to write.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The file to write.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <Property name="Input" show="0"/>
+        <Property name="FileName" show="0"/>
+        <WriterFactory extensions="inp" file_description="Abaqus input (C3D4 mesh)"/>
+      </Hints>
+    </WriterProxy>
+
+  </ProxyGroup>
 </ServerManagerConfiguration>

@@ -15,6 +15,12 @@ for name in ("vtkSurfaceToSignedDistance", "vtkLabelsToSignedDistance", "vtkOpen
              "vtkOFFReader", "vtkBoundaryCompressor", "vtkCrystallineMesher"):
     check(hasattr(crystalmesh, name), f"crystalmesh.{name} importable")
 
+# The solver-format writers.
+WRITER_CLASSES = ("vtkTetMeshWriter", "vtkGmshMeshWriter", "vtkMeditMeshWriter",
+                  "vtkTetGenMeshWriter", "vtkAbaqusMeshWriter")
+for name in WRITER_CLASSES:
+    check(hasattr(crystalmesh, name), f"crystalmesh.{name} importable")
+
 from paraview import simple as pv  # noqa: E402
 
 pv.LoadPlugin(cmtest.PLUGIN, remote=False)
@@ -112,4 +118,26 @@ for proxy in xml.iter("SourceProxy"):
         cmd = prop.get("command")
         if cmd and cls is not None:
             check(hasattr(cls, cmd), f"{proxy.get('class')}.{cmd} exists")
+# Every writer proxy names a writer class of the module with its commands,
+# and is registered for File > Save Data under its extension.
+from paraview import servermanager as sm  # noqa: E402
+pxm = sm.ProxyManager().SMProxyManager
+writer_proxies = list(xml.iter("WriterProxy"))
+check(len(writer_proxies) == 4, f"{len(writer_proxies)} writer proxies in the XML, want 4")
+for proxy in writer_proxies:
+    cls = getattr(crystalmesh, proxy.get("class"), None)
+    check(cls is not None and proxy.get("class") in WRITER_CLASSES,
+          f"writer proxy {proxy.get('name')} class {proxy.get('class')}")
+    for prop in proxy:
+        cmd = prop.get("command")
+        if cmd and cls is not None:
+            check(hasattr(cls, cmd), f"{proxy.get('class')}.{cmd} exists")
+    check(pxm.GetPrototypeProxy("writers", proxy.get("name")) is not None,
+          f"writer proxy {proxy.get('name')} is defined after LoadPlugin")
+    ext = proxy.find("Hints/WriterFactory").get("extensions")
+    writer = pv.CreateWriter("plugin_check." + ext, mesher)
+    check(writer is not None and writer.GetXMLName() == proxy.get("name"),
+          f"Save Data of .{ext} picks {writer.GetXMLName() if writer else None}, "
+          f"want {proxy.get('name')}")
+    del writer
 cmtest.finish()

@@ -22,6 +22,8 @@ try:
                 entry["category"] = menu.GetAttribute("category") if menu else None
                 reader = proto.GetHints().FindNestedElementByName("ReaderFactory")
                 entry["reader_extensions"] = reader.GetAttribute("extensions") if reader else None
+                writer = proto.GetHints().FindNestedElementByName("WriterFactory")
+                entry["writer_extensions"] = writer.GetAttribute("extensions") if writer else None
             result["proxies"][name] = entry
     # Use the plugin in the GUI session: bunny -> level set -> lattice, shown.
     bunny = pv.PLYReader(FileNames=[os.path.join(os.environ["CRYSTALMESH_DATA"], "bunny.ply")])
@@ -34,6 +36,9 @@ try:
     pv.Render(view)
     result["lattice_cells"] = lattice.GetDataInformation().GetNumberOfCells()
     pv.SaveScreenshot("gui_smoke.png", view, ImageResolution=[400, 300])
+    # File > Save Data of the lattice (tets) as Gmsh, through the GUI's writer factory.
+    pv.SaveData("gui_smoke.msh", proxy=lattice)
+    result["saved_msh_head"] = open("gui_smoke.msh").read(64) if os.path.exists("gui_smoke.msh") else ""
 except Exception:  # reported, judged by the runner
     import traceback
     result["errors"].append(traceback.format_exc())
