@@ -1,11 +1,12 @@
 // crystalmesh: the command-line front end of the CrystalMesh pipeline.
 //
-//   crystalmesh INPUT -o OUTPUT.vtu [options]
+//   crystalmesh INPUT -o OUTPUT.EXT [options]   (EXT: vtu msh mesh node inp)
 //
 // INPUT is a closed surface, a signed distance image, a label image or an
 // OpenVDB level set; the program builds the level set, then runs the mesher
 // stages up to --stop-after. See --help.
 
+#include "vtkAbaqusMeshWriter.h"
 #include "vtkBCCLatticeSource.h"
 #include "vtkBoundaryCompressor.h"
 #include "vtkCrystallineMesher.h"
@@ -15,9 +16,11 @@
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
+#include "vtkGmshMeshWriter.h"
 #include "vtkImageData.h"
 #include "vtkLabelsToSignedDistance.h"
 #include "vtkLevelSetSampler.h"
+#include "vtkMeditMeshWriter.h"
 #include "vtkMetaImageReader.h"
 #include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
@@ -33,6 +36,7 @@
 #include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
 #include "vtkSurfaceToSignedDistance.h"
+#include "vtkTetGenMeshWriter.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkXMLImageDataReader.h"
 #include "vtkXMLImageDataWriter.h"
@@ -56,7 +60,7 @@
 
 namespace
 {
-const char* Usage = R"(usage: crystalmesh INPUT -o OUTPUT.vtu [options]
+const char* Usage = R"(usage: crystalmesh INPUT -o OUTPUT.EXT [options]
 
 Meshes the inside of a shape with tetrahedra on the body-centred cubic lattice
 (Molino, Bridson, Teran, Fedkiw 2003).
@@ -67,8 +71,17 @@ INPUT
   label image        same formats, with --label L or --threshold T
   OpenVDB level set  .vdb                         (--grid NAME)
 
+OUTPUT, by extension (each solver format also carries the boundary faces,
+wound outward, and their nodes)
+  .vtu   VTK XML unstructured grid, with every CrystalMesh array
+  .msh   Gmsh 4.1 ASCII: physical groups "volume" (tets) and "boundary" (triangles)
+  .mesh  Medit: Tetrahedra ref 1, boundary Triangles ref 1, boundary vertices ref 1
+  .node  TetGen: OUTPUT.node (boundary marker), .ele and .face (boundary triangles)
+  .inp   Abaqus: C3D4 elements, ELSET Volume, NSET BoundaryNodes,
+         SURFACE Boundary (element faces S1-S4)
+
 Options
-  -o, --output FILE      output mesh (.vtu)
+  -o, --output FILE      output mesh (.vtu .msh .mesh .node .inp, see OUTPUT)
   --cells N              coarse cubes along the longest side of the shape (default 16)
   --cell-size H          coarse cube size in world units (overrides --cells)
   --levels L             red-green refinement levels below the lattice (default 1)
@@ -143,6 +156,21 @@ int ParseInt(const std::string& flag, const char* text)
     Fail(flag + " needs an integer, got '" + text + "'");
   }
   return static_cast<int>(v);
+}
+
+// The output formats, by extension: "vtu", "msh", "mesh", "node", "inp",
+// or empty for anything else.
+const char* SupportedOutputs = ".vtu (VTK), .msh (Gmsh 4.1), .mesh (Medit), .node (TetGen "
+                               ".node/.ele/.face) or .inp (Abaqus)";
+std::string OutputFormat(const std::string& file)
+{
+  const std::string f = Lower(file);
+  for (const char* ext : { "vtu", "msh", "mesh", "node", "inp" })
+  {
+    if (EndsWith(f, std::string(".") + ext) && f.size() > std::string(ext).size() + 1)
+      return ext;
+  }
+  return "";
 }
 
 Options Parse(int argc, char* argv[])
@@ -229,8 +257,8 @@ Options Parse(int argc, char* argv[])
     Fail("no INPUT given (see --help)");
   if (o.Output.empty())
     Fail("no output given: add -o OUTPUT.vtu");
-  if (!EndsWith(Lower(o.Output), ".vtu"))
-    Fail("the output must be a .vtu file, got '" + o.Output + "'");
+  if (OutputFormat(o.Output).empty())
+    Fail("unknown output format '" + o.Output + "': use " + SupportedOutputs);
   if (access(o.Input.c_str(), R_OK) != 0)
     Fail("cannot read '" + o.Input + "'");
   if (o.Cells < 1)
@@ -690,16 +718,44 @@ int main(int argc, char* argv[])
   }
   vtkUnstructuredGrid* mesh = mesher->GetOutput();
   AddStageFigures(mesh, stages);
-  vtkNew<vtkXMLUnstructuredGridWriter> writer;
-  writer->SetFileName(opt.Output.c_str());
-  writer->SetInputData(mesh);
-  writer->SetDataModeToAppended();
-  writer->SetCompressorTypeToZLib();
-  if (!writer->Write())
-    Fail("cannot write '" + opt.Output + "'");
-  if (!opt.Quiet)
-    std::cerr << "crystalmesh: wrote " << mesh->GetNumberOfCells() << " tets, "
-              << mesh->GetNumberOfPoints() << " points to " << opt.Output << std::endl;
+  const std::string format = OutputFormat(opt.Output);
+  if (format == "vtu")
+  {
+    vtkNew<vtkXMLUnstructuredGridWriter> writer;
+    writer->SetFileName(opt.Output.c_str());
+    writer->SetInputData(mesh);
+    writer->SetDataModeToAppended();
+    writer->SetCompressorTypeToZLib();
+    if (!writer->Write())
+      Fail("cannot write '" + opt.Output + "'");
+    if (!opt.Quiet)
+      std::cerr << "crystalmesh: wrote " << mesh->GetNumberOfCells() << " tets, "
+                << mesh->GetNumberOfPoints() << " points to " << opt.Output << std::endl;
+  }
+  else
+  {
+    // A solver format: the writer also writes the boundary faces.
+    vtkSmartPointer<vtkTetMeshWriter> writer;
+    if (format == "msh")
+      writer = vtkSmartPointer<vtkGmshMeshWriter>::New();
+    else if (format == "mesh")
+      writer = vtkSmartPointer<vtkMeditMeshWriter>::New();
+    else if (format == "node")
+      writer = vtkSmartPointer<vtkTetGenMeshWriter>::New();
+    else
+      writer = vtkSmartPointer<vtkAbaqusMeshWriter>::New();
+    writer->SetFileName(opt.Output.c_str());
+    writer->SetInputData(mesh);
+    Watch watch{ &line, {} };
+    watch.Attach(writer, false);
+    if (!writer->Write() || !watch.Errors.empty())
+      Fail(watch.Errors.empty() ? "cannot write '" + opt.Output + "'" : watch.Errors);
+    if (!opt.Quiet)
+      std::cerr << "crystalmesh: wrote " << mesh->GetNumberOfCells() << " tets, "
+                << mesh->GetNumberOfPoints() << " points, " << writer->GetNumberOfBoundaryFaces()
+                << " boundary faces to " << opt.Output
+                << (format == "node" ? " (and its .ele, .face)" : "") << std::endl;
+  }
 
   if (!opt.Stats.empty())
   {
