@@ -12,6 +12,10 @@ set(crystalmesh_test_env
   "CRYSTALMESH_BASELINE=${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline"
   "CRYSTALMESH_SOURCE=${CMAKE_SOURCE_DIR}"
   "VTK_SMP_MAX_THREADS=2")
+# The virtual environment with meshio (scripts/setup-venv.sh) that
+# test_writers.py reads every writer's output back with.
+list(APPEND crystalmesh_test_env
+  "CRYSTALMESH_MESHIO_PYTHON=${CMAKE_BINARY_DIR}/venv/bin/python")
 
 add_subdirectory(Cxx)
 

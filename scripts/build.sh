@@ -6,3 +6,6 @@ cd "$(dirname "$0")/.."
 # earlier on PATH (pyenv, venv) must not be picked up for the wrapping.
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3
 cmake --build build -j "$(nproc)"
+# The virtual environment with meshio that the writer tests read back with
+# (quick when it is already there; without it only Python.writers fails).
+bash scripts/setup-venv.sh || echo "build: warning: scripts/setup-venv.sh failed; the writer tests need build/venv" >&2

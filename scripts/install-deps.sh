@@ -15,6 +15,7 @@ PACKAGES=(
   libqt5svg5-dev qttools5-dev libqt5opengl5-dev qtxmlpatterns5-dev-tools
   libhdf5-openmpi-dev libutfcpp-dev libtheora-dev libavformat-dev libswscale-dev
   libgl2ps-dev libgdal-dev libglew-dev libfreetype-dev libdouble-conversion-dev
+  python3-venv
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

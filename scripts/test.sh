@@ -5,5 +5,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -f build/build.ninja ] || bash scripts/build.sh
 cmake --build build -j "$(nproc)"
+bash scripts/setup-venv.sh || echo "test: warning: no meshio venv; Python.writers will fail" >&2
 xvfb-run -a -s "-screen 0 1280x1024x24" \
   ctest --test-dir build --output-on-failure -j "$(nproc)" "$@"
