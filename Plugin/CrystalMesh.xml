@@ -467,7 +467,8 @@
   <ProxyGroup name="writers">
     <!-- ============================================================== -->
     <WriterProxy name="GmshMeshWriter" class="vtkGmshMeshWriter" label="Gmsh Mesh Writer">
-      <Documentation short_help="Write a tet mesh as Gmsh 4.1 ASCII (.msh) with physical groups volume and boundary.">
+      <Documentation short_help="Write a tet mesh as Gmsh 4.1 ASCII (.msh) with physical groups volume and boundary."
+                     long_help="Tets in physical group volume, the boundary triangles (outward) in physical group boundary on a surface entity; boundary nodes classified on it.">
         Writes the tets and the boundary triangles (the faces of exactly one
         tet, wound outward) as a Gmsh 4.1 ASCII mesh: physical group "volume"
         (dimension 3) holds the tets, physical group "boundary" (dimension 2)
@@ -492,7 +493,8 @@
 
     <!-- ============================================================== -->
     <WriterProxy name="MeditMeshWriter" class="vtkMeditMeshWriter" label="Medit Mesh Writer">
-      <Documentation short_help="Write a tet mesh as a Medit (.mesh) file with the boundary triangles tagged.">
+      <Documentation short_help="Write a tet mesh as a Medit (.mesh) file with the boundary triangles tagged."
+                     long_help="Vertices, Triangles and Tetrahedra in Medit ASCII; the boundary triangles (outward) and boundary vertices carry reference 1.">
         Writes Vertices, Triangles and Tetrahedra in Medit ASCII
         (MeshVersionFormatted 2): tetrahedra with reference 1, the boundary
         triangles (wound outward) with reference 1, vertices with reference 1
@@ -516,7 +518,8 @@
 
     <!-- ============================================================== -->
     <WriterProxy name="TetGenMeshWriter" class="vtkTetGenMeshWriter" label="TetGen Mesh Writer">
-      <Documentation short_help="Write a tet mesh as TetGen .node, .ele and .face files with boundary markers.">
+      <Documentation short_help="Write a tet mesh as TetGen .node, .ele and .face files with boundary markers."
+                     long_help="Points with boundary markers in .node, the tets in .ele, the boundary triangles (outward) with marker 1 in .face.">
         Writes NAME.node (points with boundary marker 1 on the boundary, 0
         inside), NAME.ele (the tets) and NAME.face (the boundary triangles,
         wound outward, marker 1) beside each other. VTK_TETRA cells only.
@@ -539,7 +542,8 @@
 
     <!-- ============================================================== -->
     <WriterProxy name="AbaqusMeshWriter" class="vtkAbaqusMeshWriter" label="Abaqus Mesh Writer">
-      <Documentation short_help="Write a tet mesh as an Abaqus input file (.inp) with a boundary surface.">
+      <Documentation short_help="Write a tet mesh as an Abaqus input file (.inp) with a boundary surface."
+                     long_help="C3D4 elements in element set Volume, node set BoundaryNodes, and the element-based surface Boundary made of the boundary faces (S1 to S4).">
         Writes *NODE, *ELEMENT TYPE=C3D4 (element set Volume), node set
         BoundaryNodes and the element-based surface Boundary (element sets
         Boundary_S1..Boundary_S4 with the C3D4 face numbers of the boundary
