@@ -1,11 +1,12 @@
 // crystalmesh: the command-line front end of the CrystalMesh pipeline.
 //
-//   crystalmesh INPUT -o OUTPUT.vtu [options]
+//   crystalmesh INPUT -o OUTPUT.EXT [options]   (EXT: vtu msh mesh node inp)
 //
 // INPUT is a closed surface, a signed distance image, a label image or an
 // OpenVDB level set; the program builds the level set, then runs the mesher
 // stages up to --stop-after. See --help.
 
+#include "vtkAbaqusMeshWriter.h"
 #include "vtkBCCLatticeSource.h"
 #include "vtkBoundaryCompressor.h"
 #include "vtkCrystallineMesher.h"
@@ -15,9 +16,11 @@
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
+#include "vtkGmshMeshWriter.h"
 #include "vtkImageData.h"
 #include "vtkLabelsToSignedDistance.h"
 #include "vtkLevelSetSampler.h"
+#include "vtkMeditMeshWriter.h"
 #include "vtkMetaImageReader.h"
 #include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
@@ -33,6 +36,7 @@
 #include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
 #include "vtkSurfaceToSignedDistance.h"
+#include "vtkTetGenMeshWriter.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkXMLImageDataReader.h"
 #include "vtkXMLImageDataWriter.h"
@@ -56,7 +60,7 @@
 
 namespace
 {
-const char* Usage = R"(usage: crystalmesh INPUT -o OUTPUT.vtu [options]
+const char* Usage = R"(usage: crystalmesh INPUT -o OUTPUT.EXT [options]
 
 Meshes the inside of a shape with tetrahedra on the body-centred cubic lattice
 (Molino, Bridson, Teran, Fedkiw 2003).
@@ -67,8 +71,17 @@ INPUT
   label image        same formats, with --label L or --threshold T
   OpenVDB level set  .vdb                         (--grid NAME)
 
+OUTPUT, by extension (each solver format also carries the boundary faces,
+wound outward, and their nodes)
+  .vtu   VTK XML unstructured grid, with every CrystalMesh array
+  .msh   Gmsh 4.1 ASCII: physical groups "volume" (tets) and "boundary" (triangles)
+  .mesh  Medit: Tetrahedra ref 1, boundary Triangles ref 1, boundary vertices ref 1
+  .node  TetGen: OUTPUT.node (boundary marker), .ele and .face (boundary triangles)
+  .inp   Abaqus: C3D4 elements, ELSET Volume, NSET BoundaryNodes,
+         SURFACE Boundary (element faces S1-S4)
+
 Options
-  -o, --output FILE      output mesh (.vtu)
+  -o, --output FILE      output mesh (.vtu .msh .mesh .node .inp, see OUTPUT)
   --cells N              coarse cubes along the longest side of the shape (default 16)
   --cell-size H          coarse cube size in world units (overrides --cells)
   --levels L             red-green refinement levels below the lattice (default 1)
@@ -78,8 +91,15 @@ Options
   --curvature-factor C   the C of --refine curvature (default 1)
   --stop-after STAGE     lattice | refine | select | compress (default compress)
   --compression METHOD   optimization (default: fit the boundary to the shape,
-                         optimizing quality, paper section 8) | none (the
+                         optimizing quality, paper section 8) | mass-spring |
+                         fem (compress the mesh as an elastic body of springs
+                         or finite elements, paper section 7) | none (the
                          candidate mesh as selected)
+  --youngs-modulus E     mass-spring, fem: Young's modulus (default 1)
+  --poisson-ratio NU     mass-spring, fem: Poisson ratio, 0 to 0.49 (default 0.3)
+  --damping D            mass-spring, fem: damping, in sound-crossing times of
+                         the body (default 0.3)
+  --max-steps N          mass-spring, fem: most time steps (default 3000)
   --envelope-fraction F  select: how far inside, as a fraction of each incident
                          edge, a node must be to be enveloped (default 0.25)
   --voxels N             level-set voxels along the longest side for surfaces
@@ -105,6 +125,8 @@ struct Options
   double CellSize = 0, VoxelSize = 0, Smoothing = 1.0, CurvatureFactor = 1.0, EnvelopeFraction = 0.25;
   bool HasLabel = false, HasThreshold = false, Quiet = false;
   double Label = 0, Threshold = 0;
+  double YoungsModulus = 1, PoissonRatio = 0.3, Damping = 0.3;
+  int MaxSteps = 3000;
 };
 
 [[noreturn]] void Fail(const std::string& message, int code = 2)
@@ -145,6 +167,21 @@ int ParseInt(const std::string& flag, const char* text)
   return static_cast<int>(v);
 }
 
+// The output formats, by extension: "vtu", "msh", "mesh", "node", "inp",
+// or empty for anything else.
+const char* SupportedOutputs = ".vtu (VTK), .msh (Gmsh 4.1), .mesh (Medit), .node (TetGen "
+                               ".node/.ele/.face) or .inp (Abaqus)";
+std::string OutputFormat(const std::string& file)
+{
+  const std::string f = Lower(file);
+  for (const char* ext : { "vtu", "msh", "mesh", "node", "inp" })
+  {
+    if (EndsWith(f, std::string(".") + ext) && f.size() > std::string(ext).size() + 1)
+      return ext;
+  }
+  return "";
+}
+
 Options Parse(int argc, char* argv[])
 {
   Options o;
@@ -154,6 +191,10 @@ Options Parse(int argc, char* argv[])
     o.Cells = defaults->GetNumberOfCells();
     o.Levels = defaults->GetLevels();
     o.EnvelopeFraction = defaults->GetEnvelopeFraction();
+    o.YoungsModulus = defaults->GetYoungsModulus();
+    o.PoissonRatio = defaults->GetPoissonRatio();
+    o.Damping = defaults->GetDamping();
+    o.MaxSteps = defaults->GetMaxSteps();
   }
   for (int i = 1; i < argc; ++i)
   {
@@ -192,6 +233,14 @@ Options Parse(int argc, char* argv[])
       o.StopAfter = value();
     else if (a == "--compression")
       o.Compression = value();
+    else if (a == "--youngs-modulus")
+      o.YoungsModulus = ParseNumber(a, value());
+    else if (a == "--poisson-ratio")
+      o.PoissonRatio = ParseNumber(a, value());
+    else if (a == "--damping")
+      o.Damping = ParseNumber(a, value());
+    else if (a == "--max-steps")
+      o.MaxSteps = ParseInt(a, value());
     else if (a == "--voxels")
       o.Voxels = ParseInt(a, value());
     else if (a == "--voxel-size")
@@ -229,8 +278,8 @@ Options Parse(int argc, char* argv[])
     Fail("no INPUT given (see --help)");
   if (o.Output.empty())
     Fail("no output given: add -o OUTPUT.vtu");
-  if (!EndsWith(Lower(o.Output), ".vtu"))
-    Fail("the output must be a .vtu file, got '" + o.Output + "'");
+  if (OutputFormat(o.Output).empty())
+    Fail("unknown output format '" + o.Output + "': use " + SupportedOutputs);
   if (access(o.Input.c_str(), R_OK) != 0)
     Fail("cannot read '" + o.Input + "'");
   if (o.Cells < 1)
@@ -251,8 +300,17 @@ Options Parse(int argc, char* argv[])
     Fail("--curvature-factor must be positive");
   if (!(o.EnvelopeFraction >= 0 && o.EnvelopeFraction < 1))
     Fail("--envelope-fraction must be at least 0 and below 1");
-  if (o.Compression != "optimization" && o.Compression != "none")
-    Fail("--compression must be optimization or none, got '" + o.Compression + "'");
+  if (o.Compression != "optimization" && o.Compression != "mass-spring" && o.Compression != "fem" &&
+    o.Compression != "none")
+    Fail("--compression must be optimization, mass-spring, fem or none, got '" + o.Compression + "'");
+  if (!(o.YoungsModulus > 0 && o.YoungsModulus <= 1e12))
+    Fail("--youngs-modulus must be positive (and at most 1e12)");
+  if (!(o.PoissonRatio >= 0 && o.PoissonRatio <= 0.49))
+    Fail("--poisson-ratio must be between 0 and 0.49");
+  if (!(o.Damping >= 0 && o.Damping <= 1000))
+    Fail("--damping must be between 0 and 1000");
+  if (o.MaxSteps < 1 || o.MaxSteps > 1000000)
+    Fail("--max-steps must be between 1 and 1000000");
   if (o.StopAfter.empty())
     o.StopAfter = "compress";
   const std::vector<std::string> stages = { "lattice", "refine", "select", "compress" };
@@ -482,7 +540,7 @@ void AddStageFigures(vtkUnstructuredGrid* mesh, std::vector<Stage>& stages)
         "NoTetWithFourBoundaryNodes", "NoInteriorEdgeJoiningBoundaryNodes" };
     if (record.Name == "compress")
       own = { "CompressionSweeps", "OptimizedNodeFraction", "FinestEdge", "BoundaryDistanceMax",
-        "BoundaryFits" };
+        "BoundaryFits", "TimeStep", "ForceSteps", "MeanCGIterations", "LimitedAltitudes" };
     for (const char* f : own)
     {
       if (vtkDataArray* a = fd->GetArray(f))
@@ -649,8 +707,14 @@ int main(int argc, char* argv[])
     opt.Refine == "curvature" ? vtkCrystallineMesher::CURVATURE : vtkCrystallineMesher::INTERFACE);
   mesher->SetCurvatureFactor(opt.CurvatureFactor);
   mesher->SetEnvelopeFraction(opt.EnvelopeFraction);
-  mesher->SetCompressionMethod(
-    opt.Compression == "none" ? vtkBoundaryCompressor::NONE : vtkBoundaryCompressor::OPTIMIZATION);
+  mesher->SetCompressionMethod(opt.Compression == "none" ? vtkBoundaryCompressor::NONE
+      : opt.Compression == "mass-spring"                 ? vtkBoundaryCompressor::MASS_SPRING
+      : opt.Compression == "fem"                         ? vtkBoundaryCompressor::FINITE_ELEMENT
+                                                         : vtkBoundaryCompressor::OPTIMIZATION);
+  mesher->SetYoungsModulus(opt.YoungsModulus);
+  mesher->SetPoissonRatio(opt.PoissonRatio);
+  mesher->SetDamping(opt.Damping);
+  mesher->SetMaxSteps(opt.MaxSteps);
   const std::vector<std::string> stageNames = { "lattice", "refine", "select", "compress" };
   mesher->SetLastStage(static_cast<int>(
     std::find(stageNames.begin(), stageNames.end(), opt.StopAfter) - stageNames.begin()));
@@ -690,16 +754,44 @@ int main(int argc, char* argv[])
   }
   vtkUnstructuredGrid* mesh = mesher->GetOutput();
   AddStageFigures(mesh, stages);
-  vtkNew<vtkXMLUnstructuredGridWriter> writer;
-  writer->SetFileName(opt.Output.c_str());
-  writer->SetInputData(mesh);
-  writer->SetDataModeToAppended();
-  writer->SetCompressorTypeToZLib();
-  if (!writer->Write())
-    Fail("cannot write '" + opt.Output + "'");
-  if (!opt.Quiet)
-    std::cerr << "crystalmesh: wrote " << mesh->GetNumberOfCells() << " tets, "
-              << mesh->GetNumberOfPoints() << " points to " << opt.Output << std::endl;
+  const std::string format = OutputFormat(opt.Output);
+  if (format == "vtu")
+  {
+    vtkNew<vtkXMLUnstructuredGridWriter> writer;
+    writer->SetFileName(opt.Output.c_str());
+    writer->SetInputData(mesh);
+    writer->SetDataModeToAppended();
+    writer->SetCompressorTypeToZLib();
+    if (!writer->Write())
+      Fail("cannot write '" + opt.Output + "'");
+    if (!opt.Quiet)
+      std::cerr << "crystalmesh: wrote " << mesh->GetNumberOfCells() << " tets, "
+                << mesh->GetNumberOfPoints() << " points to " << opt.Output << std::endl;
+  }
+  else
+  {
+    // A solver format: the writer also writes the boundary faces.
+    vtkSmartPointer<vtkTetMeshWriter> writer;
+    if (format == "msh")
+      writer = vtkSmartPointer<vtkGmshMeshWriter>::New();
+    else if (format == "mesh")
+      writer = vtkSmartPointer<vtkMeditMeshWriter>::New();
+    else if (format == "node")
+      writer = vtkSmartPointer<vtkTetGenMeshWriter>::New();
+    else
+      writer = vtkSmartPointer<vtkAbaqusMeshWriter>::New();
+    writer->SetFileName(opt.Output.c_str());
+    writer->SetInputData(mesh);
+    Watch watch{ &line, {} };
+    watch.Attach(writer, false);
+    if (!writer->Write() || !watch.Errors.empty())
+      Fail(watch.Errors.empty() ? "cannot write '" + opt.Output + "'" : watch.Errors);
+    if (!opt.Quiet)
+      std::cerr << "crystalmesh: wrote " << mesh->GetNumberOfCells() << " tets, "
+                << mesh->GetNumberOfPoints() << " points, " << writer->GetNumberOfBoundaryFaces()
+                << " boundary faces to " << opt.Output
+                << (format == "node" ? " (and its .ele, .face)" : "") << std::endl;
+  }
 
   if (!opt.Stats.empty())
   {

@@ -8,17 +8,21 @@ finite element or simulation code:
 - OUTDIR/bunny_boundary.vtp: the boundary triangles, each point carrying its
   id in the tet mesh (`vtkOriginalPointIds`), the set to put boundary
   conditions on;
-- the solver formats (Gmsh .msh, Medit .mesh, TetGen .node/.ele, Abaqus .inp)
-  through CrystalMesh's writers once the module has them (the SOLVER_WRITERS
-  table below; until then they are listed as skipped).
+- OUTDIR/bunny.msh (Gmsh 4.1), bunny.mesh (Medit), bunny.node/.ele/.face
+  (TetGen) and bunny.inp (Abaqus) with CrystalMesh's solver writers, each
+  carrying the boundary faces and their nodes as a tagged surface or a set.
 
 Every file is read back and asserted on: the same points (bit for bit), the
 same tets, the arrays there, and as many boundary faces and nodes as
-meshcheck finds in the mesh.
+meshcheck finds in the mesh. The solver files are read back by meshio, an
+independent reader, when a Python with it is at hand (the project's
+build/venv, made by scripts/setup-venv.sh, or CRYSTALMESH_MESHIO_PYTHON).
 
     pvpython Examples/export_for_solver.py OUTDIR [--pictures [DIR]]
 """
+import json
 import os
+import subprocess
 
 import numpy as np
 
@@ -37,10 +41,15 @@ args = ex.parse_args(__doc__)
 # VTK's own formats: (extension, writer, reader).
 VTK_FORMATS = [("vtu", vtkXMLUnstructuredGridWriter, vtkXMLUnstructuredGridReader),
                ("vtk", vtkUnstructuredGridWriter, vtkUnstructuredGridReader)]
-# Solver formats: (file the writer is given, CrystalMesh class). Written when
-# the crystalmesh module has the class; read back with meshio when Python has it.
-SOLVER_WRITERS = [("bunny.msh", "vtkGmshWriter"), ("bunny.mesh", "vtkMeditWriter"),
-                  ("bunny.node", "vtkTetGenWriter"), ("bunny.inp", "vtkAbaqusWriter")]
+# Solver formats: (file the writer is given, CrystalMesh class, whether meshio
+# reads the boundary triangles back from it: TetGen's are in the .face file
+# beside the .node, which meshio does not read; Abaqus's are an element-face
+# surface, not triangles).
+SOLVER_WRITERS = [("bunny.msh", "vtkGmshMeshWriter", True), ("bunny.mesh", "vtkMeditMeshWriter", True),
+                  ("bunny.node", "vtkTetGenMeshWriter", False), ("bunny.inp", "vtkAbaqusMeshWriter", False)]
+MESHIO_PYTHON = os.environ.get("CRYSTALMESH_MESHIO_PYTHON") or os.path.join(ex.ROOT, "build", "venv",
+                                                                             "bin", "python")
+MESHIO_DUMP = os.path.join(ex.ROOT, "Testing", "Python", "lib", "meshio_dump.py")
 
 reader = vtkPLYReader()
 reader.SetFileName(ex.data("bunny.ply"))
@@ -106,25 +115,42 @@ flags = vtk_to_numpy(mesh.GetPointData().GetArray("BoundaryNode"))
 ex.require(len(np.unique(ids)) == boundary_nodes and flags[ids].all(),
            "boundary: its points are exactly the BoundaryNode points, by their ids in the mesh")
 
-for filename, class_name in SOLVER_WRITERS:
+for filename, class_name, has_triangles in SOLVER_WRITERS:
     writer_class = getattr(crystalmesh, class_name, None)
-    if writer_class is None:
-        print(f"skipped: {filename} (crystalmesh has no {class_name} yet)")
-        continue
+    ex.require(writer_class is not None, f"crystalmesh has {class_name}")
     path = os.path.join(args.outdir, filename)
     writer = writer_class()
     writer.SetInputData(mesh)
     writer.SetFileName(path)
-    ex.require(writer.Write() == 1 and os.path.getsize(path) > 0, f"wrote {path}")
-    try:
-        import meshio
-    except ImportError:
-        print("  not read back: this Python has no meshio")
+    ex.require(writer.Write() == 1 and os.path.getsize(path) > 0,
+               f"wrote {path} ({os.path.getsize(path) // 1024} KiB)")
+    ex.require(writer.GetNumberOfBoundaryFaces() == report["boundary_faces"]
+               and writer.GetNumberOfBoundaryNodes() == boundary_nodes,
+               f"{filename}: {writer.GetNumberOfBoundaryFaces()} boundary faces and "
+               f"{writer.GetNumberOfBoundaryNodes()} boundary nodes, as meshcheck finds")
+    if not os.access(MESHIO_PYTHON, os.X_OK):
+        print(f"  not read back: no meshio Python at {MESHIO_PYTHON} (scripts/setup-venv.sh makes one)")
         continue
-    solver_mesh = meshio.read(path)
-    ex.require(len(solver_mesh.points) == len(points)
-               and sum(len(c.data) for c in solver_mesh.cells if c.type == "tetra") == len(tets),
-               f"{filename}: meshio reads {len(points)} points and {len(tets)} tets")
+    dump_file = path + ".meshio.json"
+    p = subprocess.run([MESHIO_PYTHON, MESHIO_DUMP, path, dump_file], capture_output=True, text=True)
+    ex.require(p.returncode == 0,
+               f"{filename}: meshio reads it" + ("" if p.returncode == 0 else ": " + p.stderr.strip()[-500:]))
+    with open(dump_file) as f:
+        dump = json.load(f)
+    count = lambda kind: sum(len(b["data"]) for b in dump["blocks"] if b["type"] == kind)  # noqa: E731
+    # A writer may number the points its own way: match them by their exact coordinates.
+    written_index = {tuple(x): i for i, x in enumerate(points.tolist())}
+    read_to_written = np.array([written_index.get(tuple(x), -1) for x in dump["points"]])
+    ex.require(len(read_to_written) == len(points) and (read_to_written >= 0).all()
+               and len(np.unique(read_to_written)) == len(points),
+               f"{filename}: meshio reads the same {len(points)} points, bit for bit")
+    read_tets = np.concatenate([np.array(b["data"]) for b in dump["blocks"] if b["type"] == "tetra"])
+    ex.require(np.array_equal(np.unique(np.sort(read_to_written[read_tets], axis=1), axis=0),
+                              np.unique(np.sort(tets, axis=1), axis=0)),
+               f"{filename}: meshio reads the same {count('tetra')} tets")
+    if has_triangles:
+        ex.require(count("triangle") == report["boundary_faces"],
+                   f"{filename}: meshio reads {count('triangle')} boundary triangles")
 
 # The picture: the legacy .vtk read back, cut open, tets coloured by their
 # smallest dihedral angle (red 25 degrees to blue 70).

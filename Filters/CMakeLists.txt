@@ -16,14 +16,31 @@ set(private_sources
   vtkCrystalMeshCompression.cxx
   vtkCrystalMeshLatticeGrid.cxx
   vtkCrystalMeshOpenVDB.cxx
+  vtkCrystalMeshPhysics.cxx
   vtkCrystalMeshRedGreen.cxx
   vtkCrystalMeshSMP.cxx)
 set(private_headers
   vtkCrystalMeshCompression.h
   vtkCrystalMeshLatticeGrid.h
   vtkCrystalMeshOpenVDB.h
+  vtkCrystalMeshPhysics.h
   vtkCrystalMeshRedGreen.h
   vtkCrystalMeshSMP.h)
+
+# Solver-format writers (vtkTetMeshWriter and one subclass per format) and
+# their private helpers: the boundary faces, exact text output.
+list(APPEND classes
+  vtkAbaqusMeshWriter
+  vtkGmshMeshWriter
+  vtkMeditMeshWriter
+  vtkTetGenMeshWriter
+  vtkTetMeshWriter)
+list(APPEND private_sources
+  vtkCrystalMeshBoundaryFaces.cxx
+  vtkCrystalMeshWriterSupport.cxx)
+list(APPEND private_headers
+  vtkCrystalMeshBoundaryFaces.h
+  vtkCrystalMeshWriterSupport.h)
 
 vtk_module_add_module(CrystalMesh::Filters
   CLASSES ${classes}

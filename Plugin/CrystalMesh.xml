@@ -314,8 +314,10 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Optimization"/>
           <Entry value="1" text="None"/>
+          <Entry value="2" text="MassSpring"/>
+          <Entry value="3" text="FiniteElement"/>
         </EnumerationDomain>
-        <Documentation>Optimization: move and optimize (paper section 8). None: keep the candidate mesh.</Documentation>
+        <Documentation>Optimization: move and optimize (paper section 8). MassSpring, FiniteElement: compress the mesh as an elastic body of springs or of St. Venant-Kirchhoff finite elements (paper section 7). None: keep the candidate mesh.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="PartialSweeps" command="SetPartialSweeps" number_of_elements="1" default_values="5">
         <IntRangeDomain name="range" min="0" max="50"/>
@@ -357,6 +359,46 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>How far from the shape a boundary node may stay, as a fraction of the finest edge.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="YoungsModulus" command="SetYoungsModulus" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="1e-12" max="1e12"/>
+        <Documentation>MassSpring, FiniteElement: the material's Young's modulus (only its ratio to Density matters to the mesh).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="2 3"/></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="PoissonRatio" command="SetPoissonRatio" number_of_elements="1" default_values="0.3">
+        <DoubleRangeDomain name="range" min="0" max="0.49"/>
+        <Documentation>MassSpring, FiniteElement: the material's Poisson ratio (the Lame coefficients come from it and Young's modulus).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="2 3"/></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Damping" command="SetDamping" number_of_elements="1" default_values="0.3">
+        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>MassSpring, FiniteElement: damping proportional to stiffness, in times sound takes to cross the body (1 damps the slowest mode about critically); integrated implicitly.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="2 3"/></Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaxSteps" command="SetMaxSteps" number_of_elements="1" default_values="3000">
+        <IntRangeDomain name="range" min="1" max="100000"/>
+        <Documentation>MassSpring, FiniteElement: the most time steps; the run stops earlier when the boundary fits and the mesh has settled.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="2 3"/></Hints>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Density" command="SetDensity" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-12" max="1e12"/>
+        <Documentation>MassSpring, FiniteElement: the material's density.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TimeStepFraction" command="SetTimeStepFraction" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="1"/>
+        <Documentation>MassSpring, FiniteElement: the time step as a fraction of the largest stable explicit one.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ForceStiffness" command="SetForceStiffness" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>MassSpring, FiniteElement: strength of the force boundary conditions, relative to the stiffness of the tets under a boundary node.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ForceSteps" command="SetForceSteps" number_of_elements="1" default_values="200" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="100000"/>
+        <Documentation>MassSpring, FiniteElement: the most steps with force boundary conditions before velocity ones (fewer when the boundary stops approaching).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="VelocityRate" command="SetVelocityRate" number_of_elements="1" default_values="0.1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.001" max="1"/>
+        <Documentation>MassSpring, FiniteElement: the fraction of the remaining distance the velocity boundary conditions close per step.</Documentation>
+      </DoubleVectorProperty>
       <PropertyGroup label="Sweeps">
         <Property name="Method"/>
         <Property name="PartialSweeps"/>
@@ -371,6 +413,17 @@
         <Property name="MaxMovesPerNode"/>
         <Property name="PolishSweeps"/>
         <Property name="PolishDihedralRange"/>
+      </PropertyGroup>
+      <PropertyGroup label="Physics (MassSpring, FiniteElement)">
+        <Property name="YoungsModulus"/>
+        <Property name="PoissonRatio"/>
+        <Property name="Damping"/>
+        <Property name="MaxSteps"/>
+        <Property name="Density"/>
+        <Property name="TimeStepFraction"/>
+        <Property name="ForceStiffness"/>
+        <Property name="ForceSteps"/>
+        <Property name="VelocityRate"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="CrystalMesh"/>
@@ -438,9 +491,32 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Optimization"/>
           <Entry value="1" text="None"/>
+          <Entry value="2" text="MassSpring"/>
+          <Entry value="3" text="FiniteElement"/>
         </EnumerationDomain>
-        <Documentation>Optimization: fit the boundary to the shape, optimizing quality. None: the candidate mesh.</Documentation>
+        <Documentation>Optimization: fit the boundary to the shape, optimizing quality. MassSpring, FiniteElement: compress the mesh as an elastic body (paper section 7). None: the candidate mesh.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="YoungsModulus" command="SetYoungsModulus" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="1e-12" max="1e12"/>
+        <Documentation>MassSpring, FiniteElement: the material's Young's modulus (only its ratio to Density matters to the mesh).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="2 3"/></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="PoissonRatio" command="SetPoissonRatio" number_of_elements="1" default_values="0.3">
+        <DoubleRangeDomain name="range" min="0" max="0.49"/>
+        <Documentation>MassSpring, FiniteElement: the material's Poisson ratio (the Lame coefficients come from it and Young's modulus).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="2 3"/></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Damping" command="SetDamping" number_of_elements="1" default_values="0.3">
+        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>MassSpring, FiniteElement: damping proportional to stiffness, in times sound takes to cross the body (1 damps the slowest mode about critically); integrated implicitly.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="2 3"/></Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaxSteps" command="SetMaxSteps" number_of_elements="1" default_values="3000">
+        <IntRangeDomain name="range" min="1" max="100000"/>
+        <Documentation>MassSpring, FiniteElement: the most time steps; the run stops earlier when the boundary fits and the mesh has settled.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="2 3"/></Hints>
+      </IntVectorProperty>
+
       <DoubleVectorProperty name="CellSize" command="SetCellSize" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Coarse cube size in world units; overrides Number Of Cells when positive.</Documentation>
@@ -482,6 +558,10 @@
         <Property name="CompressionMethod"/>
         <Property name="PartialSweeps"/>
         <Property name="FullSweeps"/>
+        <Property name="YoungsModulus"/>
+        <Property name="PoissonRatio"/>
+        <Property name="Damping"/>
+        <Property name="MaxSteps"/>
       </PropertyGroup>
       <PropertyGroup label="Level set">
         <Property name="SelectInputScalars"/>
@@ -537,5 +617,110 @@
         <ReaderFactory extensions="off" file_description="Object File Format surface"/>
       </Hints>
     </SourceProxy>
+  </ProxyGroup>
+
+  <!-- Solver-format writers (File > Save Data): each writes the tets and the
+       boundary faces with their nodes as a set or tagged surface. -->
+  <ProxyGroup name="writers">
+    <!-- ============================================================== -->
+    <WriterProxy name="GmshMeshWriter" class="vtkGmshMeshWriter" label="Gmsh Mesh Writer">
+      <Documentation short_help="Write a tet mesh as Gmsh 4.1 ASCII (.msh) with physical groups volume and boundary."
+                     long_help="Tets in physical group volume, the boundary triangles (outward) in physical group boundary on a surface entity; boundary nodes classified on it.">
+        Writes the tets and the boundary triangles (the faces of exactly one
+        tet, wound outward) as a Gmsh 4.1 ASCII mesh: physical group "volume"
+        (dimension 3) holds the tets, physical group "boundary" (dimension 2)
+        the triangles, and the boundary nodes are classified on the boundary
+        surface. VTK_TETRA cells only.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type" composite_data_supported="0">
+          <DataType value="vtkUnstructuredGrid"/>
+        </DataTypeDomain>
+        <Documentation>The tet mesh to write.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The file to write.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <Property name="Input" show="0"/>
+        <Property name="FileName" show="0"/>
+        <WriterFactory extensions="msh" file_description="Gmsh mesh 4.1"/>
+      </Hints>
+    </WriterProxy>
+
+    <!-- ============================================================== -->
+    <WriterProxy name="MeditMeshWriter" class="vtkMeditMeshWriter" label="Medit Mesh Writer">
+      <Documentation short_help="Write a tet mesh as a Medit (.mesh) file with the boundary triangles tagged."
+                     long_help="Vertices, Triangles and Tetrahedra in Medit ASCII; the boundary triangles (outward) and boundary vertices carry reference 1.">
+        Writes Vertices, Triangles and Tetrahedra in Medit ASCII
+        (MeshVersionFormatted 2): tetrahedra with reference 1, the boundary
+        triangles (wound outward) with reference 1, vertices with reference 1
+        on the boundary and 0 inside. VTK_TETRA cells only.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type" composite_data_supported="0">
+          <DataType value="vtkUnstructuredGrid"/>
+        </DataTypeDomain>
+        <Documentation>The tet mesh to write.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The file to write.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <Property name="Input" show="0"/>
+        <Property name="FileName" show="0"/>
+        <WriterFactory extensions="mesh" file_description="Medit mesh"/>
+      </Hints>
+    </WriterProxy>
+
+    <!-- ============================================================== -->
+    <WriterProxy name="TetGenMeshWriter" class="vtkTetGenMeshWriter" label="TetGen Mesh Writer">
+      <Documentation short_help="Write a tet mesh as TetGen .node, .ele and .face files with boundary markers."
+                     long_help="Points with boundary markers in .node, the tets in .ele, the boundary triangles (outward) with marker 1 in .face.">
+        Writes NAME.node (points with boundary marker 1 on the boundary, 0
+        inside), NAME.ele (the tets) and NAME.face (the boundary triangles,
+        wound outward, marker 1) beside each other. VTK_TETRA cells only.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type" composite_data_supported="0">
+          <DataType value="vtkUnstructuredGrid"/>
+        </DataTypeDomain>
+        <Documentation>The tet mesh to write.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The file to write.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <Property name="Input" show="0"/>
+        <Property name="FileName" show="0"/>
+        <WriterFactory extensions="node" file_description="TetGen mesh (.node/.ele/.face)"/>
+      </Hints>
+    </WriterProxy>
+
+    <!-- ============================================================== -->
+    <WriterProxy name="AbaqusMeshWriter" class="vtkAbaqusMeshWriter" label="Abaqus Mesh Writer">
+      <Documentation short_help="Write a tet mesh as an Abaqus input file (.inp) with a boundary surface."
+                     long_help="C3D4 elements in element set Volume, node set BoundaryNodes, and the element-based surface Boundary made of the boundary faces (S1 to S4).">
+        Writes *NODE, *ELEMENT TYPE=C3D4 (element set Volume), node set
+        BoundaryNodes and the element-based surface Boundary (element sets
+        Boundary_S1..Boundary_S4 with the C3D4 face numbers of the boundary
+        faces), ready for *INCLUDE in a model. VTK_TETRA cells only.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type" composite_data_supported="0">
+          <DataType value="vtkUnstructuredGrid"/>
+        </DataTypeDomain>
+        <Documentation>The tet mesh to write.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The file to write.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <Property name="Input" show="0"/>
+        <Property name="FileName" show="0"/>
+        <WriterFactory extensions="inp" file_description="Abaqus input (C3D4 mesh)"/>
+      </Hints>
+    </WriterProxy>
+
   </ProxyGroup>
 </ServerManagerConfiguration>

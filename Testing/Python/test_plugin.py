@@ -15,6 +15,12 @@ for name in ("vtkSurfaceToSignedDistance", "vtkLabelsToSignedDistance", "vtkOpen
              "vtkOFFReader", "vtkBoundaryCompressor", "vtkCrystallineMesher"):
     check(hasattr(crystalmesh, name), f"crystalmesh.{name} importable")
 
+# The solver-format writers.
+WRITER_CLASSES = ("vtkTetMeshWriter", "vtkGmshMeshWriter", "vtkMeditMeshWriter",
+                  "vtkTetGenMeshWriter", "vtkAbaqusMeshWriter")
+for name in WRITER_CLASSES:
+    check(hasattr(crystalmesh, name), f"crystalmesh.{name} importable")
+
 from paraview import simple as pv  # noqa: E402
 
 pv.LoadPlugin(cmtest.PLUGIN, remote=False)
@@ -107,23 +113,30 @@ def enum(proxy, prop):
 
 
 BC, CM = crystalmesh.vtkBoundaryCompressor, crystalmesh.vtkCrystallineMesher
+METHODS = {"Optimization": BC.OPTIMIZATION, "None": BC.NONE, "MassSpring": BC.MASS_SPRING,
+           "FiniteElement": BC.FINITE_ELEMENT}
 for proxy, prop, want in (
-        ("BoundaryCompressor", "Method", {"Optimization": BC.OPTIMIZATION, "None": BC.NONE}),
-        ("CrystallineMesher", "CompressionMethod", {"Optimization": BC.OPTIMIZATION, "None": BC.NONE}),
+        ("BoundaryCompressor", "Method", METHODS),
+        ("CrystallineMesher", "CompressionMethod", METHODS),
         ("CrystallineMesher", "RefinementCriterion", {"Interface": CM.INTERFACE,
                                                       "Curvature": CM.CURVATURE}),
         ("CrystallineMesher", "LastStage", {"Lattice": CM.LATTICE, "Refine": CM.REFINE,
                                             "Select": CM.SELECT, "Compress": CM.COMPRESS})):
     got = enum(proxy, prop)
     check(got == want, f"{proxy}.{prop} enumeration {got}")
-# The XML defaults of the mesher are the class's own (one set of defaults).
-defaults = CM()
-for prop, getter in (("NumberOfCells", "GetNumberOfCells"), ("Levels", "GetLevels"),
-                     ("EnvelopeFraction", "GetEnvelopeFraction"),
-                     ("PartialSweeps", "GetPartialSweeps"), ("FullSweeps", "GetFullSweeps")):
-    node = xml.find(f".//SourceProxy[@name='CrystallineMesher']/*[@name='{prop}']")
-    check(float(node.get("default_values")) == getattr(defaults, getter)(),
-          f"CrystallineMesher {prop} XML default {node.get('default_values')} is the class's")
+# The XML defaults of the mesher and the compressor are the classes' own
+# (one set of defaults): every numeric property with a Get method.
+for proxy, cls in (("CrystallineMesher", CM), ("BoundaryCompressor", BC)):
+    instance = cls()
+    for node in xml.findall(f".//SourceProxy[@name='{proxy}']/*[@default_values]"):
+        getter = getattr(instance, "Get" + node.get("name"), None)
+        if getter is None or node.tag not in ("IntVectorProperty", "DoubleVectorProperty"):
+            continue
+        want = [float(v) for v in node.get("default_values").split()]
+        got = getter()
+        got = [float(g) for g in (got if isinstance(got, tuple) else (got,))]
+        check(all(abs(a - b) <= 1e-9 * max(1, abs(b)) for a, b in zip(want, got)),
+              f"{proxy} {node.get('name')} XML default {want} is the class's {got}")
 # Every XML proxy names a class the module exports, and every property's command exists.
 for proxy in xml.iter("SourceProxy"):
     cls = getattr(crystalmesh, proxy.get("class"), None)
@@ -132,4 +145,26 @@ for proxy in xml.iter("SourceProxy"):
         cmd = prop.get("command")
         if cmd and cls is not None:
             check(hasattr(cls, cmd), f"{proxy.get('class')}.{cmd} exists")
+# Every writer proxy names a writer class of the module with its commands,
+# and is registered for File > Save Data under its extension.
+from paraview import servermanager as sm  # noqa: E402
+pxm = sm.ProxyManager().SMProxyManager
+writer_proxies = list(xml.iter("WriterProxy"))
+check(len(writer_proxies) == 4, f"{len(writer_proxies)} writer proxies in the XML, want 4")
+for proxy in writer_proxies:
+    cls = getattr(crystalmesh, proxy.get("class"), None)
+    check(cls is not None and proxy.get("class") in WRITER_CLASSES,
+          f"writer proxy {proxy.get('name')} class {proxy.get('class')}")
+    for prop in proxy:
+        cmd = prop.get("command")
+        if cmd and cls is not None:
+            check(hasattr(cls, cmd), f"{proxy.get('class')}.{cmd} exists")
+    check(pxm.GetPrototypeProxy("writers", proxy.get("name")) is not None,
+          f"writer proxy {proxy.get('name')} is defined after LoadPlugin")
+    ext = proxy.find("Hints/WriterFactory").get("extensions")
+    writer = pv.CreateWriter("plugin_check." + ext, mesher)
+    check(writer is not None and writer.GetXMLName() == proxy.get("name"),
+          f"Save Data of .{ext} picks {writer.GetXMLName() if writer else None}, "
+          f"want {proxy.get('name')}")
+    del writer
 cmtest.finish()

@@ -25,7 +25,9 @@ ADVANCED = {
     "RedGreenRefiner": {"IndicatorArrayName", "IndicatorThreshold"},
     "EnvelopedNodeSelector": {"AddProblemNodes", "BisectionPasses", "MaxIterations"},
     "BoundaryCompressor": {"PartialFraction", "SkipFraction", "CapWeight", "SoftMinSharpness",
-                           "PolishSweeps", "PolishDihedralRange", "MaxMovesPerNode", "FitTolerance"},
+                           "PolishSweeps", "PolishDihedralRange", "MaxMovesPerNode", "FitTolerance",
+                           "Density", "TimeStepFraction", "ForceStiffness", "ForceSteps",
+                           "VelocityRate"},
     "CrystallineMesher": {"SelectInputScalars", "CellSize", "EnvelopeFraction", "PartialSweeps",
                           "FullSweeps", "Voxels", "LastStage"},
 }

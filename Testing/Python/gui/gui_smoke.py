@@ -46,6 +46,9 @@ try:
     result["save_file_types"] = sm.vtkSMProxyManager.GetProxyManager().GetWriterFactory() \
         .GetSupportedFileTypes(lattice.SMProxy, 0)
     pv.SaveScreenshot("gui_smoke.png", view, ImageResolution=[400, 300])
+    # File > Save Data of the lattice (tets) as Gmsh, through the GUI's writer factory.
+    pv.SaveData("gui_smoke.msh", proxy=lattice)
+    result["saved_msh_head"] = open("gui_smoke.msh").read(64) if os.path.exists("gui_smoke.msh") else ""
 except Exception:  # reported, judged by the runner
     import traceback
     result["errors"].append(traceback.format_exc())
