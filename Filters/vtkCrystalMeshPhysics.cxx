@@ -232,95 +232,103 @@ private:
 // G = (F^T F - I) / 2, St. Venant-Kirchhoff stress S = lambda tr(G) I + 2 mu G
 // and damping stress alpha tr(nu) I + 2 beta nu on the strain rate nu, with
 // alpha, beta proportional to lambda, mu (Damping x the crossing time).
-class FiniteElementModel : public DeformableModel
+class FiniteElementModel : public HyperelasticModel
 {
 public:
   FiniteElementModel(const CompressionMesh& mesh, const PhysicsMaterial& material)
-    : DeformableModel(mesh, material)
+    : HyperelasticModel(mesh, material, 0, 0)
   {
     this->Lambda = material.Lambda();
     this->Mu = material.Mu();
     const double time = material.Damping * this->Crossing;
-    this->Alpha = this->Lambda * time;
-    this->Beta = this->Mu * time;
-    this->RestInverse.resize(mesh.Tets.size());
-    this->Frozen.resize(mesh.Tets.size());
-    for (size_t t = 0; t < mesh.Tets.size(); ++t)
-    {
-      this->RestInverse[t] = this->Shape(mesh.X[0].data(), static_cast<vtkIdType>(t)).inverse();
-    }
+    this->SetDamping(this->Lambda * time, this->Mu * time);
   }
 
-  double ElasticEnergy(const Eigen::VectorXd& x, const Eigen::VectorXd*) const override
-  {
-    double energy = 0;
-    for (size_t t = 0; t < this->M.Tets.size(); ++t)
-    {
-      const Eigen::Matrix3d F = this->Shape(x.data(), t) * this->RestInverse[t];
-      const Eigen::Matrix3d G = 0.5 * (F.transpose() * F - Eigen::Matrix3d::Identity());
-      const double tr = G.trace();
-      energy += this->Volume0[t] * (this->Mu * G.squaredNorm() + 0.5 * this->Lambda * tr * tr);
-    }
-    return energy;
-  }
-
-  /** First Piola-Kirchhoff stress of a deformation gradient (for the tests). */
-  Eigen::Matrix3d Stress(const Eigen::Matrix3d& F) const
+  Eigen::Matrix3d SecondPiola(vtkIdType, const Eigen::Matrix3d& F) const override
   {
     const Eigen::Matrix3d G = 0.5 * (F.transpose() * F - Eigen::Matrix3d::Identity());
-    return F * (this->Lambda * G.trace() * Eigen::Matrix3d::Identity() + 2 * this->Mu * G);
+    return this->Lambda * G.trace() * Eigen::Matrix3d::Identity() + 2 * this->Mu * G;
   }
 
-protected:
-  Eigen::Matrix3d Shape(const double* x, vtkIdType t) const
+  double EnergyDensity(vtkIdType, const Eigen::Matrix3d& F) const override
   {
-    const auto& tet = this->M.Tets[t];
-    Eigen::Matrix3d D;
-    for (int k = 0; k < 3; ++k)
-    {
-      D.col(k) = P(x, tet[k + 1]) - P(x, tet[0]);
-    }
-    return D;
-  }
-
-  void TetTerm(vtkIdType t, const double* x, const double* v, double f[12]) const override
-  {
-    const Eigen::Matrix3d& Bm = this->RestInverse[t];
-    Eigen::Matrix3d F, S;
-    if (x)
-    {
-      F = this->Shape(x, t) * Bm;
-      const Eigen::Matrix3d G = 0.5 * (F.transpose() * F - Eigen::Matrix3d::Identity());
-      S = this->Lambda * G.trace() * Eigen::Matrix3d::Identity() + 2 * this->Mu * G;
-    }
-    else
-    {
-      F = this->Frozen[t];
-      const Eigen::Matrix3d Fdot = this->Shape(v, t) * Bm;
-      const Eigen::Matrix3d nu = 0.5 * (Fdot.transpose() * F + F.transpose() * Fdot);
-      S = this->Alpha * nu.trace() * Eigen::Matrix3d::Identity() + 2 * this->Beta * nu;
-    }
-    const Eigen::Matrix3d H = -this->Volume0[t] * (F * S) * Bm.transpose();
-    for (int c = 0; c < 3; ++c)
-    {
-      f[c] = -(H(c, 0) + H(c, 1) + H(c, 2));
-      for (int k = 0; k < 3; ++k)
-      {
-        f[3 * (k + 1) + c] = H(c, k);
-      }
-    }
-  }
-
-  void FreezeTet(vtkIdType t, const double* x) const override
-  {
-    this->Frozen[t] = this->Shape(x, t) * this->RestInverse[t];
+    const Eigen::Matrix3d G = 0.5 * (F.transpose() * F - Eigen::Matrix3d::Identity());
+    const double tr = G.trace();
+    return this->Mu * G.squaredNorm() + 0.5 * this->Lambda * tr * tr;
   }
 
 private:
-  double Lambda = 0, Mu = 0, Alpha = 0, Beta = 0;
-  std::vector<Eigen::Matrix3d> RestInverse;
-  mutable std::vector<Eigen::Matrix3d> Frozen; // deformation gradients of the frozen geometry
+  double Lambda = 0, Mu = 0;
 };
+}
+
+//------------------------------------------------------------------------------
+HyperelasticModel::HyperelasticModel(
+  const CompressionMesh& mesh, const PhysicsMaterial& material, double alpha, double beta)
+  : DeformableModel(mesh, material)
+  , Alpha(alpha)
+  , Beta(beta)
+{
+  this->RestInverse.resize(mesh.Tets.size());
+  this->Frozen.resize(mesh.Tets.size());
+  for (size_t t = 0; t < mesh.Tets.size(); ++t)
+  {
+    this->RestInverse[t] = this->Shape(mesh.X[0].data(), static_cast<vtkIdType>(t)).inverse();
+  }
+}
+
+double HyperelasticModel::ElasticEnergy(const Eigen::VectorXd& x, const Eigen::VectorXd*) const
+{
+  double energy = 0;
+  for (size_t t = 0; t < this->M.Tets.size(); ++t)
+  {
+    const Eigen::Matrix3d F = this->Shape(x.data(), t) * this->RestInverse[t];
+    energy += this->Volume0[t] * this->EnergyDensity(static_cast<vtkIdType>(t), F);
+  }
+  return energy;
+}
+
+Eigen::Matrix3d HyperelasticModel::Shape(const double* x, vtkIdType t) const
+{
+  const auto& tet = this->M.Tets[t];
+  Eigen::Matrix3d D;
+  for (int k = 0; k < 3; ++k)
+  {
+    D.col(k) = P(x, tet[k + 1]) - P(x, tet[0]);
+  }
+  return D;
+}
+
+void HyperelasticModel::TetTerm(vtkIdType t, const double* x, const double* v, double f[12]) const
+{
+  const Eigen::Matrix3d& Bm = this->RestInverse[t];
+  Eigen::Matrix3d F, S;
+  if (x)
+  {
+    F = this->Shape(x, t) * Bm;
+    S = this->SecondPiola(t, F);
+  }
+  else
+  {
+    F = this->Frozen[t];
+    const Eigen::Matrix3d Fdot = this->Shape(v, t) * Bm;
+    const Eigen::Matrix3d nu = 0.5 * (Fdot.transpose() * F + F.transpose() * Fdot);
+    S = this->Alpha * nu.trace() * Eigen::Matrix3d::Identity() + 2 * this->Beta * nu;
+  }
+  const Eigen::Matrix3d H = -this->Volume0[t] * (F * S) * Bm.transpose();
+  for (int c = 0; c < 3; ++c)
+  {
+    f[c] = -(H(c, 0) + H(c, 1) + H(c, 2));
+    for (int k = 0; k < 3; ++k)
+    {
+      f[3 * (k + 1) + c] = H(c, k);
+    }
+  }
+}
+
+void HyperelasticModel::FreezeTet(vtkIdType t, const double* x) const
+{
+  this->Frozen[t] = this->Shape(x, t) * this->RestInverse[t];
 }
 
 //------------------------------------------------------------------------------
@@ -621,7 +629,11 @@ vtkIdType LimitAltitudeStrain(const DeformableModel& model, const Eigen::VectorX
       const Eigen::Map<const Eigen::Vector3d> nn(n);
       auto response = [&](vtkIdType node) -> Eigen::Vector3d {
         Eigen::Vector3d r = nn / mass[node];
-        if (!constrained.empty() && constrained[node])
+        if (!constrained.empty() && constrained[node] == FullyConstrained)
+        {
+          r.setZero();
+        }
+        else if (!constrained.empty() && constrained[node])
         {
           const Eigen::Map<const Eigen::Vector3d> c(normals[node].data());
           r -= r.dot(c) * c;
@@ -732,7 +744,11 @@ public:
     vtkSMPTools::For(0, static_cast<vtkIdType>(this->Constrained.size()), [&](vtkIdType b, vtkIdType e) {
       for (vtkIdType i = b; i < e; ++i)
       {
-        if (this->Constrained[i])
+        if (this->Constrained[i] == FullyConstrained)
+        {
+          y.segment<3>(3 * i).setZero();
+        }
+        else if (this->Constrained[i])
         {
           const Eigen::Map<const Eigen::Vector3d> n(this->Normals[i].data());
           y.segment<3>(3 * i) -= y.segment<3>(3 * i).dot(n) * n;
@@ -800,7 +816,11 @@ int SolveImplicitDamping(const DeformableModel& model, const Eigen::VectorXd& x,
   Eigen::VectorXd c = Eigen::VectorXd::Zero(b.size());
   for (size_t i = 0; i < constrained.size(); ++i)
   {
-    if (constrained[i])
+    if (constrained[i] == FullyConstrained)
+    {
+      c.segment<3>(3 * i) = b.segment<3>(3 * i);
+    }
+    else if (constrained[i])
     {
       const Eigen::Map<const Eigen::Vector3d> n(normals[i].data());
       c.segment<3>(3 * i) = b.segment<3>(3 * i).dot(n) * n;

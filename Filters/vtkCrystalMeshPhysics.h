@@ -11,6 +11,7 @@
 #include "vtkCrystalMeshCompression.h"
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 
 #include <functional>
 #include <memory>
@@ -19,6 +20,12 @@
 
 namespace crystalmesh
 {
+/**
+ * A value of the `constrained` vectors below: the node's velocity is
+ * prescribed in all three components (1 prescribes one direction).
+ */
+constexpr char FullyConstrained = 2;
+
 /** An isotropic material (SI or any consistent units). */
 struct PhysicsMaterial
 {
@@ -119,6 +126,49 @@ protected:
 };
 
 /**
+ * Linear tets with a hyperelastic material: the elastic forces are
+ * -V0 F S(F) Bm^T per tet (F the deformation gradient, Bm the inverse rest
+ * shape, S the second Piola-Kirchhoff stress of the subclass), the damping
+ * forces come from the stress alpha tr(nu) I + 2 beta nu on the Green strain
+ * rate nu (paper 7.2). St. Venant-Kirchhoff (NewFiniteElement) is one such
+ * material; the deformation test's muscle (vtkCrystalMeshMuscle.h) another.
+ */
+class CRYSTALMESHFILTERS_EXPORT HyperelasticModel : public DeformableModel
+{
+public:
+  double ElasticEnergy(const Eigen::VectorXd& x, const Eigen::VectorXd* feetAt = nullptr) const override;
+
+  /** Deformation gradient of tet t at positions x. */
+  Eigen::Matrix3d DeformationGradient(const double* x, vtkIdType t) const
+  {
+    return this->Shape(x, t) * this->RestInverse[t];
+  }
+  /** Second Piola-Kirchhoff stress of tet t at deformation gradient F. */
+  virtual Eigen::Matrix3d SecondPiola(vtkIdType t, const Eigen::Matrix3d& F) const = 0;
+  /** First Piola-Kirchhoff stress F S(F). */
+  Eigen::Matrix3d Stress(vtkIdType t, const Eigen::Matrix3d& F) const { return F * this->SecondPiola(t, F); }
+  /** Strain energy density of tet t at F (per rest volume). */
+  virtual double EnergyDensity(vtkIdType t, const Eigen::Matrix3d& F) const = 0;
+  double RestVolume(vtkIdType t) const { return this->Volume0[t]; }
+
+protected:
+  /** alpha, beta: the damping stress's coefficients (stress x time). */
+  HyperelasticModel(const CompressionMesh& mesh, const PhysicsMaterial& material, double alpha, double beta);
+  void SetDamping(double alpha, double beta)
+  {
+    this->Alpha = alpha;
+    this->Beta = beta;
+  }
+  Eigen::Matrix3d Shape(const double* x, vtkIdType t) const;
+  void TetTerm(vtkIdType t, const double* x, const double* v, double f[12]) const override;
+  void FreezeTet(vtkIdType t, const double* x) const override;
+
+  double Alpha = 0, Beta = 0;
+  std::vector<Eigen::Matrix3d> RestInverse;
+  mutable std::vector<Eigen::Matrix3d> Frozen; // deformation gradients of the frozen geometry
+};
+
+/**
  * The foot of the altitude from node k of tet (p0..p3) on the plane of the
  * opposite face: its barycentric weights w on that face (in the order of the
  * face's nodes, the tet's others in increasing local index), the unit
@@ -134,7 +184,8 @@ CRYSTALMESHFILTERS_EXPORT void AltitudeFoot(const double* const p[4], int k, dou
  * +-strainLimit of the rest altitude and the change in one step to
  * rateLimit of it. Impulses come in equal and opposite pairs, so momentum is
  * conserved. Nodes with constrained[i] (may be empty) have a prescribed
- * velocity along normals[i] and take no impulse along it. Returns the
+ * velocity along normals[i] and take no impulse along it (no impulse at
+ * all if FullyConstrained). Returns the
  * number of altitudes changed.
  */
 CRYSTALMESHFILTERS_EXPORT vtkIdType LimitAltitudeStrain(const DeformableModel& model, const Eigen::VectorXd& x,
@@ -146,9 +197,10 @@ CRYSTALMESHFILTERS_EXPORT vtkIdType LimitAltitudeStrain(const DeformableModel& m
  * by conjugate gradients (Eigen, matrix-free, in mass-scaled velocities so
  * the system is well conditioned), D the damping matrix (symmetric negative
  * semi-definite, so the system is symmetric positive definite). Nodes with
- * constrained[i] (may be empty) keep the normal component of rhsVelocity
- * along normals[i]; their other two components are solved for. v is the
- * initial guess. Returns the CG iterations; false in `converged` if
+ * constrained[i] == 1 (may be empty) keep the normal component of
+ * rhsVelocity along normals[i]; their other two components are solved for;
+ * nodes with constrained[i] == FullyConstrained keep all three components of
+ * rhsVelocity (their normals are not read). v is the initial guess. Returns the CG iterations; false in `converged` if
  * it did not reach `tolerance`.
  */
 CRYSTALMESHFILTERS_EXPORT int SolveImplicitDamping(const DeformableModel& model, const Eigen::VectorXd& x, double dt,
