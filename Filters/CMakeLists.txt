@@ -42,6 +42,15 @@ list(APPEND private_headers
   vtkCrystalMeshBoundaryFaces.h
   vtkCrystalMeshWriterSupport.h)
 
+# The deformation test (paper section 10) and its muscle material, an
+# extension of the physics compression's finite elements.
+list(APPEND classes
+  vtkDeformationTest)
+list(APPEND private_sources
+  vtkCrystalMeshMuscle.cxx)
+list(APPEND private_headers
+  vtkCrystalMeshMuscle.h)
+
 vtk_module_add_module(CrystalMesh::Filters
   CLASSES ${classes}
   SOURCES ${private_sources}

@@ -1,0 +1,422 @@
+#include "vtkDeformationTest.h"
+
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkCrystalMeshLatticeGrid.h"
+#include "vtkCrystalMeshMuscle.h"
+#include "vtkCrystalMeshOpenVDB.h"
+#include "vtkCrystalMeshSMP.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkTetQuality.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+vtkStandardNewMacro(vtkDeformationTest);
+
+struct vtkDeformationTest::Cache
+{
+  vtkMTimeType InputTime = 0, FilterTime = 0;
+  vtkSmartPointer<vtkUnstructuredGrid> Rest; // the input, shallow
+  crystalmesh::DeformationResult Result;
+  std::vector<std::array<double, 3>> Fibres;
+  vtkNew<vtkTable> Table;
+};
+
+//------------------------------------------------------------------------------
+vtkDeformationTest::vtkDeformationTest()
+{
+  this->SetNumberOfOutputPorts(2);
+  this->SetTendonArrayName("Tendon");
+}
+
+vtkDeformationTest::~vtkDeformationTest()
+{
+  this->SetFibreArrayName(nullptr);
+  this->SetTendonArrayName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+const char* vtkDeformationTest::GetScenarioName(int scenario)
+{
+  switch (scenario)
+  {
+    case CONTRACTION:
+      return "contraction";
+    case COMPRESSION:
+      return "compression";
+    case TWIST:
+      return "twist";
+    default:
+      return "unknown";
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkDeformationTest::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkUnstructuredGrid" : "vtkTable");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+vtkTable* vtkDeformationTest::GetTable()
+{
+  return vtkTable::SafeDownCast(this->GetOutputDataObject(1));
+}
+
+//------------------------------------------------------------------------------
+int vtkDeformationTest::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* info = outputVector->GetInformationObject(0);
+  const int frames = this->NumberOfFrames;
+  std::vector<double> times(frames);
+  for (int f = 0; f < frames; ++f)
+  {
+    times[f] = this->Duration * f / (frames - 1);
+  }
+  info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), frames);
+  const double range[2] = { 0, this->Duration };
+  info->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  // The table holds every frame: not temporal.
+  vtkInformation* tableInfo = outputVector->GetInformationObject(1);
+  tableInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  tableInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+// The fibre direction per cell from a cell array or (averaged) a point array.
+bool FibresFromArray(vtkUnstructuredGrid* input, const char* name,
+  std::vector<std::array<double, 3>>& fibres, std::string& error)
+{
+  const vtkIdType numCells = input->GetNumberOfCells();
+  vtkDataArray* cells = input->GetCellData()->GetArray(name);
+  vtkDataArray* points = cells ? nullptr : input->GetPointData()->GetArray(name);
+  vtkDataArray* array = cells ? cells : points;
+  if (!array)
+  {
+    error = std::string("no cell or point array named '") + name + "' for the fibre direction";
+    return false;
+  }
+  if (array->GetNumberOfComponents() != 3)
+  {
+    error = std::string("the fibre array '") + name + "' must have 3 components";
+    return false;
+  }
+  fibres.assign(numCells, { 0, 0, 0 });
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < numCells; ++c)
+  {
+    if (cells)
+    {
+      cells->GetTuple(c, fibres[c].data());
+      continue;
+    }
+    input->GetCellPoints(c, ids);
+    double ref[3] = { 0, 0, 0 };
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      double d[3];
+      points->GetTuple(ids->GetId(k), d);
+      // Directions, not vectors: align each with the first before summing.
+      if (k == 0)
+      {
+        std::copy(d, d + 3, ref);
+      }
+      const double sign = d[0] * ref[0] + d[1] * ref[1] + d[2] * ref[2] < 0 ? -1.0 : 1.0;
+      for (int i = 0; i < 3; ++i)
+      {
+        fibres[c][i] += sign * d[i];
+      }
+    }
+  }
+  return true;
+}
+}
+
+//------------------------------------------------------------------------------
+int vtkDeformationTest::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  crystalmesh::UseAllCores();
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  vtkTable* table = vtkTable::GetData(outputVector, 1);
+  output->Initialize();
+  table->Initialize();
+
+  if (!input || input->GetNumberOfCells() == 0)
+  {
+    vtkErrorMacro("the input mesh is empty: connect a tetrahedral mesh (vtkCrystallineMesher's output)");
+    return 0;
+  }
+
+  const bool stale = !this->Run || this->Run->InputTime != input->GetMTime() ||
+    this->Run->FilterTime != this->GetMTime();
+  if (stale)
+  {
+    this->Run.reset();
+    const vtkIdType numCells = input->GetNumberOfCells();
+    for (vtkIdType c = 0; c < numCells; ++c)
+    {
+      if (input->GetCellType(c) != VTK_TETRA)
+      {
+        vtkErrorMacro("cell " << c << " is not a tetrahedron: the deformation test needs a tet mesh");
+        return 0;
+      }
+    }
+    std::vector<std::array<double, 3>> points(input->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+    {
+      input->GetPoint(i, points[i].data());
+    }
+    crystalmesh::CompressionMesh mesh;
+    std::string error;
+    if (!mesh.Build(std::move(points), crystalmesh::TetsOf(input), error))
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
+    std::vector<std::array<double, 3>> fibres;
+    if (this->FibreArrayName && *this->FibreArrayName &&
+      !FibresFromArray(input, this->FibreArrayName, fibres, error))
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
+    std::vector<char> tendon;
+    vtkDataArray* tendonArray = this->TendonArrayName && *this->TendonArrayName
+      ? input->GetCellData()->GetArray(this->TendonArrayName)
+      : nullptr;
+    if (tendonArray)
+    {
+      tendon.resize(numCells);
+      for (vtkIdType c = 0; c < numCells; ++c)
+      {
+        tendon[c] = tendonArray->GetComponent(c, 0) != 0 ? 1 : 0;
+      }
+    }
+
+    crystalmesh::DeformationSettings settings;
+    settings.Scenario = static_cast<crystalmesh::DeformationScenario>(this->Scenario);
+    settings.Duration = this->Duration;
+    settings.Frames = this->NumberOfFrames;
+    settings.StepsPerFrame = this->StepsPerFrame;
+    settings.Strain = this->CompressionStrain;
+    settings.Angle = this->TwistAngle;
+    settings.EndFraction = this->EndFraction;
+    settings.TimeStepFraction = this->TimeStepFraction;
+    crystalmesh::MuscleMaterial& m = settings.Material;
+    m.C1 = this->MatrixC1;
+    m.C2 = this->MatrixC2;
+    m.BulkModulus = this->BulkModulus;
+    m.FibreC3 = this->FibreC3;
+    m.FibreC4 = this->FibreC4;
+    m.MaxActiveStress = this->MaxActiveStress;
+    m.OptimalStretch = this->OptimalFibreStretch;
+    m.TendonStiffness = this->TendonStiffness;
+    m.Density = this->Density;
+    m.Damping = this->Damping;
+
+    auto run = std::make_unique<Cache>();
+    run->Fibres = fibres;
+    if (!crystalmesh::SimulateDeformation(mesh, settings, std::move(fibres), tendon,
+          crystalmesh::AlgorithmProgress(this, 0.0, 0.95), run->Result, error))
+    {
+      vtkErrorMacro(<< (error == "aborted" ? "deformation test aborted" : error));
+      return 0;
+    }
+    if (!run->Result.Warning.empty())
+    {
+      vtkWarningMacro(<< run->Result.Warning);
+    }
+    if (run->Fibres.empty())
+    {
+      run->Fibres.assign(numCells, run->Result.Axis);
+    }
+    for (auto& f : run->Fibres)
+    {
+      const double norm = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+      for (double& x : f)
+      {
+        x /= norm;
+      }
+    }
+    run->Rest = vtkSmartPointer<vtkUnstructuredGrid>::New();
+    run->Rest->ShallowCopy(input);
+
+    // The table: quality of every frame (tets in the mesh's positive orientation).
+    const char* names[] = { "Time", "MaxAspectRatio", "MinDihedralAngle", "MaxDihedralAngle",
+      "InvertedTets", "RelativeMaxAspectChange", "Load", "Energy" };
+    std::vector<vtkSmartPointer<vtkDoubleArray>> columns;
+    for (const char* name : names)
+    {
+      auto column = vtkSmartPointer<vtkDoubleArray>::New();
+      column->SetName(name);
+      run->Table->AddColumn(column);
+      columns.push_back(column);
+    }
+    double aspect0 = 0;
+    for (size_t f = 0; f < run->Result.Frames.size(); ++f)
+    {
+      const auto& frame = run->Result.Frames[f];
+      const double* x = frame.X.data();
+      double maxAspect = 0, minDihedral = 180, maxDihedral = 0;
+      double inverted = 0;
+      for (const auto& t : mesh.Tets)
+      {
+        double aspect, lo, hi, volume;
+        vtkTetQuality::ComputeTetQuality(
+          x + 3 * t[0], x + 3 * t[1], x + 3 * t[2], x + 3 * t[3], aspect, lo, hi, volume);
+        if (volume <= 0)
+        {
+          ++inverted;
+          continue;
+        }
+        maxAspect = std::max(maxAspect, aspect);
+        minDihedral = std::min(minDihedral, lo);
+        maxDihedral = std::max(maxDihedral, hi);
+      }
+      if (f == 0)
+      {
+        aspect0 = maxAspect;
+      }
+      const double row[] = { frame.Time, maxAspect, minDihedral, maxDihedral, inverted,
+        aspect0 > 0 ? maxAspect / aspect0 - 1 : 0, frame.Load, frame.Energy };
+      for (size_t k = 0; k < columns.size(); ++k)
+      {
+        columns[k]->InsertNextValue(row[k]);
+      }
+    }
+    run->InputTime = input->GetMTime();
+    run->FilterTime = this->GetMTime();
+    this->Run = std::move(run);
+  }
+  const Cache& run = *this->Run;
+  table->ShallowCopy(run.Table);
+
+  // ---- The frame for the requested time.
+  const auto& frames = run.Result.Frames;
+  size_t index = 0;
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    const double t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+    const double f = std::round(t / this->Duration * (this->NumberOfFrames - 1));
+    index = static_cast<size_t>(std::max(0.0, std::min(f, static_cast<double>(frames.size() - 1))));
+  }
+  const auto& frame = frames[index];
+  output->ShallowCopy(run.Rest);
+  const vtkIdType n = run.Rest->GetNumberOfPoints();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  vtkNew<vtkDoubleArray> displacement;
+  displacement->SetName("Displacement");
+  displacement->SetNumberOfComponents(3);
+  displacement->SetNumberOfTuples(n);
+  const auto& rest = frames[0].X;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    points->SetPoint(i, &frame.X[3 * i]);
+    for (int c = 0; c < 3; ++c)
+    {
+      displacement->SetComponent(i, c, frame.X[3 * i + c] - rest[3 * i + c]);
+    }
+  }
+  output->SetPoints(points);
+  // New arrays, not the input's: the shallow copy shares its attribute objects.
+  vtkNew<vtkPointData> pd;
+  pd->ShallowCopy(run.Rest->GetPointData());
+  pd->AddArray(displacement);
+  output->GetPointData()->ShallowCopy(pd);
+  vtkNew<vtkCellData> cd;
+  cd->ShallowCopy(run.Rest->GetCellData());
+  vtkNew<vtkDoubleArray> fibre;
+  fibre->SetName("FibreDirection");
+  fibre->SetNumberOfComponents(3);
+  fibre->SetNumberOfTuples(static_cast<vtkIdType>(run.Fibres.size()));
+  for (size_t c = 0; c < run.Fibres.size(); ++c)
+  {
+    fibre->SetTypedTuple(static_cast<vtkIdType>(c), run.Fibres[c].data());
+  }
+  cd->AddArray(fibre);
+  output->GetCellData()->ShallowCopy(cd);
+  vtkNew<vtkIntArray> held;
+  held->SetName("HeldNode");
+  held->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    held->SetValue(i, run.Result.Fixed[i]);
+  }
+  output->GetPointData()->AddArray(held);
+  vtkNew<vtkFieldData> fd;
+  fd->ShallowCopy(run.Rest->GetFieldData());
+  output->SetFieldData(fd);
+  vtkTetQuality::AddQualityArrays(output);
+  auto field = [&](const char* name, double value) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->InsertNextValue(value);
+    output->GetFieldData()->AddArray(a);
+  };
+  field("Time", frame.Time);
+  field("Load", frame.Load);
+  field("TimeStep", run.Result.TimeStep);
+  field("Steps", run.Result.Steps);
+  field("MeanCGIterations", run.Result.MeanCGIterations);
+  field("SimulationSeconds", run.Result.Seconds);
+  vtkNew<vtkStringArray> scenario;
+  scenario->SetName("Scenario");
+  scenario->InsertNextValue(GetScenarioName(this->Scenario));
+  output->GetFieldData()->AddArray(scenario);
+  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), frame.Time);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkDeformationTest::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Scenario: " << GetScenarioName(this->Scenario) << "\n";
+  os << indent << "Duration: " << this->Duration << "\n";
+  os << indent << "NumberOfFrames: " << this->NumberOfFrames << "\n";
+  os << indent << "StepsPerFrame: " << this->StepsPerFrame << "\n";
+  os << indent << "CompressionStrain: " << this->CompressionStrain << "\n";
+  os << indent << "TwistAngle: " << this->TwistAngle << "\n";
+  os << indent << "EndFraction: " << this->EndFraction << "\n";
+  os << indent << "FibreArrayName: " << (this->FibreArrayName ? this->FibreArrayName : "(none)") << "\n";
+  os << indent << "TendonArrayName: " << (this->TendonArrayName ? this->TendonArrayName : "(none)") << "\n";
+  os << indent << "MatrixC1: " << this->MatrixC1 << "\n";
+  os << indent << "MatrixC2: " << this->MatrixC2 << "\n";
+  os << indent << "BulkModulus: " << this->BulkModulus << "\n";
+  os << indent << "FibreC3: " << this->FibreC3 << "\n";
+  os << indent << "FibreC4: " << this->FibreC4 << "\n";
+  os << indent << "MaxActiveStress: " << this->MaxActiveStress << "\n";
+  os << indent << "OptimalFibreStretch: " << this->OptimalFibreStretch << "\n";
+  os << indent << "TendonStiffness: " << this->TendonStiffness << "\n";
+  os << indent << "Density: " << this->Density << "\n";
+  os << indent << "Damping: " << this->Damping << "\n";
+  os << indent << "TimeStepFraction: " << this->TimeStepFraction << "\n";
+}
