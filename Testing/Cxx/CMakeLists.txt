@@ -16,3 +16,10 @@ target_link_libraries(TestOpenVDBReader PRIVATE OpenVDB::openvdb)
 # The physics test reaches the private compression code (exported for it).
 target_include_directories(TestPhysicsCompression PRIVATE "${CMAKE_SOURCE_DIR}/Filters")
 target_link_libraries(TestPhysicsCompression PRIVATE Eigen3::Eigen)
+
+# The deformation test's muscle and scenarios (issue 8), private code too.
+add_executable(TestDeformation TestDeformation.cxx)
+target_link_libraries(TestDeformation PRIVATE CrystalMesh::Filters VTK::CommonCore Eigen3::Eigen)
+target_include_directories(TestDeformation PRIVATE "${CMAKE_SOURCE_DIR}/Filters")
+add_test(NAME Cxx.TestDeformation COMMAND TestDeformation WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(Cxx.TestDeformation PROPERTIES TIMEOUT 300 LABELS deform ENVIRONMENT "VTK_SMP_MAX_THREADS=2")
