@@ -12,6 +12,9 @@ set(crystalmesh_test_env
   "CRYSTALMESH_BASELINE=${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline"
   "CRYSTALMESH_SOURCE=${CMAKE_SOURCE_DIR}"
   "VTK_SMP_MAX_THREADS=2")
+# The deformation test's CLI (issue 8).
+list(APPEND crystalmesh_test_env
+  "CRYSTALMESH_DEFORM_BIN=$<TARGET_FILE:crystalmesh-deform>")
 # The virtual environment with meshio (scripts/setup-venv.sh) that
 # test_writers.py reads every writer's output back with.
 list(APPEND crystalmesh_test_env

@@ -1,0 +1,150 @@
+"""The deformation test (issue 8) end to end, small enough for ctest: the
+bunny at --cells 6 --levels 1, compressed by each method (optimization,
+mass-spring, fem), runs every scenario (contraction, compression, twist)
+through crystalmesh-deform to its end with no inverted tet, and the .pvd,
+its frames and the quality table are written and agree. Through the filter:
+the output is temporal, scrubbing time reuses the cached run, the held ends
+stay put, and bad input is refused. Short runs (--frames 6
+--steps-per-frame 25) keep it fast; the full-length figures are
+scripts/benchmark_deform.py's."""
+import csv
+import os
+import subprocess
+import xml.etree.ElementTree as ET
+
+from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid, vtkPolyData
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
+from crystalmesh import vtkDeformationTest
+
+import cmtest
+from cmtest import require, run_case
+
+DEFORM = os.environ.get("CRYSTALMESH_DEFORM_BIN", "crystalmesh-deform")
+METHODS = ["optimization", "mass-spring", "fem"]
+SCENARIOS = ["contraction", "compression", "twist"]
+COLUMNS = ["Time", "MaxAspectRatio", "MinDihedralAngle", "MaxDihedralAngle", "InvertedTets",
+           "RelativeMaxAspectChange"]
+SHORT = ["--frames", "6", "--steps-per-frame", "25"]
+
+
+def bunny(method):
+    out = f"bunny_{method}.vtu"
+    if not os.path.exists(out):
+        p = cmtest.run_cli(cmtest.data("bunny.ply"), "--cells", 6, "--levels", 1,
+                           "--compression", method, "-o", out, "--quiet")
+        require(p.returncode == 0, f"crystalmesh failed: {p.stderr.strip()[-400:]}")
+    return out
+
+
+def read_vtu(path):
+    r = vtkXMLUnstructuredGridReader()
+    r.SetFileName(path)
+    r.Update()
+    return r.GetOutput()
+
+
+def scenario_case(method, scenario):
+    def case():
+        mesh = bunny(method)
+        stem = f"{method}_{scenario}"
+        p = subprocess.run([DEFORM, mesh, "--scenario", scenario, "-o", stem + ".pvd",
+                            "--table", stem + ".csv", *SHORT], capture_output=True, text=True,
+                           timeout=600)
+        require(p.returncode == 0, f"crystalmesh-deform failed: {p.stderr.strip()[-400:]}")
+        require("simulate" in p.stderr and "100%" in p.stderr, "a progress line")
+        with open(stem + ".csv") as f:
+            rows = list(csv.DictReader(f))
+        require(len(rows) == 6, f"{len(rows)} table rows, not 6")
+        require(all(c in rows[0] for c in COLUMNS), f"columns {list(rows[0])}")
+        inverted = max(float(r["InvertedTets"]) for r in rows)
+        require(inverted == 0, f"{inverted:.0f} inverted tets")
+        require(float(rows[0]["RelativeMaxAspectChange"]) == 0, "frame 0 is the reference")
+        require(abs(float(rows[-1]["Time"]) - 1) < 1e-12, "runs to the end (time 1)")
+        files = [d.get("file") for d in ET.parse(stem + ".pvd").getroot().iter("DataSet")]
+        require(len(files) == 6, f"{len(files)} frames in the .pvd")
+        last = read_vtu(files[-1])
+        rest = read_vtu(mesh)
+        require(last.GetNumberOfCells() == rest.GetNumberOfCells(), "frames keep every tet")
+        cd = last.GetCellData()
+        for name in ("AspectRatio", "MinDihedralAngle", "MaxDihedralAngle", "Volume", "FibreDirection"):
+            require(cd.GetArray(name) is not None, f"frame has no {name} array")
+        aspect = vtk_to_numpy(cd.GetArray("AspectRatio")).max()
+        require(abs(aspect - float(rows[-1]["MaxAspectRatio"])) < 1e-6 * aspect,
+                "the last frame's AspectRatio agrees with the table")
+        moved = abs(vtk_to_numpy(last.GetPointData().GetArray("Displacement"))).max()
+        require(moved > 0, "the mesh moved")
+        change = max(float(r["RelativeMaxAspectChange"]) for r in rows)
+        return f"worst max-aspect change {100 * change:+.1f}%, moved {moved:.3g}"
+    return case
+
+
+def case_filter_temporal():
+    rest = read_vtu(bunny("fem"))
+    test = vtkDeformationTest()
+    test.SetInputData(rest)
+    test.SetScenarioToTwist()
+    test.SetNumberOfFrames(5)
+    test.SetStepsPerFrame(20)
+    test.UpdateInformation()
+    info = test.GetOutputInformation(0)
+    times = info.Get(vtkStreamingDemandDrivenPipeline.TIME_STEPS())
+    require(list(times) == [0, 0.25, 0.5, 0.75, 1.0], f"TIME_STEPS {times}")
+    runs = []
+    test.AddObserver(vtkCommand.StartEvent, lambda *a: runs.append(1))
+    test.UpdateTimeStep(1.0)
+    first = test.GetOutput().GetFieldData().GetArray("SimulationSeconds").GetValue(0)
+    end = vtk_to_numpy(test.GetOutput().GetPoints().GetData()).copy()
+    test.UpdateTimeStep(0.5)
+    mid = vtk_to_numpy(test.GetOutput().GetPoints().GetData()).copy()
+    test.UpdateTimeStep(1.0)
+    again = test.GetOutput().GetFieldData().GetArray("SimulationSeconds").GetValue(0)
+    require(again == first, "scrubbing time reran the simulation")
+    require((vtk_to_numpy(test.GetOutput().GetPoints().GetData()) == end).all(), "same frame again")
+    require(not (mid == end).all(), "another time is another frame")
+    require(test.GetOutput().GetFieldData().GetArray("Time").GetValue(0) == 1.0, "frame time")
+    table = test.GetOutputDataObject(1)
+    require(table.GetNumberOfRows() == 5, "table rows")
+    # Held ends: the low end stays, the twisted end moved.
+    held = vtk_to_numpy(test.GetOutput().GetPointData().GetArray("HeldNode"))
+    x0 = vtk_to_numpy(rest.GetPoints().GetData())
+    d = abs(end - x0).max(axis=1)
+    require(held.sum() > 0, "some nodes are held")
+    require(d[held == 1].min() == 0, "a held end does not move")
+    test.SetTwistAngle(45)  # a property change does rerun it
+    test.UpdateTimeStep(1.0)
+    rerun = test.GetOutput().GetFieldData().GetArray("SimulationSeconds").GetValue(0)
+    require(rerun != first or len(runs) >= 4, "a property change reruns")
+    return f"{table.GetNumberOfRows()} frames, {int(held.sum())} held nodes, cache reused"
+
+
+def case_bad_input():
+    test = vtkDeformationTest()
+    test.SetInputData(vtkUnstructuredGrid())
+    errors = []
+    test.AddObserver(vtkCommand.ErrorEvent, lambda o, e: errors.append(e))
+    test.GetExecutive().AddObserver(vtkCommand.ErrorEvent, lambda o, e: None)
+    test.Update()
+    require(errors, "an empty input is an error")
+    out = []
+    for args, words in ((["--scenario", "bend"], "scenario"), (["--frames", "1"], "frames"),
+                        (["--strain", "1.5"], "strain"), (["-o", "x.vtu"], ".pvd"),
+                        (["--bulk-modulus", "0"], "bulk")):
+        argv = [DEFORM, bunny("fem")] + (args if "-o" in args else args + ["-o", "bad.pvd"])
+        p = subprocess.run(argv, capture_output=True, text=True, timeout=60)
+        require(p.returncode != 0, f"{args} accepted")
+        require(words in p.stderr.lower(), f"{args}: message {p.stderr.strip()!r}")
+        out.append(p.stderr.strip().splitlines()[-1])
+    p = subprocess.run([DEFORM, cmtest.data("bunny.ply"), "-o", "bad.pvd"], capture_output=True, text=True)
+    require(p.returncode != 0 and "format" in p.stderr, "a surface is not a tet mesh")
+    return "; ".join(out)
+
+
+for method in METHODS:
+    for scenario in SCENARIOS:
+        run_case(f"bunny {method}: {scenario}", scenario_case(method, scenario))
+run_case("filter: temporal output, cached run", case_filter_temporal)
+run_case("bad input refused", case_bad_input)
+cmtest.finish()
