@@ -13,7 +13,7 @@ import subprocess
 import xml.etree.ElementTree as ET
 
 from vtkmodules.vtkCommonCore import vtkCommand
-from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid, vtkPolyData
+from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
@@ -142,9 +142,27 @@ def case_bad_input():
     return "; ".join(out)
 
 
+def case_plugin_proxy():
+    from paraview import simple as pv
+    pv.LoadPlugin(cmtest.PLUGIN, remote=False)
+    reader = pv.XMLUnstructuredGridReader(FileName=[bunny("fem")])
+    test = pv.DeformationTest(Input=reader, Scenario="Compression", NumberOfFrames=4,
+                              StepsPerFrame=10)
+    times = list(test.TimestepValues)
+    require(len(times) == 4 and times[-1] == 1, f"TimestepValues {times}")
+    test.UpdatePipeline(times[-1])
+    arrays = [test.CellData[i].Name for i in range(len(test.CellData))]
+    require("AspectRatio" in arrays and "FibreDirection" in arrays, f"cell arrays {arrays}")
+    table = pv.servermanager.Fetch(test, idx=1)
+    require(table.GetNumberOfRows() == 4, f"{table.GetNumberOfRows()} table rows via the proxy")
+    require(table.GetColumnByName("RelativeMaxAspectChange") is not None, "figure 11's column")
+    return f"{len(times)} time steps, table of {table.GetNumberOfRows()} rows on port 1"
+
+
 for method in METHODS:
     for scenario in SCENARIOS:
         run_case(f"bunny {method}: {scenario}", scenario_case(method, scenario))
 run_case("filter: temporal output, cached run", case_filter_temporal)
 run_case("bad input refused", case_bad_input)
+run_case("plugin proxy: time steps and the table port", case_plugin_proxy)
 cmtest.finish()

@@ -12,7 +12,7 @@ import crystalmesh
 for name in ("vtkSurfaceToSignedDistance", "vtkLabelsToSignedDistance", "vtkOpenVDBReader",
              "vtkBCCLatticeSource", "vtkRedGreenRefiner", "vtkEnvelopedNodeSelector",
              "vtkLevelSetSampler", "vtkTetQuality",
-             "vtkOFFReader", "vtkBoundaryCompressor", "vtkCrystallineMesher"):
+             "vtkOFFReader", "vtkBoundaryCompressor", "vtkCrystallineMesher", "vtkDeformationTest"):
     check(hasattr(crystalmesh, name), f"crystalmesh.{name} importable")
 
 # The solver-format writers.
@@ -27,7 +27,7 @@ pv.LoadPlugin(cmtest.PLUGIN, remote=False)
 # paraview.simple names each proxy after its label.
 for proxy in ("SurfaceToSignedDistance", "LabelsToSignedDistance", "BCCLattice", "RedGreenRefiner",
               "EnvelopedNodeSelector", "BoundaryCompressor", "CrystallineMesher",
-              "OpenVDBLevelSetReader", "OFFSurfaceReader"):
+              "OpenVDBLevelSetReader", "OFFSurfaceReader", "DeformationTest"):
     check(hasattr(pv, proxy), f"paraview.simple.{proxy} after LoadPlugin")
 
 bunny = pv.PLYReader(FileNames=[cmtest.data("bunny.ply")])
@@ -101,12 +101,16 @@ for proxy, prop, want in (
         ("CrystallineMesher", "RefinementCriterion", {"Interface": CM.INTERFACE,
                                                       "Curvature": CM.CURVATURE}),
         ("CrystallineMesher", "LastStage", {"Lattice": CM.LATTICE, "Refine": CM.REFINE,
-                                            "Select": CM.SELECT, "Compress": CM.COMPRESS})):
+                                            "Select": CM.SELECT, "Compress": CM.COMPRESS}),
+        ("DeformationTest", "Scenario", {"Contraction": crystalmesh.vtkDeformationTest.CONTRACTION,
+                                         "Compression": crystalmesh.vtkDeformationTest.COMPRESSION,
+                                         "Twist": crystalmesh.vtkDeformationTest.TWIST})):
     got = enum(proxy, prop)
     check(got == want, f"{proxy}.{prop} enumeration {got}")
 # The XML defaults of the mesher and the compressor are the classes' own
 # (one set of defaults): every numeric property with a Get method.
-for proxy, cls in (("CrystallineMesher", CM), ("BoundaryCompressor", BC)):
+for proxy, cls in (("CrystallineMesher", CM), ("BoundaryCompressor", BC),
+                   ("DeformationTest", crystalmesh.vtkDeformationTest)):
     instance = cls()
     for node in xml.findall(f".//SourceProxy[@name='{proxy}']/*[@default_values]"):
         getter = getattr(instance, "Get" + node.get("name"), None)
