@@ -2,7 +2,9 @@
 bunny at --cells 6 --levels 1, compressed by each method (optimization,
 mass-spring, fem), runs every scenario (contraction, compression, twist)
 through crystalmesh-deform to its end with no inverted tet, and the .pvd,
-its frames and the quality table are written and agree. Through the filter:
+its frames and the quality table are written and agree; so does the
+shipped muscle shape (tendon cells marked) in its contraction on each
+method and in compression and twist on one. Through the filter:
 the output is temporal, scrubbing time reuses the cached run, the held ends
 stay put, and bad input is refused. Short runs (--frames 6
 --steps-per-frame 25) keep it fast; the full-length figures are
@@ -10,6 +12,7 @@ scripts/benchmark_deform.py's."""
 import csv
 import os
 import subprocess
+import sys
 import xml.etree.ElementTree as ET
 
 from vtkmodules.vtkCommonCore import vtkCommand
@@ -39,6 +42,16 @@ def bunny(method):
     return out
 
 
+def muscle(method):
+    """The shipped muscle shape meshed by `method`, tendon cells marked."""
+    out = f"muscle_{method}.vtu"
+    if not os.path.exists(out):
+        sys.path.insert(0, os.path.join(cmtest.SOURCE, "scripts"))
+        import muscle_shape
+        muscle_shape.mesh(method, out, "--cells", "12", "--levels", "1", binary=cmtest.BIN)
+    return out
+
+
 def read_vtu(path):
     r = vtkXMLUnstructuredGridReader()
     r.SetFileName(path)
@@ -46,10 +59,10 @@ def read_vtu(path):
     return r.GetOutput()
 
 
-def scenario_case(method, scenario):
+def scenario_case(method, scenario, shape="bunny"):
     def case():
-        mesh = bunny(method)
-        stem = f"{method}_{scenario}"
+        mesh = bunny(method) if shape == "bunny" else muscle(method)
+        stem = f"{shape}_{method}_{scenario}"
         p = subprocess.run([DEFORM, mesh, "--scenario", scenario, "-o", stem + ".pvd",
                             "--table", stem + ".csv", *SHORT], capture_output=True, text=True,
                            timeout=600)
@@ -71,6 +84,9 @@ def scenario_case(method, scenario):
         cd = last.GetCellData()
         for name in ("AspectRatio", "MinDihedralAngle", "MaxDihedralAngle", "Volume", "FibreDirection"):
             require(cd.GetArray(name) is not None, f"frame has no {name} array")
+        if shape == "muscle":
+            tendon = cd.GetArray("Tendon")
+            require(tendon is not None and 0 < tendon.GetRange()[1], "the muscle's tendon cells are marked")
         aspect = vtk_to_numpy(cd.GetArray("AspectRatio")).max()
         require(abs(aspect - float(rows[-1]["MaxAspectRatio"])) < 1e-6 * aspect,
                 "the last frame's AspectRatio agrees with the table")
@@ -162,6 +178,9 @@ def case_plugin_proxy():
 for method in METHODS:
     for scenario in SCENARIOS:
         run_case(f"bunny {method}: {scenario}", scenario_case(method, scenario))
+# The muscle shape: its own scenario on every compression method, the others on one.
+for method, scenario in [(m, "contraction") for m in METHODS] + [("fem", "compression"), ("fem", "twist")]:
+    run_case(f"muscle {method}: {scenario}", scenario_case(method, scenario, "muscle"))
 run_case("filter: temporal output, cached run", case_filter_temporal)
 run_case("bad input refused", case_bad_input)
 run_case("plugin proxy: time steps and the table port", case_plugin_proxy)
