@@ -357,7 +357,37 @@ bool SimulateDeformation(const CompressionMesh& mesh, const DeformationSettings&
   };
   record(0, 0);
 
-  const int totalSteps = (settings.Frames - 1) * settings.StepsPerFrame;
+  // Held nodes must not outrun the mesh: at the ramp's steepest (1.5 x its
+  // mean rate) no held node travels more than MaxHeldTravel of the shortest
+  // edge in a step, else the driven end sends a shock through the body
+  // (a 66,000-tet bunny diverged compressed in 50 steps). More steps per
+  // frame than asked for are taken when needed.
+  double shortest = VTK_DOUBLE_MAX, travel = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    for (const vtkIdType* j = mesh.NodeNodes.Begin(i); j != mesh.NodeNodes.End(i); ++j)
+    {
+      shortest = std::min(shortest, (x0.segment<3>(3 * i) - x0.segment<3>(3 * *j)).norm());
+    }
+    if (end[i] == 2 && settings.Scenario == DeformationScenario::Compression)
+    {
+      travel = std::max(travel, std::abs(settings.Strain) * length);
+    }
+    else if (end[i] == 2 && settings.Scenario == DeformationScenario::Twist)
+    {
+      const Eigen::Vector3d p = x0.segment<3>(3 * i);
+      const Eigen::Vector3d foot = c + (p - c).dot(a) * a;
+      travel = std::max(travel, std::abs(angle) * (p - foot).norm()); // the arc
+    }
+  }
+  int stepsPerFrame = settings.StepsPerFrame;
+  if (travel > 0 && shortest < VTK_DOUBLE_MAX)
+  {
+    const double needed = 1.5 * travel / (DeformationSettings::MaxHeldTravel * shortest);
+    stepsPerFrame = std::max(stepsPerFrame, static_cast<int>(std::ceil(needed / (settings.Frames - 1))));
+  }
+  result.StepsPerFrame = stepsPerFrame;
+  const int totalSteps = (settings.Frames - 1) * stepsPerFrame;
   const double timePerStep = settings.Duration / totalSteps;
   long long cgIterations = 0;
   int step = 0;
@@ -402,7 +432,7 @@ bool SimulateDeformation(const CompressionMesh& mesh, const DeformationSettings&
       result.Warning = msg.str();
       break;
     }
-    if ((step + 1) % settings.StepsPerFrame == 0)
+    if ((step + 1) % stepsPerFrame == 0)
     {
       if (settings.Scenario == DeformationScenario::Contraction)
       {

@@ -92,7 +92,10 @@ struct DeformationSettings
   MuscleMaterial Material;
   double Duration = 1;            // scenario time of the last frame
   int Frames = 21;                // frame 0 is the rest state
-  int StepsPerFrame = 40;
+  int StepsPerFrame = 40;          // at least: more if a held node would outrun the mesh
+  // The most a held node may travel in a step at the load's steepest, in
+  // shortest edges of the rest mesh.
+  static constexpr double MaxHeldTravel = 0.05;
   double Strain = 0.2;            // compression
   double Angle = 90;              // twist, degrees
   double EndFraction = 0.1;       // end nodes: within this x the length of each end along the axis
@@ -118,6 +121,7 @@ struct DeformationResult
   double Length = 0;
   double TimeStep = 0;
   int Steps = 0;
+  int StepsPerFrame = 0;             // taken (at least the settings')
   double MeanCGIterations = 0;
   double Seconds = 0;
   std::string Warning;               // the run stopped early (diverged): why

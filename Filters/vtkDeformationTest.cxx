@@ -384,6 +384,7 @@ int vtkDeformationTest::RequestData(
   field("Load", frame.Load);
   field("TimeStep", run.Result.TimeStep);
   field("Steps", run.Result.Steps);
+  field("StepsPerFrame", run.Result.StepsPerFrame);
   field("MeanCGIterations", run.Result.MeanCGIterations);
   field("SimulationSeconds", run.Result.Seconds);
   vtkNew<vtkStringArray> scenario;

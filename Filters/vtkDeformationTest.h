@@ -78,7 +78,12 @@ public:
   vtkGetMacro(Duration, double);
   vtkSetClampMacro(NumberOfFrames, int, 2, 100000);
   vtkGetMacro(NumberOfFrames, int);
-  /** Integrator steps between frames (default 40). */
+  /**
+   * Integrator steps between frames (default 40): at least; COMPRESSION and
+   * TWIST take more when the moved end would otherwise travel more than 5%
+   * of the shortest edge in a step (the output's field `StepsPerFrame` says
+   * how many were taken).
+   */
   vtkSetClampMacro(StepsPerFrame, int, 1, 1000000);
   vtkGetMacro(StepsPerFrame, int);
   ///@}

@@ -526,7 +526,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="StepsPerFrame" command="SetStepsPerFrame" number_of_elements="1" default_values="40">
         <IntRangeDomain name="range" min="1" max="100000"/>
-        <Documentation>Integrator steps between frames: more is closer to a static solve (and slower).</Documentation>
+        <Documentation>Integrator steps between frames: more is closer to a static solve (and slower). At least: Compression and Twist take more when the moved end would travel over 5% of the shortest edge in a step.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Duration" command="SetDuration" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="1e-12" max="1000000000000.0"/>

@@ -220,6 +220,7 @@ void TestVolumeUnderStretch()
   std::cout << "stretch: length " << (xmax - xmin) / 8 << " x, volume change " << 100 * (v1 / v0 - 1)
             << "%, " << result.Steps << " steps, mean CG " << result.MeanCGIterations << "\n";
   CHECK(std::abs((xmax - xmin) / 8 - 1.2) < 1e-9, "stretched to 1.2 x its length");
+  CHECK(result.StepsPerFrame >= settings.StepsPerFrame, "at least the steps per frame asked for");
   CHECK(std::abs(v1 / v0 - 1) < 0.01, "volume within 1% (" << 100 * (v1 / v0 - 1) << "%)");
   // Held nodes: the low end never moves, the high end is exactly at its target.
   const Eigen::Vector3d axis(result.Axis[0], result.Axis[1], result.Axis[2]);

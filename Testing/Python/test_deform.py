@@ -7,7 +7,7 @@ shipped muscle shape (tendon cells marked) in its contraction on each
 method and in compression and twist on one. Through the filter:
 the output is temporal, scrubbing time reuses the cached run, the held ends
 stay put, and bad input is refused. Short runs (--frames 6
---steps-per-frame 25) keep it fast; the full-length figures are
+--steps-per-frame 15) keep it fast; the full-length figures are
 scripts/benchmark_deform.py's."""
 import csv
 import os
@@ -30,7 +30,9 @@ METHODS = ["optimization", "mass-spring", "fem"]
 SCENARIOS = ["contraction", "compression", "twist"]
 COLUMNS = ["Time", "MaxAspectRatio", "MinDihedralAngle", "MaxDihedralAngle", "InvertedTets",
            "RelativeMaxAspectChange"]
-SHORT = ["--frames", "6", "--steps-per-frame", "25"]
+# Compression and twist take more steps than asked when the moved end would
+# outrun the mesh (225 and 375 here).
+SHORT = ["--frames", "6", "--steps-per-frame", "15"]
 
 
 def bunny(method):
