@@ -596,7 +596,7 @@ def cli_cases(tmp, files):
         ("i.cli --array NoSuchArray", [files["good_vti"], "--array", "NoSuchArray", "-o", out],
          ["NoSuchArray", "'SignedDistance'", "'Other'"]),
         ("i.cli --compression bogus", [BUNNY, "--compression", "bogus", "-o", out],
-         ["--compression", "optimization or none", "bogus"]),
+         ["--compression", "optimization, mass-spring, fem or none", "bogus"]),
         ("i.cli --label 7 missing", [files["labels_vti"], "--label", "7", "-o", out],
          ["label 7", "values 0 1"]),
     ]
