@@ -103,7 +103,7 @@ def case_filter_temporal():
     rest = read_vtu(bunny("fem"))
     test = vtkDeformationTest()
     test.SetInputData(rest)
-    test.SetScenarioToTwist()
+    test.SetScenarioToContraction()
     test.SetNumberOfFrames(5)
     test.SetStepsPerFrame(20)
     test.UpdateInformation()
@@ -125,17 +125,44 @@ def case_filter_temporal():
     require(test.GetOutput().GetFieldData().GetArray("Time").GetValue(0) == 1.0, "frame time")
     table = test.GetOutputDataObject(1)
     require(table.GetNumberOfRows() == 5, "table rows")
-    # Held ends: the low end stays, the twisted end moved.
+    # Held ends: both stay exactly put in a contraction; the rest moves.
     held = vtk_to_numpy(test.GetOutput().GetPointData().GetArray("HeldNode"))
     x0 = vtk_to_numpy(rest.GetPoints().GetData())
-    d = abs(end - x0).max(axis=1)
+    d = abs(mid - x0).max(axis=1)
     require(held.sum() > 0, "some nodes are held")
-    require(d[held == 1].min() == 0, "a held end does not move")
-    test.SetTwistAngle(45)  # a property change does rerun it
+    require(d[held == 1].max() == 0, "the held ends do not move")
+    require(d[held == 0].max() > 0, "the belly moves")
+    test.SetMaxActiveStress(5000)  # a property change does rerun it
     test.UpdateTimeStep(1.0)
     rerun = test.GetOutput().GetFieldData().GetArray("SimulationSeconds").GetValue(0)
     require(rerun != first or len(runs) >= 4, "a property change reruns")
     return f"{table.GetNumberOfRows()} frames, {int(held.sum())} held nodes, cache reused"
+
+
+def case_fibre_array():
+    import numpy as np
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    rest = read_vtu(bunny("fem"))
+    mesh = vtkUnstructuredGrid()
+    mesh.ShallowCopy(rest)
+    fibres = numpy_to_vtk(np.tile([0.0, 0.0, 2.0], (mesh.GetNumberOfCells(), 1)), deep=True)
+    fibres.SetName("Fibres")
+    mesh.GetCellData().AddArray(fibres)
+    test = vtkDeformationTest()
+    test.SetInputData(mesh)
+    test.SetFibreArrayName("Fibres")
+    test.SetNumberOfFrames(2)
+    test.SetStepsPerFrame(5)
+    test.Update()
+    got = vtk_to_numpy(test.GetOutput().GetCellData().GetArray("FibreDirection"))
+    require(np.allclose(got, [0, 0, 1]), "FibreDirection is the array's, normalised")
+    errors = []
+    test.SetFibreArrayName("NoSuchArray")
+    test.AddObserver(vtkCommand.ErrorEvent, lambda o, e: errors.append(e))
+    test.GetExecutive().AddObserver(vtkCommand.ErrorEvent, lambda o, e: None)
+    test.Update()
+    require(errors, "a missing fibre array is an error")
+    return "cell fibre array used; a missing one refused"
 
 
 def case_bad_input():
@@ -184,6 +211,7 @@ for method in METHODS:
 for method, scenario in [(m, "contraction") for m in METHODS] + [("fem", "compression"), ("fem", "twist")]:
     run_case(f"muscle {method}: {scenario}", scenario_case(method, scenario, "muscle"))
 run_case("filter: temporal output, cached run", case_filter_temporal)
+run_case("fibre directions from a cell array", case_fibre_array)
 run_case("bad input refused", case_bad_input)
 run_case("plugin proxy: time steps and the table port", case_plugin_proxy)
 cmtest.finish()
