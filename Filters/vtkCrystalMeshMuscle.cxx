@@ -384,13 +384,14 @@ bool SimulateDeformation(const CompressionMesh& mesh, const DeformationSettings&
   if (travel > 0 && shortest < VTK_DOUBLE_MAX)
   {
     const double needed = 1.5 * travel / (DeformationSettings::MaxHeldTravel * shortest);
-    stepsPerFrame = std::max(stepsPerFrame, static_cast<int>(std::ceil(needed / (settings.Frames - 1))));
+    const double perFrame = std::min(std::ceil(needed / (settings.Frames - 1)), 1e7); // no int overflow
+    stepsPerFrame = std::max(stepsPerFrame, static_cast<int>(perFrame));
   }
   result.StepsPerFrame = stepsPerFrame;
-  const int totalSteps = (settings.Frames - 1) * stepsPerFrame;
+  const long long totalSteps = static_cast<long long>(settings.Frames - 1) * stepsPerFrame;
   const double timePerStep = settings.Duration / totalSteps;
   long long cgIterations = 0;
-  int step = 0;
+  long long step = 0;
   for (; step < totalSteps; ++step)
   {
     if (progress && progress(static_cast<double>(step) / totalSteps))

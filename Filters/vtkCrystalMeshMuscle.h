@@ -120,7 +120,7 @@ struct DeformationResult
   std::array<double, 3> Axis{}, Center{};
   double Length = 0;
   double TimeStep = 0;
-  int Steps = 0;
+  long long Steps = 0;
   int StepsPerFrame = 0;             // taken (at least the settings')
   double MeanCGIterations = 0;
   double Seconds = 0;
