@@ -598,6 +598,35 @@
         <TimeStepsInformationHelper/>
         <Documentation>The frames' times.</Documentation>
       </DoubleVectorProperty>
+      <PropertyGroup label="Scenario">
+        <Property name="Scenario"/>
+        <Property name="NumberOfFrames"/>
+        <Property name="StepsPerFrame"/>
+        <Property name="Duration"/>
+        <Property name="CompressionStrain"/>
+        <Property name="TwistAngle"/>
+        <Property name="EndFraction"/>
+        <Property name="TimestepValues"/>
+      </PropertyGroup>
+      <PropertyGroup label="Fibres and tendons">
+        <Property name="FibreArrayName"/>
+        <Property name="TendonArrayName"/>
+      </PropertyGroup>
+      <PropertyGroup label="Material">
+        <Property name="MaxActiveStress"/>
+        <Property name="MatrixC1"/>
+        <Property name="MatrixC2"/>
+        <Property name="BulkModulus"/>
+        <Property name="FibreC3"/>
+        <Property name="FibreC4"/>
+        <Property name="OptimalFibreStretch"/>
+        <Property name="TendonStiffness"/>
+        <Property name="Density"/>
+      </PropertyGroup>
+      <PropertyGroup label="Integrator">
+        <Property name="Damping"/>
+        <Property name="TimeStepFraction"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="CrystalMesh"/>
         <RepresentationType view="RenderView" type="Surface With Edges" port="0"/>
