@@ -8,6 +8,7 @@
 // and a ParaView .pvd collection over them, and the per-frame quality table
 // as CSV. See --help.
 
+#include "CrystalMeshCLI.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
@@ -76,37 +77,17 @@ Options
   -h, --help            this text
 )";
 
-[[noreturn]] void Fail(const std::string& message, int code = 2)
+} // namespace
+
+// Declared in CrystalMeshCLI.h, whose parsers call it.
+void Fail(const std::string& message, int code)
 {
   std::cerr << "crystalmesh-deform: " << message << std::endl;
   std::exit(code);
 }
 
-double ParseNumber(const std::string& flag, const char* text)
+namespace
 {
-  char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (!text[0] || *end || !std::isfinite(v))
-  {
-    Fail(flag + " needs a number, got '" + text + "'");
-  }
-  return v;
-}
-
-int ParseInt(const std::string& flag, const char* text)
-{
-  const double v = ParseNumber(flag, text);
-  if (v != std::floor(v) || std::abs(v) > 1e9)
-  {
-    Fail(flag + " needs an integer, got '" + text + "'");
-  }
-  return static_cast<int>(v);
-}
-
-bool EndsWith(const std::string& s, const std::string& tail)
-{
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
 
 struct Watch
 {

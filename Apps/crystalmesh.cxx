@@ -6,6 +6,7 @@
 // OpenVDB level set; the program builds the level set, then runs the mesher
 // stages up to --stop-after. See --help.
 
+#include "CrystalMeshCLI.h"
 #include "vtkAbaqusMeshWriter.h"
 #include "vtkBCCLatticeSource.h"
 #include "vtkBoundaryCompressor.h"
@@ -129,42 +130,22 @@ struct Options
   int MaxSteps = 3000;
 };
 
-[[noreturn]] void Fail(const std::string& message, int code = 2)
+} // namespace
+
+// Declared in CrystalMeshCLI.h, whose parsers call it.
+void Fail(const std::string& message, int code)
 {
   std::cerr << "crystalmesh: " << message << std::endl;
   std::exit(code);
 }
 
+namespace
+{
+
 std::string Lower(std::string s)
 {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
   return s;
-}
-
-bool EndsWith(const std::string& s, const std::string& tail)
-{
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
-double ParseNumber(const std::string& flag, const char* text)
-{
-  char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (!text[0] || *end || !std::isfinite(v))
-  {
-    Fail(flag + " needs a number, got '" + text + "'");
-  }
-  return v;
-}
-
-int ParseInt(const std::string& flag, const char* text)
-{
-  const double v = ParseNumber(flag, text);
-  if (v != std::floor(v) || std::abs(v) > 1e9)
-  {
-    Fail(flag + " needs an integer, got '" + text + "'");
-  }
-  return static_cast<int>(v);
 }
 
 // The output formats, by extension: "vtu", "msh", "mesh", "node", "inp",
