@@ -5,6 +5,7 @@
 // a damped static solve with fully constrained ends loses energy every step
 // and the held nodes never move.
 #include "TestHarness.h"
+#include "TestMeshes.h"
 
 #include "vtkCrystalMeshMuscle.h"
 
@@ -17,45 +18,8 @@ using namespace crystalmesh;
 
 namespace
 {
-// A bar of nx x 1 x 1 unit cubes along x, six Kuhn tets each.
-CompressionMesh Bar(int nx, int ny = 1, int nz = 1)
-{
-  std::vector<std::array<double, 3>> points;
-  auto id = [&](int i, int j, int k) { return static_cast<vtkIdType>(i + (nx + 1) * (j + (ny + 1) * k)); };
-  for (int k = 0; k <= nz; ++k)
-    for (int j = 0; j <= ny; ++j)
-      for (int i = 0; i <= nx; ++i)
-        points.push_back({ double(i), double(j), double(k) });
-  std::vector<std::array<vtkIdType, 4>> tets;
-  const int perms[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 }, { 2, 1, 0 } };
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i)
-        for (const auto& p : perms)
-        {
-          int c[3] = { 0, 0, 0 };
-          std::array<vtkIdType, 4> t;
-          t[0] = id(i, j, k);
-          for (int s = 0; s < 3; ++s)
-          {
-            c[p[s]] = 1;
-            t[s + 1] = id(i + c[0], j + c[1], k + c[2]);
-          }
-          tets.push_back(t);
-        }
-  CompressionMesh mesh;
-  std::string error;
-  if (!mesh.Build(points, tets, error))
-  {
-    std::cerr << "bar: " << error << "\n";
-  }
-  return mesh;
-}
-
-Eigen::VectorXd Positions(const CompressionMesh& mesh)
-{
-  return Eigen::Map<const Eigen::VectorXd>(mesh.X[0].data(), 3 * mesh.NumberOfNodes());
-}
+using crystalmesh_test::KuhnBox;
+using crystalmesh_test::Positions;
 
 double TotalVolume(const CompressionMesh& mesh, const double* x)
 {
@@ -147,7 +111,7 @@ void TestSingleTetFibreStress()
 // deformation, with tilted fibres, part activation and tendon cells.
 void TestForcesAreEnergyGradients()
 {
-  const CompressionMesh bar = Bar(3);
+  const CompressionMesh bar = KuhnBox(3);
   std::mt19937 random(11);
   std::uniform_real_distribution<double> u(-1, 1);
   std::vector<std::array<double, 3>> fibres(bar.Tets.size());
@@ -192,7 +156,7 @@ void TestForcesAreEnergyGradients()
 // the volume within 1%; the held ends are where they were told to be.
 void TestVolumeUnderStretch()
 {
-  const CompressionMesh bar = Bar(8, 2, 2);
+  const CompressionMesh bar = KuhnBox(8, 2, 2);
   DeformationSettings settings;
   settings.Scenario = DeformationScenario::Compression;
   settings.Strain = -0.2;
@@ -246,7 +210,7 @@ void TestVolumeUnderStretch()
 // Contraction: both ends held; they do not move at all, the belly does.
 void TestContractionEndsFixed()
 {
-  const CompressionMesh bar = Bar(6, 2, 2);
+  const CompressionMesh bar = KuhnBox(6, 2, 2);
   DeformationSettings settings;
   settings.Frames = 5;
   settings.StepsPerFrame = 30;
@@ -280,7 +244,7 @@ void TestContractionEndsFixed()
 // FullyConstrained ends): elastic + kinetic energy falls step after step.
 void TestDampedStaticSolveLosesEnergy()
 {
-  const CompressionMesh bar = Bar(6, 2, 2);
+  const CompressionMesh bar = KuhnBox(6, 2, 2);
   MuscleMaterial material;
   MuscleModel model(bar, material, std::vector<std::array<double, 3>>(bar.Tets.size(), { 1, 0, 0 }));
   const vtkIdType n = bar.NumberOfNodes();
@@ -332,7 +296,7 @@ void TestDampedStaticSolveLosesEnergy()
 
 void TestBadSettings()
 {
-  const CompressionMesh bar = Bar(2);
+  const CompressionMesh bar = KuhnBox(2);
   DeformationSettings settings;
   settings.Material.BulkModulus = 0;
   DeformationResult result;

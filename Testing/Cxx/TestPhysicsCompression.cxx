@@ -4,6 +4,7 @@
 // the implicit damping step is symmetric negative semi-definite and solved by
 // conjugate gradients.
 #include "TestHarness.h"
+#include "TestMeshes.h"
 
 #include "vtkCrystalMeshPhysics.h"
 
@@ -17,46 +18,8 @@ using namespace crystalmesh;
 
 namespace
 {
-// A bar of nx unit cubes along x, each split into the six Kuhn tets (the
-// same split in every cube, so the mesh is conforming).
-CompressionMesh Bar(int nx)
-{
-  std::vector<std::array<double, 3>> points;
-  auto id = [nx](int i, int j, int k) { return static_cast<vtkIdType>(i + (nx + 1) * (j + 2 * k)); };
-  for (int k = 0; k < 2; ++k)
-    for (int j = 0; j < 2; ++j)
-      for (int i = 0; i <= nx; ++i)
-        points.push_back({ double(i), double(j), double(k) });
-  std::vector<std::array<vtkIdType, 4>> tets;
-  const int perms[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 }, { 2, 1, 0 } };
-  for (int i = 0; i < nx; ++i)
-  {
-    for (const auto& p : perms)
-    {
-      int c[3] = { 0, 0, 0 };
-      std::array<vtkIdType, 4> t;
-      t[0] = id(i, 0, 0);
-      for (int s = 0; s < 3; ++s)
-      {
-        c[p[s]] = 1;
-        t[s + 1] = id(i + c[0], c[1], c[2]);
-      }
-      tets.push_back(t);
-    }
-  }
-  CompressionMesh mesh;
-  std::string error;
-  if (!mesh.Build(points, tets, error))
-  {
-    std::cerr << "bar: " << error << "\n";
-  }
-  return mesh;
-}
-
-Eigen::VectorXd Positions(const CompressionMesh& mesh)
-{
-  return Eigen::Map<const Eigen::VectorXd>(mesh.X[0].data(), 3 * mesh.NumberOfNodes());
-}
+using crystalmesh_test::KuhnBox;
+using crystalmesh_test::Positions;
 
 // Elastic forces against central differences of the energy, at a random
 // deformation of `mesh`.
@@ -125,7 +88,7 @@ int main()
   }
 
   // ---- The same on a mesh (shared nodes: the gather sums every term once).
-  CompressionMesh bar = Bar(4);
+  CompressionMesh bar = KuhnBox(4);
   {
     auto springs = DeformableModel::NewMassSpring(bar, material);
     auto fem = DeformableModel::NewFiniteElement(bar, material);
