@@ -8,7 +8,6 @@
 #include <Eigen/SparseCore>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
@@ -884,7 +883,6 @@ bool PhysicsCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sampler
   const std::function<bool(double)>& progress, CompressionReport& report, PhysicsReport& physics,
   std::string& error)
 {
-  const auto start = std::chrono::steady_clock::now();
   report = CompressionReport();
   physics = PhysicsReport();
   const vtkIdType n = mesh.NumberOfNodes();
@@ -1094,8 +1092,6 @@ bool PhysicsCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sampler
     return false;
   }
   MeasureBoundaryFit(mesh, sampler, surface, settings.FitTolerance, report);
-  physics.Seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return true;
 }
 }

@@ -242,7 +242,6 @@ struct PhysicsReport
   double MeanCGIterations = 0;
   vtkIdType LimitedAltitudes = 0; // summed over steps
   bool Fitted = false;            // stopped because the boundary fits (else the step limit)
-  double Seconds = 0;
 };
 
 /**
