@@ -101,6 +101,9 @@ Options
   --damping D            mass-spring, fem: damping, in sound-crossing times of
                          the body (default 0.3)
   --max-steps N          mass-spring, fem: most time steps (default 3000)
+  --mend-aspect A        optimization: collapse an edge or flip a face of each
+                         tet still above aspect ratio A after the polish
+                         (default 4; 0 turns it off)
   --envelope-fraction F  select: how far inside, as a fraction of each incident
                          edge, a node must be to be enveloped (default 0.25)
   --voxels N             level-set voxels along the longest side for surfaces
@@ -128,6 +131,7 @@ struct Options
   double Label = 0, Threshold = 0;
   double YoungsModulus = 1, PoissonRatio = 0.3, Damping = 0.3;
   int MaxSteps = 3000;
+  double MendAspect = 4.0;
 };
 
 } // namespace
@@ -176,6 +180,7 @@ Options Parse(int argc, char* argv[])
     o.PoissonRatio = defaults->GetPoissonRatio();
     o.Damping = defaults->GetDamping();
     o.MaxSteps = defaults->GetMaxSteps();
+    o.MendAspect = defaults->GetMendAspectRatio();
   }
   for (int i = 1; i < argc; ++i)
   {
@@ -222,6 +227,8 @@ Options Parse(int argc, char* argv[])
       o.Damping = ParseNumber(a, value());
     else if (a == "--max-steps")
       o.MaxSteps = ParseInt(a, value());
+    else if (a == "--mend-aspect")
+      o.MendAspect = ParseNumber(a, value());
     else if (a == "--voxels")
       o.Voxels = ParseInt(a, value());
     else if (a == "--voxel-size")
@@ -292,6 +299,8 @@ Options Parse(int argc, char* argv[])
     Fail("--damping must be between 0 and 1000");
   if (o.MaxSteps < 1 || o.MaxSteps > 1000000)
     Fail("--max-steps must be between 1 and 1000000");
+  if (!(o.MendAspect == 0 || (o.MendAspect >= 1.5 && o.MendAspect <= 1000)))
+    Fail("--mend-aspect must be 0 (off) or an aspect ratio between 1.5 and 1000");
   if (o.StopAfter.empty())
     o.StopAfter = "compress";
   const std::vector<std::string> stages = { "lattice", "refine", "select", "compress" };
@@ -520,8 +529,9 @@ void AddStageFigures(vtkUnstructuredGrid* mesh, std::vector<Stage>& stages)
       own = { "SelectionPasses", "EdgesBisected", "NodesAdded", "Manifold",
         "NoTetWithFourBoundaryNodes", "NoInteriorEdgeJoiningBoundaryNodes" };
     if (record.Name == "compress")
-      own = { "CompressionSweeps", "OptimizedNodeFraction", "FinestEdge", "BoundaryDistanceMax",
-        "BoundaryFits", "TimeStep", "ForceSteps", "MeanCGIterations", "LimitedAltitudes" };
+      own = { "CompressionSweeps", "OptimizedNodeFraction", "MendCollapses", "MendFlips",
+        "FinestEdge", "BoundaryDistanceMax", "BoundaryFits", "TimeStep", "ForceSteps",
+        "MeanCGIterations", "LimitedAltitudes" };
     for (const char* f : own)
     {
       if (vtkDataArray* a = fd->GetArray(f))
@@ -696,6 +706,7 @@ int main(int argc, char* argv[])
   mesher->SetPoissonRatio(opt.PoissonRatio);
   mesher->SetDamping(opt.Damping);
   mesher->SetMaxSteps(opt.MaxSteps);
+  mesher->SetMendAspectRatio(opt.MendAspect);
   const std::vector<std::string> stageNames = { "lattice", "refine", "select", "compress" };
   mesher->SetLastStage(static_cast<int>(
     std::find(stageNames.begin(), stageNames.end(), opt.StopAfter) - stageNames.begin()));

@@ -13,6 +13,7 @@ set(classes
 
 # Plain C++ shared by the classes above, not wrapped.
 set(private_sources
+  vtkCrystalMeshMend.cxx
   vtkCrystalMeshCompression.cxx
   vtkCrystalMeshLatticeGrid.cxx
   vtkCrystalMeshOpenVDB.cxx
@@ -20,6 +21,7 @@ set(private_sources
   vtkCrystalMeshRedGreen.cxx
   vtkCrystalMeshSMP.cxx)
 set(private_headers
+  vtkCrystalMeshMend.h
   vtkCrystalMeshCompression.h
   vtkCrystalMeshLatticeGrid.h
   vtkCrystalMeshOpenVDB.h

@@ -2,6 +2,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkCrystalMeshCompression.h"
 #include "vtkCrystalMeshLatticeGrid.h"
@@ -169,6 +170,7 @@ int vtkBoundaryCompressor::RequestData(
       crystalmesh::QualityMetric::AspectWithin(this->PolishDihedralRange[0], this->PolishDihedralRange[1]);
     settings.SoftMinSharpness = this->SoftMinSharpness;
     settings.MaxMovesPerNode = this->MaxMovesPerNode;
+    settings.MendAspect = this->MendAspectRatio;
     settings.FitTolerance = this->FitTolerance * finestEdge;
     if (!crystalmesh::OptimizeCompression(mesh, sampler, surface ? &projector : nullptr, settings,
           crystalmesh::AlgorithmProgress(this, 0.0, 0.95), report, error))
@@ -205,15 +207,31 @@ int vtkBoundaryCompressor::RequestData(
       this->FitTolerance * finestEdge, report);
   }
 
-  // ---- Output: the input's arrays, the moved points, tets oriented positive.
+  // ---- Output: the input's arrays (of the nodes and tets that remain after
+  // any edge collapses), the moved points, tets oriented positive.
+  const vtkIdType outPoints = mesh.NumberOfNodes();
+  const vtkIdType outCells = static_cast<vtkIdType>(mesh.Tets.size());
   output->ShallowCopy(input);
+  if (outPoints != numPoints || outCells != numCells)
+  {
+    output->GetPointData()->CopyAllocate(input->GetPointData(), outPoints);
+    for (vtkIdType i = 0; i < outPoints; ++i)
+    {
+      output->GetPointData()->CopyData(input->GetPointData(), mesh.InputNode[i], i);
+    }
+    output->GetCellData()->CopyAllocate(input->GetCellData(), outCells);
+    for (vtkIdType c = 0; c < outCells; ++c)
+    {
+      output->GetCellData()->CopyData(input->GetCellData(), mesh.InputTet[c], c);
+    }
+  }
   vtkNew<vtkPoints> moved;
   moved->SetDataTypeToDouble();
-  moved->SetNumberOfPoints(numPoints);
+  moved->SetNumberOfPoints(outPoints);
   vtkNew<vtkFloatArray> phi;
   phi->SetName("SignedDistance");
-  phi->SetNumberOfTuples(numPoints);
-  vtkSMPTools::For(0, numPoints, [&](vtkIdType b, vtkIdType e) {
+  phi->SetNumberOfTuples(outPoints);
+  vtkSMPTools::For(0, outPoints, [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType i = b; i < e; ++i)
     {
       moved->SetPoint(i, mesh.X[i].data());
@@ -223,13 +241,13 @@ int vtkBoundaryCompressor::RequestData(
   output->SetPoints(moved);
   output->GetPointData()->AddArray(phi);
   vtkNew<vtkIdTypeArray> offsets, connectivity;
-  offsets->SetNumberOfTuples(numCells + 1);
-  connectivity->SetNumberOfTuples(4 * numCells);
-  for (vtkIdType c = 0; c <= numCells; ++c)
+  offsets->SetNumberOfTuples(outCells + 1);
+  connectivity->SetNumberOfTuples(4 * outCells);
+  for (vtkIdType c = 0; c <= outCells; ++c)
   {
     offsets->SetValue(c, 4 * c);
   }
-  for (vtkIdType c = 0; c < numCells; ++c)
+  for (vtkIdType c = 0; c < outCells; ++c)
   {
     for (int k = 0; k < 4; ++k)
     {
@@ -255,6 +273,8 @@ int vtkBoundaryCompressor::RequestData(
   addFigure("CompressionSweeps", report.Sweeps);
   addFigure("OptimizedNodeFraction", report.MeanOptimizedFraction);
   addFigure("FinestEdge", finestEdge);
+  addFigure("MendCollapses", static_cast<double>(report.CollapsedEdges));
+  addFigure("MendFlips", static_cast<double>(report.Flips));
   addFigure("BoundaryDistanceMax", report.MaxBoundaryDistance);
   const bool fits = report.MaxBoundaryDistance <= this->FitTolerance * finestEdge * (1 + 1e-9);
   {
@@ -302,6 +322,7 @@ void vtkBoundaryCompressor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PolishSweeps: " << this->PolishSweeps << "\n";
   os << indent << "PolishDihedralRange: " << this->PolishDihedralRange[0] << " "
      << this->PolishDihedralRange[1] << "\n";
+  os << indent << "MendAspectRatio: " << this->MendAspectRatio << "\n";
   os << indent << "SoftMinSharpness: " << this->SoftMinSharpness << "\n";
   os << indent << "MaxMovesPerNode: " << this->MaxMovesPerNode << "\n";
   os << indent << "FitTolerance: " << this->FitTolerance << "\n";

@@ -129,6 +129,23 @@ public:
   ///@}
 
   ///@{
+  /**
+   * After the polish, mend each tet whose aspect ratio is still above
+   * MendAspectRatio by the best local change that raises the worst quality
+   * around it: an edge collapse (where a thin or sharp part crowds two nodes
+   * together), or a 2-3 or 3-2 flip (where a node is squeezed under a long
+   * edge). Every change keeps the selection's rules (manifold boundary on
+   * the shape, no tet with four boundary nodes, no interior edge joining two
+   * boundary nodes); polish sweeps follow each of up to 4 rounds. 0 turns it
+   * off (default 4). The output's `MendCollapses` and `MendFlips` fields
+   * count the changes; point and cell arrays of the input follow their
+   * nodes and tets.
+   */
+  vtkSetClampMacro(MendAspectRatio, double, 0.0, 1000.0);
+  vtkGetMacro(MendAspectRatio, double);
+  ///@}
+
+  ///@{
   /** Most accepted pattern-search moves per node and sweep (default 30). */
   vtkSetClampMacro(MaxMovesPerNode, int, 1, 1000);
   vtkGetMacro(MaxMovesPerNode, int);
@@ -214,6 +231,7 @@ protected:
   double SoftMinSharpness = 20;
   int PolishSweeps = 4;
   double PolishDihedralRange[2] = { 20, 133 };
+  double MendAspectRatio = 4.0;
   int MaxMovesPerNode = 30;
   double FitTolerance = 0.05;
   double YoungsModulus = 1;

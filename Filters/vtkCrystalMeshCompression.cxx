@@ -1,5 +1,7 @@
 #include "vtkCrystalMeshCompression.h"
 
+#include "vtkCrystalMeshMend.h"
+
 #include "vtkLevelSetSampler.h"
 #include "vtkMath.h"
 #include "vtkSMPThreadLocal.h"
@@ -18,10 +20,6 @@ namespace crystalmesh
 namespace
 {
 constexpr double Infinity = std::numeric_limits<double>::infinity();
-// Face k is opposite corner k, its corners ordered so that the normal points
-// out of a positive tet (as in vtkTetQuality).
-constexpr int TetFaces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
-constexpr int TetEdges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
 
 inline void Sub(const double* a, const double* b, double* c)
 {
@@ -181,6 +179,10 @@ bool CompressionMesh::Build(std::vector<std::array<double, 3>> points,
   this->X = std::move(points);
   this->Tets = tets;
   const vtkIdType n = this->NumberOfNodes();
+  this->InputNode.resize(n);
+  std::iota(this->InputNode.begin(), this->InputNode.end(), 0);
+  this->InputTet.resize(this->Tets.size());
+  std::iota(this->InputTet.begin(), this->InputTet.end(), 0);
   for (auto& t : this->Tets)
   {
     for (vtkIdType v : t)
@@ -893,61 +895,81 @@ bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sample
 
   // Polish: the nodes of the worst tets and their neighbours, searched with
   // twice the directions and moves, boundary kept on the shape.
+  const double polishReference = ReferenceQuality(settings.PolishMetric);
+  auto polishSweeps = [&](Optimizer& polish, const std::vector<std::vector<vtkIdType>>& sweepGroups) {
+    for (int p = 0; p < settings.PolishSweeps; ++p)
+    {
+      const std::vector<double> qualities = TetQualities(mesh, settings.PolishMetric);
+      const double worst = Worst(qualities);
+      const double threshold = worst + 0.25 * (polishReference - worst);
+      std::vector<char> mark(mesh.NumberOfNodes(), 0);
+      for (size_t c = 0; c < mesh.Tets.size(); ++c)
+      {
+        if (qualities[c] < threshold)
+        {
+          for (vtkIdType v : mesh.Tets[c])
+          {
+            mark[v] = 1;
+          }
+        }
+      }
+      std::vector<char> ring = mark;
+      for (vtkIdType i = 0; i < mesh.NumberOfNodes(); ++i)
+      {
+        if (mark[i])
+        {
+          for (const vtkIdType* j = mesh.NodeNodes.Begin(i); j != mesh.NodeNodes.End(i); ++j)
+          {
+            ring[*j] = 1;
+          }
+        }
+      }
+      for (size_t k = 0; k < sweepGroups.size(); ++k)
+      {
+        std::vector<vtkIdType> members;
+        for (vtkIdType i : sweepGroups[p % 2 == 0 ? k : sweepGroups.size() - 1 - k])
+        {
+          if (ring[i])
+          {
+            members.push_back(i);
+          }
+        }
+        ++polish.Clock;
+        vtkSMPTools::For(0, static_cast<vtkIdType>(members.size()), [&](vtkIdType b, vtkIdType e) {
+          for (vtkIdType j = b; j < e; ++j)
+          {
+            polish.Settled[members[j]] = -1; // polish searches them regardless
+            polish.Search(members[j], sweeps + p, Infinity, true, 2);
+          }
+        });
+      }
+    }
+  };
+  if (progress && progress(static_cast<double>(sweeps) / (sweeps + 1)))
+  {
+    error = "compression aborted";
+    return false;
+  }
   Optimizer polish{ mesh, sampler, surface, settings, settings.PolishMetric, tolerance,
     std::move(opt.Moved), std::move(opt.Settled) };
   polish.Clock = opt.Clock;
-  const double polishReference = ReferenceQuality(settings.PolishMetric);
-  for (int p = 0; p < settings.PolishSweeps; ++p)
+  polishSweeps(polish, groups);
+
+  // Then collapse edges and flip faces of the tets no node position mends,
+  // and polish the new neighbourhoods (vtkCrystalMeshMend.h).
+  for (int r = 0; settings.MendAspect > 0 && r < settings.MendRounds; ++r)
   {
-    if (progress && progress(static_cast<double>(sweeps + p) / (sweeps + settings.PolishSweeps)))
+    const MendReport mended = MendBadTets(mesh, settings.MendAspect, settings.PolishMetric);
+    if (mended.Collapses + mended.Flips == 0)
     {
-      error = "compression aborted";
-      return false;
+      break;
     }
-    const std::vector<double> qualities = TetQualities(mesh, settings.PolishMetric);
-    const double worst = Worst(qualities);
-    const double threshold = worst + 0.25 * (polishReference - worst);
-    std::vector<char> mark(mesh.NumberOfNodes(), 0);
-    for (size_t c = 0; c < mesh.Tets.size(); ++c)
-    {
-      if (qualities[c] < threshold)
-      {
-        for (vtkIdType v : mesh.Tets[c])
-        {
-          mark[v] = 1;
-        }
-      }
-    }
-    std::vector<char> ring = mark;
-    for (vtkIdType i = 0; i < mesh.NumberOfNodes(); ++i)
-    {
-      if (mark[i])
-      {
-        for (const vtkIdType* j = mesh.NodeNodes.Begin(i); j != mesh.NodeNodes.End(i); ++j)
-        {
-          ring[*j] = 1;
-        }
-      }
-    }
-    for (size_t k = 0; k < groups.size(); ++k)
-    {
-      std::vector<vtkIdType> members;
-      for (vtkIdType i : groups[p % 2 == 0 ? k : groups.size() - 1 - k])
-      {
-        if (ring[i])
-        {
-          members.push_back(i);
-        }
-      }
-      ++polish.Clock;
-      vtkSMPTools::For(0, static_cast<vtkIdType>(members.size()), [&](vtkIdType b, vtkIdType e) {
-        for (vtkIdType j = b; j < e; ++j)
-        {
-          polish.Settled[members[j]] = -1; // polish searches them regardless
-          polish.Search(members[j], sweeps + p, Infinity, true, 2);
-        }
-      });
-    }
+    report.CollapsedEdges += mended.Collapses;
+    report.Flips += mended.Flips;
+    Optimizer again{ mesh, sampler, surface, settings, settings.PolishMetric, tolerance,
+      std::vector<int64_t>(mesh.NumberOfNodes(), 0), std::vector<int64_t>(mesh.NumberOfNodes(), -1) };
+    again.Clock = 1;
+    polishSweeps(again, mesh.SweepGroups());
   }
   MeasureBoundaryFit(mesh, sampler, surface, settings.FitTolerance, report);
   report.WorstQuality = Worst(TetQualities(mesh, settings.Metric));

@@ -18,6 +18,13 @@ class vtkLevelSetSampler;
 
 namespace crystalmesh
 {
+/**
+ * Face k of a tet is opposite corner k, its corners ordered so that the
+ * normal points out of a positive tet (as in vtkTetQuality); the six edges.
+ */
+inline constexpr int TetFaces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
+inline constexpr int TetEdges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
+
 /** Compressed sparse rows: the items of row i are Items[Start[i] .. Start[i+1]). */
 struct Adjacency
 {
@@ -40,10 +47,14 @@ struct CRYSTALMESHFILTERS_EXPORT CompressionMesh
   std::vector<std::array<vtkIdType, 3>> Faces;
   std::vector<char> Boundary;
   Adjacency NodeTets, NodeFaces, NodeNodes;
+  // The input's index of each node and tet: the identity, until edge
+  // collapses (vtkCrystalMeshMend.h) remove some.
+  std::vector<vtkIdType> InputNode, InputTet;
 
   /**
-   * Build from points and tets (any consistent orientation). False with a
-   * message when a tet is degenerate or the orientations disagree.
+   * Build from points and tets (any consistent orientation), with identity
+   * InputNode and InputTet. False with a message when a tet is degenerate or
+   * the orientations disagree.
    */
   bool Build(std::vector<std::array<double, 3>> points,
     const std::vector<std::array<vtkIdType, 4>>& tets, std::string& error);
@@ -144,7 +155,9 @@ struct OptimizationSettings
   QualityMetric Metric;            // the sweeps' metric
   QualityMetric PolishMetric = QualityMetric::AspectWithin(20, 133); // the polish sweeps'
   double SoftMinSharpness = 20;    // p of the soft minimum over a node's tets (0: plain minimum)
-  bool Laplacian = true;           // try the neighbours' centroid before the pattern       // optimize nodes below worst + f (reference - worst)
+  bool Laplacian = true;           // try the neighbours' centroid before the pattern
+  double MendAspect = 4.0;         // then collapse edges and flip faces of tets above this aspect ratio (0: never)
+  int MendRounds = 4;              // rounds of those, each followed by polish sweeps
   double FitTolerance = 0;         // |phi| the boundary must reach (world units)
 };
 
@@ -155,6 +168,8 @@ struct CompressionReport
   double MaxBoundaryDistance = 0;    // max |phi| (or surface distance) at boundary nodes
   vtkIdType BoundaryNodesOff = 0;    // boundary nodes still beyond FitTolerance
   double WorstQuality = 0;           // min tet metric afterwards
+  vtkIdType CollapsedEdges = 0;      // edges collapsed after the polish
+  vtkIdType Flips = 0;               // and 2-3 or 3-2 flips
 };
 
 /**

@@ -18,7 +18,6 @@ namespace
 {
 // The other three corners of a tet, opposite corner k, in increasing order.
 constexpr int Opposite[4][3] = { { 1, 2, 3 }, { 0, 2, 3 }, { 0, 1, 3 }, { 0, 1, 2 } };
-constexpr int TetEdges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
 
 inline Eigen::Map<const Eigen::Vector3d> P(const double* x, vtkIdType i)
 {

@@ -282,6 +282,7 @@ int vtkCrystallineMesher::RequestData(
     compressor->SetPoissonRatio(this->PoissonRatio);
     compressor->SetDamping(this->Damping);
     compressor->SetMaxSteps(this->MaxSteps);
+    compressor->SetMendAspectRatio(this->MendAspectRatio);
     compressor->SetPartialSweeps(this->PartialSweeps);
     compressor->SetFullSweeps(this->FullSweeps);
     if (!run(compressor, "compress", 4))
@@ -344,6 +345,7 @@ void vtkCrystallineMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PoissonRatio: " << this->PoissonRatio << "\n";
   os << indent << "Damping: " << this->Damping << "\n";
   os << indent << "MaxSteps: " << this->MaxSteps << "\n";
+  os << indent << "MendAspectRatio: " << this->MendAspectRatio << "\n";
   os << indent << "PartialSweeps: " << this->PartialSweeps << "\n";
   os << indent << "FullSweeps: " << this->FullSweeps << "\n";
   os << indent << "Voxels: " << this->Voxels << "\n";

@@ -98,6 +98,16 @@ public:
   ///@}
 
   ///@{
+  /**
+   * vtkBoundaryCompressor's MendAspectRatio for the Optimization method:
+   * tets still above it after the polish get the best edge collapse or flip
+   * (0 turns it off; default 4, as the compressor's).
+   */
+  vtkSetClampMacro(MendAspectRatio, double, 0.0, 1000.0);
+  vtkGetMacro(MendAspectRatio, double);
+  ///@}
+
+  ///@{
   /** vtkBoundaryCompressor's sweep counts (default 5 partial, 8 full). */
   vtkSetClampMacro(PartialSweeps, int, 0, 1000);
   vtkGetMacro(PartialSweeps, int);
@@ -147,6 +157,7 @@ protected:
   double PoissonRatio = 0.3;
   double Damping = 0.3;
   int MaxSteps = 3000;
+  double MendAspectRatio = 4.0;
   int PartialSweeps = 5;
   int FullSweeps = 8;
   int Voxels = 0;

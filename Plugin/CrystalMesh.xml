@@ -351,6 +351,10 @@
         <DoubleRangeDomain name="range" min="0" max="180"/>
         <Documentation>Dihedral angles (degrees) the polish sweeps keep tets within while they improve the aspect ratio.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MendAspectRatio" command="SetMendAspectRatio" number_of_elements="1" default_values="4" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>Tets still above this aspect ratio after the polish get the best edge collapse or 2-3/3-2 flip that improves them and keeps the boundary rules, then more polish (0 = off). The MendCollapses and MendFlips field arrays count them.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="MaxMovesPerNode" command="SetMaxMovesPerNode" number_of_elements="1" default_values="30" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="1000"/>
         <Documentation>The most accepted pattern-search moves per node and sweep.</Documentation>
@@ -413,6 +417,7 @@
         <Property name="MaxMovesPerNode"/>
         <Property name="PolishSweeps"/>
         <Property name="PolishDihedralRange"/>
+        <Property name="MendAspectRatio"/>
       </PropertyGroup>
       <PropertyGroup label="Physics (MassSpring, FiniteElement)">
         <Property name="YoungsModulus"/>
@@ -516,6 +521,11 @@
         <Documentation>MassSpring, FiniteElement: the most time steps; the run stops earlier when the boundary fits and the mesh has settled.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="2 3"/></Hints>
       </IntVectorProperty>
+      <DoubleVectorProperty name="MendAspectRatio" command="SetMendAspectRatio" number_of_elements="1" default_values="4" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>Optimization: tets still above this aspect ratio after the polish get the best edge collapse or 2-3/3-2 flip that improves them and keeps the boundary rules (0 = off).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="0"/></Hints>
+      </DoubleVectorProperty>
 
       <DoubleVectorProperty name="CellSize" command="SetCellSize" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
@@ -562,6 +572,7 @@
         <Property name="PoissonRatio"/>
         <Property name="Damping"/>
         <Property name="MaxSteps"/>
+        <Property name="MendAspectRatio"/>
       </PropertyGroup>
       <PropertyGroup label="Level set">
         <Property name="SelectInputScalars"/>

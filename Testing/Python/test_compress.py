@@ -6,14 +6,14 @@ surface at --cells 32 --levels 0 (uniform) and --cells 8 --levels 3
   boundary nodes, no interior edge joining two boundary nodes, and every
   boundary node within a tenth of the finest edge (the candidate mesh's
   shortest edge, reported as FinestEdge) of the true surface;
-- uniform: dihedral angles within 20-135 degrees;
+- uniform: dihedral angles within 20-135 degrees and max aspect ratio <= 4;
 - adaptive: the paper's Table 1 (optimization): max aspect ratio <= 6, min
   dihedral >= 16, max dihedral <= 150, max/min edge >= 6, and volume ratio
   >= 0.98 on bunny, dragon and fandisk.
 
-The uniform aspect-ratio target of 4.0 is not met on every shape yet
-(README's compression table gives the figures); this test holds the line at
-6.5 so that a regression shows."""
+Elephant and dragon meet the uniform aspect ratio only through the mend
+(MendAspectRatio, edge collapses and flips after the polish): a last case
+shows the elephant above 4 without it, and that the mend keeps every rule."""
 import cmtest
 from cmtest import require, run_case
 
@@ -21,8 +21,8 @@ SHAPES = ["bunny.ply", "dragon.ply", "elephant.off", "fandisk.off", "eight.off"]
 VOLUME_SHAPES = {"bunny.ply", "dragon.ply", "fandisk.off"}
 
 
-def mesh(shape, cells, levels):
-    return cmtest.mesh_shape(shape, cells, levels)
+def mesh(shape, cells, levels, *extra):
+    return cmtest.mesh_shape(shape, cells, levels, *extra)
 
 
 always = cmtest.require_valid_fitted_mesh
@@ -40,7 +40,7 @@ def uniform(shape):
         fit = always(r, compress)
         require(r["min_dihedral"] >= 20, f"min dihedral {r['min_dihedral']:.2f} < 20")
         require(r["max_dihedral"] <= 135, f"max dihedral {r['max_dihedral']:.2f} > 135")
-        require(r["max_aspect"] <= 6.5, f"max aspect {r['max_aspect']:.2f} > 6.5")
+        require(r["max_aspect"] <= 4.0, f"max aspect {r['max_aspect']:.2f} > 4")
         return figures(r, fit)
     return case
 
@@ -59,7 +59,27 @@ def adaptive(shape):
     return case
 
 
+def mend_on_off():
+    """The elephant's one needle at 32/0 (two boundary nodes a third of an
+    edge apart) survives the polish; one edge collapse removes it."""
+    off, compress_off = mesh("elephant.off", 32, 0, "--mend-aspect", "0")
+    always(off, compress_off)
+    require(off["max_aspect"] > 4.0, f"without the mend the elephant is {off['max_aspect']:.2f}, "
+            "so this case no longer shows the mend at work")
+    require(compress_off["MendCollapses"] == 0 and compress_off["MendFlips"] == 0, "mend off, yet changes")
+    on, compress_on = mesh("elephant.off", 32, 0)
+    changes = compress_on["MendCollapses"] + compress_on["MendFlips"]
+    require(changes >= 1, "the mend did nothing")
+    require(on["max_aspect"] <= 4.0, f"max aspect {on['max_aspect']:.2f} > 4 with the mend")
+    # A collapse removes one node; flips keep the nodes.
+    require(off["points"] - on["points"] == compress_on["MendCollapses"],
+            f"{off['points']} points without, {on['points']} with {compress_on['MendCollapses']} collapses")
+    return (f"max aspect {off['max_aspect']:.2f} -> {on['max_aspect']:.2f} by "
+            f"{compress_on['MendCollapses']:.0f} collapses and {compress_on['MendFlips']:.0f} flips")
+
+
 for shape in SHAPES:
     run_case(f"{shape} uniform --cells 32 --levels 0", uniform(shape))
     run_case(f"{shape} adaptive --cells 8 --levels 3", adaptive(shape))
+run_case("elephant uniform: the mend on and off", mend_on_off)
 cmtest.finish()

@@ -1,0 +1,528 @@
+#include "vtkCrystalMeshMend.h"
+
+#include "vtkSMPTools.h"
+#include "vtkTetQuality.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace crystalmesh
+{
+namespace
+{
+constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+using Tet = std::array<vtkIdType, 4>;
+
+bool Has(const Tet& t, vtkIdType v)
+{
+  return t[0] == v || t[1] == v || t[2] == v || t[3] == v;
+}
+
+// A local change: tets that go, tets that come, and the node a collapse
+// removes (or -1).
+struct Change
+{
+  std::vector<vtkIdType> Removed;
+  std::vector<Tet> Added;
+  vtkIdType RemovedNode = -1;
+  double Quality = -Infinity; // worst metric of the tets around it afterwards
+};
+
+// Change queries on a mesh whose adjacency is valid for every node that no
+// collapse of this round has touched (the caller's locks ensure it).
+class Mender
+{
+public:
+  Mender(CompressionMesh& mesh, const QualityMetric& metric)
+    : Mesh(mesh)
+    , Metric(metric)
+  {
+  }
+
+  double Quality(const Tet& t) const
+  {
+    const auto& x = this->Mesh.X;
+    return TetOptimizationQuality(
+      x[t[0]].data(), x[t[1]].data(), x[t[2]].data(), x[t[3]].data(), this->Metric);
+  }
+
+  // The worst quality of the tets around a or b.
+  double WorstAround(vtkIdType a, vtkIdType b) const
+  {
+    double worst = Infinity;
+    for (vtkIdType v : { a, b })
+    {
+      for (const vtkIdType* c = this->Mesh.NodeTets.Begin(v); c != this->Mesh.NodeTets.End(v); ++c)
+      {
+        worst = std::min(worst, this->Quality(this->Mesh.Tets[*c]));
+      }
+    }
+    return worst;
+  }
+
+  // Whether some tet around x holds y, z and w (pass -1 for fewer).
+  bool TetHolds(vtkIdType x, vtkIdType y, vtkIdType z = -1, vtkIdType w = -1) const
+  {
+    for (const vtkIdType* c = this->Mesh.NodeTets.Begin(x); c != this->Mesh.NodeTets.End(x); ++c)
+    {
+      const auto& t = this->Mesh.Tets[*c];
+      if (Has(t, y) && (z < 0 || Has(t, z)) && (w < 0 || Has(t, w)))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // Whether some boundary triangle around x holds y (and z, unless -1).
+  bool FaceHolds(vtkIdType x, vtkIdType y, vtkIdType z = -1) const
+  {
+    for (const vtkIdType* f = this->Mesh.NodeFaces.Begin(x); f != this->Mesh.NodeFaces.End(x); ++f)
+    {
+      const auto& t = this->Mesh.Faces[*f];
+      auto has = [&t](vtkIdType v) { return t[0] == v || t[1] == v || t[2] == v; };
+      if (has(y) && (z < 0 || has(z)))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // The worst quality around b once a collapses onto it, or -infinity when
+  // the collapse is not allowed (see the header for the rules).
+  double Evaluate(vtkIdType a, vtkIdType b) const
+  {
+    const CompressionMesh& m = this->Mesh;
+    const bool boundaryA = m.Boundary[a], boundaryB = m.Boundary[b];
+    if (boundaryA && (!boundaryB || !this->FaceHolds(a, b)))
+    {
+      return -Infinity;
+    }
+    // Link condition, nodes: every common neighbour of a and b shares a tet
+    // with both (the virtual node is common only across a boundary edge,
+    // which the rule above already asks for).
+    const vtkIdType* nb = m.NodeNodes.Begin(b);
+    for (const vtkIdType* x = m.NodeNodes.Begin(a); x != m.NodeNodes.End(a); ++x)
+    {
+      if (*x != b && std::binary_search(nb, m.NodeNodes.End(b), *x) && !this->TetHolds(a, b, *x))
+      {
+        return -Infinity;
+      }
+    }
+    // Link condition, edges and triangles: for each tet (a, x, y, z) without
+    // b, a triangle xyz also around b would duplicate a tet, and an edge xy
+    // also around b must share a tet with a and b.
+    for (const vtkIdType* c = m.NodeTets.Begin(a); c != m.NodeTets.End(a); ++c)
+    {
+      const auto& t = m.Tets[*c];
+      if (Has(t, b))
+      {
+        continue;
+      }
+      vtkIdType o[3];
+      int k = 0;
+      for (vtkIdType v : t)
+      {
+        if (v != a)
+        {
+          o[k++] = v;
+        }
+      }
+      if (this->TetHolds(b, o[0], o[1], o[2]))
+      {
+        return -Infinity;
+      }
+      for (int e = 0; e < 3; ++e)
+      {
+        const vtkIdType x = o[e], y = o[(e + 1) % 3];
+        if (this->TetHolds(b, x, y) && !this->TetHolds(a, b, x, y))
+        {
+          return -Infinity;
+        }
+      }
+    }
+    // The same through the virtual node: boundary triangles (a, x, y) and
+    // (b, x, y) would fold the boundary; boundary edges ax and bx must close
+    // a boundary triangle abx.
+    for (const vtkIdType* f = m.NodeFaces.Begin(a); f != m.NodeFaces.End(a); ++f)
+    {
+      const auto& t = m.Faces[*f];
+      vtkIdType o[2];
+      int k = 0;
+      bool withB = false;
+      for (vtkIdType v : t)
+      {
+        withB |= v == b;
+        if (v != a && k < 2)
+        {
+          o[k++] = v;
+        }
+      }
+      if (withB)
+      {
+        continue;
+      }
+      if (this->FaceHolds(b, o[0], o[1]))
+      {
+        return -Infinity;
+      }
+      for (vtkIdType x : o)
+      {
+        if (this->FaceHolds(b, x) && !this->FaceHolds(a, b, x))
+        {
+          return -Infinity;
+        }
+      }
+    }
+    // An interior a brings its edges to b: none may join b to a boundary node
+    // through the interior.
+    if (!boundaryA && boundaryB)
+    {
+      for (const vtkIdType* x = m.NodeNodes.Begin(a); x != m.NodeNodes.End(a); ++x)
+      {
+        if (*x != b && m.Boundary[*x] && !std::binary_search(nb, m.NodeNodes.End(b), *x))
+        {
+          return -Infinity;
+        }
+      }
+    }
+    // The tets that remain: positive, not all boundary nodes, and their worst.
+    double worst = Infinity;
+    for (const vtkIdType* c = m.NodeTets.Begin(a); c != m.NodeTets.End(a); ++c)
+    {
+      std::array<vtkIdType, 4> t = m.Tets[*c];
+      if (Has(t, b))
+      {
+        continue;
+      }
+      std::replace(t.begin(), t.end(), a, b);
+      if (m.Boundary[t[0]] && m.Boundary[t[1]] && m.Boundary[t[2]] && m.Boundary[t[3]])
+      {
+        return -Infinity;
+      }
+      worst = std::min(worst, this->Quality(t)); // -infinity if not positive
+    }
+    for (const vtkIdType* c = m.NodeTets.Begin(b); c != m.NodeTets.End(b); ++c)
+    {
+      if (!Has(m.Tets[*c], a))
+      {
+        worst = std::min(worst, this->Quality(m.Tets[*c]));
+      }
+    }
+    return worst;
+  }
+
+  double Volume6(const Tet& t) const
+  {
+    const auto& x = this->Mesh.X;
+    double a[3], b[3], c[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      a[k] = x[t[1]][k] - x[t[0]][k];
+      b[k] = x[t[2]][k] - x[t[0]][k];
+      c[k] = x[t[3]][k] - x[t[0]][k];
+    }
+    return a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2]) +
+      a[2] * (b[0] * c[1] - b[1] * c[0]);
+  }
+
+  // Orient the added tets positive, and check that they fill exactly the
+  // removed ones (equal volume: the flip's region is convex), that none has
+  // four boundary nodes, and score them.
+  void Score(Change& change) const
+  {
+    const auto& boundary = this->Mesh.Boundary;
+    double before = Infinity, volumeBefore = 0, volumeAfter = 0;
+    for (vtkIdType c : change.Removed)
+    {
+      before = std::min(before, this->Quality(this->Mesh.Tets[c]));
+      volumeBefore += this->Volume6(this->Mesh.Tets[c]);
+    }
+    double after = Infinity;
+    for (Tet& t : change.Added)
+    {
+      if (this->Volume6(t) < 0)
+      {
+        std::swap(t[2], t[3]);
+      }
+      if (boundary[t[0]] && boundary[t[1]] && boundary[t[2]] && boundary[t[3]])
+      {
+        return;
+      }
+      volumeAfter += this->Volume6(t);
+      after = std::min(after, this->Quality(t)); // -infinity if flat
+    }
+    if (std::abs(volumeAfter - volumeBefore) <= 1e-9 * volumeBefore && after > before)
+    {
+      change.Quality = after;
+    }
+  }
+
+  // The 2-3 flip of face k of tet c (the face opposite its corner k).
+  Change FlipFace(vtkIdType c, int k) const
+  {
+    Change change;
+    const Tet& t = this->Mesh.Tets[c];
+    const vtkIdType a = t[TetFaces[k][0]], b = t[TetFaces[k][1]], f = t[TetFaces[k][2]], d = t[k];
+    vtkIdType other = -1;
+    for (const vtkIdType* n = this->Mesh.NodeTets.Begin(a); n != this->Mesh.NodeTets.End(a); ++n)
+    {
+      const Tet& u = this->Mesh.Tets[*n];
+      if (*n != c && Has(u, b) && Has(u, f))
+      {
+        other = *n;
+      }
+    }
+    if (other < 0)
+    {
+      return change; // a boundary face
+    }
+    vtkIdType e = -1;
+    for (vtkIdType v : this->Mesh.Tets[other])
+    {
+      if (v != a && v != b && v != f)
+      {
+        e = v;
+      }
+    }
+    const auto& nodes = this->Mesh.NodeNodes;
+    if ((this->Mesh.Boundary[d] && this->Mesh.Boundary[e]) ||
+      std::binary_search(nodes.Begin(d), nodes.End(d), e))
+    {
+      return change; // de would join boundary nodes inside, or exists
+    }
+    change.Removed = { c, other };
+    change.Added = { { a, b, d, e }, { b, f, d, e }, { f, a, d, e } };
+    this->Score(change);
+    return change;
+  }
+
+  // The 3-2 flip of the edge ab of tet c, if three tets close around it.
+  Change FlipEdge(vtkIdType c, vtkIdType a, vtkIdType b) const
+  {
+    Change change;
+    std::vector<vtkIdType> ring, others;
+    for (const vtkIdType* n = this->Mesh.NodeTets.Begin(a); n != this->Mesh.NodeTets.End(a); ++n)
+    {
+      if (Has(this->Mesh.Tets[*n], b))
+      {
+        ring.push_back(*n);
+        for (vtkIdType v : this->Mesh.Tets[*n])
+        {
+          if (v != a && v != b)
+          {
+            others.push_back(v);
+          }
+        }
+      }
+    }
+    std::sort(others.begin(), others.end());
+    others.erase(std::unique(others.begin(), others.end()), others.end());
+    if (ring.size() != 3 || others.size() != 3 || !Has(this->Mesh.Tets[c], a))
+    {
+      return change; // not a closed ring of three: a boundary edge or more tets
+    }
+    const vtkIdType p = others[0], q = others[1], r = others[2];
+    // The new face pqr must not exist already.
+    for (const vtkIdType* n = this->Mesh.NodeTets.Begin(p); n != this->Mesh.NodeTets.End(p); ++n)
+    {
+      const Tet& u = this->Mesh.Tets[*n];
+      if (Has(u, q) && Has(u, r))
+      {
+        return change;
+      }
+    }
+    change.Removed = ring;
+    change.Added = { { p, q, r, a }, { p, q, r, b } };
+    this->Score(change);
+    return change;
+  }
+
+  // Collapse of a onto b as a change.
+  Change Collapse(vtkIdType a, vtkIdType b) const
+  {
+    Change change;
+    const double before = this->WorstAround(a, b);
+    const double after = this->Evaluate(a, b);
+    if (!(after > before))
+    {
+      return change;
+    }
+    for (const vtkIdType* c = this->Mesh.NodeTets.Begin(a); c != this->Mesh.NodeTets.End(a); ++c)
+    {
+      Tet t = this->Mesh.Tets[*c];
+      change.Removed.push_back(*c);
+      if (!Has(t, b))
+      {
+        std::replace(t.begin(), t.end(), a, b);
+        change.Added.push_back(t);
+      }
+    }
+    change.RemovedNode = a;
+    change.Quality = after;
+    return change;
+  }
+
+private:
+  CompressionMesh& Mesh;
+  const QualityMetric& Metric;
+};
+}
+
+//------------------------------------------------------------------------------
+MendReport MendBadTets(CompressionMesh& mesh, double maxAspect, const QualityMetric& metric)
+{
+  MendReport report;
+  const vtkIdType numTets = static_cast<vtkIdType>(mesh.Tets.size());
+  std::vector<double> aspect(numTets);
+  vtkSMPTools::For(0, numTets, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType c = b; c < e; ++c)
+    {
+      const auto& t = mesh.Tets[c];
+      double minDihedral, maxDihedral, volume;
+      vtkTetQuality::ComputeTetQuality(mesh.X[t[0]].data(), mesh.X[t[1]].data(),
+        mesh.X[t[2]].data(), mesh.X[t[3]].data(), aspect[c], minDihedral, maxDihedral, volume);
+    }
+  });
+  std::vector<vtkIdType> bad;
+  for (vtkIdType c = 0; c < numTets; ++c)
+  {
+    if (aspect[c] > maxAspect)
+    {
+      bad.push_back(c);
+    }
+  }
+  std::sort(bad.begin(), bad.end(), [&aspect](vtkIdType x, vtkIdType y) {
+    return aspect[x] != aspect[y] ? aspect[x] > aspect[y] : x < y;
+  });
+
+  // A change locks every node of the tets around its nodes: their adjacency
+  // is stale for the rest of the round.
+  Mender mender(mesh, metric);
+  std::vector<char> locked(mesh.NumberOfNodes(), 0), dead(numTets, 0);
+  std::vector<Tet> added;
+  std::vector<vtkIdType> addedInput;
+  auto aroundFree = [&](vtkIdType v) {
+    for (const vtkIdType* c = mesh.NodeTets.Begin(v); c != mesh.NodeTets.End(v); ++c)
+    {
+      for (vtkIdType w : mesh.Tets[*c])
+      {
+        if (locked[w])
+        {
+          return false;
+        }
+      }
+    }
+    return true;
+  };
+  for (vtkIdType c : bad)
+  {
+    const Tet t = mesh.Tets[c];
+    if (dead[c] || !aroundFree(t[0]) || !aroundFree(t[1]) || !aroundFree(t[2]) || !aroundFree(t[3]))
+    {
+      continue;
+    }
+    Change best;
+    auto consider = [&best](Change change) {
+      if (change.Quality > best.Quality)
+      {
+        best = std::move(change);
+      }
+    };
+    for (vtkIdType a : t)
+    {
+      for (vtkIdType b : t)
+      {
+        if (a != b)
+        {
+          consider(mender.Collapse(a, b));
+        }
+      }
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      consider(mender.FlipFace(c, k));
+    }
+    for (const auto& e : TetEdges)
+    {
+      consider(mender.FlipEdge(c, t[e[0]], t[e[1]]));
+    }
+    if (best.Quality == -Infinity)
+    {
+      continue;
+    }
+    for (vtkIdType r : best.Removed)
+    {
+      for (vtkIdType w : mesh.Tets[r])
+      {
+        for (const vtkIdType* n = mesh.NodeTets.Begin(w); n != mesh.NodeTets.End(w); ++n)
+        {
+          for (vtkIdType x : mesh.Tets[*n])
+          {
+            locked[x] = 1;
+          }
+        }
+      }
+      dead[r] = 1;
+    }
+    for (const Tet& u : best.Added)
+    {
+      added.push_back(u);
+      addedInput.push_back(mesh.InputTet[best.Removed[0]]);
+    }
+    ++(best.RemovedNode >= 0 ? report.Collapses : report.Flips);
+  }
+  if (report.Collapses + report.Flips == 0)
+  {
+    return report;
+  }
+
+  // Rebuild without the dead tets and the nodes no tet uses any more.
+  std::vector<Tet> tets;
+  std::vector<vtkIdType> inputTet;
+  for (vtkIdType c = 0; c < numTets; ++c)
+  {
+    if (!dead[c])
+    {
+      tets.push_back(mesh.Tets[c]);
+      inputTet.push_back(mesh.InputTet[c]);
+    }
+  }
+  tets.insert(tets.end(), added.begin(), added.end());
+  inputTet.insert(inputTet.end(), addedInput.begin(), addedInput.end());
+  std::vector<vtkIdType> newId(mesh.NumberOfNodes(), -1);
+  for (const Tet& u : tets)
+  {
+    for (vtkIdType v : u)
+    {
+      newId[v] = 0;
+    }
+  }
+  std::vector<std::array<double, 3>> points;
+  std::vector<vtkIdType> inputNode;
+  for (vtkIdType i = 0; i < mesh.NumberOfNodes(); ++i)
+  {
+    if (newId[i] == 0)
+    {
+      newId[i] = static_cast<vtkIdType>(points.size());
+      points.push_back(mesh.X[i]);
+      inputNode.push_back(mesh.InputNode[i]);
+    }
+  }
+  for (Tet& u : tets)
+  {
+    for (vtkIdType& v : u)
+    {
+      v = newId[v];
+    }
+  }
+  std::string error;
+  mesh.Build(std::move(points), tets, error); // every tet was checked positive
+  mesh.InputNode = std::move(inputNode);
+  mesh.InputTet = std::move(inputTet);
+  return report;
+}
+}
