@@ -25,11 +25,12 @@ ADVANCED = {
     "RedGreenRefiner": {"IndicatorArrayName", "IndicatorThreshold"},
     "EnvelopedNodeSelector": {"AddProblemNodes", "BisectionPasses", "MaxIterations"},
     "BoundaryCompressor": {"PartialFraction", "SkipFraction", "CapWeight", "SoftMinSharpness",
-                           "PolishSweeps", "PolishDihedralRange", "MaxMovesPerNode", "FitTolerance",
+                           "PolishSweeps", "PolishDihedralRange", "MendAspectRatio", "MaxMovesPerNode",
+                           "FitTolerance",
                            "Density", "TimeStepFraction", "ForceStiffness", "ForceSteps",
                            "VelocityRate"},
     "CrystallineMesher": {"SelectInputScalars", "CellSize", "EnvelopeFraction", "PartialSweeps",
-                          "FullSweeps", "Voxels", "LastStage"},
+                          "FullSweeps", "Voxels", "LastStage", "MendAspectRatio"},
 }
 
 root = ET.parse(os.path.join(cmtest.SOURCE, "Plugin", "CrystalMesh.xml")).getroot()
