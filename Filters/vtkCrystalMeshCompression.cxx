@@ -959,7 +959,12 @@ bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sample
   // and polish the new neighbourhoods (vtkCrystalMeshMend.h).
   for (int r = 0; settings.MendAspect > 0 && r < settings.MendRounds; ++r)
   {
-    const MendReport mended = MendBadTets(mesh, settings.MendAspect, settings.PolishMetric);
+    const MendReport mended = MendBadTets(mesh, settings.MendAspect, settings.PolishMetric,
+      [sampler, surface](const double* x) {
+        double c[3];
+        return surface ? surface->Closest(x, c) : std::abs(sampler->EvaluatePhi(x));
+      },
+      settings.FitTolerance);
     if (mended.Collapses + mended.Flips == 0)
     {
       break;

@@ -35,9 +35,12 @@ struct Change
 class Mender
 {
 public:
-  Mender(CompressionMesh& mesh, const QualityMetric& metric)
+  Mender(CompressionMesh& mesh, const QualityMetric& metric, const ShapeDistance& distance,
+    double tolerance)
     : Mesh(mesh)
     , Metric(metric)
+    , Distance(distance)
+    , Tolerance(tolerance)
   {
   }
 
@@ -91,13 +94,77 @@ public:
     return false;
   }
 
+  // How far boundary triangle (p, q, r) strays from the shape: the largest
+  // distance at its centroid and edge midpoints.
+  double Deviation(const double* p, const double* q, const double* r) const
+  {
+    double worst = 0;
+    const double* corners[3] = { p, q, r };
+    for (int k = 0; k < 4; ++k)
+    {
+      double x[3];
+      for (int c = 0; c < 3; ++c)
+      {
+        x[c] = k == 3 ? (p[c] + q[c] + r[c]) / 3 : (corners[k][c] + corners[(k + 1) % 3][c]) / 2;
+      }
+      worst = std::max(worst, this->Distance(x));
+    }
+    return worst;
+  }
+
+  // Whether the boundary triangles around a, with a moved to b, neither
+  // fold nor stray from the shape farther than they did (or than
+  // Tolerance): a collapse must not cut across a crease or corner.
+  bool KeepsShape(vtkIdType a, vtkIdType b) const
+  {
+    const auto& x = this->Mesh.X;
+    double before = this->Tolerance, after = 0;
+    for (const vtkIdType* f = this->Mesh.NodeFaces.Begin(a); f != this->Mesh.NodeFaces.End(a); ++f)
+    {
+      const auto& t = this->Mesh.Faces[*f];
+      before = std::max(before, this->Deviation(x[t[0]].data(), x[t[1]].data(), x[t[2]].data()));
+      if (t[0] == b || t[1] == b || t[2] == b)
+      {
+        continue; // it goes
+      }
+      const double* q[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        q[k] = x[t[k] == a ? b : t[k]].data();
+      }
+      double u[3], v[3], n0[3], n1[3];
+      for (int c = 0; c < 3; ++c)
+      {
+        u[c] = x[t[1]][c] - x[t[0]][c];
+        v[c] = x[t[2]][c] - x[t[0]][c];
+      }
+      n0[0] = u[1] * v[2] - u[2] * v[1];
+      n0[1] = u[2] * v[0] - u[0] * v[2];
+      n0[2] = u[0] * v[1] - u[1] * v[0];
+      for (int c = 0; c < 3; ++c)
+      {
+        u[c] = q[1][c] - q[0][c];
+        v[c] = q[2][c] - q[0][c];
+      }
+      n1[0] = u[1] * v[2] - u[2] * v[1];
+      n1[1] = u[2] * v[0] - u[0] * v[2];
+      n1[2] = u[0] * v[1] - u[1] * v[0];
+      if (n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2] <= 0)
+      {
+        return false; // folds over
+      }
+      after = std::max(after, this->Deviation(q[0], q[1], q[2]));
+    }
+    return after <= before;
+  }
+
   // The worst quality around b once a collapses onto it, or -infinity when
   // the collapse is not allowed (see the header for the rules).
   double Evaluate(vtkIdType a, vtkIdType b) const
   {
     const CompressionMesh& m = this->Mesh;
     const bool boundaryA = m.Boundary[a], boundaryB = m.Boundary[b];
-    if (boundaryA && (!boundaryB || !this->FaceHolds(a, b)))
+    if (boundaryA && (!boundaryB || !this->FaceHolds(a, b) || !this->KeepsShape(a, b)))
     {
       return -Infinity;
     }
@@ -199,9 +266,10 @@ public:
         continue;
       }
       std::replace(t.begin(), t.end(), a, b);
-      if (m.Boundary[t[0]] && m.Boundary[t[1]] && m.Boundary[t[2]] && m.Boundary[t[3]])
+      if (!boundaryA && m.Boundary[t[0]] && m.Boundary[t[1]] && m.Boundary[t[2]] &&
+        m.Boundary[t[3]])
       {
-        return -Infinity;
+        return -Infinity; // a new tet with four boundary nodes (an old one may stay one)
       }
       worst = std::min(worst, this->Quality(t)); // -infinity if not positive
     }
@@ -369,11 +437,14 @@ public:
 private:
   CompressionMesh& Mesh;
   const QualityMetric& Metric;
+  const ShapeDistance& Distance;
+  double Tolerance;
 };
 }
 
 //------------------------------------------------------------------------------
-MendReport MendBadTets(CompressionMesh& mesh, double maxAspect, const QualityMetric& metric)
+MendReport MendBadTets(CompressionMesh& mesh, double maxAspect, const QualityMetric& metric,
+  const ShapeDistance& distance, double tolerance)
 {
   MendReport report;
   const vtkIdType numTets = static_cast<vtkIdType>(mesh.Tets.size());
@@ -401,7 +472,7 @@ MendReport MendBadTets(CompressionMesh& mesh, double maxAspect, const QualityMet
 
   // A change locks every node of the tets around its nodes: their adjacency
   // is stale for the rest of the round.
-  Mender mender(mesh, metric);
+  Mender mender(mesh, metric, distance, tolerance);
   std::vector<char> locked(mesh.NumberOfNodes(), 0), dead(numTets, 0);
   std::vector<Tet> added;
   std::vector<vtkIdType> addedInput;

@@ -9,10 +9,14 @@
 #ifndef vtkCrystalMeshCollapse_h
 #define vtkCrystalMeshCollapse_h
 
+#include "CrystalMeshFiltersModule.h" // exported for the unit tests
 #include "vtkCrystalMeshCompression.h"
 
 namespace crystalmesh
 {
+/** Distance from a point to the shape the boundary fits (thread-safe). */
+using ShapeDistance = std::function<double(const double* x)>;
+
 /** What one round did. */
 struct MendReport
 {
@@ -29,17 +33,22 @@ struct MendReport
  *   node only onto a boundary node along a boundary edge (so the boundary
  *   stays on the shape), and only where the link condition holds, with the
  *   boundary closed by a virtual node (so the mesh and its boundary stay
- *   manifold);
+ *   manifold), and only where the boundary triangles around a neither fold
+ *   nor stray farther from the shape (by `distance`, sampled at their
+ *   centroids and edge midpoints) than they did or than `tolerance` (so
+ *   it never cuts across a crease or corner or shaves a thin tip);
  * - 2-3 flip of an interior face, 3-2 flip of an interior edge with three
  *   tets (the boundary is untouched).
- * None may invert a tet, give one four boundary nodes or make an interior
- * edge join two boundary nodes (the selection's rules, paper section 7).
+ * None may invert a tet, make a new tet with four boundary nodes or make an
+ * interior edge join two boundary nodes (the selection's rules, paper
+ * section 7).
  * Changes of one round touch disjoint neighbourhoods, so the order of the
  * tets alone decides the result (deterministic). The mesh is rebuilt
  * without the removed nodes and tets; its InputNode and InputTet still name
  * the input's indices (a new tet names one it replaced).
  */
-MendReport MendBadTets(CompressionMesh& mesh, double maxAspect, const QualityMetric& metric);
+CRYSTALMESHFILTERS_EXPORT MendReport MendBadTets(CompressionMesh& mesh, double maxAspect,
+  const QualityMetric& metric, const ShapeDistance& distance, double tolerance);
 }
 
 #endif

@@ -17,6 +17,13 @@ target_link_libraries(TestOpenVDBReader PRIVATE OpenVDB::openvdb)
 target_include_directories(TestPhysicsCompression PRIVATE "${CMAKE_SOURCE_DIR}/Filters")
 target_link_libraries(TestPhysicsCompression PRIVATE Eigen3::Eigen)
 
+# The mend's collapses and flips, private code too.
+add_executable(TestMend TestMend.cxx)
+target_link_libraries(TestMend PRIVATE CrystalMesh::Filters VTK::CommonCore Eigen3::Eigen)
+target_include_directories(TestMend PRIVATE "${CMAKE_SOURCE_DIR}/Filters")
+add_test(NAME Cxx.TestMend COMMAND TestMend WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(Cxx.TestMend PROPERTIES TIMEOUT 300)
+
 # The deformation test's muscle and scenarios (issue 8), private code too.
 add_executable(TestDeformation TestDeformation.cxx)
 target_link_libraries(TestDeformation PRIVATE CrystalMesh::Filters VTK::CommonCore Eigen3::Eigen)

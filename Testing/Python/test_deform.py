@@ -3,8 +3,8 @@ bunny at --cells 6 --levels 1, compressed by each method (optimization,
 mass-spring, fem), runs every scenario (contraction, compression, twist)
 through crystalmesh-deform to its end with no inverted tet, and the .pvd,
 its frames and the quality table are written and agree; so does the
-shipped muscle shape (tendon cells marked) in its contraction on each
-method and in compression and twist on one. Through the filter:
+shipped muscle shape (tendon cells marked), every scenario on every
+method. Through the filter:
 the output is temporal, scrubbing time reuses the cached run, the held ends
 stay put, and bad input is refused. Short runs (--frames 6
 --steps-per-frame 15) keep it fast; the full-length figures are
@@ -207,9 +207,9 @@ def case_plugin_proxy():
 for method in METHODS:
     for scenario in SCENARIOS:
         run_case(f"bunny {method}: {scenario}", scenario_case(method, scenario))
-# The muscle shape: its own scenario on every compression method, the others on one.
-for method, scenario in [(m, "contraction") for m in METHODS] + [("fem", "compression"), ("fem", "twist")]:
-    run_case(f"muscle {method}: {scenario}", scenario_case(method, scenario, "muscle"))
+for method in METHODS:
+    for scenario in SCENARIOS:
+        run_case(f"muscle {method}: {scenario}", scenario_case(method, scenario, "muscle"))
 run_case("filter: temporal output, cached run", case_filter_temporal)
 run_case("fibre directions from a cell array", case_fibre_array)
 run_case("bad input refused", case_bad_input)
