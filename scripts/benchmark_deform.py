@@ -2,7 +2,7 @@
 """Benchmark of the deformation test (issue 8): steps per second and total
 time per scenario on bunny meshes of about 20,000 and 100,000 tets.
 
-    pvpython scripts/benchmark_deform.py [--cells 10,18] [--frames 21]
+    pvpython scripts/benchmark_deform.py [--cells 11,21] [--frames 21]
         [--steps-per-frame 40] [--scenarios contraction,compression,twist]
         [--threads N] [--markdown]
 
@@ -27,7 +27,7 @@ BIN = os.environ.get("CRYSTALMESH_BIN", os.path.join(ROOT, "build", "bin", "crys
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--cells", default="10,18")
+    ap.add_argument("--cells", default="11,21")
     ap.add_argument("--frames", type=int, default=21)
     ap.add_argument("--steps-per-frame", type=int, default=40)
     ap.add_argument("--scenarios", default="contraction,compression,twist")
