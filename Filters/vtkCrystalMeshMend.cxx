@@ -1,5 +1,6 @@
 #include "vtkCrystalMeshMend.h"
 
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkTetQuality.h"
 
@@ -113,8 +114,9 @@ public:
   }
 
   // Whether the boundary triangles around a, with a moved to b, neither
-  // fold nor stray from the shape farther than they did (or than
-  // Tolerance): a collapse must not cut across a crease or corner.
+  // fold nor stray from the shape farther than they did or than Tolerance
+  // (the worst triangle's, or the fit's): a collapse must not cut across a
+  // crease or corner that the boundary follows.
   bool KeepsShape(vtkIdType a, vtkIdType b) const
   {
     const auto& x = this->Mesh.X;
@@ -472,7 +474,25 @@ MendReport MendBadTets(CompressionMesh& mesh, double maxAspect, const QualityMet
 
   // A change locks every node of the tets around its nodes: their adjacency
   // is stale for the rest of the round.
-  Mender mender(mesh, metric, distance, tolerance);
+  // The boundary's worst deviation from the shape now: no collapse may
+  // make a triangle stray farther.
+  vtkSMPThreadLocal<double> deviation(tolerance);
+  Mender probe(mesh, metric, distance, tolerance);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(mesh.Faces.size()), [&](vtkIdType b, vtkIdType e) {
+    double& worst = deviation.Local();
+    for (vtkIdType f = b; f < e; ++f)
+    {
+      const auto& t = mesh.Faces[f];
+      worst = std::max(
+        worst, probe.Deviation(mesh.X[t[0]].data(), mesh.X[t[1]].data(), mesh.X[t[2]].data()));
+    }
+  });
+  double worstDeviation = tolerance;
+  for (double d : deviation)
+  {
+    worstDeviation = std::max(worstDeviation, d);
+  }
+  Mender mender(mesh, metric, distance, worstDeviation);
   std::vector<char> locked(mesh.NumberOfNodes(), 0), dead(numTets, 0);
   std::vector<Tet> added;
   std::vector<vtkIdType> addedInput;

@@ -34,9 +34,10 @@ struct MendReport
  *   stays on the shape), and only where the link condition holds, with the
  *   boundary closed by a virtual node (so the mesh and its boundary stay
  *   manifold), and only where the boundary triangles around a neither fold
- *   nor stray farther from the shape (by `distance`, sampled at their
- *   centroids and edge midpoints) than they did or than `tolerance` (so
- *   it never cuts across a crease or corner or shaves a thin tip);
+ *   nor stray from the shape (by `distance`, sampled at their centroids
+ *   and edge midpoints) farther than the worst boundary triangle already
+ *   does (or `tolerance`): the boundary's fit never gets worse, so a
+ *   collapse cannot cut a corner or crease the boundary follows;
  * - 2-3 flip of an interior face, 3-2 flip of an interior edge with three
  *   tets (the boundary is untouched).
  * None may invert a tet, make a new tet with four boundary nodes or make an

@@ -6,19 +6,15 @@ surface at --cells 32 --levels 0 (uniform) and --cells 8 --levels 3
   boundary nodes, no interior edge joining two boundary nodes, and every
   boundary node within a tenth of the finest edge (the candidate mesh's
   shortest edge, reported as FinestEdge) of the true surface;
-- uniform: dihedral angles within 20-135 degrees and max aspect ratio <= 4
-  (dragon: <= 4.1, see below);
+- uniform: dihedral angles within 20-135 degrees and max aspect ratio <= 4;
 - adaptive: the paper's Table 1 (optimization): max aspect ratio <= 6, min
   dihedral >= 16, max dihedral <= 150, max/min edge >= 6, and volume ratio
   >= 0.98 on bunny, dragon and fandisk.
 
-The elephant meets the uniform aspect ratio only through the mend
+Elephant and dragon meet the uniform aspect ratio only through the mend
 (MendAspectRatio, edge collapses and flips after the polish): a last case
-shows it above 4 without the mend. The dragon's worst tets (6.04 without
-the mend) sit under boundary nodes with four tets at its thin tips, which a
-collapse would shave off; it reaches 4.04, not 4.0, so its line is held at
-4.1 to catch a regression."""
-UNIFORM_ASPECT = {"dragon.ply": 4.1}
+shows the elephant above 4 without it, and that the mend keeps the
+boundary's fit to the surface."""
 import cmtest
 from cmtest import require, run_case
 
@@ -45,8 +41,7 @@ def uniform(shape):
         fit = always(r, compress)
         require(r["min_dihedral"] >= 20, f"min dihedral {r['min_dihedral']:.2f} < 20")
         require(r["max_dihedral"] <= 135, f"max dihedral {r['max_dihedral']:.2f} > 135")
-        limit = UNIFORM_ASPECT.get(shape, 4.0)
-        require(r["max_aspect"] <= limit, f"max aspect {r['max_aspect']:.2f} > {limit}")
+        require(r["max_aspect"] <= 4.0, f"max aspect {r['max_aspect']:.2f} > 4")
         return figures(r, fit)
     return case
 
@@ -77,6 +72,10 @@ def mend_on_off():
     changes = compress_on["MendCollapses"] + compress_on["MendFlips"]
     require(changes >= 1, "the mend did nothing")
     require(on["max_aspect"] <= 4.0, f"max aspect {on['max_aspect']:.2f} > 4 with the mend")
+    # The boundary's triangles stray no farther from the surface (meshcheck
+    # samples the distance, hence the 1% slack).
+    require(on["hausdorff"] <= 1.01 * off["hausdorff"],
+            f"Hausdorff distance {off['hausdorff']:.5f} -> {on['hausdorff']:.5f} with the mend")
     # A collapse removes one node; flips keep the nodes.
     require(off["points"] - on["points"] == compress_on["MendCollapses"],
             f"{off['points']} points without, {on['points']} with {compress_on['MendCollapses']} collapses")
