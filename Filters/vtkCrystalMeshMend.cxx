@@ -471,6 +471,10 @@ MendReport MendBadTets(CompressionMesh& mesh, double maxAspect, const QualityMet
   std::sort(bad.begin(), bad.end(), [&aspect](vtkIdType x, vtkIdType y) {
     return aspect[x] != aspect[y] ? aspect[x] > aspect[y] : x < y;
   });
+  if (bad.empty())
+  {
+    return report;
+  }
 
   // A change locks every node of the tets around its nodes: their adjacency
   // is stale for the rest of the round.
