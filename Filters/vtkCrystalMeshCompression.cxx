@@ -21,32 +21,6 @@ namespace
 {
 constexpr double Infinity = std::numeric_limits<double>::infinity();
 
-inline void Sub(const double* a, const double* b, double* c)
-{
-  c[0] = a[0] - b[0];
-  c[1] = a[1] - b[1];
-  c[2] = a[2] - b[2];
-}
-inline double Dot(const double* a, const double* b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-inline void Cross(const double* a, const double* b, double* c)
-{
-  c[0] = a[1] * b[2] - a[2] * b[1];
-  c[1] = a[2] * b[0] - a[0] * b[2];
-  c[2] = a[0] * b[1] - a[1] * b[0];
-}
-inline double Volume6(const double* p0, const double* p1, const double* p2, const double* p3)
-{
-  double a[3], b[3], c[3], n[3];
-  Sub(p1, p0, a);
-  Sub(p2, p0, b);
-  Sub(p3, p0, c);
-  Cross(a, b, n);
-  return Dot(n, c);
-}
-
 // splitmix64: a per-(node, sweep) seed, so pattern directions do not depend
 // on which thread runs a node.
 uint64_t Mix(uint64_t x)

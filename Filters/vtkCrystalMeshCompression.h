@@ -25,6 +25,34 @@ namespace crystalmesh
 inline constexpr int TetFaces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
 inline constexpr int TetEdges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
 
+/** Small vector helpers on double[3]. */
+inline void Sub(const double* a, const double* b, double* c)
+{
+  c[0] = a[0] - b[0];
+  c[1] = a[1] - b[1];
+  c[2] = a[2] - b[2];
+}
+inline double Dot(const double* a, const double* b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+inline void Cross(const double* a, const double* b, double* c)
+{
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+/** Six times the signed volume of tet p0 p1 p2 p3. */
+inline double Volume6(const double* p0, const double* p1, const double* p2, const double* p3)
+{
+  double a[3], b[3], c[3], n[3];
+  Sub(p1, p0, a);
+  Sub(p2, p0, b);
+  Sub(p3, p0, c);
+  Cross(a, b, n);
+  return Dot(n, c);
+}
+
 /** Compressed sparse rows: the items of row i are Items[Start[i] .. Start[i+1]). */
 struct Adjacency
 {

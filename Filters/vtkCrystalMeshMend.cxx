@@ -21,6 +21,33 @@ bool Has(const Tet& t, vtkIdType v)
   return t[0] == v || t[1] == v || t[2] == v || t[3] == v;
 }
 
+// How far triangle (p, q, r) strays from the shape: the largest distance at
+// its centroid and edge midpoints.
+double Deviation(const ShapeDistance& distance, const double* p, const double* q, const double* r)
+{
+  double worst = 0;
+  const double* corners[3] = { p, q, r };
+  for (int k = 0; k < 4; ++k)
+  {
+    double x[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      x[c] = k == 3 ? (p[c] + q[c] + r[c]) / 3 : (corners[k][c] + corners[(k + 1) % 3][c]) / 2;
+    }
+    worst = std::max(worst, distance(x));
+  }
+  return worst;
+}
+
+// The (unnormalized) normal of triangle (p, q, r).
+void Normal(const double* p, const double* q, const double* r, double n[3])
+{
+  double u[3], v[3];
+  Sub(q, p, u);
+  Sub(r, p, v);
+  Cross(u, v, n);
+}
+
 // A local change: tets that go, tets that come, and the node a collapse
 // removes (or -1).
 struct Change
@@ -37,11 +64,11 @@ class Mender
 {
 public:
   Mender(CompressionMesh& mesh, const QualityMetric& metric, const ShapeDistance& distance,
-    double tolerance)
+    double maxDeviation)
     : Mesh(mesh)
     , Metric(metric)
     , Distance(distance)
-    , Tolerance(tolerance)
+    , MaxDeviation(maxDeviation)
   {
   }
 
@@ -95,36 +122,16 @@ public:
     return false;
   }
 
-  // How far boundary triangle (p, q, r) strays from the shape: the largest
-  // distance at its centroid and edge midpoints.
-  double Deviation(const double* p, const double* q, const double* r) const
-  {
-    double worst = 0;
-    const double* corners[3] = { p, q, r };
-    for (int k = 0; k < 4; ++k)
-    {
-      double x[3];
-      for (int c = 0; c < 3; ++c)
-      {
-        x[c] = k == 3 ? (p[c] + q[c] + r[c]) / 3 : (corners[k][c] + corners[(k + 1) % 3][c]) / 2;
-      }
-      worst = std::max(worst, this->Distance(x));
-    }
-    return worst;
-  }
-
   // Whether the boundary triangles around a, with a moved to b, neither
-  // fold nor stray from the shape farther than they did or than Tolerance
-  // (the worst triangle's, or the fit's): a collapse must not cut across a
-  // crease or corner that the boundary follows.
+  // fold nor stray from the shape farther than MaxDeviation (the worst
+  // boundary triangle's at the round's start, so also theirs): a collapse
+  // must not cut across a crease or corner that the boundary follows.
   bool KeepsShape(vtkIdType a, vtkIdType b) const
   {
     const auto& x = this->Mesh.X;
-    double before = this->Tolerance, after = 0;
     for (const vtkIdType* f = this->Mesh.NodeFaces.Begin(a); f != this->Mesh.NodeFaces.End(a); ++f)
     {
       const auto& t = this->Mesh.Faces[*f];
-      before = std::max(before, this->Deviation(x[t[0]].data(), x[t[1]].data(), x[t[2]].data()));
       if (t[0] == b || t[1] == b || t[2] == b)
       {
         continue; // it goes
@@ -134,30 +141,15 @@ public:
       {
         q[k] = x[t[k] == a ? b : t[k]].data();
       }
-      double u[3], v[3], n0[3], n1[3];
-      for (int c = 0; c < 3; ++c)
+      double before[3], after[3];
+      Normal(x[t[0]].data(), x[t[1]].data(), x[t[2]].data(), before);
+      Normal(q[0], q[1], q[2], after);
+      if (Dot(before, after) <= 0 || Deviation(this->Distance, q[0], q[1], q[2]) > this->MaxDeviation)
       {
-        u[c] = x[t[1]][c] - x[t[0]][c];
-        v[c] = x[t[2]][c] - x[t[0]][c];
+        return false; // folds over, or strays
       }
-      n0[0] = u[1] * v[2] - u[2] * v[1];
-      n0[1] = u[2] * v[0] - u[0] * v[2];
-      n0[2] = u[0] * v[1] - u[1] * v[0];
-      for (int c = 0; c < 3; ++c)
-      {
-        u[c] = q[1][c] - q[0][c];
-        v[c] = q[2][c] - q[0][c];
-      }
-      n1[0] = u[1] * v[2] - u[2] * v[1];
-      n1[1] = u[2] * v[0] - u[0] * v[2];
-      n1[2] = u[0] * v[1] - u[1] * v[0];
-      if (n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2] <= 0)
-      {
-        return false; // folds over
-      }
-      after = std::max(after, this->Deviation(q[0], q[1], q[2]));
     }
-    return after <= before;
+    return true;
   }
 
   // The worst quality around b once a collapses onto it, or -infinity when
@@ -288,15 +280,7 @@ public:
   double Volume6(const Tet& t) const
   {
     const auto& x = this->Mesh.X;
-    double a[3], b[3], c[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      a[k] = x[t[1]][k] - x[t[0]][k];
-      b[k] = x[t[2]][k] - x[t[0]][k];
-      c[k] = x[t[3]][k] - x[t[0]][k];
-    }
-    return a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2]) +
-      a[2] * (b[0] * c[1] - b[1] * c[0]);
+    return crystalmesh::Volume6(x[t[0]].data(), x[t[1]].data(), x[t[2]].data(), x[t[3]].data());
   }
 
   // Orient the added tets positive, and check that they fill exactly the
@@ -440,7 +424,7 @@ private:
   CompressionMesh& Mesh;
   const QualityMetric& Metric;
   const ShapeDistance& Distance;
-  double Tolerance;
+  double MaxDeviation;
 };
 }
 
@@ -476,19 +460,16 @@ MendReport MendBadTets(CompressionMesh& mesh, double maxAspect, const QualityMet
     return report;
   }
 
-  // A change locks every node of the tets around its nodes: their adjacency
-  // is stale for the rest of the round.
-  // The boundary's worst deviation from the shape now: no collapse may
-  // make a triangle stray farther.
+  // The boundary's worst deviation from the shape now (or `tolerance`): no
+  // collapse may make a triangle stray farther.
   vtkSMPThreadLocal<double> deviation(tolerance);
-  Mender probe(mesh, metric, distance, tolerance);
   vtkSMPTools::For(0, static_cast<vtkIdType>(mesh.Faces.size()), [&](vtkIdType b, vtkIdType e) {
     double& worst = deviation.Local();
     for (vtkIdType f = b; f < e; ++f)
     {
       const auto& t = mesh.Faces[f];
-      worst = std::max(
-        worst, probe.Deviation(mesh.X[t[0]].data(), mesh.X[t[1]].data(), mesh.X[t[2]].data()));
+      worst = std::max(worst,
+        Deviation(distance, mesh.X[t[0]].data(), mesh.X[t[1]].data(), mesh.X[t[2]].data()));
     }
   });
   double worstDeviation = tolerance;
@@ -497,6 +478,9 @@ MendReport MendBadTets(CompressionMesh& mesh, double maxAspect, const QualityMet
     worstDeviation = std::max(worstDeviation, d);
   }
   Mender mender(mesh, metric, distance, worstDeviation);
+
+  // A change locks every node of the tets around its nodes: their adjacency
+  // is stale for the rest of the round.
   std::vector<char> locked(mesh.NumberOfNodes(), 0), dead(numTets, 0);
   std::vector<Tet> added;
   std::vector<vtkIdType> addedInput;
