@@ -212,7 +212,9 @@ int vtkBoundaryCompressor::RequestData(
   const vtkIdType outPoints = mesh.NumberOfNodes();
   const vtkIdType outCells = static_cast<vtkIdType>(mesh.Tets.size());
   output->ShallowCopy(input);
-  if (outPoints != numPoints || outCells != numCells)
+  // Counts alone do not tell: a 2-3 and a 3-2 flip keep the number of tets
+  // but not their order.
+  if (report.CollapsedEdges + report.Flips > 0)
   {
     output->GetPointData()->CopyAllocate(input->GetPointData(), outPoints);
     for (vtkIdType i = 0; i < outPoints; ++i)

@@ -870,9 +870,17 @@ bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sample
   // Polish: the nodes of the worst tets and their neighbours, searched with
   // twice the directions and moves, boundary kept on the shape.
   const double polishReference = ReferenceQuality(settings.PolishMetric);
-  auto polishSweeps = [&](Optimizer& polish, const std::vector<std::vector<vtkIdType>>& sweepGroups) {
+  // Progress advances over the first polish; the ones after the mend report
+  // where it ended. False when aborted.
+  const double total = sweeps + settings.PolishSweeps;
+  auto polishSweeps = [&](Optimizer& polish, const std::vector<std::vector<vtkIdType>>& sweepGroups,
+                        bool advance) {
     for (int p = 0; p < settings.PolishSweeps; ++p)
     {
+      if (progress && progress((sweeps + (advance ? p : settings.PolishSweeps - 1)) / total))
+      {
+        return false;
+      }
       const std::vector<double> qualities = TetQualities(mesh, settings.PolishMetric);
       const double worst = Worst(qualities);
       const double threshold = worst + 0.25 * (polishReference - worst);
@@ -918,16 +926,16 @@ bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sample
         });
       }
     }
+    return true;
   };
-  if (progress && progress(static_cast<double>(sweeps) / (sweeps + 1)))
+  Optimizer polish{ mesh, sampler, surface, settings, settings.PolishMetric, tolerance,
+    std::move(opt.Moved), std::move(opt.Settled) };
+  polish.Clock = opt.Clock;
+  if (!polishSweeps(polish, groups, true))
   {
     error = "compression aborted";
     return false;
   }
-  Optimizer polish{ mesh, sampler, surface, settings, settings.PolishMetric, tolerance,
-    std::move(opt.Moved), std::move(opt.Settled) };
-  polish.Clock = opt.Clock;
-  polishSweeps(polish, groups);
 
   // Then collapse edges and flip faces of the tets no node position mends,
   // and polish the new neighbourhoods (vtkCrystalMeshMend.h).
@@ -948,7 +956,11 @@ bool OptimizeCompression(CompressionMesh& mesh, const vtkLevelSetSampler* sample
     Optimizer again{ mesh, sampler, surface, settings, settings.PolishMetric, tolerance,
       std::vector<int64_t>(mesh.NumberOfNodes(), 0), std::vector<int64_t>(mesh.NumberOfNodes(), -1) };
     again.Clock = 1;
-    polishSweeps(again, mesh.SweepGroups());
+    if (!polishSweeps(again, mesh.SweepGroups(), false))
+    {
+      error = "compression aborted";
+      return false;
+    }
   }
   MeasureBoundaryFit(mesh, sampler, surface, settings.FitTolerance, report);
   report.WorstQuality = Worst(TetQualities(mesh, settings.Metric));

@@ -79,6 +79,26 @@ def mend_on_off():
     # A collapse removes one node; flips keep the nodes.
     require(off["points"] - on["points"] == compress_on["MendCollapses"],
             f"{off['points']} points without, {on['points']} with {compress_on['MendCollapses']} collapses")
+    # The selector's arrays follow their nodes and tets: every array has one
+    # tuple per point or tet, and BoundaryNode still marks the boundary.
+    import numpy as np
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName("elephant_32_0.vtu")
+    reader.Update()
+    grid = reader.GetOutput()
+    for data, n in ((grid.GetPointData(), grid.GetNumberOfPoints()), (grid.GetCellData(), grid.GetNumberOfCells())):
+        for i in range(data.GetNumberOfArrays()):
+            require(data.GetArray(i).GetNumberOfTuples() == n,
+                    f"{data.GetArrayName(i)} has {data.GetArray(i).GetNumberOfTuples()} tuples, not {n}")
+    tets = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    faces = np.sort(tets[:, [[1, 2, 3], [0, 2, 3], [0, 1, 3], [0, 1, 2]]].reshape(-1, 3), axis=1)
+    unique, count = np.unique(faces, axis=0, return_counts=True)
+    boundary = np.zeros(grid.GetNumberOfPoints(), bool)
+    boundary[unique[count == 1].ravel()] = True
+    marked = vtk_to_numpy(grid.GetPointData().GetArray("BoundaryNode")) != 0
+    require((marked == boundary).all(), f"BoundaryNode disagrees with the mesh at {(marked != boundary).sum()} nodes")
     return (f"max aspect {off['max_aspect']:.2f} -> {on['max_aspect']:.2f} by "
             f"{compress_on['MendCollapses']:.0f} collapses and {compress_on['MendFlips']:.0f} flips")
 
