@@ -68,15 +68,11 @@ int vtkBoundaryCompressor::RequestData(
                   "(or a tet mesh) to port 0");
     return 0;
   }
-  const vtkIdType numCells = input->GetNumberOfCells();
-  for (vtkIdType c = 0; c < numCells; ++c)
+  if (const vtkIdType c = crystalmesh::FirstNonTet(input); c >= 0)
   {
-    if (input->GetCellType(c) != VTK_TETRA)
-    {
-      vtkErrorMacro("cell " << c << " of the candidate mesh is not a tetrahedron: compression "
-                            << "needs a tet mesh such as vtkEnvelopedNodeSelector's output");
-      return 0;
-    }
+    vtkErrorMacro("cell " << c << " of the candidate mesh is not a tetrahedron: compression "
+                          << "needs a tet mesh such as vtkEnvelopedNodeSelector's output");
+    return 0;
   }
   vtkNew<vtkLevelSetSampler> sampler;
   if (!sampler->SetLevelSetFromInput(image, this->GetInputArrayToProcess(0, inputVector),
@@ -87,12 +83,7 @@ int vtkBoundaryCompressor::RequestData(
   }
 
   // ---- Plain arrays for the method.
-  const vtkIdType numPoints = input->GetNumberOfPoints();
-  std::vector<std::array<double, 3>> points(numPoints);
-  for (vtkIdType i = 0; i < numPoints; ++i)
-  {
-    input->GetPoint(i, points[i].data());
-  }
+  std::vector<std::array<double, 3>> points = crystalmesh::PointsOf(input);
   const std::vector<std::array<vtkIdType, 4>> tets = crystalmesh::TetsOf(input);
   double finestEdge = VTK_DOUBLE_MAX;
   for (const auto& t : tets)
@@ -267,10 +258,7 @@ int vtkBoundaryCompressor::RequestData(
   method->InsertNextValue(GetMethodName(this->Method));
   output->GetFieldData()->AddArray(method);
   auto addFigure = [&](const char* name, double value) {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    a->InsertNextValue(value);
-    output->GetFieldData()->AddArray(a);
+    crystalmesh::AddFieldValue(output->GetFieldData(), name, value);
   };
   addFigure("CompressionSweeps", report.Sweeps);
   addFigure("OptimizedNodeFraction", report.MeanOptimizedFraction);

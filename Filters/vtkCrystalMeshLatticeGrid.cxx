@@ -35,6 +35,39 @@ int LatticeFrame::FinestLevel() const
 }
 
 //------------------------------------------------------------------------------
+vtkIdType FirstNonTet(vtkUnstructuredGrid* grid)
+{
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    if (grid->GetCellType(c) != VTK_TETRA)
+    {
+      return c;
+    }
+  }
+  return -1;
+}
+
+//------------------------------------------------------------------------------
+void AddFieldValue(vtkFieldData* data, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  data->AddArray(a);
+}
+
+//------------------------------------------------------------------------------
+std::vector<std::array<double, 3>> PointsOf(vtkUnstructuredGrid* grid)
+{
+  std::vector<std::array<double, 3>> points(grid->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i)
+  {
+    grid->GetPoint(i, points[i].data());
+  }
+  return points;
+}
+
+//------------------------------------------------------------------------------
 std::vector<std::array<vtkIdType, 4>> TetsOf(vtkUnstructuredGrid* grid)
 {
   std::vector<std::array<vtkIdType, 4>> tets(grid->GetNumberOfCells());
@@ -170,13 +203,10 @@ bool ReadLatticeFrame(vtkUnstructuredGrid* mesh, LatticeFrame& frame, std::strin
             "or of an earlier CrystalMesh stage";
     return false;
   }
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  if (const vtkIdType c = FirstNonTet(mesh); c >= 0)
   {
-    if (mesh->GetCellType(c) != VTK_TETRA)
-    {
-      error = "cell " + std::to_string(c) + " of the input mesh is not a tetrahedron";
-      return false;
-    }
+    error = "cell " + std::to_string(c) + " of the input mesh is not a tetrahedron";
+    return false;
   }
   vtkDataArray* coords = mesh->GetPointData()->GetArray("LatticeCoordinates");
   vtkDataArray* origin = mesh->GetFieldData()->GetArray("LatticeOrigin");

@@ -13,6 +13,7 @@
 
 class vtkAlgorithm;
 class vtkDataArray;
+class vtkFieldData;
 class vtkLevelSetSampler;
 class vtkUnstructuredGrid;
 
@@ -29,8 +30,17 @@ struct LatticeFrame
   int FinestLevel() const;
 };
 
-/** The corners of every cell of a tet-only grid (callers check the cell types). */
+/** The first cell of `grid` that is not a VTK_TETRA, or -1 when all are. */
+vtkIdType FirstNonTet(vtkUnstructuredGrid* grid);
+
+/** The corners of every cell of a tet-only grid (callers check FirstNonTet). */
 std::vector<std::array<vtkIdType, 4>> TetsOf(vtkUnstructuredGrid* grid);
+
+/** Add a one-value double field array (a figure for ParaView's Information panel). */
+void AddFieldValue(vtkFieldData* data, const char* name, double value);
+
+/** The positions of every point of `grid`. */
+std::vector<std::array<double, 3>> PointsOf(vtkUnstructuredGrid* grid);
 
 /** The array name `algorithm`'s input array 0 asks for, or null when none is set. */
 const char* RequestedArrayName(vtkAlgorithm* algorithm);

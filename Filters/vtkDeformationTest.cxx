@@ -178,22 +178,14 @@ int vtkDeformationTest::RequestData(
   {
     this->Run.reset();
     const vtkIdType numCells = input->GetNumberOfCells();
-    for (vtkIdType c = 0; c < numCells; ++c)
+    if (const vtkIdType c = crystalmesh::FirstNonTet(input); c >= 0)
     {
-      if (input->GetCellType(c) != VTK_TETRA)
-      {
-        vtkErrorMacro("cell " << c << " is not a tetrahedron: the deformation test needs a tet mesh");
-        return 0;
-      }
-    }
-    std::vector<std::array<double, 3>> points(input->GetNumberOfPoints());
-    for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
-    {
-      input->GetPoint(i, points[i].data());
+      vtkErrorMacro("cell " << c << " is not a tetrahedron: the deformation test needs a tet mesh");
+      return 0;
     }
     crystalmesh::CompressionMesh mesh;
     std::string error;
-    if (!mesh.Build(std::move(points), crystalmesh::TetsOf(input), error))
+    if (!mesh.Build(crystalmesh::PointsOf(input), crystalmesh::TetsOf(input), error))
     {
       vtkErrorMacro(<< error);
       return 0;
@@ -375,10 +367,7 @@ int vtkDeformationTest::RequestData(
   output->SetFieldData(fd);
   vtkTetQuality::AddQualityArrays(output);
   auto field = [&](const char* name, double value) {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    a->InsertNextValue(value);
-    output->GetFieldData()->AddArray(a);
+    crystalmesh::AddFieldValue(output->GetFieldData(), name, value);
   };
   field("Time", frame.Time);
   field("Load", frame.Load);

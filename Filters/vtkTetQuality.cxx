@@ -1,5 +1,7 @@
 #include "vtkTetQuality.h"
 
+#include "vtkCrystalMeshLatticeGrid.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
@@ -188,12 +190,9 @@ void vtkTetQuality::ComputeTetQuality(const double p0[3], const double p1[3], co
 bool vtkTetQuality::AddQualityArrays(vtkUnstructuredGrid* grid)
 {
   const vtkIdType n = grid->GetNumberOfCells();
-  for (vtkIdType c = 0; c < n; ++c)
+  if (crystalmesh::FirstNonTet(grid) >= 0)
   {
-    if (grid->GetCellType(c) != VTK_TETRA)
-    {
-      return false;
-    }
+    return false;
   }
   auto makeArray = [n](const char* name) {
     vtkNew<vtkDoubleArray> a;
@@ -248,10 +247,7 @@ bool vtkTetQuality::AddQualityArrays(vtkUnstructuredGrid* grid)
     grid->GetFieldData()->AddArray(a);
   };
   auto addValue = [grid](const char* name, double value) {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    a->InsertNextValue(value);
-    grid->GetFieldData()->AddArray(a);
+    crystalmesh::AddFieldValue(grid->GetFieldData(), name, value);
   };
   const bool any = n > 0;
   addCount("MeshTets", n);
