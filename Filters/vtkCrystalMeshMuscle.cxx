@@ -15,6 +15,26 @@ namespace
 // Below this J a tet's volume and isochoric terms are those of J = MinJ, so
 // an inverted tet gets finite (restoring) forces instead of NaNs.
 constexpr double MinJ = 1e-3;
+
+// What the stress and the energy both need of F and the fibre direction a:
+// C = F^T F, J (clamped at MinJ), I1, I2, J^(-2/3), I4 = a.Ca and the
+// isochoric fibre stretch.
+struct Invariants
+{
+  Eigen::Matrix3d C;
+  double J, I1, I2, J23, I4, Stretch;
+
+  Invariants(const Eigen::Matrix3d& F, const Eigen::Vector3d& a)
+    : C(F.transpose() * F)
+    , J(std::max(F.determinant(), MinJ))
+    , I1(C.trace())
+    , I2(0.5 * (I1 * I1 - (C * C).trace()))
+    , J23(std::pow(J, -2.0 / 3.0))
+    , I4(a.dot(C * a))
+    , Stretch(std::sqrt(J23 * I4))
+  {
+  }
+};
 }
 
 //------------------------------------------------------------------------------
@@ -120,21 +140,15 @@ Eigen::Matrix3d MuscleModel::SecondPiola(vtkIdType t, const Eigen::Matrix3d& F) 
 {
   const MuscleMaterial& m = this->Muscle;
   const double scale = this->Scale(t);
-  const Eigen::Matrix3d C = F.transpose() * F;
-  const Eigen::Matrix3d Cinv = C.inverse();
-  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
-  const double J = std::max(F.determinant(), MinJ);
-  const double I1 = C.trace();
-  const double I2 = 0.5 * (I1 * I1 - (C * C).trace());
-  const double j23 = std::pow(J, -2.0 / 3.0);
   const Eigen::Map<const Eigen::Vector3d> a(this->Fibres[t].data());
-  const double I4 = a.dot(C * a);
-  const double stretch = std::sqrt(j23 * I4);
+  const Invariants v(F, a);
+  const Eigen::Matrix3d Cinv = v.C.inverse();
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   // S = 2 dW/dC: volume, isochoric Mooney-Rivlin, fibre.
-  Eigen::Matrix3d S = m.BulkModulus * std::log(J) * Cinv;
-  S += 2 * scale * m.C1 * j23 * (I - I1 / 3 * Cinv);
-  S += 2 * scale * m.C2 * j23 * j23 * (I1 * I - C - 2.0 / 3.0 * I2 * Cinv);
-  S += this->FibreStress(t, stretch) * (a * a.transpose() / I4 - Cinv / 3);
+  Eigen::Matrix3d S = m.BulkModulus * std::log(v.J) * Cinv;
+  S += 2 * scale * m.C1 * v.J23 * (I - v.I1 / 3 * Cinv);
+  S += 2 * scale * m.C2 * v.J23 * v.J23 * (v.I1 * I - v.C - 2.0 / 3.0 * v.I2 * Cinv);
+  S += this->FibreStress(t, v.Stretch) * (a * a.transpose() / v.I4 - Cinv / 3);
   return S;
 }
 
@@ -142,16 +156,10 @@ double MuscleModel::EnergyDensity(vtkIdType t, const Eigen::Matrix3d& F) const
 {
   const MuscleMaterial& m = this->Muscle;
   const double scale = this->Scale(t);
-  const Eigen::Matrix3d C = F.transpose() * F;
-  const double J = std::max(F.determinant(), MinJ);
-  const double I1 = C.trace();
-  const double I2 = 0.5 * (I1 * I1 - (C * C).trace());
-  const double j23 = std::pow(J, -2.0 / 3.0);
-  const Eigen::Map<const Eigen::Vector3d> a(this->Fibres[t].data());
-  const double stretch = std::sqrt(j23 * a.dot(C * a));
-  const double lnJ = std::log(J);
-  return 0.5 * m.BulkModulus * lnJ * lnJ + scale * m.C1 * (j23 * I1 - 3) +
-    scale * m.C2 * (j23 * j23 * I2 - 3) + this->FibreEnergy(t, stretch);
+  const Invariants v(F, Eigen::Map<const Eigen::Vector3d>(this->Fibres[t].data()));
+  const double lnJ = std::log(v.J);
+  return 0.5 * m.BulkModulus * lnJ * lnJ + scale * m.C1 * (v.J23 * v.I1 - 3) +
+    scale * m.C2 * (v.J23 * v.J23 * v.I2 - 3) + this->FibreEnergy(t, v.Stretch);
 }
 
 //------------------------------------------------------------------------------
