@@ -57,7 +57,6 @@ from vtkmodules.vtkIOGeometry import vtkSTLWriter
 from vtkmodules.vtkIOXML import (
     vtkXMLImageDataWriter,
     vtkXMLPolyDataWriter,
-    vtkXMLUnstructuredGridReader,
 )
 
 from crystalmesh import (
@@ -620,10 +619,7 @@ def case_cli_good_run(tmp):
     require(proc.returncode == 0,
             f"{fed}: exit status {proc.returncode}; stderr: {one_line(proc.stderr)}")
     require(os.path.isfile(out) and os.path.getsize(out) > 0, f"{fed}: {out} was not written")
-    reader = vtkXMLUnstructuredGridReader()
-    reader.SetFileName(out)
-    reader.Update()
-    tets = reader.GetOutput().GetNumberOfCells()
+    tets = cmtest.read_vtu(out).GetNumberOfCells()
     require(tets > 0, f"{fed}: {out} holds no cells")
     last = [s for s in proc.stderr.splitlines() if s.strip()][-1]
     return fed, f"{last} [exit 0, {seconds:.1f} s, {tets} tets read back]"

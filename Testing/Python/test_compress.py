@@ -82,12 +82,8 @@ def mend_on_off():
     # The selector's arrays follow their nodes and tets: every array has one
     # tuple per point or tet, and BoundaryNode still marks the boundary.
     import numpy as np
-    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
     from vtkmodules.util.numpy_support import vtk_to_numpy
-    reader = vtkXMLUnstructuredGridReader()
-    reader.SetFileName("elephant_32_0.vtu")
-    reader.Update()
-    grid = reader.GetOutput()
+    grid = cmtest.read_vtu("elephant_32_0.vtu")
     for data, n in ((grid.GetPointData(), grid.GetNumberOfPoints()), (grid.GetCellData(), grid.GetNumberOfCells())):
         for i in range(data.GetNumberOfArrays()):
             require(data.GetArray(i).GetNumberOfTuples() == n,

@@ -17,7 +17,6 @@ import xml.etree.ElementTree as ET
 
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
 from crystalmesh import vtkDeformationTest
@@ -54,13 +53,6 @@ def muscle(method):
     return out
 
 
-def read_vtu(path):
-    r = vtkXMLUnstructuredGridReader()
-    r.SetFileName(path)
-    r.Update()
-    return r.GetOutput()
-
-
 def scenario_case(method, scenario, shape="bunny"):
     def case():
         mesh = bunny(method) if shape == "bunny" else muscle(method)
@@ -80,8 +72,8 @@ def scenario_case(method, scenario, shape="bunny"):
         require(abs(float(rows[-1]["Time"]) - 1) < 1e-12, "runs to the end (time 1)")
         files = [d.get("file") for d in ET.parse(stem + ".pvd").getroot().iter("DataSet")]
         require(len(files) == 6, f"{len(files)} frames in the .pvd")
-        last = read_vtu(files[-1])
-        rest = read_vtu(mesh)
+        last = cmtest.read_vtu(files[-1])
+        rest = cmtest.read_vtu(mesh)
         require(last.GetNumberOfCells() == rest.GetNumberOfCells(), "frames keep every tet")
         cd = last.GetCellData()
         for name in ("AspectRatio", "MinDihedralAngle", "MaxDihedralAngle", "Volume", "FibreDirection"):
@@ -100,7 +92,7 @@ def scenario_case(method, scenario, shape="bunny"):
 
 
 def case_filter_temporal():
-    rest = read_vtu(bunny("fem"))
+    rest = cmtest.read_vtu(bunny("fem"))
     test = vtkDeformationTest()
     test.SetInputData(rest)
     test.SetScenarioToContraction()
@@ -142,7 +134,7 @@ def case_filter_temporal():
 def case_fibre_array():
     import numpy as np
     from vtkmodules.util.numpy_support import numpy_to_vtk
-    rest = read_vtu(bunny("fem"))
+    rest = cmtest.read_vtu(bunny("fem"))
     mesh = vtkUnstructuredGrid()
     mesh.ShallowCopy(rest)
     fibres = numpy_to_vtk(np.tile([0.0, 0.0, 2.0], (mesh.GetNumberOfCells(), 1)), deep=True)

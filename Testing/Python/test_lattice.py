@@ -3,18 +3,10 @@ nothing inverted, every tet congruent to the BCC tet (dihedral 60/90, aspect
 sqrt 2); the data-contract arrays agree with the geometry."""
 import math
 import numpy as np
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 import cmtest
 from cmtest import check
-
-
-def read(path):
-    r = vtkXMLUnstructuredGridReader()
-    r.SetFileName(path)
-    r.Update()
-    return r.GetOutput()
 
 
 for shape, cells in [("bunny.ply", 16), ("dragon.ply", 8), ("elephant.off", 8), ("fandisk.off", 8),
@@ -38,7 +30,7 @@ for shape, cells in [("bunny.ply", 16), ("dragon.ply", 8), ("elephant.off", 8), 
     check(rep["unused_points"] == 0, f"{shape}: unused points {rep['unused_points']}")
 
     # The data contract: positions follow from the integer lattice coordinates.
-    g = read(out)
+    g = cmtest.read_vtu(out)
     pts = vtk_to_numpy(g.GetPoints().GetData())
     lc = vtk_to_numpy(g.GetPointData().GetArray("LatticeCoordinates")).astype(float)
     origin = np.array(g.GetFieldData().GetArray("LatticeOrigin").GetTuple3(0))

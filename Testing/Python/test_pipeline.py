@@ -2,18 +2,16 @@
 vtkCrystallineMesher gives in one step (same points, tets and quality), on a
 surface (bunny) and on a level-set image with the surface for the fit
 (elephant); and compression gives the same mesh on 1 and 2 threads."""
-import os
 
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOPLY import vtkPLYReader
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
 from crystalmesh import (vtkBCCLatticeSource, vtkBoundaryCompressor, vtkCrystallineMesher,
                          vtkEnvelopedNodeSelector, vtkOFFReader, vtkRedGreenRefiner,
                          vtkSurfaceToSignedDistance)
 
 import cmtest
-from cmtest import CheckFailed, require, run_case
+from cmtest import require, run_case
 
 CELLS, LEVELS = 10, 2
 
@@ -99,10 +97,7 @@ def case_threads():
         p = cmtest.run_cli(cmtest.data("bunny.ply"), "-o", out, "--cells", 14, "--levels", 1,
                            "--threads", threads, "--quiet")
         require(p.returncode == 0, f"--threads {threads}: {p.stderr.strip()[-300:]}")
-        reader = vtkXMLUnstructuredGridReader()
-        reader.SetFileName(out)
-        reader.Update()
-        outs.append(reader.GetOutput())
+        outs.append(cmtest.read_vtu(out))
     return same_mesh(outs[0], outs[1], "1 against 2 threads")
 
 

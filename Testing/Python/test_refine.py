@@ -20,7 +20,7 @@ for shape in ("bunny.ply", "dragon.ply", "elephant.off", "eight.off"):
         continue
     seconds = time.time() - t0
     rep = cmtest.meshcheck(out)
-    a = lc.arrays(lc.read(out))
+    a = lc.arrays(cmtest.read_vtu(out))
     dev_aspect, dev_dihedral, nred = lc.red_quality(a)
     worst_green, ngreen = lc.green_quality(a)
     counts, bad = lc.green_patterns(a)

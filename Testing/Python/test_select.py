@@ -10,7 +10,6 @@ from vtkmodules.util.vtkConstants import VTK_STRING
 from crystalmesh import vtkBCCLatticeSource, vtkEnvelopedNodeSelector, vtkSurfaceToSignedDistance
 
 import cmtest
-import latticecheck as lc
 from cmtest import check
 
 # Genus of each shape (Data/README.md) and the resolutions (cells, levels) at
@@ -33,7 +32,7 @@ for shape in GENUS:
             print(f"{tag}: refused: {p.stderr.strip()}")
             continue
         rep = cmtest.meshcheck(out)
-        g = lc.read(out)
+        g = cmtest.read_vtu(out)
         fd = g.GetFieldData()
         passes = fd.GetArray("SelectionPasses").GetValue(0)
         bisected = fd.GetArray("EdgesBisected").GetValue(0)

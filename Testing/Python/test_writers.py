@@ -34,12 +34,9 @@ naming the problem, Write() == 0 and no file, for every writer; and the CLI
 must refuse an unknown output extension, listing the supported ones.
 """
 import json
-import math
 import os
 import re
-import shutil
 import subprocess
-import sys
 
 import cmtest
 from cmtest import require
@@ -49,7 +46,6 @@ from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkCommonCore import vtkPoints, VTK_FLOAT
 from vtkmodules.vtkCommonDataModel import (VTK_HEXAHEDRON, VTK_TETRA, vtkPolyData,
                                             vtkUnstructuredGrid)
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
 
 from crystalmesh import (vtkAbaqusMeshWriter, vtkGmshMeshWriter, vtkMeditMeshWriter,
                          vtkTetGenMeshWriter)
@@ -291,13 +287,6 @@ def check_file(fmt, path, ref):
 # ---------------------------------------------------------------------------
 # Meshes
 # ---------------------------------------------------------------------------
-def read_vtu(path):
-    r = vtkXMLUnstructuredGridReader()
-    r.SetFileName(path)
-    r.Update()
-    return r.GetOutput()
-
-
 _bunny = {}
 
 
@@ -307,7 +296,7 @@ def bunny_reference():
         p = cmtest.run_cli(cmtest.data("bunny.ply"), "--cells", 8, "--levels", 1, "-o", out,
                            "--quiet")
         require(p.returncode == 0, f"crystalmesh -o bunny.vtu failed: {p.stderr.strip()}")
-        _bunny["grid"] = read_vtu(out)
+        _bunny["grid"] = cmtest.read_vtu(out)
         _bunny["ref"] = Reference(_bunny["grid"])
     return _bunny["ref"]
 

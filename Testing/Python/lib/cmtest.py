@@ -21,6 +21,15 @@ def data(name):
     return os.path.join(DATA, name)
 
 
+def read_vtu(path):
+    """The vtkUnstructuredGrid in a .vtu file."""
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+    r = vtkXMLUnstructuredGridReader()
+    r.SetFileName(path)
+    r.Update()
+    return r.GetOutput()
+
+
 def check(cond, what):
     """Record a failed property and go on, so one run lists every failure."""
     if not cond:

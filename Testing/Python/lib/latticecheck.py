@@ -3,19 +3,11 @@ cells and the hierarchy arrays (LatticeCoordinates, RefinementLevel, RedGreen,
 GreenParent) alone: no quality array of CrystalMesh's is trusted."""
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
 
 import meshcheck
 
 EDGES = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)]
 FACES = [(1, 2, 3), (0, 3, 2), (0, 1, 3), (0, 2, 1)]
-
-
-def read(path):
-    r = vtkXMLUnstructuredGridReader()
-    r.SetFileName(path)
-    r.Update()
-    return r.GetOutput()
 
 
 def arrays(g):
