@@ -153,8 +153,10 @@ public:
   }
 
   // The worst quality around b once a collapses onto it, or -infinity when
-  // the collapse is not allowed (see the header for the rules).
-  double Evaluate(vtkIdType a, vtkIdType b) const
+  // the collapse is not allowed (see the header for the rules); `change`
+  // gets the tets around a as Removed and those that remain, with a
+  // replaced by b, as Added.
+  double Evaluate(vtkIdType a, vtkIdType b, Change& change) const
   {
     const CompressionMesh& m = this->Mesh;
     const bool boundaryA = m.Boundary[a], boundaryB = m.Boundary[b];
@@ -254,12 +256,14 @@ public:
     double worst = Infinity;
     for (const vtkIdType* c = m.NodeTets.Begin(a); c != m.NodeTets.End(a); ++c)
     {
-      std::array<vtkIdType, 4> t = m.Tets[*c];
+      Tet t = m.Tets[*c];
+      change.Removed.push_back(*c);
       if (Has(t, b))
       {
         continue;
       }
       std::replace(t.begin(), t.end(), a, b);
+      change.Added.push_back(t);
       if (!boundaryA && m.Boundary[t[0]] && m.Boundary[t[1]] && m.Boundary[t[2]] &&
         m.Boundary[t[3]])
       {
@@ -400,23 +404,12 @@ public:
   {
     Change change;
     const double before = this->WorstAround(a, b);
-    const double after = this->Evaluate(a, b);
-    if (!(after > before))
+    const double after = this->Evaluate(a, b, change);
+    if (after > before)
     {
-      return change;
+      change.RemovedNode = a;
+      change.Quality = after;
     }
-    for (const vtkIdType* c = this->Mesh.NodeTets.Begin(a); c != this->Mesh.NodeTets.End(a); ++c)
-    {
-      Tet t = this->Mesh.Tets[*c];
-      change.Removed.push_back(*c);
-      if (!Has(t, b))
-      {
-        std::replace(t.begin(), t.end(), a, b);
-        change.Added.push_back(t);
-      }
-    }
-    change.RemovedNode = a;
-    change.Quality = after;
     return change;
   }
 
