@@ -22,7 +22,7 @@ def run_paraview_script(paraview, script, result, env=None, timeout=240):
         os.remove(result)
     cmd = [paraview, "--dr", f"--script={script}"]
     if not full_env.get("DISPLAY"):
-        cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24"] + cmd
+        cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24 -noreset"] + cmd
     p = subprocess.run(cmd, env=full_env, capture_output=True, text=True, timeout=timeout)
     print("paraview exited", p.returncode)
     if not os.path.exists(result):
