@@ -1002,6 +1002,25 @@ bool SurfaceProjector::Build(const std::vector<std::array<double, 3>>& points,
     meanEdge += std::sqrt(Dot(d, d));
   }
   meanEdge /= static_cast<double>(triangles.size());
+  this->Spheres.resize(triangles.size());
+  for (size_t t = 0; t < triangles.size(); ++t)
+  {
+    auto& s = this->Spheres[t];
+    for (int k = 0; k < 3; ++k)
+    {
+      s[k] = (this->Points[triangles[t][0]][k] + this->Points[triangles[t][1]][k] +
+               this->Points[triangles[t][2]][k]) / 3;
+    }
+    double r2 = 0;
+    for (vtkIdType v : triangles[t])
+    {
+      double d[3];
+      Sub(this->Points[v].data(), s.data(), d);
+      r2 = std::max(r2, Dot(d, d));
+    }
+    // A hair larger than the true radius, so rounding never skips a closer one.
+    s[3] = std::sqrt(r2) * (1 + 1e-9) + 1e-12 * extent;
+  }
   // Bins of a few triangles: a query near the surface mostly ends in its own bin.
   this->Bin = std::max({ std::min(binSize, 2 * meanEdge), extent / 300, 1e-30 }); // <= ~27 M bins
   for (int k = 0; k < 3; ++k)
@@ -1065,6 +1084,14 @@ double SurfaceProjector::Closest(const double x[3], double c[3]) const
     const size_t b = (static_cast<size_t>(k) * this->Dims[1] + j) * this->Dims[0] + i;
     for (vtkIdType n = this->Start[b]; n < this->Start[b + 1]; ++n)
     {
+      const auto& s = this->Spheres[this->Items[n]];
+      double e[3];
+      Sub(x, s.data(), e);
+      const double gap = std::sqrt(Dot(e, e)) - s[3]; // no point of the triangle is nearer
+      if (gap > 0 && gap * gap >= best2)
+      {
+        continue;
+      }
       const auto& t = this->Triangles[this->Items[n]];
       // OpenVDB's closest point on a triangle (the level set uses it too).
       openvdb::Vec3d uvw;
@@ -1109,11 +1136,20 @@ double SurfaceProjector::Closest(const double x[3], double c[3]) const
     hi[k] = std::clamp(static_cast<int>(std::floor((x[k] + radius - this->Origin[k]) / this->Bin)),
       0, this->Dims[k] - 1);
   }
+  // A bin no nearer than the best so far cannot hold a closer point.
+  auto gap2 = [&](int k, int i) {
+    const double a = this->Origin[k] + i * this->Bin;
+    const double g = std::max({ a - x[k], x[k] - (a + this->Bin), 0.0 });
+    return g * g;
+  };
   for (int k = lo[2]; k <= hi[2]; ++k)
     for (int j = lo[1]; j <= hi[1]; ++j)
       for (int i = lo[0]; i <= hi[0]; ++i)
       {
-        searchBin(i, j, k); // the first bins again: cheap, and keeps this simple
+        if (gap2(0, i) + gap2(1, j) + gap2(2, k) < best2)
+        {
+          searchBin(i, j, k); // the first bins again: cheap, and keeps this simple
+        }
       }
   return std::sqrt(best2);
 }

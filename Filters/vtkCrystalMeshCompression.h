@@ -162,6 +162,10 @@ public:
 private:
   std::vector<std::array<double, 3>> Points;
   std::vector<std::array<vtkIdType, 3>> Triangles;
+  // Each triangle's bounding sphere (centre, radius): a query skips the
+  // triangles that cannot be closer than its best so far without the exact
+  // point-triangle test, which dominated the boundary's landing.
+  std::vector<std::array<double, 4>> Spheres;
   double Origin[3] = { 0, 0, 0 };
   double Bin = 1;
   int Dims[3] = { 0, 0, 0 };

@@ -17,6 +17,14 @@ target_link_libraries(TestOpenVDBReader PRIVATE OpenVDB::openvdb)
 target_include_directories(TestPhysicsCompression PRIVATE "${CMAKE_SOURCE_DIR}/Filters")
 target_link_libraries(TestPhysicsCompression PRIVATE Eigen3::Eigen)
 
+# The surface projector's closest points, private code too.
+add_executable(TestSurfaceProjector TestSurfaceProjector.cxx)
+target_link_libraries(TestSurfaceProjector PRIVATE CrystalMesh::Filters VTK::CommonCore
+  VTK::CommonDataModel Eigen3::Eigen)
+target_include_directories(TestSurfaceProjector PRIVATE "${CMAKE_SOURCE_DIR}/Filters")
+add_test(NAME Cxx.TestSurfaceProjector COMMAND TestSurfaceProjector WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(Cxx.TestSurfaceProjector PROPERTIES TIMEOUT 300)
+
 # The mend's collapses and flips, private code too.
 add_executable(TestMend TestMend.cxx)
 target_link_libraries(TestMend PRIVATE CrystalMesh::Filters VTK::CommonCore Eigen3::Eigen)
