@@ -1,6 +1,6 @@
 """What the examples share: where the build and the data are, the command
 line (an output folder, --pictures), checks that say what they checked, the
-independent meshcheck, and headless pictures. Not an example itself.
+independent meshcheck, writing a mesh, and headless pictures. Not an example itself.
 
 Run an example from the repository's top after the build:
 
@@ -9,7 +9,6 @@ Run an example from the repository's top after the build:
 (the build folder is found by itself when it is ./build; pictures need a
 display or `xvfb-run -a`)."""
 import argparse
-import json
 import os
 import sys
 
@@ -22,6 +21,8 @@ try:
 except ImportError:  # the default build folder
     sys.path.insert(0, os.path.join(ROOT, "build", "lib", "python3", "dist-packages"))
     import crystalmesh  # noqa: F401
+
+from cmtest import meshcheck  # noqa: E402,F401  (the one runner of the independent checker)
 
 PICTURES = os.path.join(ROOT, "Documentation", "examples")
 
@@ -51,27 +52,27 @@ def require(condition, what):
         raise AssertionError(what)
 
 
+def write_vtu(args, source, name):
+    """Write a mesh (a data object, or an algorithm's output) to OUTDIR/NAME.vtu
+    with vtkXMLUnstructuredGridWriter, asserting it was written; returns the path."""
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+    path = os.path.join(args.outdir, name + ".vtu")
+    writer = vtkXMLUnstructuredGridWriter()
+    if hasattr(source, "GetOutputPort"):
+        writer.SetInputConnection(source.GetOutputPort())
+    else:
+        writer.SetInputData(source)
+    writer.SetFileName(path)
+    require(writer.Write() == 1, f"wrote {path}")
+    return path
+
+
 def field(mesh, name, component=0):
     """One value of a field data array of a mesh (the Mesh*, Stage* figures)."""
     array = mesh.GetFieldData().GetArray(name)
     if array is None:
         raise AssertionError(f"the mesh has no field array {name}")
     return array.GetComponent(0, component)
-
-
-def meshcheck(vtu, surface=None):
-    """The independent checker's report (recomputed from points and tets alone)."""
-    import meshcheck as mc
-    out = vtu + ".meshcheck.json"
-    argv = [vtu, "--json", out] + (["--surface", surface] if surface else [])
-    with open(os.devnull, "w") as devnull:
-        stdout, sys.stdout = sys.stdout, devnull
-        try:
-            mc.main(argv)
-        finally:
-            sys.stdout = stdout
-    with open(out) as f:
-        return json.load(f)
 
 
 def require_good_mesh(report, min_dihedral=20.0, max_dihedral=140.0, max_aspect=5.0):
@@ -145,32 +146,14 @@ def picture_panels(args, name, panels, size=(1200, 330), azimuth=30, elevation=2
     NAME.png, all from the same camera; when --pictures was given."""
     if not args.pictures:
         return None
-    from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
-    from vtkmodules.vtkIOImage import vtkPNGWriter
-    from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderWindow,
-                                             vtkRenderer, vtkTextActor, vtkWindowToImageFilter)
+    from vtkmodules.vtkRenderingCore import vtkRenderer, vtkTextActor
     import vtkmodules.vtkRenderingFreeType  # noqa: F401
-    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
-    win = vtkRenderWindow()
-    win.SetOffScreenRendering(1)
-    win.SetMultiSamples(0)
-    win.SetSize(*size)
+    import cmrender
+    win = cmrender.offscreen_window(size)
     keep = []
     camera = None
     for i, (port, title, array, lut) in enumerate(panels):
-        surface = vtkDataSetSurfaceFilter()
-        surface.SetInputConnection(port)
-        mapper = vtkPolyDataMapper()
-        mapper.SetInputConnection(surface.GetOutputPort())
-        mapper.SetScalarModeToUseCellFieldData()
-        mapper.SelectColorArray(array)
-        mapper.SetLookupTable(lut)
-        mapper.SetScalarRange(lut.GetTableRange())
-        mapper.ScalarVisibilityOn()
-        actor = vtkActor()
-        actor.SetMapper(mapper)
-        actor.GetProperty().EdgeVisibilityOn()
-        actor.GetProperty().SetEdgeColor(0.15, 0.15, 0.3)
+        surface, mapper, actor = cmrender.surface_actor(port, array, lut)
         text = vtkTextActor()
         text.SetInput(title)
         text.GetTextProperty().SetFontSize(18)
@@ -183,27 +166,13 @@ def picture_panels(args, name, panels, size=(1200, 330), azimuth=30, elevation=2
         ren.AddActor2D(text)
         win.AddRenderer(ren)
         if camera is None:
-            camera = ren.GetActiveCamera()
-            camera.SetPosition(0, 0, 1)
-            camera.SetFocalPoint(0, 0, 0)
-            camera.SetViewUp(0, 1, 0)
-            ren.ResetCamera()
-            camera.Azimuth(azimuth)
-            camera.Elevation(elevation)
-            camera.Zoom(zoom)
+            camera = cmrender.place_camera(ren, azimuth, elevation, zoom)
         else:
             ren.SetActiveCamera(camera)
         keep += [surface, mapper, actor, text, ren]
     for ren in keep[4::5]:
         ren.ResetCameraClippingRange()
-    win.Render()
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(win)
-    grab.ReadFrontBufferOff()
-    writer = vtkPNGWriter()
     png = os.path.join(args.pictures, name + ".png")
-    writer.SetFileName(png)
-    writer.SetInputConnection(grab.GetOutputPort())
-    writer.Write()
+    cmrender.write_png(win, png)
     print("picture:", png)
     return png

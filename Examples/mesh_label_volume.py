@@ -12,7 +12,6 @@ volume within 1%.
 
     pvpython Examples/mesh_label_volume.py OUTDIR [--pictures [DIR]]
 """
-import os
 
 import numpy as np
 
@@ -21,7 +20,6 @@ from crystalmesh import vtkCrystallineMesher, vtkLabelsToSignedDistance
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkFiltersCore import vtkFlyingEdges3D
 from vtkmodules.vtkIOImage import vtkMetaImageReader
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 
 args = ex.parse_args(__doc__)
 
@@ -62,11 +60,7 @@ mesher.Update()
 mesh = mesher.GetOutput()
 print(f"{mesh.GetNumberOfCells()} tets, {mesh.GetNumberOfPoints()} points")
 
-vtu = os.path.join(args.outdir, "liver.vtu")
-writer = vtkXMLUnstructuredGridWriter()
-writer.SetInputData(mesh)
-writer.SetFileName(vtu)
-ex.require(writer.Write() == 1, f"wrote {vtu}")
+vtu = ex.write_vtu(args, mesh, "liver")
 
 report = ex.meshcheck(vtu)
 ex.require(report["tets"] > 20000, f"a mesh of {report['tets']} tets")

@@ -10,10 +10,8 @@ mesher's own Mesh* figures agree with meshcheck's.
 
     pvpython Examples/mesh_surface.py OUTDIR [--pictures [DIR]]
 """
-import os
 
 from vtkmodules.vtkIOPLY import vtkPLYReader
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 
 import examplelib as ex  # first: it finds the build's crystalmesh package and the test helpers
 from crystalmesh import vtkCrystallineMesher
@@ -32,11 +30,7 @@ seconds = mesh.GetFieldData().GetArray("StageSeconds")
 for i in range(names.GetNumberOfValues()):
     print(f"  {names.GetValue(i):<10} {seconds.GetValue(i):6.2f} s")
 
-vtu = os.path.join(args.outdir, "bunny.vtu")
-writer = vtkXMLUnstructuredGridWriter()
-writer.SetInputData(mesh)
-writer.SetFileName(vtu)
-ex.require(writer.Write() == 1, f"wrote {vtu}")
+vtu = ex.write_vtu(args, mesh, "bunny")       # vtkXMLUnstructuredGridWriter, checked
 
 report = ex.meshcheck(vtu, surface=ex.data("bunny.ply"))
 ex.require(40000 < report["tets"] < 60000, f"about 50,000 tets ({report['tets']})")

@@ -20,7 +20,6 @@ its tets above the plane less than half the size of those below.
 
     pvpython Examples/refine_from_cell_array.py OUTDIR [--pictures [DIR]]
 """
-import os
 
 import numpy as np
 
@@ -30,20 +29,11 @@ from crystalmesh import (vtkBoundaryCompressor, vtkCrystallineMesher, vtkEnvelop
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkFiltersCore import vtkCellCenters
 from vtkmodules.vtkIOPLY import vtkPLYReader
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
 
 args = ex.parse_args(__doc__)
 CELLS = 10
 PLANE_Y = 0.15  # the bunny spans y -0.49..0.49; above 0.15: the head and ears
-
-
-def write(data, name):
-    path = os.path.join(args.outdir, name + ".vtu")
-    writer = vtkXMLUnstructuredGridWriter()
-    writer.SetInputData(data)
-    writer.SetFileName(path)
-    ex.require(writer.Write() == 1, f"wrote {path}")
-    return path
 
 
 def centres_y(mesh):
@@ -70,7 +60,7 @@ earlier.SetNumberOfCells(CELLS)
 earlier.SetLevels(1)
 earlier.SetLastStage(vtkCrystallineMesher.REFINE)
 earlier.Update()
-saved = write(earlier.GetOutput(), "existing")
+saved = ex.write_vtu(args, earlier.GetOutput(), "existing")
 back = vtkXMLUnstructuredGridReader()
 back.SetFileName(saved)
 back.Update()
@@ -105,7 +95,7 @@ ex.require(l1[above1].min() >= 1 and l1[above1].max() == 2,
            f"above the plane every tet is level >= 1 (was >= {l0[above0].min()}), level 2 reached")
 ex.require(below1.sum() == below0.sum() and np.array_equal(np.sort(l1[below1]), np.sort(l0[below0])),
            f"below the plane nothing changed ({below1.sum()} tets, same levels)")
-refined_check = ex.meshcheck(write(refined, "refined"))
+refined_check = ex.meshcheck(ex.write_vtu(args, refined, "refined"))
 ex.require(refined_check["conforming"] == 1, "the refined mesh is conforming (meshcheck)")
 
 selector = vtkEnvelopedNodeSelector()
@@ -117,7 +107,7 @@ compressor.SetLevelSetConnection(sdf.GetOutputPort())
 compressor.SetSurfaceConnection(reader.GetOutputPort())
 compressor.Update()
 final = compressor.GetOutput()
-report = ex.meshcheck(write(final, "final"), surface=ex.data("bunny.ply"))
+report = ex.meshcheck(ex.write_vtu(args, final, "final"), surface=ex.data("bunny.ply"))
 ex.require_good_mesh(report, min_dihedral=15.0, max_aspect=5.0)  # graded across a plane: 20.2 here
 ex.require(ex.field(final, "BoundaryFits") == 1, "the boundary is on the surface")
 y2, l2 = centres_y(final), level(final)

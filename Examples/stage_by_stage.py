@@ -14,7 +14,6 @@ good mesh on the surface. Every stage's mesh is written to OUTDIR.
     pvpython Examples/stage_by_stage.py OUTDIR [--pictures [DIR]]
 """
 import math
-import os
 
 import numpy as np
 
@@ -23,19 +22,9 @@ from crystalmesh import (vtkBCCLatticeSource, vtkBoundaryCompressor, vtkCrystall
                          vtkEnvelopedNodeSelector, vtkRedGreenRefiner, vtkSurfaceToSignedDistance)
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOPLY import vtkPLYReader
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 
 args = ex.parse_args(__doc__)
 CELLS, LEVELS = 12, 2
-
-
-def save(algorithm, name):
-    path = os.path.join(args.outdir, name + ".vtu")
-    writer = vtkXMLUnstructuredGridWriter()
-    writer.SetInputConnection(algorithm.GetOutputPort())
-    writer.SetFileName(path)
-    ex.require(writer.Write() == 1, f"wrote {path}")
-    return path
 
 
 def cells(algorithm, name):
@@ -63,7 +52,7 @@ ex.require(np.allclose(aspect, math.sqrt(2)), f"lattice: {len(aspect)} tets, eve
 ex.require(abs(ex.field(lattice.GetOutput(), "MeshMinDihedralAngle") - 60) < 1e-9
            and abs(ex.field(lattice.GetOutput(), "MeshMaxDihedralAngle") - 90) < 1e-9,
            "lattice: dihedral angles 60 and 90 degrees")
-save(lattice, "1_lattice")
+ex.write_vtu(args, lattice, "1_lattice")
 
 # ---- 2. Red-green refinement at the surface.
 refiner = vtkRedGreenRefiner()
@@ -78,7 +67,7 @@ ex.require(level.max() == LEVELS, f"refined down to level {level.max()}")
 ex.require(np.allclose(aspect[green == 0], math.sqrt(2)), "every red tet is still a BCC tet")
 ex.require(aspect[green == 1].max() <= math.sqrt(10) + 1e-9,
            f"the worst green tet has aspect {aspect[green == 1].max():.4f} <= sqrt 10")
-refined = ex.meshcheck(save(refiner, "2_refined"))
+refined = ex.meshcheck(ex.write_vtu(args, refiner, "2_refined"))
 ex.require(refined["hanging_nodes"] == 0 and refined["conforming"] == 1,
            "refined: conforming, no hanging node (meshcheck)")
 
@@ -87,7 +76,7 @@ selector = vtkEnvelopedNodeSelector()
 selector.SetInputConnection(0, refiner.GetOutputPort())
 selector.SetInputConnection(1, sdf.GetOutputPort())
 selector.Update()
-selected = ex.meshcheck(save(selector, "3_selected"))
+selected = ex.meshcheck(ex.write_vtu(args, selector, "3_selected"))
 ex.require(selected["tets"] < refined["tets"], f"selected {selected['tets']} of {refined['tets']} tets")
 ex.require(selected["manifold"] == 1 and selected["tets_with_4_boundary_nodes"] == 0
            and selected["interior_edges_joining_boundary_nodes"] == 0,
@@ -101,7 +90,7 @@ compressor.SetInputConnection(0, selector.GetOutputPort())
 compressor.SetLevelSetConnection(sdf.GetOutputPort())
 compressor.SetSurfaceConnection(reader.GetOutputPort())  # optional: fit the true surface
 compressor.Update()
-final = ex.meshcheck(save(compressor, "4_compressed"), surface=ex.data("bunny.ply"))
+final = ex.meshcheck(ex.write_vtu(args, compressor, "4_compressed"), surface=ex.data("bunny.ply"))
 ex.require(final["tets"] == selected["tets"], "compression keeps every tet")
 ex.require_good_mesh(final, max_aspect=4.5)
 ex.require(ex.field(compressor.GetOutput(), "BoundaryFits") == 1

@@ -26,7 +26,7 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "Testing", "Python", "lib"))
-import meshcheck  # noqa: E402
+from cmtest import meshcheck  # noqa: E402  (runs the independent checker, returns its report)
 from benchmark import show  # noqa: E402  (scripts/benchmark.py: one table printer)
 
 BIN = os.path.join(ROOT, "build", "bin", "crystalmesh")
@@ -45,16 +45,8 @@ def run(shape, cells, levels, tmp, extra=()):
         return out, json.load(f), wall
 
 
-def check(out, shape, tmp):
-    rep = os.path.join(tmp, "rep.json")
-    with open(os.devnull, "w") as devnull:
-        old, sys.stdout = sys.stdout, devnull
-        try:
-            meshcheck.main([out, "--surface", os.path.join(ROOT, "Data", shape), "--json", rep])
-        finally:
-            sys.stdout = old
-    with open(rep) as f:
-        return json.load(f)
+def check(out, shape):
+    return meshcheck(out, os.path.join(ROOT, "Data", shape))
 
 
 def quality(markdown):
@@ -67,7 +59,7 @@ def quality(markdown):
             for name, cells, levels in SETTINGS:
                 out, s, wall = run(shape, cells, levels, tmp)
                 c = {x["name"]: x for x in s["stages"]}["compress"]
-                r = check(out, shape, tmp)
+                r = check(out, shape)
                 fit = r["boundary_to_surface_max"] * r["surface_bbox_diagonal"] / c["FinestEdge"]
                 rows.append([shape, f"{name} {cells}/{levels}", r["tets"],
                              f"{r['min_dihedral']:.1f}", f"{r['max_dihedral']:.1f}",

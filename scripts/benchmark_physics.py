@@ -44,7 +44,7 @@ def main():
             for method in args.methods.split(","):
                 out, s, wall = run(shape, args.cells, args.levels, tmp, ("--compression", method))
                 c = {x["name"]: x for x in s["stages"]}["compress"]
-                r = check(out, shape, tmp)
+                r = check(out, shape)
                 fit = r["boundary_to_surface_max"] * r["surface_bbox_diagonal"] / c["FinestEdge"]
                 physical = method != "optimization"
                 steps = int(c["CompressionSweeps"])

@@ -20,7 +20,7 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "Testing", "Python", "lib"))
-import meshcheck  # noqa: E402
+from cmtest import meshcheck  # noqa: E402  (runs the independent checker, returns its report)
 
 SHAPES = ["bunny.ply", "dragon.ply", "elephant.off", "fandisk.off", "eight.off"]
 
@@ -52,16 +52,7 @@ def main():
                         continue
                     with open(stats) as f:
                         sel = {x["name"]: x for x in json.load(f)["stages"]}["select"]
-                    rep_file = os.path.join(tmp, "rep.json")
-                    with open(os.devnull, "w") as devnull:
-                        old, sys.stdout = sys.stdout, devnull
-                        try:
-                            meshcheck.main([out, "--surface", os.path.join(ROOT, "Data", shape),
-                                            "--json", rep_file])
-                        finally:
-                            sys.stdout = old
-                    with open(rep_file) as f:
-                        r = json.load(f)
+                    r = meshcheck(out, os.path.join(ROOT, "Data", shape))
                     rows.append([shape, cells, levels, f"{sel['seconds']:.2f}",
                                  int(sel["SelectionPasses"]), int(sel["EdgesBisected"]),
                                  int(sel["NodesAdded"]), r["tets"], r["manifold"], r["conforming"],

@@ -21,10 +21,10 @@ def quality_lut(low, high):
     return lut
 
 
-def render(port, png, size=(400, 400), cell_array=None, lut=None, azimuth=30, elevation=20,
-           color=(0.85, 0.55, 0.45), zoom=1.0):
-    """Render the outer surface of the dataset at `port` to `png`; returns the
-    vtkWindowToImageFilter (its output is the image)."""
+def surface_actor(port, cell_array=None, lut=None, color=(0.85, 0.55, 0.45)):
+    """The outer surface of the dataset at `port` as an actor with its edges
+    shown, coloured by a cell array through `lut` (or plain `color`); returns
+    (surface filter, mapper, actor), which the caller keeps alive."""
     surface = vtkDataSetSurfaceFilter()
     surface.SetInputConnection(port)
     mapper = vtkPolyDataMapper()
@@ -43,14 +43,21 @@ def render(port, png, size=(400, 400), cell_array=None, lut=None, azimuth=30, el
     prop.SetColor(*color)
     prop.EdgeVisibilityOn()
     prop.SetEdgeColor(0.15, 0.15, 0.3)
-    ren = vtkRenderer()
-    ren.AddActor(actor)
-    ren.SetBackground(1, 1, 1)
+    return surface, mapper, actor
+
+
+def offscreen_window(size):
+    """An off-screen render window without multisampling (stable pixels)."""
     win = vtkRenderWindow()
     win.SetOffScreenRendering(1)
     win.SetMultiSamples(0)
     win.SetSize(*size)
-    win.AddRenderer(ren)
+    return win
+
+
+def place_camera(ren, azimuth, elevation, zoom):
+    """The fixed view: from +z, y up, fitted to the renderer's props, then
+    turned by azimuth and elevation and zoomed."""
     cam = ren.GetActiveCamera()
     cam.SetPosition(0, 0, 1)
     cam.SetFocalPoint(0, 0, 0)
@@ -59,7 +66,11 @@ def render(port, png, size=(400, 400), cell_array=None, lut=None, azimuth=30, el
     cam.Azimuth(azimuth)
     cam.Elevation(elevation)
     cam.Zoom(zoom)
-    ren.ResetCameraClippingRange()
+    return cam
+
+
+def write_png(win, png):
+    """Render `win` and write it to `png`; returns the vtkWindowToImageFilter."""
     win.Render()
     grab = vtkWindowToImageFilter()
     grab.SetInput(win)
@@ -70,6 +81,21 @@ def render(port, png, size=(400, 400), cell_array=None, lut=None, azimuth=30, el
     writer.SetInputConnection(grab.GetOutputPort())
     writer.Write()
     return grab
+
+
+def render(port, png, size=(400, 400), cell_array=None, lut=None, azimuth=30, elevation=20,
+           color=(0.85, 0.55, 0.45), zoom=1.0):
+    """Render the outer surface of the dataset at `port` to `png`; returns the
+    vtkWindowToImageFilter (its output is the image)."""
+    surface, mapper, actor = surface_actor(port, cell_array, lut, color)
+    ren = vtkRenderer()
+    ren.AddActor(actor)
+    ren.SetBackground(1, 1, 1)
+    win = offscreen_window(size)
+    win.AddRenderer(ren)
+    place_camera(ren, azimuth, elevation, zoom)
+    ren.ResetCameraClippingRange()
+    return write_png(win, png)
 
 
 def compare_with_baseline(grab, png, baseline_dir, threshold=0.15):
