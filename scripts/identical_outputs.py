@@ -1,0 +1,124 @@
+#!/usr/bin/env pvpython
+# SPDX-License-Identifier: BSD-3-Clause
+"""Are the meshes still bit-identical? A refactoring's guard.
+
+    pvpython scripts/identical_outputs.py --record FILE.json [--bin PATH] [--keep DIR]
+    pvpython scripts/identical_outputs.py --against FILE.json [--bin PATH] [--keep DIR]
+
+Runs `crystalmesh` on every shipped surface and on Data/liver.mha --label 255,
+each at --cells 16 --levels 1, --cells 32 --levels 0 and --cells 8 --levels 3
+(optimization compression), plus mass-spring and FEM compression of the bunny
+at --cells 8 --levels 2: 20 meshes. Of each it takes a SHA-256 digest of the
+points, the connectivity, the offsets, the cell types and every point, cell
+and field array (its name, type, shape and bytes), one digest per item.
+--record writes them; --against compares them with a recorded file and names
+every item that differs. The field array StageSeconds (wall times) is left
+out: it differs from run to run.
+
+scripts/identical_outputs.json holds the digests of the meshes made before
+the restructure of issue 9 (commit a7f4fd4), on this project's Debian 12
+toolchain (the same compiler and flags give the same bits; another compiler
+may not). Exit status 1 when anything differs.
+"""
+import argparse
+import hashlib
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SHAPES = ["bunny.ply", "dragon.ply", "elephant.off", "fandisk.off", "eight.off"]
+SETTINGS = [(16, 1), (32, 0), (8, 3)]
+# Arrays whose values are measurements of the run, not of the mesh.
+TIMINGS = {"StageSeconds"}
+
+
+def runs():
+    """(name, arguments after the input) of every mesh compared."""
+    out = []
+    for shape in SHAPES + ["liver.mha"]:
+        extra = ["--label", "255"] if shape == "liver.mha" else []
+        for cells, levels in SETTINGS:
+            out.append((f"{shape}_{cells}_{levels}", shape,
+                        ["--cells", str(cells), "--levels", str(levels)] + extra))
+    for method in ("mass-spring", "fem"):
+        out.append((f"bunny.ply_8_2_{method}", "bunny.ply",
+                    ["--cells", "8", "--levels", "2", "--compression", method]))
+    return out
+
+
+def digest_array(array):
+    """Name, type, shape and content of a VTK array, as one hex digest."""
+    h = hashlib.sha256()
+    h.update(f"{array.GetName()}|{array.GetClassName()}|{array.GetNumberOfComponents()}|"
+             f"{array.GetNumberOfTuples()}".encode())
+    if array.IsA("vtkStringArray"):
+        for i in range(array.GetNumberOfValues()):
+            h.update(array.GetValue(i).encode() + b"\0")
+    else:
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+        h.update(vtk_to_numpy(array).tobytes())
+    return h.hexdigest()
+
+
+def digests(vtu):
+    """Every item of the mesh in `vtu` and its digest."""
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+    r = vtkXMLUnstructuredGridReader()
+    r.SetFileName(vtu)
+    r.Update()
+    grid = r.GetOutput()
+    items = {"points": digest_array(grid.GetPoints().GetData()),
+             "connectivity": digest_array(grid.GetCells().GetConnectivityArray()),
+             "offsets": digest_array(grid.GetCells().GetOffsetsArray()),
+             "cell types": digest_array(grid.GetCellTypesArray())}
+    for kind, data in (("point", grid.GetPointData()), ("cell", grid.GetCellData()),
+                       ("field", grid.GetFieldData())):
+        for a in range(data.GetNumberOfArrays()):
+            array = data.GetAbstractArray(a)
+            if array.GetName() not in TIMINGS:
+                items[f"{kind} {array.GetName()}"] = digest_array(array)
+    return items
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    mode = ap.add_mutually_exclusive_group(required=True)
+    mode.add_argument("--record", metavar="FILE.json")
+    mode.add_argument("--against", metavar="FILE.json")
+    ap.add_argument("--bin", default=os.path.join(ROOT, "build", "bin", "crystalmesh"))
+    ap.add_argument("--keep", metavar="DIR", help="keep the meshes in DIR")
+    args = ap.parse_args()
+
+    reference = None
+    if args.against:
+        with open(args.against) as f:
+            reference = json.load(f)
+    outdir = args.keep or tempfile.mkdtemp()
+    os.makedirs(outdir, exist_ok=True)
+    result, different = {}, 0
+    for name, shape, extra in runs():
+        vtu = os.path.join(outdir, name + ".vtu")
+        subprocess.run([args.bin, os.path.join(ROOT, "Data", shape), "-o", vtu, "--quiet", *extra],
+                       check=True)
+        result[name] = digests(vtu)
+        if reference is None:
+            print(f"{name}: {len(result[name])} items recorded", flush=True)
+            continue
+        want = reference.get(name, {})
+        bad = sorted(k for k in set(want) | set(result[name]) if want.get(k) != result[name].get(k))
+        different += bool(bad)
+        print(f"{name}: {'identical' if not bad else 'DIFFERS in ' + ', '.join(bad)} "
+              f"({len(result[name])} items)", flush=True)
+    if args.record:
+        with open(args.record, "w") as f:
+            json.dump(result, f, indent=1, sort_keys=True)
+        return 0
+    print(f"{len(result) - different} of {len(result)} meshes bit-identical")
+    return 1 if different else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
