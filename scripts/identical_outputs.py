@@ -13,7 +13,12 @@ points, the connectivity, the offsets, the cell types and every point, cell
 and field array (its name, type, shape and bytes), one digest per item.
 --record writes them; --against compares them with a recorded file and names
 every item that differs. The field array StageSeconds (wall times) is left
-out: it differs from run to run.
+out: it differs from run to run. So do the means of the quality summary
+(the third component of AspectRatioStats, MinDihedralAngleStats,
+MaxDihedralAngleStats, VolumeStats, and MeshMeanAspectRatio): each thread
+sums its own share of the tets, in whatever order the threads ran, so even
+the same build differs in their last bits between runs. Their values are
+recorded and must agree to 1e-12 relative; their minima and maxima exactly.
 
 scripts/identical_outputs.json holds the digests of the meshes made before
 the restructure of issue 9 (commit a7f4fd4), on this project's Debian 12
@@ -33,6 +38,10 @@ SHAPES = ["bunny.ply", "dragon.ply", "elephant.off", "fandisk.off", "eight.off"]
 SETTINGS = [(16, 1), (32, 0), (8, 3)]
 # Arrays whose values are measurements of the run, not of the mesh.
 TIMINGS = {"StageSeconds"}
+# Arrays holding a mean summed in thread order (last component, or the only one).
+MEANS = {"AspectRatioStats", "MinDihedralAngleStats", "MaxDihedralAngleStats", "VolumeStats",
+         "MeshMeanAspectRatio"}
+MEAN_TOLERANCE = 1e-12
 
 
 def runs():
@@ -78,9 +87,20 @@ def digests(vtu):
                        ("field", grid.GetFieldData())):
         for a in range(data.GetNumberOfArrays()):
             array = data.GetAbstractArray(a)
-            if array.GetName() not in TIMINGS:
+            if array.GetName() in MEANS:
+                items[f"{kind} {array.GetName()}"] = [array.GetComponent(0, c)
+                                                      for c in range(array.GetNumberOfComponents())]
+            elif array.GetName() not in TIMINGS:
                 items[f"{kind} {array.GetName()}"] = digest_array(array)
     return items
+
+
+def same(want, got):
+    """Digests equal; for a mean array, its min and max equal and its mean within MEAN_TOLERANCE."""
+    if isinstance(want, list) and isinstance(got, list) and len(want) == len(got):
+        return all(w == g if c + 1 < len(want) else abs(w - g) <= MEAN_TOLERANCE * max(abs(w), 1e-300)
+                   for c, (w, g) in enumerate(zip(want, got)))
+    return want == got
 
 
 def main():
@@ -90,6 +110,8 @@ def main():
     mode.add_argument("--against", metavar="FILE.json")
     ap.add_argument("--bin", default=os.path.join(ROOT, "build", "bin", "crystalmesh"))
     ap.add_argument("--keep", metavar="DIR", help="keep the meshes in DIR")
+    ap.add_argument("--meshes", metavar="DIR",
+                    help="digest the meshes already in DIR (NAME.vtu) instead of running crystalmesh")
     args = ap.parse_args()
 
     reference = None
@@ -100,15 +122,16 @@ def main():
     os.makedirs(outdir, exist_ok=True)
     result, different = {}, 0
     for name, shape, extra in runs():
-        vtu = os.path.join(outdir, name + ".vtu")
-        subprocess.run([args.bin, os.path.join(ROOT, "Data", shape), "-o", vtu, "--quiet", *extra],
-                       check=True)
+        vtu = os.path.join(args.meshes or outdir, name + ".vtu")
+        if not args.meshes:
+            subprocess.run([args.bin, os.path.join(ROOT, "Data", shape), "-o", vtu, "--quiet", *extra],
+                           check=True)
         result[name] = digests(vtu)
         if reference is None:
             print(f"{name}: {len(result[name])} items recorded", flush=True)
             continue
         want = reference.get(name, {})
-        bad = sorted(k for k in set(want) | set(result[name]) if want.get(k) != result[name].get(k))
+        bad = sorted(k for k in set(want) | set(result[name]) if not same(want.get(k), result[name].get(k)))
         different += bool(bad)
         print(f"{name}: {'identical' if not bad else 'DIFFERS in ' + ', '.join(bad)} "
               f"({len(result[name])} items)", flush=True)
