@@ -37,10 +37,17 @@ endfunction()
 
 file(GLOB crystalmesh_python_tests RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}/Python"
   "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_*.py")
+list(REMOVE_ITEM crystalmesh_python_tests "test_refine.py")
 foreach (script IN LISTS crystalmesh_python_tests)
   get_filename_component(name "${script}" NAME_WE)
   string(REGEX REPLACE "^test_" "" name "${name}")
   crystalmesh_python_test("${name}" "${script}")
+endforeach ()
+# Refinement at --cells 16 --levels 3 makes 1-2 million tets per shape and its
+# independent checks take minutes each: one test per shape.
+foreach (shape IN ITEMS bunny.ply dragon.ply elephant.off eight.off)
+  get_filename_component(name "${shape}" NAME_WE)
+  crystalmesh_python_test("refine_${name}" "test_refine.py" "${shape}")
 endforeach ()
 
 # The GUI smoke test runs the real paraview client (under xvfb-run in

@@ -2,7 +2,9 @@
 independently: meshcheck (conforming, no hanging nodes, nothing inverted),
 every red tet congruent to the BCC tet, every green family one of the paper's
 three patterns, no face-neighbours more than one level apart, and the worst
-green aspect ratio bounded."""
+green aspect ratio bounded. The shapes to check are the arguments (all four
+shipped ones by default); ctest runs one shape per test so they share the cores."""
+import sys
 import time
 
 import cmtest
@@ -11,7 +13,7 @@ from cmtest import check
 
 GREEN_ASPECT_BOUND = 3.17  # measured sqrt(10) = 3.162; the paper reports about 3.5
 
-for shape in ("bunny.ply", "dragon.ply", "elephant.off", "eight.off"):
+for shape in sys.argv[1:] or ("bunny.ply", "dragon.ply", "elephant.off", "eight.off"):
     out = f"{shape}.refined.vtu"
     t0 = time.time()
     p = cmtest.run_cli(cmtest.data(shape), "-o", out, "--cells", 16, "--levels", 3,
