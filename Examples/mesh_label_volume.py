@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Example 2: mesh one organ of a segmented image.
 
 Data/liver.mha is a CT segmentation: one uint8 label per voxel. The script

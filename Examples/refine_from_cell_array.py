@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Example 4: refine an existing mesh again where a cell array asks.
 
 The paper's "refinement during simulation": a mesh saved earlier (here the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Example 3: build the pipeline stage by stage.
 
 The same stages vtkCrystallineMesher runs, as separate filters so each one's

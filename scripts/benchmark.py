@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Benchmark the CrystalMesh CLI on the shipped shapes at several resolutions.
 
     python3 scripts/benchmark.py [--shapes bunny.ply dragon.ply] [--threads N] [--markdown]

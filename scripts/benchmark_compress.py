@@ -1,4 +1,5 @@
 #!/usr/bin/env pvpython
+# SPDX-License-Identifier: BSD-3-Clause
 """Compression benchmark: quality beside the paper's Table 1, and speed.
 
     pvpython scripts/benchmark_compress.py [--markdown] [--quality-only | --speed-only]

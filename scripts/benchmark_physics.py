@@ -1,4 +1,5 @@
 #!/usr/bin/env pvpython
+# SPDX-License-Identifier: BSD-3-Clause
 """Physics-based compression benchmark (paper section 7), beside optimization.
 
     pvpython scripts/benchmark_physics.py [--markdown] [--shapes a.ply,b.off] [--methods fem,...]

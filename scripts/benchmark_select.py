@@ -1,4 +1,5 @@
 #!/usr/bin/env pvpython
+# SPDX-License-Identifier: BSD-3-Clause
 """Selection benchmark and topology table over the shipped surfaces.
 
     pvpython scripts/benchmark_select.py [--cells 8 16 32] [--levels 0 3] [--markdown]

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Configure and build CrystalMesh into ./build (Release: see CMakeLists.txt).
 set -euo pipefail
 cd "$(dirname "$0")/.."

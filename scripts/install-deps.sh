@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs every Debian 12 package CrystalMesh needs to build, test and run.
 # README and .ci/run both call this script; keep the list here only.
 # paraview-dev alone is not enough: find_package(ParaView) also looks for the

@@ -1,4 +1,5 @@
 #!/usr/bin/env pvpython
+# SPDX-License-Identifier: BSD-3-Clause
 """Render README's pictures from real meshes, headless (run under xvfb-run):
 
     xvfb-run -a pvpython scripts/render_pictures.py

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Creates build/venv, a Python virtual environment with meshio (pinned in
 # scripts/meshio-requirements.txt): the independent reader the writer tests
 # read every output file back with. Idempotent: when the venv already has

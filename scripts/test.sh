@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Build if needed, then run every test (C++ units, pvpython, image, GUI) with
 # ctest under a virtual X display: rendering needs one. -noreset: by default
 # Xvfb resets when its last client leaves and drops any client connecting

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkLevelSetSampler on analytic level sets: phi within one voxel, principal
 // curvatures of a sphere (1/r) and of a torus on its outer and inner equator.
 #include "TestHarness.h"

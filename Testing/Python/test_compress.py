@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Issue 5's acceptance, checked by the independent meshcheck on every shipped
 surface at --cells 32 --levels 0 (uniform) and --cells 8 --levels 3
 (adaptive), after optimization compression:

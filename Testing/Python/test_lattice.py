@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """BCC lattice from the CLI, checked by the independent meshcheck: conforming,
 nothing inverted, every tet congruent to the BCC tet (dihedral 60/90, aspect
 sqrt 2); the data-contract arrays agree with the geometry."""

@@ -1,4 +1,5 @@
 #!/usr/bin/env pvpython
+# SPDX-License-Identifier: BSD-3-Clause
 """Level sets from surfaces and label images, checked independently.
 
 Run as:  pvpython --force-offscreen-rendering test_level_sets.py

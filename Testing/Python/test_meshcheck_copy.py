@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Testing/Python/lib/meshcheck.py is a copy of shared/tools/meshcheck.py (four
 comment lines added). Where the shared original is present (a team checkout),
 the two must not drift; a user's clone has no shared/ and skips the compare."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The hierarchy lives in the data: refining a 2-level mesh read back from a
 .vtu to 3 levels gives the same mesh as one 3-level run. The curvature
 criterion refines a torus's inner ring finer than its outer ring (paper

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Every solver writer's output, read back by an independent reader.
 
 The reader is meshio from PyPI, in the virtual environment that

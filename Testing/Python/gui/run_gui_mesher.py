@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """GUI screenshot test: start the real paraview client with the plugin on
 PV_PLUGIN_PATH and run gui_mesher.py in it (File > Open Data/bunny.ply,
 Crystalline Mesher with its defaults, shown as Apply shows it), then judge:

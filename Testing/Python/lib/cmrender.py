@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Headless rendering shared by the image tests and scripts/render_pictures.py:
 one mesh surface, edges shown, a fixed camera, and the baseline comparison
 VTK's own regression tests use (vtkImageDifference)."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Independent structural checks of a red-green lattice mesh, from points,
 cells and the hierarchy arrays (LatticeCoordinates, RefinementLevel, RedGreen,
 GreenParent) alone: no quality array of CrystalMesh's is trusted."""

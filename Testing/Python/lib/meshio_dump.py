@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Read a mesh file with meshio and dump what meshio found as JSON.
 
 Runs in the meshio virtual environment (scripts/setup-venv.sh), not in

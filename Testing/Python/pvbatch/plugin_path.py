@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Run by pvbatch with PV_PLUGIN_PATH naming the plugin's folder: the plugin
 loads without LoadPlugin and its filters run."""
 import os
