@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """What the examples share: where the build and the data are, the command
 line (an output folder, --pictures), checks that say what they checked, the
 independent meshcheck, writing a mesh, and headless pictures. Not an example itself.
@@ -54,10 +55,11 @@ def require(condition, what):
 
 def write_vtu(args, source, name):
     """Write a mesh (a data object, or an algorithm's output) to OUTDIR/NAME.vtu
-    with vtkXMLUnstructuredGridWriter, asserting it was written; returns the path."""
-    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+    with vtkTetMeshFileWriter (the writer factory's .vtu: VTK XML, appended,
+    zlib), asserting it was written; returns the path."""
+    from crystalmesh import vtkTetMeshFileWriter
     path = os.path.join(args.outdir, name + ".vtu")
-    writer = vtkXMLUnstructuredGridWriter()
+    writer = vtkTetMeshFileWriter()
     if hasattr(source, "GetOutputPort"):
         writer.SetInputConnection(source.GetOutputPort())
     else:

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Example 5: export a mesh for a solver.
 
 Meshes Data/bunny.ply with vtkCrystallineMesher's defaults and writes, for a
@@ -11,6 +12,10 @@ finite element or simulation code:
 - OUTDIR/bunny.msh (Gmsh 4.1), bunny.mesh (Medit), bunny.node/.ele/.face
   (TetGen) and bunny.inp (Abaqus) with CrystalMesh's solver writers, each
   carrying the boundary faces and their nodes as a tagged surface or a set.
+
+The .vtu and every solver file go through vtkTetMeshFileWriter, which picks
+the writer by the file's extension (vtkTetMeshWriterFactory), as the command
+line and ParaView's Save Data do.
 
 Every file is read back and asserted on: the same points (bit for bit), the
 same tets, the arrays there, and as many boundary faces and nodes as
@@ -27,26 +32,23 @@ import subprocess
 import numpy as np
 
 import examplelib as ex  # first: it finds the build's crystalmesh package and the test helpers
-import crystalmesh
-from crystalmesh import vtkCrystallineMesher
+from crystalmesh import vtkCrystallineMesher, vtkTetMeshFileWriter
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 from vtkmodules.vtkIOLegacy import vtkUnstructuredGridReader, vtkUnstructuredGridWriter
 from vtkmodules.vtkIOPLY import vtkPLYReader
-from vtkmodules.vtkIOXML import (vtkXMLPolyDataReader, vtkXMLPolyDataWriter,
-                                 vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter)
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter, vtkXMLUnstructuredGridReader
 
 args = ex.parse_args(__doc__)
 
-# VTK's own formats: (extension, writer, reader).
-VTK_FORMATS = [("vtu", vtkXMLUnstructuredGridWriter, vtkXMLUnstructuredGridReader),
+# VTK's own formats: (extension, writer, reader); the .vtu by the factory.
+VTK_FORMATS = [("vtu", vtkTetMeshFileWriter, vtkXMLUnstructuredGridReader),
                ("vtk", vtkUnstructuredGridWriter, vtkUnstructuredGridReader)]
-# Solver formats: (file the writer is given, CrystalMesh class, whether meshio
-# reads the boundary triangles back from it: TetGen's are in the .face file
-# beside the .node, which meshio does not read; Abaqus's are an element-face
-# surface, not triangles).
-SOLVER_WRITERS = [("bunny.msh", "vtkGmshMeshWriter", True), ("bunny.mesh", "vtkMeditMeshWriter", True),
-                  ("bunny.node", "vtkTetGenMeshWriter", False), ("bunny.inp", "vtkAbaqusMeshWriter", False)]
+# Solver formats: (file the writer is given, whether meshio reads the boundary
+# triangles back from it: TetGen's are in the .face file beside the .node,
+# which meshio does not read; Abaqus's are an element-face surface, not
+# triangles).
+SOLVER_WRITERS = [("bunny.msh", True), ("bunny.mesh", True), ("bunny.node", False), ("bunny.inp", False)]
 MESHIO_PYTHON = os.environ.get("CRYSTALMESH_MESHIO_PYTHON") or os.path.join(ex.ROOT, "build", "venv",
                                                                              "bin", "python")
 MESHIO_DUMP = os.path.join(ex.ROOT, "Testing", "Python", "lib", "meshio_dump.py")
@@ -115,11 +117,9 @@ flags = vtk_to_numpy(mesh.GetPointData().GetArray("BoundaryNode"))
 ex.require(len(np.unique(ids)) == boundary_nodes and flags[ids].all(),
            "boundary: its points are exactly the BoundaryNode points, by their ids in the mesh")
 
-for filename, class_name, has_triangles in SOLVER_WRITERS:
-    writer_class = getattr(crystalmesh, class_name, None)
-    ex.require(writer_class is not None, f"crystalmesh has {class_name}")
+for filename, has_triangles in SOLVER_WRITERS:
     path = os.path.join(args.outdir, filename)
-    writer = writer_class()
+    writer = vtkTetMeshFileWriter()
     writer.SetInputData(mesh)
     writer.SetFileName(path)
     ex.require(writer.Write() == 1 and os.path.getsize(path) > 0,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Example 1: mesh a closed surface.
 
 Data/bunny.ply goes straight into vtkCrystallineMesher with its defaults (16
@@ -30,7 +31,7 @@ seconds = mesh.GetFieldData().GetArray("StageSeconds")
 for i in range(names.GetNumberOfValues()):
     print(f"  {names.GetValue(i):<10} {seconds.GetValue(i):6.2f} s")
 
-vtu = ex.write_vtu(args, mesh, "bunny")       # vtkXMLUnstructuredGridWriter, checked
+vtu = ex.write_vtu(args, mesh, "bunny")       # vtkTetMeshFileWriter, checked
 
 report = ex.meshcheck(vtu, surface=ex.data("bunny.ply"))
 ex.require(40000 < report["tets"] < 60000, f"about 50,000 tets ({report['tets']})")

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkBCCLatticeSource
  * @brief   Stage 1: tile a level set's box with body-centred cubic tetrahedra.
@@ -11,7 +12,9 @@
  * outside the zero isocontour.
  *
  * The cube size is `CellSize` when positive, else the longest side of the
- * shape's bounds divided by `NumberOfCells`.
+ * shape's bounds divided by `NumberOfCells`. The algorithm is
+ * crystalmesh::BuildBCCLattice (Core/Lattice/Lattice.h); the defaults are
+ * crystalmesh::LatticeSettings (Core/Settings.h).
  *
  * Arrays (the data contract every later stage reads):
  * - point `LatticeCoordinates` (3 x int): cube corners at even, cube centres
@@ -25,9 +28,10 @@
 #define vtkBCCLatticeSource_h
 
 #include "CrystalMeshFiltersModule.h"
+#include "vtkCrystalMeshSettingMacros.h"
 #include "vtkUnstructuredGridAlgorithm.h"
 
-#include <string>
+#include "Settings.h" // for LatticeSettings
 
 class CRYSTALMESHFILTERS_EXPORT vtkBCCLatticeSource : public vtkUnstructuredGridAlgorithm
 {
@@ -38,44 +42,26 @@ public:
 
   ///@{
   /** Coarse cube size H in world units; 0 (default) means use NumberOfCells. */
-  vtkSetMacro(CellSize, double);
-  vtkGetMacro(CellSize, double);
-  ///@}
-
-  ///@{
+  vtkCrystalMeshSettingMacro(CellSize, double, CellSize);
   /** Cubes along the longest side of the shape's bounds (default 16). */
-  vtkSetMacro(NumberOfCells, int);
-  vtkGetMacro(NumberOfCells, int);
-  ///@}
-
-  ///@{
+  vtkCrystalMeshSettingMacro(NumberOfCells, int, NumberOfCells);
   /** Apply the conservative discard (default on); off keeps the whole box. */
-  vtkSetMacro(Discard, bool);
-  vtkGetMacro(Discard, bool);
+  vtkCrystalMeshSettingMacro(Discard, bool, Discard);
   vtkBooleanMacro(Discard, bool);
-  ///@}
-
-  ///@{
   /**
    * Refuse lattices whose memory estimate exceeds this many bytes; 0
    * (default) means 80% of the machine's physical memory.
    */
-  vtkSetMacro(MemoryLimit, double);
-  vtkGetMacro(MemoryLimit, double);
+  vtkCrystalMeshSettingMacro(MemoryLimit, double, MemoryLimit);
   ///@}
 
-  /** Bytes a lattice of nx x ny x nz cubes needs, before discard. */
-  static double EstimateBytes(double nx, double ny, double nz);
-
-  /**
-   * Plan the lattice over a shape with `bounds`: the cube size H and the
-   * cubes per axis (the bounds grown by one cube on every side). Returns an
-   * empty string, or a refusal for a user when the sizes are not finite and
-   * positive or the lattice would exceed `memoryLimit` bytes (0 = 80% of
-   * physical memory), naming a resolution that fits.
-   */
-  static std::string PlanLattice(const double bounds[6], double cellSize, int numberOfCells,
-    double memoryLimit, int cubes[3], double& cubeSize);
+  /** All of the above at once. */
+  VTK_WRAPEXCLUDE void SetSettings(const crystalmesh::LatticeSettings& settings)
+  {
+    this->Settings = settings;
+    this->Modified();
+  }
+  VTK_WRAPEXCLUDE const crystalmesh::LatticeSettings& GetSettings() const { return this->Settings; }
 
 protected:
   vtkBCCLatticeSource();
@@ -84,10 +70,7 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double CellSize = 0.0;
-  int NumberOfCells = 16;
-  bool Discard = true;
-  double MemoryLimit = 0.0;
+  crystalmesh::LatticeSettings Settings;
 
 private:
   vtkBCCLatticeSource(const vtkBCCLatticeSource&) = delete;

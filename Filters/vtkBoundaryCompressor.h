@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkBoundaryCompressor
  * @brief   Stage 4: compress the candidate mesh onto the zero isocontour.
@@ -37,52 +38,62 @@
  * `OptimizedNodeFraction` (mean per sweep), `FinestEdge` (the input's
  * shortest edge), `BoundaryDistanceMax` (max |phi| at a boundary node, world
  * units; the distance to the surface when port 2 is connected) and `BoundaryFits` (1 when that is within FitTolerance x FinestEdge).
+ *
+ * The methods are crystalmesh::Compress (Core/Compression/Compress.h); the
+ * defaults are crystalmesh::CompressionSettings (Core/Settings.h).
  */
 #ifndef vtkBoundaryCompressor_h
 #define vtkBoundaryCompressor_h
 
 #include "CrystalMeshFiltersModule.h"
-#include "vtkUnstructuredGridAlgorithm.h"
+#include "vtkCrystalMeshSettingMacros.h"
+#include "vtkMeshStageAlgorithm.h"
 
-class CRYSTALMESHFILTERS_EXPORT vtkBoundaryCompressor : public vtkUnstructuredGridAlgorithm
+#include "Compression/CompressionReport.h" // for AddFigures
+#include "Settings.h"                       // for CompressionSettings
+
+class CRYSTALMESHFILTERS_EXPORT vtkBoundaryCompressor : public vtkMeshStageAlgorithm
 {
 public:
   static vtkBoundaryCompressor* New();
-  vtkTypeMacro(vtkBoundaryCompressor, vtkUnstructuredGridAlgorithm);
+  vtkTypeMacro(vtkBoundaryCompressor, vtkMeshStageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum Methods
   {
-    OPTIMIZATION = 0,
-    NONE = 1,          // leave the candidate mesh as it is (quality arrays only)
-    MASS_SPRING = 2,   // paper 7.1
-    FINITE_ELEMENT = 3 // paper 7.2
+    OPTIMIZATION = crystalmesh::CompressionSettings::OPTIMIZATION,
+    NONE = crystalmesh::CompressionSettings::NONE, // the candidate mesh as it is (quality arrays only)
+    MASS_SPRING = crystalmesh::CompressionSettings::MASS_SPRING,      // paper 7.1
+    FINITE_ELEMENT = crystalmesh::CompressionSettings::FINITE_ELEMENT // paper 7.2
   };
 
   ///@{
   /** Compression method (default OPTIMIZATION). */
-  vtkSetClampMacro(Method, int, OPTIMIZATION, FINITE_ELEMENT);
-  vtkGetMacro(Method, int);
+  vtkCrystalMeshClampedSettingMacro(Method, int, Method, OPTIMIZATION, FINITE_ELEMENT);
   void SetMethodToOptimization() { this->SetMethod(OPTIMIZATION); }
   void SetMethodToNone() { this->SetMethod(NONE); }
   void SetMethodToMassSpring() { this->SetMethod(MASS_SPRING); }
   void SetMethodToFiniteElement() { this->SetMethod(FINITE_ELEMENT); }
   /** The method's name as the output's CompressionMethod field says it. */
   static const char* GetMethodName(int method);
+
+  /** All the settings at once. */
+  VTK_WRAPEXCLUDE void SetSettings(const crystalmesh::CompressionSettings& settings)
+  {
+    this->Settings = settings;
+    this->Modified();
+  }
   ///@}
 
   ///@{
   /** Sweeps that move the boundary PartialFraction of phi (default 5, 1/3). */
-  vtkSetClampMacro(PartialSweeps, int, 0, 1000);
-  vtkGetMacro(PartialSweeps, int);
-  vtkSetClampMacro(PartialFraction, double, 0.01, 1.0);
-  vtkGetMacro(PartialFraction, double);
+  vtkCrystalMeshClampedSettingMacro(PartialSweeps, int, Optimization.PartialSweeps, 0, 1000);
+  vtkCrystalMeshClampedSettingMacro(PartialFraction, double, Optimization.PartialFraction, 0.01, 1.0);
   ///@}
 
   ///@{
   /** Sweeps that move the boundary the full phi (default 8; at least 1). */
-  vtkSetClampMacro(FullSweeps, int, 1, 1000);
-  vtkGetMacro(FullSweeps, int);
+  vtkCrystalMeshClampedSettingMacro(FullSweeps, int, Optimization.FullSweeps, 1, 1000);
   ///@}
 
   ///@{
@@ -90,8 +101,7 @@ public:
    * Optimize only nodes whose worst tet is below worst + SkipFraction x
    * (BCC quality - worst); 1 optimizes every node (default 0.5).
    */
-  vtkSetClampMacro(SkipFraction, double, 0.0, 1.0);
-  vtkGetMacro(SkipFraction, double);
+  vtkCrystalMeshClampedSettingMacro(SkipFraction, double, Optimization.SkipFraction, 0.0, 1.0);
   ///@}
 
   ///@{
@@ -100,8 +110,7 @@ public:
    * of the smallest angle between face normals), added to the paper's
    * metric; 0 is the paper's metric (default 0.25).
    */
-  vtkSetClampMacro(CapWeight, double, 0.0, 10.0);
-  vtkGetMacro(CapWeight, double);
+  vtkCrystalMeshClampedSettingMacro(CapWeight, double, Optimization.CapWeight, 0.0, 10.0);
   ///@}
 
   ///@{
@@ -111,8 +120,7 @@ public:
    * has ridges where two tets are equally bad, on which a pattern search
    * stalls; the soft minimum climbs them (default 20).
    */
-  vtkSetClampMacro(SoftMinSharpness, double, 0.0, 1000.0);
-  vtkGetMacro(SoftMinSharpness, double);
+  vtkCrystalMeshClampedSettingMacro(SoftMinSharpness, double, Optimization.SoftMinSharpness, 0.0, 1000.0);
   ///@}
 
   ///@{
@@ -122,10 +130,8 @@ public:
    * inverse aspect ratio) while dihedral angles stay within
    * PolishDihedralRange degrees (default 4 sweeps, 20 to 133).
    */
-  vtkSetClampMacro(PolishSweeps, int, 0, 100);
-  vtkGetMacro(PolishSweeps, int);
-  vtkSetVector2Macro(PolishDihedralRange, double);
-  vtkGetVector2Macro(PolishDihedralRange, double);
+  vtkCrystalMeshClampedSettingMacro(PolishSweeps, int, Optimization.PolishSweeps, 0, 100);
+  vtkCrystalMeshSettingVector2Macro(PolishDihedralRange, double, Optimization.PolishDihedralRange);
   ///@}
 
   ///@{
@@ -141,20 +147,17 @@ public:
    * count the changes; point and cell arrays of the input follow their
    * nodes and tets.
    */
-  vtkSetClampMacro(MendAspectRatio, double, 0.0, 1000.0);
-  vtkGetMacro(MendAspectRatio, double);
+  vtkCrystalMeshClampedSettingMacro(MendAspectRatio, double, Optimization.MendAspectRatio, 0.0, 1000.0);
   ///@}
 
   ///@{
   /** Most accepted pattern-search moves per node and sweep (default 30). */
-  vtkSetClampMacro(MaxMovesPerNode, int, 1, 1000);
-  vtkGetMacro(MaxMovesPerNode, int);
+  vtkCrystalMeshClampedSettingMacro(MaxMovesPerNode, int, Optimization.MaxMovesPerNode, 1, 1000);
   ///@}
 
   ///@{
   /** The boundary fits when max |phi| at its nodes is within this fraction of the finest edge (default 0.05). */
-  vtkSetClampMacro(FitTolerance, double, 0.0, 1.0);
-  vtkGetMacro(FitTolerance, double);
+  vtkCrystalMeshClampedSettingMacro(FitTolerance, double, FitTolerance, 0.0, 1.0);
   ///@}
 
   ///@{
@@ -165,12 +168,9 @@ public:
    * wave speed sqrt(E / density)) and density (defaults 1, 0.3, 1: only
    * their ratios matter to the mesh, as time is counted in steps).
    */
-  vtkSetClampMacro(YoungsModulus, double, 1e-12, 1e12);
-  vtkGetMacro(YoungsModulus, double);
-  vtkSetClampMacro(PoissonRatio, double, 0.0, 0.49);
-  vtkGetMacro(PoissonRatio, double);
-  vtkSetClampMacro(Density, double, 1e-12, 1e12);
-  vtkGetMacro(Density, double);
+  vtkCrystalMeshClampedSettingMacro(YoungsModulus, double, Physics.Material.YoungsModulus, 1e-12, 1e12);
+  vtkCrystalMeshClampedSettingMacro(PoissonRatio, double, Physics.Material.PoissonRatio, 0.0, 0.49);
+  vtkCrystalMeshClampedSettingMacro(Density, double, Physics.Material.Density, 1e-12, 1e12);
   ///@}
 
   ///@{
@@ -180,14 +180,12 @@ public:
    * (default 0.3). It is integrated implicitly, so any value is stable;
    * more damping costs conjugate-gradient iterations per step.
    */
-  vtkSetClampMacro(Damping, double, 0.0, 1000.0);
-  vtkGetMacro(Damping, double);
+  vtkCrystalMeshClampedSettingMacro(Damping, double, Physics.Material.Damping, 0.0, 1000.0);
   ///@}
 
   ///@{
   /** Time step as a fraction of the largest stable explicit one (default 0.5). */
-  vtkSetClampMacro(TimeStepFraction, double, 0.01, 1.0);
-  vtkGetMacro(TimeStepFraction, double);
+  vtkCrystalMeshClampedSettingMacro(TimeStepFraction, double, Physics.TimeStepFraction, 0.01, 1.0);
   ///@}
 
   ///@{
@@ -200,18 +198,12 @@ public:
    * boundary fits (FitTolerance) and the mesh has settled, or MaxSteps
    * (default 3000) have run; the output's `CompressionStop` says which.
    */
-  vtkSetClampMacro(ForceStiffness, double, 0.0, 100.0);
-  vtkGetMacro(ForceStiffness, double);
-  vtkSetClampMacro(ForceSteps, int, 0, 1000000);
-  vtkGetMacro(ForceSteps, int);
-  vtkSetClampMacro(VelocityRate, double, 0.001, 1.0);
-  vtkGetMacro(VelocityRate, double);
-  vtkSetClampMacro(MaxSteps, int, 1, 1000000);
-  vtkGetMacro(MaxSteps, int);
+  vtkCrystalMeshClampedSettingMacro(ForceStiffness, double, Physics.ForceStiffness, 0.0, 100.0);
+  vtkCrystalMeshClampedSettingMacro(ForceSteps, int, Physics.ForceSteps, 0, 1000000);
+  vtkCrystalMeshClampedSettingMacro(VelocityRate, double, Physics.VelocityRate, 0.001, 1.0);
+  vtkCrystalMeshClampedSettingMacro(MaxSteps, int, Physics.MaxSteps, 1, 1000000);
   ///@}
 
-  /** Connect the level set (port 1). */
-  void SetLevelSetConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
   /** Connect the surface the level set was made from (port 2, optional). */
   void SetSurfaceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
 
@@ -219,32 +211,17 @@ protected:
   vtkBoundaryCompressor();
   ~vtkBoundaryCompressor() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  bool CheckMesh(vtkUnstructuredGrid* input, std::string& error) override;
+  bool Execute(vtkUnstructuredGrid* input, const vtkLevelSetSampler* levelSet,
+    vtkInformationVector** inputVector, vtkUnstructuredGrid* output) override;
 
-  int Method = OPTIMIZATION;
-  int PartialSweeps = 5;
-  double PartialFraction = 1.0 / 3.0;
-  int FullSweeps = 8;
-  double SkipFraction = 0.5;
-  double CapWeight = 0.25;
-  double SoftMinSharpness = 20;
-  int PolishSweeps = 4;
-  double PolishDihedralRange[2] = { 20, 133 };
-  double MendAspectRatio = 4.0;
-  int MaxMovesPerNode = 30;
-  double FitTolerance = 0.05;
-  double YoungsModulus = 1;
-  double PoissonRatio = 0.3;
-  double Density = 1;
-  double Damping = 0.3;
-  double TimeStepFraction = 0.5;
-  double ForceStiffness = 1;
-  int ForceSteps = 200;
-  double VelocityRate = 0.1;
-  int MaxSteps = 3000;
+  crystalmesh::CompressionSettings Settings;
 
 private:
+  // The output's field data: the method, its figures, and warnings.
+  void AddFigures(const crystalmesh::CompressionReport& report,
+    const crystalmesh::PhysicsReport& physics, double finestEdge, vtkUnstructuredGrid* output);
+
   vtkBoundaryCompressor(const vtkBoundaryCompressor&) = delete;
   void operator=(const vtkBoundaryCompressor&) = delete;
 };

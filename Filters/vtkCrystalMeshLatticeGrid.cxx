@@ -1,8 +1,11 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCrystalMeshLatticeGrid.h"
 
-#include "vtkAlgorithm.h"
-#include "vtkCellArray.h"
-#include "vtkInformation.h"
+#include "vtkCrystalMeshDataSupport.h"
+#include "vtkTetQuality.h"
+
+#include "LevelSet/LevelSetGrid.h"
+
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -11,186 +14,79 @@
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkIntArray.h"
-#include "vtkLevelSetSampler.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkSMPTools.h"
-#include "vtkTetQuality.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
-#include <limits>
-#include <map>
-#include <set>
 #include <cmath>
 
 namespace crystalmesh
 {
-//------------------------------------------------------------------------------
-int LatticeFrame::FinestLevel() const
+namespace
 {
-  return static_cast<int>(std::lround(std::log2(this->CoarseCellSize / this->Unit))) - 1;
+// The frame as one-tuple field arrays.
+void AddFrame(const LatticeFrame& frame, vtkFieldData* fd)
+{
+  auto origin = NewArray<vtkDoubleArray>("LatticeOrigin", 1, 3);
+  origin->SetTuple(0, frame.Origin);
+  fd->AddArray(origin);
+  AddFieldValue(fd, "LatticeUnit", frame.Unit);
+  AddFieldValue(fd, "CoarseCellSize", frame.CoarseCellSize);
 }
-
-//------------------------------------------------------------------------------
-vtkIdType FirstNonTet(vtkUnstructuredGrid* grid)
-{
-  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
-  {
-    if (grid->GetCellType(c) != VTK_TETRA)
-    {
-      return c;
-    }
-  }
-  return -1;
-}
-
-//------------------------------------------------------------------------------
-void AddFieldValue(vtkFieldData* data, const char* name, double value)
-{
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->InsertNextValue(value);
-  data->AddArray(a);
-}
-
-//------------------------------------------------------------------------------
-std::vector<std::array<double, 3>> PointsOf(vtkUnstructuredGrid* grid)
-{
-  std::vector<std::array<double, 3>> points(grid->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i)
-  {
-    grid->GetPoint(i, points[i].data());
-  }
-  return points;
-}
-
-//------------------------------------------------------------------------------
-std::vector<std::array<vtkIdType, 4>> TetsOf(vtkUnstructuredGrid* grid)
-{
-  std::vector<std::array<vtkIdType, 4>> tets(grid->GetNumberOfCells());
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
-  {
-    grid->GetCellPoints(c, ids);
-    for (int k = 0; k < 4; ++k)
-    {
-      tets[c][k] = ids->GetId(k);
-    }
-  }
-  return tets;
-}
-
-//------------------------------------------------------------------------------
-const char* RequestedArrayName(vtkAlgorithm* algorithm)
-{
-  vtkInformation* info = algorithm->GetInputArrayInformation(0);
-  return info && info->Has(vtkDataObject::FIELD_NAME()) ? info->Get(vtkDataObject::FIELD_NAME())
-                                                        : nullptr;
 }
 
 //------------------------------------------------------------------------------
 void BuildLatticeGrid(const std::vector<EmittedTet>& tets, const LatticeFrame& frame,
-  const vtkLevelSetSampler* sampler, vtkUnstructuredGrid* out)
+  const LevelSetGrid* levelSet, vtkUnstructuredGrid* out)
 {
+  const LatticeMesh mesh(tets);
+  const vtkIdType numPoints = mesh.NumberOfNodes();
   const vtkIdType numTets = static_cast<vtkIdType>(tets.size());
-  std::vector<uint64_t> keys(4 * tets.size());
-  vtkSMPTools::For(0, numTets, [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType t = b; t < e; ++t)
-    {
-      for (int k = 0; k < 4; ++k)
-      {
-        keys[4 * t + k] = RedGreenHierarchy::Key(tets[t].V[k]);
-      }
-    }
-  });
-  std::vector<uint64_t> nodes(keys);
-  vtkSMPTools::Sort(nodes.begin(), nodes.end());
-  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-  const vtkIdType numPoints = static_cast<vtkIdType>(nodes.size());
+  const std::vector<float> phiValues =
+    levelSet ? mesh.SamplePhi(frame, *levelSet) : std::vector<float>(numPoints, 0.0f);
 
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(numPoints);
-  vtkNew<vtkIntArray> coords;
-  coords->SetName("LatticeCoordinates");
-  coords->SetNumberOfComponents(3);
-  coords->SetNumberOfTuples(numPoints);
-  vtkNew<vtkFloatArray> phi;
-  phi->SetName("SignedDistance");
-  phi->SetNumberOfTuples(numPoints);
+  auto points = NewPoints(numPoints);
+  auto coords = NewArray<vtkIntArray>("LatticeCoordinates", numPoints, 3);
+  auto phi = NewArray<vtkFloatArray>("SignedDistance", numPoints);
   vtkSMPTools::For(0, numPoints, [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType p = b; p < e; ++p)
     {
-      const LatticePoint lp = RedGreenHierarchy::Unkey(nodes[p]);
+      const LatticePoint lp = mesh.Node(p);
       const int c[3] = { lp[0], lp[1], lp[2] };
       double x[3];
-      for (int a = 0; a < 3; ++a)
-      {
-        x[a] = frame.Origin[a] + frame.Unit * c[a];
-      }
+      frame.Position(lp, x);
       points->SetPoint(p, x);
       coords->SetTypedTuple(p, c);
-      phi->SetValue(p, sampler ? static_cast<float>(sampler->EvaluatePhi(x)) : 0.0f);
+      phi->SetValue(p, phiValues[p]);
     }
   });
 
-  vtkNew<vtkIdTypeArray> connectivity;
-  connectivity->SetNumberOfTuples(4 * numTets);
-  vtkNew<vtkIdTypeArray> offsets;
-  offsets->SetNumberOfTuples(numTets + 1);
-  vtkNew<vtkIntArray> level;
-  level->SetName("RefinementLevel");
-  level->SetNumberOfTuples(numTets);
-  vtkNew<vtkUnsignedCharArray> redGreen;
-  redGreen->SetName("RedGreen");
-  redGreen->SetNumberOfTuples(numTets);
-  vtkNew<vtkIdTypeArray> family;
-  family->SetName("GreenParent");
-  family->SetNumberOfTuples(numTets);
+  auto level = NewArray<vtkIntArray>("RefinementLevel", numTets);
+  auto redGreen = NewArray<vtkUnsignedCharArray>("RedGreen", numTets);
+  auto family = NewArray<vtkIdTypeArray>("GreenParent", numTets);
   vtkSMPTools::For(0, numTets, [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType t = b; t < e; ++t)
     {
-      for (int k = 0; k < 4; ++k)
-      {
-        const auto it = std::lower_bound(nodes.begin(), nodes.end(), keys[4 * t + k]);
-        connectivity->SetValue(4 * t + k, static_cast<vtkIdType>(it - nodes.begin()));
-      }
-      offsets->SetValue(t, 4 * t);
       level->SetValue(t, tets[t].Level);
       redGreen->SetValue(t, tets[t].Green ? 1 : 0);
       family->SetValue(t, static_cast<vtkIdType>(tets[t].Family));
     }
   });
-  offsets->SetValue(numTets, 4 * numTets);
-  vtkNew<vtkCellArray> cells;
-  cells->SetData(offsets, connectivity);
 
   out->Initialize();
   out->SetPoints(points);
-  out->SetCells(VTK_TETRA, cells);
+  SetTetCells(out, mesh.Tets);
   out->GetPointData()->AddArray(coords);
   out->GetPointData()->AddArray(phi);
   out->GetPointData()->SetActiveScalars("SignedDistance");
   out->GetCellData()->AddArray(level);
   out->GetCellData()->AddArray(redGreen);
   out->GetCellData()->AddArray(family);
-
-  vtkNew<vtkDoubleArray> origin;
-  origin->SetName("LatticeOrigin");
-  origin->SetNumberOfComponents(3);
-  origin->InsertNextTuple(frame.Origin);
-  vtkNew<vtkDoubleArray> unit;
-  unit->SetName("LatticeUnit");
-  unit->InsertNextValue(frame.Unit);
-  vtkNew<vtkDoubleArray> coarse;
-  coarse->SetName("CoarseCellSize");
-  coarse->InsertNextValue(frame.CoarseCellSize);
-  out->GetFieldData()->AddArray(origin);
-  out->GetFieldData()->AddArray(unit);
-  out->GetFieldData()->AddArray(coarse);
+  AddFrame(frame, out->GetFieldData());
   vtkTetQuality::AddQualityArrays(out);
 }
 
@@ -260,97 +156,37 @@ bool ReadLatticeFrame(vtkUnstructuredGrid* mesh, LatticeFrame& frame, std::strin
 }
 
 //------------------------------------------------------------------------------
-bool LeavesFromGrid(vtkUnstructuredGrid* mesh, const LatticeFrame& frame, vtkDataArray* indicator,
-  RedGreenHierarchy& hierarchy, int& deepest, std::string& error)
+LatticeCells ReadLatticeCells(vtkUnstructuredGrid* mesh, vtkDataArray* indicator)
 {
-  hierarchy.MaxLevel = frame.FinestLevel();
-  deepest = 0;
+  LatticeCells cells;
+  vtkDataArray* coords = mesh->GetPointData()->GetArray("LatticeCoordinates");
   vtkDataArray* levels = mesh->GetCellData()->GetArray("RefinementLevel");
   vtkDataArray* redGreen = mesh->GetCellData()->GetArray("RedGreen");
   vtkDataArray* family = mesh->GetCellData()->GetArray("GreenParent");
-  vtkDataArray* coords = mesh->GetPointData()->GetArray("LatticeCoordinates");
-  std::map<vtkIdType, std::vector<vtkIdType>> families;
-  vtkNew<vtkIdList> ids;
-  auto corner = [&](vtkIdType point) {
-    double c[3];
-    coords->GetTuple(point, c);
-    return LatticePoint{ static_cast<int32_t>(c[0]), static_cast<int32_t>(c[1]),
-      static_cast<int32_t>(c[2]) };
-  };
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  cells.Nodes.resize(mesh->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
   {
-    const int level = static_cast<int>(levels->GetComponent(c, 0));
-    deepest = std::max(deepest, level);
-    if (redGreen->GetComponent(c, 0) != 0)
-    {
-      families[static_cast<vtkIdType>(family->GetComponent(c, 0))].push_back(c);
-      continue;
-    }
-    RedTet t;
-    mesh->GetCellPoints(c, ids);
-    for (int k = 0; k < 4; ++k)
-    {
-      t.V[k] = corner(ids->GetId(k));
-    }
-    t.Level = level;
+    double c[3];
+    coords->GetTuple(p, c);
+    cells.Nodes[p] = { static_cast<int32_t>(c[0]), static_cast<int32_t>(c[1]),
+      static_cast<int32_t>(c[2]) };
+  }
+  cells.Tets = TetsOf(mesh);
+  const vtkIdType n = mesh->GetNumberOfCells();
+  cells.Level.resize(n);
+  cells.Green.resize(n);
+  cells.Family.resize(n);
+  cells.Indicator.resize(indicator ? n : 0);
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    cells.Level[c] = static_cast<int>(levels->GetComponent(c, 0));
+    cells.Green[c] = redGreen->GetComponent(c, 0) != 0;
+    cells.Family[c] = static_cast<vtkIdType>(family->GetComponent(c, 0));
     if (indicator)
     {
-      t.Indicator = static_cast<float>(indicator->GetComponent(c, 0));
+      cells.Indicator[c] = static_cast<float>(indicator->GetComponent(c, 0));
     }
-    hierarchy.Leaves.push_back(t);
   }
-  for (const auto& f : families)
-  {
-    std::vector<LatticePoint> nodes;
-    float value = std::numeric_limits<float>::quiet_NaN();
-    for (vtkIdType c : f.second)
-    {
-      mesh->GetCellPoints(c, ids);
-      for (int k = 0; k < 4; ++k)
-      {
-        nodes.push_back(corner(ids->GetId(k)));
-      }
-      if (indicator)
-      {
-        const float v = static_cast<float>(indicator->GetComponent(c, 0));
-        value = std::isnan(value) ? v : std::max(value, v);
-      }
-    }
-    std::sort(nodes.begin(), nodes.end());
-    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-    std::set<LatticePoint> midpoints;
-    for (size_t i = 0; i < nodes.size(); ++i)
-    {
-      for (size_t j = i + 1; j < nodes.size(); ++j)
-      {
-        LatticePoint sum = { nodes[i][0] + nodes[j][0], nodes[i][1] + nodes[j][1], nodes[i][2] + nodes[j][2] };
-        if (sum[0] % 2 == 0 && sum[1] % 2 == 0 && sum[2] % 2 == 0)
-        {
-          midpoints.insert({ sum[0] / 2, sum[1] / 2, sum[2] / 2 });
-        }
-      }
-    }
-    RedTet parent;
-    int n = 0;
-    for (const auto& p : nodes)
-    {
-      if (!midpoints.count(p) && n < 4)
-      {
-        parent.V[n++] = p;
-      }
-    }
-    if (n != 4)
-    {
-      error = "green family " + std::to_string(f.first) +
-        " does not outline a red parent (a family with missing siblings cannot be refined again)";
-      return false;
-    }
-    crystalmesh::RedGreenHierarchy::Orient(parent.V);
-    parent.Level = static_cast<int>(levels->GetComponent(f.second[0], 0));
-    parent.Indicator = value;
-    hierarchy.Leaves.push_back(parent);
-  }
-
-  return true;
+  return cells;
 }
 }

@@ -1,11 +1,17 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCrystallineMesher.h"
 
 #include "vtkBCCLatticeSource.h"
 #include "vtkBoundaryCompressor.h"
+#include "vtkCrystalMeshDataSupport.h"
+#include "vtkEnvelopedNodeSelector.h"
+#include "vtkRedGreenRefiner.h"
+#include "vtkSurfaceToSignedDistance.h"
+#include "vtkTetQuality.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
-#include "vtkEnvelopedNodeSelector.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
@@ -14,24 +20,23 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
-#include "vtkRedGreenRefiner.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
-#include "vtkSurfaceToSignedDistance.h"
-#include "vtkTetQuality.h"
 #include "vtkTimerLog.h"
 #include "vtkUnstructuredGrid.h"
 
-#include <algorithm>
 #include <cmath>
+#include <regex>
 #include <string>
+#include <vector>
 
 vtkStandardNewMacro(vtkCrystallineMesher);
 
 vtkCrystallineMesher::vtkCrystallineMesher()
 {
   this->SetNumberOfInputPorts(2);
-  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "SignedDistance");
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, crystalmesh::DefaultLevelSetArray);
 }
 
 //------------------------------------------------------------------------------
@@ -54,27 +59,60 @@ int vtkCrystallineMesher::FillInputPortInformation(int port, vtkInformation* inf
 //------------------------------------------------------------------------------
 int vtkCrystallineMesher::AutomaticVoxels(int numberOfCells, int levels)
 {
-  return static_cast<int>(std::clamp(2.0 * numberOfCells * std::pow(2.0, levels), 64.0, 384.0));
+  return crystalmesh::AutomaticVoxels(numberOfCells, levels);
 }
 
-namespace
+//------------------------------------------------------------------------------
+// One RequestData: runs the inner stages, forwards their progress into this
+// filter's range (weighted by roughly their share of the time) and this
+// filter's abort flag into them, reports their errors and warnings as this
+// filter's (prefixed with the stage; an observer stops VTK printing them
+// twice), and records each stage's time and mesh.
+struct vtkCrystallineMesher::Run
 {
-// Runs one inner stage: forwards its progress into this filter's range and
-// this filter's abort flag into it, and keeps its errors and warnings for
-// the outer filter to report (an observer stops VTK printing them twice).
-struct StageRunner
-{
+  struct Record
+  {
+    std::string Name;
+    double Seconds;
+    vtkSmartPointer<vtkUnstructuredGrid> Mesh; // null for the level set (an image)
+  };
+
   vtkCrystallineMesher* Outer;
+  double Weights[5]; // level set, lattice, refine, select, compress
+  double Total = 0, Done = 0;
   double From = 0, To = 1;
   vtkAlgorithm* Inner = nullptr;
   std::string Errors, Warnings;
+  std::vector<Record> Records;
+
+  Run(vtkCrystallineMesher* outer, bool levelSetStage)
+    : Outer(outer)
+  {
+    const crystalmesh::MesherSettings& s = outer->Settings;
+    const bool refine = s.Levels > 0 && s.LastStage >= REFINE;
+    const double weights[5] = { levelSetStage ? 0.15 : 0.0, 0.05, refine ? 0.3 : 0.0,
+      s.LastStage >= SELECT ? 0.2 : 0.0, s.LastStage >= COMPRESS ? 0.3 : 0.0 };
+    for (int k = 0; k < 5; ++k)
+    {
+      this->Weights[k] = weights[k];
+      this->Total += weights[k];
+    }
+  }
+
+  // The stage's messages speak of its own properties; where the mesher names
+  // one differently, the mesher's name.
+  static std::string InMesherTerms(const std::string& message)
+  {
+    return std::regex_replace(message, std::regex("\\bMaxLevel\\b"), "Levels");
+  }
 
   static void OnEvent(vtkObject*, unsigned long event, void* client, void* data)
   {
-    auto self = static_cast<StageRunner*>(client);
+    auto self = static_cast<Run*>(client);
     if (event == vtkCommand::ProgressEvent)
     {
       const double f = *static_cast<double*>(data);
+      self->Outer->StageProgress = f;
       self->Outer->UpdateProgress(self->From + (self->To - self->From) * f);
       if (self->Outer->GetAbortExecute())
       {
@@ -82,41 +120,198 @@ struct StageRunner
       }
       return;
     }
-    std::string m = data ? static_cast<const char*>(data) : "";
-    const auto colon = m.find("): ");
-    if (colon != std::string::npos)
-    {
-      m = m.substr(colon + 3); // drop VTK's "file, line / class (ptr):" prefix
-    }
-    while (!m.empty() && (m.back() == '\n' || m.back() == ' '))
-    {
-      m.pop_back();
-    }
     std::string& into = event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings;
-    into += (into.empty() ? "" : "; ") + m;
+    into += (into.empty() ? "" : "; ") + InMesherTerms(crystalmesh::MessageText(data));
   }
 
-  bool Run(vtkAlgorithm* inner, const char* name, double from, double to)
+  // Run stage `inner` (weight `slot`); false after reporting its failure.
+  bool Stage(vtkAlgorithm* inner, const char* name, int slot)
   {
     this->Inner = inner;
-    this->From = from;
-    this->To = to;
+    this->From = this->Done / this->Total;
+    this->Done += this->Weights[slot];
+    this->To = this->Done / this->Total;
     this->Errors.clear();
     this->Warnings.clear();
+    this->Outer->StageProgress = 0;
     this->Outer->SetProgressText(name);
     vtkNew<vtkCallbackCommand> cb;
-    cb->SetCallback(&StageRunner::OnEvent);
+    cb->SetCallback(&Run::OnEvent);
     cb->SetClientData(this);
     inner->AddObserver(vtkCommand::ProgressEvent, cb);
     inner->AddObserver(vtkCommand::ErrorEvent, cb);
     inner->AddObserver(vtkCommand::WarningEvent, cb);
     vtkNew<vtkCallbackCommand> quiet; // the executive's repeat of a failure
     inner->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
-    this->Outer->UpdateProgress(from);
+    vtkNew<vtkTimerLog> timer;
+    timer->StartTimer();
+    this->Outer->UpdateProgress(this->From);
     inner->Update();
-    return this->Errors.empty() && !this->Outer->GetAbortExecute();
+    timer->StopTimer();
+    vtkCrystallineMesher* self = this->Outer; // for the macros
+    if (!this->Warnings.empty())
+    {
+      vtkWarningWithObjectMacro(self, << name << ": " << this->Warnings);
+    }
+    if (!this->Errors.empty() || self->GetAbortExecute())
+    {
+      vtkErrorWithObjectMacro(
+        self, << name << ": " << (self->GetAbortExecute() ? "aborted" : this->Errors));
+      return false;
+    }
+    this->Records.push_back({ name, timer->GetElapsedTime(),
+      vtkUnstructuredGrid::SafeDownCast(inner->GetOutputDataObject(0)) });
+    return true;
   }
+
+  // The level set of port 0 (made from a surface, or the image itself) and
+  // the name of its signed distance array; null after an error.
+  vtkSmartPointer<vtkImageData> LevelSet(
+    vtkDataObject* input, vtkInformationVector** inputVector, std::string& arrayName);
+  // Lattice, refinement, selection, compression, up to LastStage; null after an error.
+  vtkSmartPointer<vtkUnstructuredGrid> Mesh(
+    vtkImageData* levelSet, const std::string& arrayName, vtkPolyData* surface);
+  // Each stage's record as the output's Stage* field arrays.
+  void AddRecords(vtkFieldData* fd) const;
 };
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkImageData> vtkCrystallineMesher::Run::LevelSet(
+  vtkDataObject* input, vtkInformationVector** inputVector, std::string& arrayName)
+{
+  const crystalmesh::MesherSettings& s = this->Outer->Settings;
+  arrayName = crystalmesh::DefaultLevelSetArray;
+  if (auto polys = vtkPolyData::SafeDownCast(input))
+  {
+    vtkNew<vtkPolyData> copy;
+    copy->ShallowCopy(polys);
+    vtkNew<vtkSurfaceToSignedDistance> sdf;
+    sdf->SetInputData(copy);
+    sdf->SetDimension(
+      s.Voxels > 0 ? s.Voxels : crystalmesh::AutomaticVoxels(s.Lattice.NumberOfCells, s.Levels));
+    if (!this->Stage(sdf, "level set", 0))
+    {
+      return nullptr;
+    }
+    return sdf->GetOutput();
+  }
+  auto image = vtkImageData::SafeDownCast(input);
+  if (!image)
+  {
+    vtkErrorWithObjectMacro(this->Outer, "the input must be a level set image or a closed surface");
+    return nullptr;
+  }
+  auto levelSet = vtkSmartPointer<vtkImageData>::New();
+  levelSet->ShallowCopy(image);
+  vtkDataArray* chosen = this->Outer->GetInputArrayToProcess(0, inputVector);
+  if (chosen && chosen->GetName())
+  {
+    arrayName = chosen->GetName();
+  }
+  return levelSet;
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkUnstructuredGrid> vtkCrystallineMesher::Run::Mesh(
+  vtkImageData* levelSet, const std::string& arrayName, vtkPolyData* surface)
+{
+  const crystalmesh::MesherSettings& s = this->Outer->Settings;
+  // The stages look the level set's array up by name.
+  auto chooseArray = [&](vtkAlgorithm* alg, int port) {
+    alg->SetInputArrayToProcess(0, port, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, arrayName.c_str());
+  };
+  vtkNew<vtkBCCLatticeSource> lattice;
+  lattice->SetInputData(levelSet);
+  chooseArray(lattice, 0);
+  lattice->SetSettings(s.Lattice);
+  if (!this->Stage(lattice, "lattice", 1))
+  {
+    return nullptr;
+  }
+  vtkSmartPointer<vtkUnstructuredGrid> mesh = lattice->GetOutput();
+  if (s.Levels > 0 && s.LastStage >= REFINE)
+  {
+    vtkNew<vtkRedGreenRefiner> refiner;
+    refiner->SetInputData(0, mesh);
+    refiner->SetInputData(1, levelSet);
+    chooseArray(refiner, 1);
+    crystalmesh::RefinementSettings refinement;
+    refinement.MaxLevel = s.Levels;
+    refinement.RefineInterface = s.RefinementCriterion == INTERFACE;
+    refinement.RefineCurvature = s.RefinementCriterion == CURVATURE;
+    refinement.CurvatureFactor = s.CurvatureFactor;
+    refiner->SetSettings(refinement);
+    if (!this->Stage(refiner, "refine", 2))
+    {
+      return nullptr;
+    }
+    mesh = refiner->GetOutput();
+  }
+  if (s.LastStage >= SELECT)
+  {
+    vtkNew<vtkEnvelopedNodeSelector> selector;
+    selector->SetInputData(0, mesh);
+    selector->SetInputData(1, levelSet);
+    chooseArray(selector, 1);
+    selector->SetSettings(s.Selection);
+    if (!this->Stage(selector, "select", 3))
+    {
+      return nullptr;
+    }
+    mesh = selector->GetOutput();
+  }
+  if (s.LastStage >= COMPRESS)
+  {
+    vtkNew<vtkBoundaryCompressor> compressor;
+    compressor->SetInputData(0, mesh);
+    compressor->SetInputData(1, levelSet);
+    chooseArray(compressor, 1);
+    if (surface)
+    {
+      compressor->SetInputData(2, surface);
+    }
+    compressor->SetSettings(s.Compression);
+    if (!this->Stage(compressor, "compress", 4))
+    {
+      return nullptr;
+    }
+    mesh = compressor->GetOutput();
+  }
+  return mesh;
+}
+
+//------------------------------------------------------------------------------
+void vtkCrystallineMesher::Run::AddRecords(vtkFieldData* fd) const
+{
+  vtkNew<vtkStringArray> names;
+  names->SetName("StageNames");
+  auto column = [&](const char* name) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    fd->AddArray(a);
+    return a.GetPointer();
+  };
+  vtkDoubleArray* seconds = column("StageSeconds");
+  vtkDoubleArray* tets = column("StageTets");
+  vtkDoubleArray* points = column("StagePoints");
+  vtkDoubleArray* aspect = column("StageMaxAspectRatio");
+  vtkDoubleArray* minDihedral = column("StageMinDihedralAngle");
+  vtkDoubleArray* maxDihedral = column("StageMaxDihedralAngle");
+  for (const Record& r : this->Records)
+  {
+    names->InsertNextValue(r.Name);
+    seconds->InsertNextValue(r.Seconds);
+    auto stat = [&](const char* name, int component) {
+      vtkDataArray* s = r.Mesh ? r.Mesh->GetFieldData()->GetArray(name) : nullptr;
+      return s ? s->GetComponent(0, component) : std::nan("");
+    };
+    tets->InsertNextValue(r.Mesh ? static_cast<double>(r.Mesh->GetNumberOfCells()) : std::nan(""));
+    points->InsertNextValue(r.Mesh ? static_cast<double>(r.Mesh->GetNumberOfPoints()) : std::nan(""));
+    aspect->InsertNextValue(stat("AspectRatioStats", 1));
+    minDihedral->InsertNextValue(stat("MinDihedralAngleStats", 0));
+    maxDihedral->InsertNextValue(stat("MaxDihedralAngleStats", 1));
+  }
+  fd->AddArray(names);
 }
 
 //------------------------------------------------------------------------------
@@ -132,199 +327,19 @@ int vtkCrystallineMesher::RequestData(
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
   output->Initialize();
 
-  struct Record
-  {
-    std::string Name;
-    double Seconds;
-    vtkSmartPointer<vtkUnstructuredGrid> Mesh;
-  };
-  std::vector<Record> records;
-  StageRunner runner{ this };
-  // Stage weights in the progress bar, roughly their share of the time.
-  const bool refine = this->Levels > 0 && this->LastStage >= REFINE;
-  const bool levelSetStage = vtkPolyData::SafeDownCast(input) != nullptr;
-  const double weights[5] = { levelSetStage ? 0.15 : 0.0, 0.05, refine ? 0.3 : 0.0,
-    this->LastStage >= SELECT ? 0.2 : 0.0, this->LastStage >= COMPRESS ? 0.3 : 0.0 };
-  double total = 0;
-  for (double w : weights)
-  {
-    total += w;
-  }
-  double done = 0;
-  auto run = [&](vtkAlgorithm* alg, const char* name, int slot) {
-    const double from = done / total;
-    done += weights[slot];
-    vtkNew<vtkTimerLog> timer;
-    timer->StartTimer();
-    this->StageProgress = 0;
-    vtkNew<vtkCallbackCommand> local;
-    local->SetClientData(this);
-    local->SetCallback([](vtkObject*, unsigned long, void* client, void* data) {
-      static_cast<vtkCrystallineMesher*>(client)->StageProgress = *static_cast<double*>(data);
-    });
-    alg->AddObserver(vtkCommand::ProgressEvent, local, 1.0); // before the forwarding one
-    const bool ok = runner.Run(alg, name, from, done / total);
-    timer->StopTimer();
-    if (!runner.Warnings.empty())
-    {
-      vtkWarningMacro(<< name << ": " << runner.Warnings);
-    }
-    if (!ok)
-    {
-      if (this->GetAbortExecute())
-      {
-        vtkErrorMacro(<< name << ": aborted");
-      }
-      else
-      {
-        vtkErrorMacro(<< name << ": " << runner.Errors);
-      }
-      return false;
-    }
-    // The level set's record has no mesh (its output is an image).
-    records.push_back({ name, timer->GetElapsedTime(),
-      vtkUnstructuredGrid::SafeDownCast(alg->GetOutputDataObject(0)) });
-    return true;
-  };
-
-  // ---- Level set.
-  vtkSmartPointer<vtkImageData> levelSet;
-  const char* arrayName = "SignedDistance";
-  if (auto polys = vtkPolyData::SafeDownCast(input))
-  {
-    vtkNew<vtkPolyData> copy;
-    copy->ShallowCopy(polys);
-    vtkNew<vtkSurfaceToSignedDistance> sdf;
-    sdf->SetInputData(copy);
-    sdf->SetDimension(
-      this->Voxels > 0 ? this->Voxels : AutomaticVoxels(this->NumberOfCells, this->Levels));
-    if (!run(sdf, "level set", 0))
-    {
-      return 0;
-    }
-    levelSet = sdf->GetOutput();
-  }
-  else if (auto image = vtkImageData::SafeDownCast(input))
-  {
-    levelSet = vtkSmartPointer<vtkImageData>::New();
-    levelSet->ShallowCopy(image);
-    vtkDataArray* chosen = this->GetInputArrayToProcess(0, inputVector);
-    if (chosen && chosen->GetName())
-    {
-      arrayName = chosen->GetName();
-    }
-  }
-  else
-  {
-    vtkErrorMacro("the input must be a level set image or a closed surface");
-    return 0;
-  }
-  std::string array = arrayName; // the stages look it up by name
-  auto chooseArray = [&](vtkAlgorithm* alg, int port) {
-    alg->SetInputArrayToProcess(0, port, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, array.c_str());
-  };
-
-  // ---- Lattice, refinement, selection, compression.
-  vtkNew<vtkBCCLatticeSource> lattice;
-  lattice->SetInputData(levelSet);
-  chooseArray(lattice, 0);
-  lattice->SetNumberOfCells(this->NumberOfCells);
-  lattice->SetCellSize(this->CellSize);
-  if (!run(lattice, "lattice", 1))
+  Run run(this, vtkPolyData::SafeDownCast(input) != nullptr);
+  std::string arrayName;
+  vtkSmartPointer<vtkImageData> levelSet = run.LevelSet(input, inputVector, arrayName);
+  vtkSmartPointer<vtkUnstructuredGrid> mesh =
+    levelSet ? run.Mesh(levelSet, arrayName, surface) : nullptr;
+  if (!mesh)
   {
     return 0;
   }
-  vtkSmartPointer<vtkUnstructuredGrid> mesh = lattice->GetOutput();
-
-  if (refine)
-  {
-    vtkNew<vtkRedGreenRefiner> refiner;
-    refiner->SetInputData(0, mesh);
-    refiner->SetInputData(1, levelSet);
-    chooseArray(refiner, 1);
-    refiner->SetMaxLevel(this->Levels);
-    refiner->SetRefineInterface(this->RefinementCriterion == INTERFACE);
-    refiner->SetRefineCurvature(this->RefinementCriterion == CURVATURE);
-    refiner->SetCurvatureFactor(this->CurvatureFactor);
-    if (!run(refiner, "refine", 2))
-    {
-      return 0;
-    }
-    mesh = refiner->GetOutput();
-  }
-
-  if (this->LastStage >= SELECT)
-  {
-    vtkNew<vtkEnvelopedNodeSelector> selector;
-    selector->SetInputData(0, mesh);
-    selector->SetInputData(1, levelSet);
-    chooseArray(selector, 1);
-    selector->SetEnvelopeFraction(this->EnvelopeFraction);
-    if (!run(selector, "select", 3))
-    {
-      return 0;
-    }
-    mesh = selector->GetOutput();
-  }
-
-  if (this->LastStage >= COMPRESS)
-  {
-    vtkNew<vtkBoundaryCompressor> compressor;
-    compressor->SetInputData(0, mesh);
-    compressor->SetInputData(1, levelSet);
-    chooseArray(compressor, 1);
-    if (surface)
-    {
-      compressor->SetInputData(2, surface);
-    }
-    compressor->SetMethod(this->CompressionMethod);
-    compressor->SetYoungsModulus(this->YoungsModulus);
-    compressor->SetPoissonRatio(this->PoissonRatio);
-    compressor->SetDamping(this->Damping);
-    compressor->SetMaxSteps(this->MaxSteps);
-    compressor->SetMendAspectRatio(this->MendAspectRatio);
-    compressor->SetPartialSweeps(this->PartialSweeps);
-    compressor->SetFullSweeps(this->FullSweeps);
-    if (!run(compressor, "compress", 4))
-    {
-      return 0;
-    }
-    mesh = compressor->GetOutput();
-  }
-
   output->ShallowCopy(mesh);
   // Whatever the last stage, the GUI colours the mesh by AspectRatio.
   vtkTetQuality::MakeAspectRatioActive(output);
-  // ---- The record of every stage.
-  vtkNew<vtkStringArray> names;
-  names->SetName("StageNames");
-  auto column = [&](const char* name) {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    output->GetFieldData()->AddArray(a);
-    return a.GetPointer();
-  };
-  vtkDoubleArray* seconds = column("StageSeconds");
-  vtkDoubleArray* tets = column("StageTets");
-  vtkDoubleArray* points = column("StagePoints");
-  vtkDoubleArray* aspect = column("StageMaxAspectRatio");
-  vtkDoubleArray* minDihedral = column("StageMinDihedralAngle");
-  vtkDoubleArray* maxDihedral = column("StageMaxDihedralAngle");
-  for (const Record& r : records)
-  {
-    names->InsertNextValue(r.Name);
-    seconds->InsertNextValue(r.Seconds);
-    auto stat = [&](const char* name, int component) {
-      vtkDataArray* s = r.Mesh ? r.Mesh->GetFieldData()->GetArray(name) : nullptr;
-      return s ? s->GetComponent(0, component) : std::nan("");
-    };
-    tets->InsertNextValue(r.Mesh ? static_cast<double>(r.Mesh->GetNumberOfCells()) : std::nan(""));
-    points->InsertNextValue(r.Mesh ? static_cast<double>(r.Mesh->GetNumberOfPoints()) : std::nan(""));
-    aspect->InsertNextValue(stat("AspectRatioStats", 1));
-    minDihedral->InsertNextValue(stat("MinDihedralAngleStats", 0));
-    maxDihedral->InsertNextValue(stat("MaxDihedralAngleStats", 1));
-  }
-  output->GetFieldData()->AddArray(names);
+  run.AddRecords(output->GetFieldData());
   this->SetProgressText(nullptr);
   this->UpdateProgress(1.0);
   return 1;
@@ -334,20 +349,21 @@ int vtkCrystallineMesher::RequestData(
 void vtkCrystallineMesher::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "NumberOfCells: " << this->NumberOfCells << "\n";
-  os << indent << "CellSize: " << this->CellSize << "\n";
-  os << indent << "Levels: " << this->Levels << "\n";
-  os << indent << "RefinementCriterion: " << this->RefinementCriterion << "\n";
-  os << indent << "CurvatureFactor: " << this->CurvatureFactor << "\n";
-  os << indent << "EnvelopeFraction: " << this->EnvelopeFraction << "\n";
-  os << indent << "CompressionMethod: " << this->CompressionMethod << "\n";
-  os << indent << "YoungsModulus: " << this->YoungsModulus << "\n";
-  os << indent << "PoissonRatio: " << this->PoissonRatio << "\n";
-  os << indent << "Damping: " << this->Damping << "\n";
-  os << indent << "MaxSteps: " << this->MaxSteps << "\n";
-  os << indent << "MendAspectRatio: " << this->MendAspectRatio << "\n";
-  os << indent << "PartialSweeps: " << this->PartialSweeps << "\n";
-  os << indent << "FullSweeps: " << this->FullSweeps << "\n";
-  os << indent << "Voxels: " << this->Voxels << "\n";
-  os << indent << "LastStage: " << this->LastStage << "\n";
+  const crystalmesh::MesherSettings& s = this->Settings;
+  os << indent << "NumberOfCells: " << s.Lattice.NumberOfCells << "\n";
+  os << indent << "CellSize: " << s.Lattice.CellSize << "\n";
+  os << indent << "Levels: " << s.Levels << "\n";
+  os << indent << "RefinementCriterion: " << s.RefinementCriterion << "\n";
+  os << indent << "CurvatureFactor: " << s.CurvatureFactor << "\n";
+  os << indent << "EnvelopeFraction: " << s.Selection.EnvelopeFraction << "\n";
+  os << indent << "CompressionMethod: " << s.Compression.Method << "\n";
+  os << indent << "YoungsModulus: " << s.Compression.Physics.Material.YoungsModulus << "\n";
+  os << indent << "PoissonRatio: " << s.Compression.Physics.Material.PoissonRatio << "\n";
+  os << indent << "Damping: " << s.Compression.Physics.Material.Damping << "\n";
+  os << indent << "MaxSteps: " << s.Compression.Physics.MaxSteps << "\n";
+  os << indent << "MendAspectRatio: " << s.Compression.Optimization.MendAspectRatio << "\n";
+  os << indent << "PartialSweeps: " << s.Compression.Optimization.PartialSweeps << "\n";
+  os << indent << "FullSweeps: " << s.Compression.Optimization.FullSweeps << "\n";
+  os << indent << "Voxels: " << s.Voxels << "\n";
+  os << indent << "LastStage: " << s.LastStage << "\n";
 }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkCrystallineMesher
  * @brief   The whole pipeline in one filter: a shape in, a compressed tet mesh out.
@@ -16,13 +17,17 @@
  * `StageMaxAspectRatio`, `StageMinDihedralAngle`, `StageMaxDihedralAngle`.
  * Progress runs across all stages; GetProgressText() names the current one
  * and GetStageProgress() is its own fraction. Errors of a stage come out as
- * this filter's, prefixed with the stage name.
+ * this filter's, prefixed with the stage name. The defaults are
+ * crystalmesh::MesherSettings (Core/Settings.h), which holds each stage's.
  */
 #ifndef vtkCrystallineMesher_h
 #define vtkCrystallineMesher_h
 
 #include "CrystalMeshFiltersModule.h"
+#include "vtkCrystalMeshSettingMacros.h"
 #include "vtkUnstructuredGridAlgorithm.h"
+
+#include "Settings.h" // for MesherSettings
 
 class CRYSTALMESHFILTERS_EXPORT vtkCrystallineMesher : public vtkUnstructuredGridAlgorithm
 {
@@ -33,53 +38,46 @@ public:
 
   enum Stages
   {
-    LATTICE = 0,
-    REFINE = 1,
-    SELECT = 2,
-    COMPRESS = 3
+    LATTICE = crystalmesh::MesherSettings::LATTICE,
+    REFINE = crystalmesh::MesherSettings::REFINE,
+    SELECT = crystalmesh::MesherSettings::SELECT,
+    COMPRESS = crystalmesh::MesherSettings::COMPRESS
   };
   enum Criteria
   {
-    INTERFACE = 0, // refine every tet the surface crosses, to Levels
-    CURVATURE = 1  // only where the longest edge exceeds CurvatureFactor / (|k1| + |k2|)
+    INTERFACE = crystalmesh::MesherSettings::INTERFACE, // refine every tet the surface crosses, to Levels
+    CURVATURE = crystalmesh::MesherSettings::CURVATURE  // only where the longest edge exceeds CurvatureFactor / (|k1| + |k2|)
   };
 
   ///@{
   /** Coarse cubes along the longest side of the shape (default 16; checked by the lattice stage). */
-  vtkSetMacro(NumberOfCells, int);
-  vtkGetMacro(NumberOfCells, int);
+  vtkCrystalMeshSettingMacro(NumberOfCells, int, Lattice.NumberOfCells);
   ///@}
 
   ///@{
   /** Coarse cube size in world units; overrides NumberOfCells when not 0 (default 0). */
-  vtkSetMacro(CellSize, double);
-  vtkGetMacro(CellSize, double);
+  vtkCrystalMeshSettingMacro(CellSize, double, Lattice.CellSize);
   ///@}
 
   ///@{
   /** Red-green refinement levels below the lattice (default 1). */
-  vtkSetClampMacro(Levels, int, 0, 12);
-  vtkGetMacro(Levels, int);
+  vtkCrystalMeshClampedSettingMacro(Levels, int, Levels, 0, 12);
   ///@}
 
   ///@{
   /** Where to refine (default INTERFACE). */
-  vtkSetClampMacro(RefinementCriterion, int, INTERFACE, CURVATURE);
-  vtkGetMacro(RefinementCriterion, int);
-  vtkSetMacro(CurvatureFactor, double);
-  vtkGetMacro(CurvatureFactor, double);
+  vtkCrystalMeshClampedSettingMacro(RefinementCriterion, int, RefinementCriterion, INTERFACE, CURVATURE);
+  vtkCrystalMeshSettingMacro(CurvatureFactor, double, CurvatureFactor);
   ///@}
 
   ///@{
   /** vtkEnvelopedNodeSelector's EnvelopeFraction (default 0.25). */
-  vtkSetClampMacro(EnvelopeFraction, double, 0.0, 0.95);
-  vtkGetMacro(EnvelopeFraction, double);
+  vtkCrystalMeshClampedSettingMacro(EnvelopeFraction, double, Selection.EnvelopeFraction, 0.0, 0.95);
   ///@}
 
   ///@{
   /** vtkBoundaryCompressor's Method (default Optimization). */
-  vtkSetMacro(CompressionMethod, int);
-  vtkGetMacro(CompressionMethod, int);
+  vtkCrystalMeshSettingMacro(CompressionMethod, int, Compression.Method);
   ///@}
 
   ///@{
@@ -87,14 +85,10 @@ public:
    * vtkBoundaryCompressor's material and step limit for the physics-based
    * methods (defaults 1, 0.3, 0.3, 3000, as the compressor's).
    */
-  vtkSetClampMacro(YoungsModulus, double, 1e-12, 1e12);
-  vtkGetMacro(YoungsModulus, double);
-  vtkSetClampMacro(PoissonRatio, double, 0.0, 0.49);
-  vtkGetMacro(PoissonRatio, double);
-  vtkSetClampMacro(Damping, double, 0.0, 1000.0);
-  vtkGetMacro(Damping, double);
-  vtkSetClampMacro(MaxSteps, int, 1, 1000000);
-  vtkGetMacro(MaxSteps, int);
+  vtkCrystalMeshClampedSettingMacro(YoungsModulus, double, Compression.Physics.Material.YoungsModulus, 1e-12, 1e12);
+  vtkCrystalMeshClampedSettingMacro(PoissonRatio, double, Compression.Physics.Material.PoissonRatio, 0.0, 0.49);
+  vtkCrystalMeshClampedSettingMacro(Damping, double, Compression.Physics.Material.Damping, 0.0, 1000.0);
+  vtkCrystalMeshClampedSettingMacro(MaxSteps, int, Compression.Physics.MaxSteps, 1, 1000000);
   ///@}
 
   ///@{
@@ -103,28 +97,23 @@ public:
    * tets still above it after the polish get the best edge collapse or flip
    * (0 turns it off; default 4, as the compressor's).
    */
-  vtkSetClampMacro(MendAspectRatio, double, 0.0, 1000.0);
-  vtkGetMacro(MendAspectRatio, double);
+  vtkCrystalMeshClampedSettingMacro(MendAspectRatio, double, Compression.Optimization.MendAspectRatio, 0.0, 1000.0);
   ///@}
 
   ///@{
   /** vtkBoundaryCompressor's sweep counts (default 5 partial, 8 full). */
-  vtkSetClampMacro(PartialSweeps, int, 0, 1000);
-  vtkGetMacro(PartialSweeps, int);
-  vtkSetClampMacro(FullSweeps, int, 1, 1000);
-  vtkGetMacro(FullSweeps, int);
+  vtkCrystalMeshClampedSettingMacro(PartialSweeps, int, Compression.Optimization.PartialSweeps, 0, 1000);
+  vtkCrystalMeshClampedSettingMacro(FullSweeps, int, Compression.Optimization.FullSweeps, 1, 1000);
   ///@}
 
   ///@{
   /** Level-set voxels along the longest side of a surface input; 0 = AutomaticVoxels(). */
-  vtkSetClampMacro(Voxels, int, 0, 4096);
-  vtkGetMacro(Voxels, int);
+  vtkCrystalMeshClampedSettingMacro(Voxels, int, Voxels, 0, 4096);
   ///@}
 
   ///@{
   /** The last stage to run (default COMPRESS). */
-  vtkSetClampMacro(LastStage, int, LATTICE, COMPRESS);
-  vtkGetMacro(LastStage, int);
+  vtkCrystalMeshClampedSettingMacro(LastStage, int, LastStage, LATTICE, COMPRESS);
   ///@}
 
   /** The fraction done of the stage now running (its name is GetProgressText()). */
@@ -139,6 +128,14 @@ public:
   /** Connect the surface a level set was made from (port 1, optional). */
   void SetSurfaceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
+  /** All the settings at once (the command line sets them so). */
+  VTK_WRAPEXCLUDE void SetSettings(const crystalmesh::MesherSettings& settings)
+  {
+    this->Settings = settings;
+    this->Modified();
+  }
+  VTK_WRAPEXCLUDE const crystalmesh::MesherSettings& GetSettings() const { return this->Settings; }
+
 protected:
   vtkCrystallineMesher();
   ~vtkCrystallineMesher() override = default;
@@ -146,25 +143,11 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int NumberOfCells = 16;
-  double CellSize = 0;
-  int Levels = 1;
-  int RefinementCriterion = INTERFACE;
-  double CurvatureFactor = 1.0;
-  double EnvelopeFraction = 0.25;
-  int CompressionMethod = 0;
-  double YoungsModulus = 1;
-  double PoissonRatio = 0.3;
-  double Damping = 0.3;
-  int MaxSteps = 3000;
-  double MendAspectRatio = 4.0;
-  int PartialSweeps = 5;
-  int FullSweeps = 8;
-  int Voxels = 0;
-  int LastStage = COMPRESS;
+  crystalmesh::MesherSettings Settings;
   double StageProgress = 0;
 
 private:
+  struct Run; // one RequestData's stages, progress and records
   vtkCrystallineMesher(const vtkCrystallineMesher&) = delete;
   void operator=(const vtkCrystallineMesher&) = delete;
 };

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkEnvelopedNodeSelector
  * @brief   Stage 3: the topology for large deformation (paper section 6).
@@ -24,65 +25,56 @@
  * Output arrays: those of the data contract, point `BoundaryNode` (1 on the
  * boundary), and field data `SelectionPasses`, `EdgesBisected`,
  * `NodesAdded`, `Manifold`, `NoTetWithFourBoundaryNodes`,
- * `NoInteriorEdgeJoiningBoundaryNodes` (1 = holds).
+ * `NoInteriorEdgeJoiningBoundaryNodes` (1 = holds). The algorithm is
+ * crystalmesh::SelectEnvelopedTets (Core/Selection/Selection.h); the
+ * defaults are crystalmesh::SelectionSettings (Core/Settings.h).
  */
 #ifndef vtkEnvelopedNodeSelector_h
 #define vtkEnvelopedNodeSelector_h
 
 #include "CrystalMeshFiltersModule.h"
-#include "vtkUnstructuredGridAlgorithm.h"
+#include "vtkCrystalMeshSettingMacros.h"
+#include "vtkMeshStageAlgorithm.h"
 
-class CRYSTALMESHFILTERS_EXPORT vtkEnvelopedNodeSelector : public vtkUnstructuredGridAlgorithm
+#include "Settings.h" // for SelectionSettings
+
+class CRYSTALMESHFILTERS_EXPORT vtkEnvelopedNodeSelector : public vtkMeshStageAlgorithm
 {
 public:
   static vtkEnvelopedNodeSelector* New();
-  vtkTypeMacro(vtkEnvelopedNodeSelector, vtkUnstructuredGridAlgorithm);
+  vtkTypeMacro(vtkEnvelopedNodeSelector, vtkMeshStageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
   /** How far inside, as a fraction of each incident edge, an enveloped node must be (default 0.25). */
-  vtkSetClampMacro(EnvelopeFraction, double, 0.0, 0.95);
-  vtkGetMacro(EnvelopeFraction, double);
-  ///@}
-
-  ///@{
+  vtkCrystalMeshClampedSettingMacro(EnvelopeFraction, double, EnvelopeFraction, 0.0, 0.95);
   /** Passes that bisect bad edges before nodes are added instead (default 2). */
-  vtkSetClampMacro(BisectionPasses, int, 0, 10);
-  vtkGetMacro(BisectionPasses, int);
-  ///@}
-
-  ///@{
+  vtkCrystalMeshClampedSettingMacro(BisectionPasses, int, BisectionPasses, 0, 10);
   /** Add remaining non-manifold nodes and the deeper endpoint of bad interior edges (default on). */
-  vtkSetMacro(AddProblemNodes, bool);
-  vtkGetMacro(AddProblemNodes, bool);
+  vtkCrystalMeshSettingMacro(AddProblemNodes, bool, AddProblemNodes);
   vtkBooleanMacro(AddProblemNodes, bool);
-  ///@}
-
-  ///@{
   /** Add boundary nodes of surface degree three (their triangles have angles over 120 degrees; default on). */
-  vtkSetMacro(AddDegreeThreeNodes, bool);
-  vtkGetMacro(AddDegreeThreeNodes, bool);
+  vtkCrystalMeshSettingMacro(AddDegreeThreeNodes, bool, AddDegreeThreeNodes);
   vtkBooleanMacro(AddDegreeThreeNodes, bool);
+  /** Most selection passes (default 20). */
+  vtkCrystalMeshClampedSettingMacro(MaxIterations, int, MaxIterations, 1, 1000);
   ///@}
 
-  ///@{
-  /** Most selection passes (default 20). */
-  vtkSetClampMacro(MaxIterations, int, 1, 1000);
-  vtkGetMacro(MaxIterations, int);
-  ///@}
+  /** All of the above at once. */
+  VTK_WRAPEXCLUDE void SetSettings(const crystalmesh::SelectionSettings& settings)
+  {
+    this->Settings = settings;
+    this->Modified();
+  }
 
 protected:
   vtkEnvelopedNodeSelector();
   ~vtkEnvelopedNodeSelector() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  bool Execute(vtkUnstructuredGrid* input, const vtkLevelSetSampler* levelSet,
+    vtkInformationVector** inputVector, vtkUnstructuredGrid* output) override;
 
-  double EnvelopeFraction = 0.25;
-  int BisectionPasses = 2;
-  bool AddProblemNodes = true;
-  bool AddDegreeThreeNodes = true;
-  int MaxIterations = 20;
+  crystalmesh::SelectionSettings Settings;
 
 private:
   vtkEnvelopedNodeSelector(const vtkEnvelopedNodeSelector&) = delete;

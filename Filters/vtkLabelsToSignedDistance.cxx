@@ -1,8 +1,11 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLabelsToSignedDistance.h"
 
 #include "vtkAlgorithmOutput.h"
-#include "vtkCrystalMeshOpenVDB.h"
-#include "vtkCrystalMeshSMP.h"
+#include "vtkCrystalMeshDataSupport.h"
+#include "vtkCrystalMeshLevelSetSupport.h"
+
+#include "Common/Threads.h"
 #include "vtkDataArray.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkFloatArray.h"
@@ -28,7 +31,7 @@ vtkStandardNewMacro(vtkLabelsToSignedDistance);
 
 vtkLabelsToSignedDistance::vtkLabelsToSignedDistance()
 {
-  this->SetOutputArrayName("SignedDistance");
+  this->SetOutputArrayName(crystalmesh::DefaultLevelSetArray);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
 }
@@ -48,48 +51,13 @@ int vtkLabelsToSignedDistance::FillInputPortInformation(int, vtkInformation* inf
 //------------------------------------------------------------------------------
 bool vtkLabelsToSignedDistance::IsInside(double value) const
 {
-  return this->Mode == LABEL ? value == this->LabelValue : value >= this->Threshold;
+  return this->Settings.Mode == LABEL ? value == this->Settings.LabelValue : value >= this->Settings.Threshold;
 }
 
 //------------------------------------------------------------------------------
-bool vtkLabelsToSignedDistance::ComputeRegion(vtkInformationVector** inputVector, int lo[3],
-  int hi[3], crystalmesh::DistanceBox& box)
+vtkIdType vtkLabelsToSignedDistance::SelectedBox(
+  vtkDataArray* labels, const int dims[3], int lo[3], int hi[3]) const
 {
-  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
-  if (!input || input->GetNumberOfPoints() == 0)
-  {
-    vtkErrorMacro("the label image is empty: connect a vtkImageData of labels or a mask");
-    return false;
-  }
-  vtkDataArray* labels = this->GetInputArrayToProcess(0, inputVector);
-  if (!labels)
-  {
-    vtkInformation* arrayInfo = this->GetInputArrayInformation(0);
-    const char* wanted = arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME())
-      ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
-      : nullptr;
-    std::ostringstream names;
-    vtkPointData* pd = input->GetPointData();
-    for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
-    {
-      names << (a ? ", '" : "'") << (pd->GetArrayName(a) ? pd->GetArrayName(a) : "") << "'";
-    }
-    vtkErrorMacro("the label image has no point array "
-      << (wanted ? std::string("named '") + wanted + "'" : std::string("of scalars"))
-      << "; its point arrays are: "
-      << (pd->GetNumberOfArrays() ? names.str() : std::string("(none)"))
-      << ". Choose the label array with SetInputArrayToProcess (or --array NAME)");
-    return false;
-  }
-  if (!std::isfinite(this->SmoothingSigma) || this->SmoothingSigma < 0 || this->SmoothingSigma > 20)
-  {
-    vtkErrorMacro("SmoothingSigma must be between 0 and 20 voxels, got " << this->SmoothingSigma);
-    return false;
-  }
-
-  // Index box of the selected voxels.
-  int dims[3];
-  input->GetDimensions(dims);
   std::atomic<vtkIdType> count(0);
   struct Box
   {
@@ -122,32 +90,6 @@ bool vtkLabelsToSignedDistance::ComputeRegion(vtkInformationVector** inputVector
     }
     count += n;
   });
-  if (count == 0)
-  {
-    std::ostringstream found;
-    std::set<double> values;
-    for (vtkIdType p = 0; p < labels->GetNumberOfTuples() && values.size() <= 32; ++p)
-    {
-      values.insert(labels->GetComponent(p, 0));
-    }
-    for (double v : values)
-    {
-      found << " " << v;
-    }
-    if (this->Mode == LABEL)
-    {
-      vtkErrorMacro("no voxel has the label " << this->LabelValue << "; the image holds the values"
-        << found.str() << (values.size() > 32 ? " ..." : "") << ". Pick one of them (--label L)");
-    }
-    else
-    {
-      double range[2];
-      labels->GetRange(range, 0);
-      vtkErrorMacro("no voxel reaches the threshold " << this->Threshold << "; values range from "
-        << range[0] << " to " << range[1] << ". Lower the threshold (--threshold T)");
-    }
-    return false;
-  }
   for (int a = 0; a < 3; ++a)
   {
     lo[a] = VTK_INT_MAX;
@@ -160,6 +102,79 @@ bool vtkLabelsToSignedDistance::ComputeRegion(vtkInformationVector** inputVector
       lo[a] = std::min(lo[a], b.Lo[a]);
       hi[a] = std::max(hi[a], b.Hi[a]);
     }
+  }
+  return count;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkLabelsToSignedDistance::NoSelectionMessage(vtkDataArray* labels) const
+{
+  std::ostringstream msg;
+  if (this->Settings.Mode == LABEL)
+  {
+    std::set<double> values;
+    for (vtkIdType p = 0; p < labels->GetNumberOfTuples() && values.size() <= 32; ++p)
+    {
+      values.insert(labels->GetComponent(p, 0));
+    }
+    msg << "no voxel has the label " << this->Settings.LabelValue << "; the image holds the values";
+    for (double v : values)
+    {
+      msg << " " << v;
+    }
+    msg << (values.size() > 32 ? " ..." : "") << ". Pick one of them (LabelValue)";
+    return msg.str();
+  }
+  double range[2];
+  labels->GetRange(range, 0);
+  msg << "no voxel reaches the threshold " << this->Settings.Threshold << "; values range from "
+      << range[0] << " to " << range[1] << ". Lower the Threshold";
+  return msg.str();
+}
+
+//------------------------------------------------------------------------------
+bool vtkLabelsToSignedDistance::ComputeRegion(vtkInformationVector** inputVector, int lo[3],
+  int hi[3], crystalmesh::DistanceBox& box)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro("the label image is empty: connect a vtkImageData of labels or a mask");
+    return false;
+  }
+  vtkDataArray* labels = this->GetInputArrayToProcess(0, inputVector);
+  if (!labels)
+  {
+    vtkInformation* arrayInfo = this->GetInputArrayInformation(0);
+    const char* wanted = arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME())
+      ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
+      : nullptr;
+    std::ostringstream names;
+    vtkPointData* pd = input->GetPointData();
+    for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+    {
+      names << (a ? ", '" : "'") << (pd->GetArrayName(a) ? pd->GetArrayName(a) : "") << "'";
+    }
+    vtkErrorMacro("the label image has no point array "
+      << (wanted ? std::string("named '") + wanted + "'" : std::string("of scalars"))
+      << "; its point arrays are: "
+      << (pd->GetNumberOfArrays() ? names.str() : std::string("(none)"))
+      << ". Choose the label array (SetInputArrayToProcess)");
+    return false;
+  }
+  if (!std::isfinite(this->Settings.SmoothingSigma) || this->Settings.SmoothingSigma < 0 || this->Settings.SmoothingSigma > 20)
+  {
+    vtkErrorMacro("SmoothingSigma must be between 0 and 20 voxels, got " << this->Settings.SmoothingSigma);
+    return false;
+  }
+
+  // Index box of the selected voxels.
+  int dims[3];
+  input->GetDimensions(dims);
+  if (this->SelectedBox(labels, dims, lo, hi) == 0)
+  {
+    vtkErrorMacro(<< this->NoSelectionMessage(labels));
+    return false;
   }
 
   // The 0.5 isosurface lies within half a voxel of the selected voxels.
@@ -174,13 +189,13 @@ bool vtkLabelsToSignedDistance::ComputeRegion(vtkInformationVector** inputVector
     bounds[2 * a + 1] = origin[a] + (extent[2 * a] + hi[a] + 0.5) * spacing[a];
   }
   const double voxel =
-    this->VoxelSize > 0 ? this->VoxelSize : std::min({ spacing[0], spacing[1], spacing[2] });
+    this->Settings.VoxelSize > 0 ? this->Settings.VoxelSize : std::min({ spacing[0], spacing[1], spacing[2] });
   std::string error;
-  if (!std::isfinite(this->VoxelSize) || this->VoxelSize < 0 ||
-    !crystalmesh::MakeDistanceBox(bounds, voxel, 0, this->Padding, this->MemoryLimit, box, error))
+  if (!std::isfinite(this->Settings.VoxelSize) || this->Settings.VoxelSize < 0 ||
+    !crystalmesh::MakeDistanceBox(bounds, voxel, 0, this->Settings.Padding, this->Settings.MemoryLimit, box, error))
   {
     vtkErrorMacro(<< (error.empty() ? "VoxelSize must be finite and not negative" : error)
-                  << " (VoxelSize " << this->VoxelSize << ", Padding " << this->Padding << ")");
+                  << " (VoxelSize " << this->Settings.VoxelSize << ", Padding " << this->Settings.Padding << ")");
     return false;
   }
   return true;
@@ -190,12 +205,7 @@ bool vtkLabelsToSignedDistance::ComputeRegion(vtkInformationVector** inputVector
 int vtkLabelsToSignedDistance::RequestInformation(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The output box follows the labelled region, so the labels must be up to
-  // date before the pipeline can be told the extent.
-  if (vtkAlgorithm* upstream = this->GetInputAlgorithm(0, 0))
-  {
-    upstream->Update(this->GetInputConnection(0, 0)->GetIndex());
-  }
+  crystalmesh::UpdateInputData(this); // the box follows the input's data
   int lo[3], hi[3];
   crystalmesh::DistanceBox box;
   if (!this->ComputeRegion(inputVector, lo, hi, box))
@@ -237,7 +247,7 @@ int vtkLabelsToSignedDistance::RequestData(
 
   // The mask over the selected voxels' box, grown so that smoothing has room
   // and the isosurface closes (the margin is empty).
-  const int margin = 2 + static_cast<int>(std::ceil(3 * this->SmoothingSigma));
+  const int margin = 2 + static_cast<int>(std::ceil(3 * this->Settings.SmoothingSigma));
   int dims[3], extent[6];
   double spacing[3], origin[3];
   input->GetDimensions(dims);
@@ -254,9 +264,7 @@ int vtkLabelsToSignedDistance::RequestData(
   mask->SetOrigin(origin);
   mask->SetSpacing(spacing);
   mask->SetDimensions(m);
-  vtkNew<vtkFloatArray> maskValues;
-  maskValues->SetName("Mask");
-  maskValues->SetNumberOfTuples(mask->GetNumberOfPoints());
+  auto maskValues = crystalmesh::NewArray<vtkFloatArray>("Mask", mask->GetNumberOfPoints());
   maskValues->Fill(0.0f);
   vtkSMPTools::For(lo[2], hi[2] + 1, [&](vtkIdType k0, vtkIdType k1) {
     for (vtkIdType k = k0; k < k1; ++k)
@@ -282,10 +290,10 @@ int vtkLabelsToSignedDistance::RequestData(
   vtkNew<vtkImageGaussianSmooth> smooth;
   smooth->SetInputData(mask);
   smooth->SetDimensionality(3);
-  smooth->SetStandardDeviations(this->SmoothingSigma, this->SmoothingSigma, this->SmoothingSigma);
+  smooth->SetStandardDeviations(this->Settings.SmoothingSigma, this->Settings.SmoothingSigma, this->Settings.SmoothingSigma);
   smooth->SetRadiusFactors(3, 3, 3);
   vtkNew<vtkFlyingEdges3D> contour;
-  if (this->SmoothingSigma > 0)
+  if (this->Settings.SmoothingSigma > 0)
   {
     contour->SetInputConnection(smooth->GetOutputPort());
   }
@@ -312,7 +320,7 @@ int vtkLabelsToSignedDistance::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
-  if (!crystalmesh::MeshToDistanceImage(mesh, box, this->OutputArrayName, output,
+  if (!crystalmesh::DistanceImage(mesh, box, this->OutputArrayName, output,
         crystalmesh::AlgorithmProgress(this, 0.3, 1), error))
   {
     vtkErrorMacro(<< error);
@@ -326,13 +334,13 @@ int vtkLabelsToSignedDistance::RequestData(
 void vtkLabelsToSignedDistance::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Mode: " << (this->Mode == LABEL ? "Label" : "Threshold") << "\n";
-  os << indent << "LabelValue: " << this->LabelValue << "\n";
-  os << indent << "Threshold: " << this->Threshold << "\n";
-  os << indent << "SmoothingSigma: " << this->SmoothingSigma << "\n";
-  os << indent << "VoxelSize: " << this->VoxelSize << "\n";
-  os << indent << "Padding: " << this->Padding << "\n";
+  os << indent << "Mode: " << (this->Settings.Mode == LABEL ? "Label" : "Threshold") << "\n";
+  os << indent << "LabelValue: " << this->Settings.LabelValue << "\n";
+  os << indent << "Threshold: " << this->Settings.Threshold << "\n";
+  os << indent << "SmoothingSigma: " << this->Settings.SmoothingSigma << "\n";
+  os << indent << "VoxelSize: " << this->Settings.VoxelSize << "\n";
+  os << indent << "Padding: " << this->Settings.Padding << "\n";
   os << indent << "OutputArrayName: " << (this->OutputArrayName ? this->OutputArrayName : "(none)")
      << "\n";
-  os << indent << "MemoryLimit: " << this->MemoryLimit << "\n";
+  os << indent << "MemoryLimit: " << this->Settings.MemoryLimit << "\n";
 }

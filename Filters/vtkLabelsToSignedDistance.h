@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkLabelsToSignedDistance
  * @brief   Label or mask image -> signed distance image (negative inside).
@@ -12,14 +13,21 @@
  * region's bounds plus `Padding` voxels.
  *
  * The output voxel size is `VoxelSize` when positive, else the input's
- * smallest spacing.
+ * smallest spacing. The defaults are crystalmesh::LabelLevelSetSettings
+ * (Core/Settings.h).
  */
 #ifndef vtkLabelsToSignedDistance_h
 #define vtkLabelsToSignedDistance_h
 
 #include "CrystalMeshFiltersModule.h"
+#include "vtkCrystalMeshSettingMacros.h"
 #include "vtkImageAlgorithm.h"
 
+#include "Settings.h" // for LabelLevelSetSettings
+
+#include <string>
+
+class vtkDataArray;
 namespace crystalmesh
 {
 struct DistanceBox;
@@ -34,37 +42,31 @@ public:
 
   enum SelectionModes
   {
-    LABEL = 0,
-    THRESHOLD = 1
+    LABEL = crystalmesh::LabelLevelSetSettings::LABEL,
+    THRESHOLD = crystalmesh::LabelLevelSetSettings::THRESHOLD
   };
 
   ///@{
   /** Label (default): inside == LabelValue. Threshold: inside >= Threshold. */
-  vtkSetClampMacro(Mode, int, LABEL, THRESHOLD);
-  vtkGetMacro(Mode, int);
+  vtkCrystalMeshClampedSettingMacro(Mode, int, Mode, LABEL, THRESHOLD);
   ///@}
 
-  vtkSetMacro(LabelValue, double);
-  vtkGetMacro(LabelValue, double);
-  vtkSetMacro(Threshold, double);
-  vtkGetMacro(Threshold, double);
+  vtkCrystalMeshSettingMacro(LabelValue, double, LabelValue);
+  vtkCrystalMeshSettingMacro(Threshold, double, Threshold);
 
   ///@{
   /** Gaussian standard deviation in input voxels applied to the mask (default 1; 0 = none). */
-  vtkSetMacro(SmoothingSigma, double);
-  vtkGetMacro(SmoothingSigma, double);
+  vtkCrystalMeshSettingMacro(SmoothingSigma, double, SmoothingSigma);
   ///@}
 
   ///@{
   /** Output voxel size; 0 (default) means the input's smallest spacing. */
-  vtkSetMacro(VoxelSize, double);
-  vtkGetMacro(VoxelSize, double);
+  vtkCrystalMeshSettingMacro(VoxelSize, double, VoxelSize);
   ///@}
 
   ///@{
   /** Voxels added around the shape on every side (default 6). */
-  vtkSetMacro(Padding, int);
-  vtkGetMacro(Padding, int);
+  vtkCrystalMeshSettingMacro(Padding, int, Padding);
   ///@}
 
   ///@{
@@ -75,8 +77,7 @@ public:
 
   ///@{
   /** Memory limit in bytes for the output box; 0 (default) means 80% of physical memory. */
-  vtkSetMacro(MemoryLimit, double);
-  vtkGetMacro(MemoryLimit, double);
+  vtkCrystalMeshSettingMacro(MemoryLimit, double, MemoryLimit);
   ///@}
 
 protected:
@@ -88,17 +89,15 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int Mode = LABEL;
-  double LabelValue = 1.0;
-  double Threshold = 0.5;
-  double SmoothingSigma = 1.0;
-  double VoxelSize = 0.0;
-  int Padding = 6;
+  crystalmesh::LabelLevelSetSettings Settings;
   char* OutputArrayName = nullptr;
-  double MemoryLimit = 0.0;
 
 private:
   bool IsInside(double value) const;
+  // Index box of the selected voxels of `labels` (an image of `dims`); returns how many.
+  vtkIdType SelectedBox(vtkDataArray* labels, const int dims[3], int lo[3], int hi[3]) const;
+  // Why no voxel is selected, naming the labels the image holds.
+  std::string NoSelectionMessage(vtkDataArray* labels) const;
   // Index box of the selected voxels and the output's box; false after an error.
   bool ComputeRegion(vtkInformationVector** inputVector, int lo[3], int hi[3],
     crystalmesh::DistanceBox& box);

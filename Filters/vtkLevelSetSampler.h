@@ -1,15 +1,15 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkLevelSetSampler
- * @brief   Answers phi, gradient, Hessian and principal curvatures of a level set image.
+ * @brief   A level set image as the stages read it: checked, then sampled.
  *
  * The level set is a vtkImageData with a point scalar of signed distance,
- * negative inside (paper section 5). Phi is trilinear; gradient and Hessian
- * are central differences at the grid nodes, interpolated trilinearly, so all
- * three are continuous. Principal curvatures are the two non-normal
- * eigenvalues of P H P / |grad phi| with P = I - N N^T.
- *
- * Outside the image, phi is extended by the distance to the image box
- * (phi(clamp(x)) + |x - clamp(x)|), which keeps far-away lattice nodes positive.
+ * negative inside (paper section 5). SetLevelSet() checks it (3-D, one
+ * finite component, a zero crossing, axis-aligned) and hands its values to
+ * crystalmesh::LevelSetGrid (Core/LevelSet/LevelSetGrid.h), which every
+ * stage samples: phi trilinear, gradient and Hessian from central
+ * differences, principal curvatures from the projected Hessian, and outside
+ * the image phi extended by the distance to its box.
  *
  * All Evaluate* methods are const and safe to call from several threads
  * after SetLevelSet() has succeeded.
@@ -20,8 +20,9 @@
 #include "CrystalMeshFiltersModule.h"
 #include "vtkObject.h"
 
+#include "LevelSet/LevelSetGrid.h" // for GetGrid
+
 #include <string>
-#include <vector>
 
 class vtkDataArray;
 class vtkImageData;
@@ -49,25 +50,34 @@ public:
    */
   bool SetLevelSetFromInput(vtkImageData* image, vtkDataArray* chosen, const char* requestedName);
 
-  /**
-   * The reason the last SetLevelSet() failed, written for a user: what is
-   * wrong and what to do.
-   */
+  /** Why the last SetLevelSet() failed, for a user: what is wrong and what to do. */
   const char* GetLastError() const { return this->LastError.c_str(); }
 
-  double EvaluatePhi(const double x[3]) const;
-  void EvaluateGradient(const double x[3], double gradient[3]) const;
+  double EvaluatePhi(const double x[3]) const { return this->Grid.EvaluatePhi(x); }
+  void EvaluateGradient(const double x[3], double gradient[3]) const
+  {
+    this->Grid.EvaluateGradient(x, gradient);
+  }
   /** Row-major 3x3 Hessian. */
-  void EvaluateHessian(const double x[3], double hessian[9]) const;
+  void EvaluateHessian(const double x[3], double hessian[9]) const
+  {
+    this->Grid.EvaluateHessian(x, hessian);
+  }
   /** k[0] >= k[1]; positive on convex parts of a shape (1/r on a sphere of radius r). */
-  void EvaluatePrincipalCurvatures(const double x[3], double k[2]) const;
+  void EvaluatePrincipalCurvatures(const double x[3], double k[2]) const
+  {
+    this->Grid.EvaluatePrincipalCurvatures(x, k);
+  }
 
   /** The smallest grid spacing (the level set's voxel size). */
-  double GetVoxelSize() const;
+  double GetVoxelSize() const { return this->Grid.GetVoxelSize(); }
   /** Bounds of the region where phi <= 0, grown by one voxel. */
-  void GetInsideBounds(double bounds[6]) const;
-  double GetMinimumPhi() const { return this->MinPhi; }
-  double GetMaximumPhi() const { return this->MaxPhi; }
+  void GetInsideBounds(double bounds[6]) const { this->Grid.GetInsideBounds(bounds); }
+  double GetMinimumPhi() const { return this->Grid.GetMinimumPhi(); }
+  double GetMaximumPhi() const { return this->Grid.GetMaximumPhi(); }
+
+  /** The sampled level set, for the Core algorithms. */
+  VTK_WRAPEXCLUDE const crystalmesh::LevelSetGrid& GetGrid() const { return this->Grid; }
 
   /**
    * Check an image and name the array for a user; returns an empty string
@@ -76,26 +86,14 @@ public:
   static std::string Validate(vtkImageData* image, const char* name);
 
 protected:
-  vtkLevelSetSampler();
-  ~vtkLevelSetSampler() override;
+  vtkLevelSetSampler() = default;
+  ~vtkLevelSetSampler() override = default;
 
 private:
   vtkLevelSetSampler(const vtkLevelSetSampler&) = delete;
   void operator=(const vtkLevelSetSampler&) = delete;
 
-  double Value(int i, int j, int k) const;
-  void NodeGradient(int i, int j, int k, double g[3]) const;
-  void NodeHessian(int i, int j, int k, double h[9]) const;
-  // Cell index and local coordinates of a clamped point; returns |x - clamp(x)|.
-  double Locate(const double x[3], int ijk[3], double t[3]) const;
-
-  std::vector<float> Phi;
-  int Dimensions[3] = { 0, 0, 0 };
-  double Origin[3] = { 0, 0, 0 };
-  double Spacing[3] = { 1, 1, 1 };
-  double InsideBounds[6] = { 0, 0, 0, 0, 0, 0 };
-  double MinPhi = 0;
-  double MaxPhi = 0;
+  crystalmesh::LevelSetGrid Grid;
   std::string LastError;
 };
 

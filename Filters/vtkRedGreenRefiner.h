@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkRedGreenRefiner
  * @brief   Stage 2: adaptive red-green refinement of the BCC lattice.
@@ -26,74 +27,73 @@
  *
  * Refinement runs criteria, grading and closure to their common fixed point,
  * and orders the output canonically, so refining a 2-level mesh to 3 levels
- * gives the same mesh as refining the lattice to 3 levels at once.
+ * gives the same mesh as refining the lattice to 3 levels at once. The
+ * algorithm is crystalmesh::RefineHierarchy (Core/Lattice/Refinement.h);
+ * the defaults are crystalmesh::RefinementSettings (Core/Settings.h).
  */
 #ifndef vtkRedGreenRefiner_h
 #define vtkRedGreenRefiner_h
 
 #include "CrystalMeshFiltersModule.h"
-#include "vtkUnstructuredGridAlgorithm.h"
+#include "vtkCrystalMeshSettingMacros.h"
+#include "vtkMeshStageAlgorithm.h"
 
-class CRYSTALMESHFILTERS_EXPORT vtkRedGreenRefiner : public vtkUnstructuredGridAlgorithm
+#include "Settings.h" // for RefinementSettings
+
+class CRYSTALMESHFILTERS_EXPORT vtkRedGreenRefiner : public vtkMeshStageAlgorithm
 {
 public:
   static vtkRedGreenRefiner* New();
-  vtkTypeMacro(vtkRedGreenRefiner, vtkUnstructuredGridAlgorithm);
+  vtkTypeMacro(vtkRedGreenRefiner, vtkMeshStageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
   /** Number of refinement levels below the coarse lattice (default 2). */
-  vtkSetMacro(MaxLevel, int);
-  vtkGetMacro(MaxLevel, int);
+  vtkCrystalMeshSettingMacro(MaxLevel, int, MaxLevel);
   ///@}
 
   ///@{
   /** Refine every tet that contains part of the zero isocontour (default on). */
-  vtkSetMacro(RefineInterface, bool);
-  vtkGetMacro(RefineInterface, bool);
+  vtkCrystalMeshSettingMacro(RefineInterface, bool, RefineInterface);
   vtkBooleanMacro(RefineInterface, bool);
   ///@}
 
   ///@{
   /** Refine interface tets whose longest edge exceeds CurvatureFactor / (|k1|+|k2|) (default off). */
-  vtkSetMacro(RefineCurvature, bool);
-  vtkGetMacro(RefineCurvature, bool);
+  vtkCrystalMeshSettingMacro(RefineCurvature, bool, RefineCurvature);
   vtkBooleanMacro(RefineCurvature, bool);
-  vtkSetMacro(CurvatureFactor, double);
-  vtkGetMacro(CurvatureFactor, double);
+  vtkCrystalMeshSettingMacro(CurvatureFactor, double, CurvatureFactor);
   ///@}
 
   ///@{
   /** Cell array of the input whose values above IndicatorThreshold ask for refinement (empty = off). */
   vtkSetStringMacro(IndicatorArrayName);
   vtkGetStringMacro(IndicatorArrayName);
-  vtkSetMacro(IndicatorThreshold, double);
-  vtkGetMacro(IndicatorThreshold, double);
+  vtkCrystalMeshSettingMacro(IndicatorThreshold, double, IndicatorThreshold);
   ///@}
 
   ///@{
   /** Refuse refinements whose estimated size exceeds this many bytes; 0 = 80% of physical memory. */
-  vtkSetMacro(MemoryLimit, double);
-  vtkGetMacro(MemoryLimit, double);
+  vtkCrystalMeshSettingMacro(MemoryLimit, double, MemoryLimit);
   ///@}
 
-  /** Connect the level set (port 1). */
-  void SetLevelSetConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  /** All of the above but IndicatorArrayName at once. */
+  VTK_WRAPEXCLUDE void SetSettings(const crystalmesh::RefinementSettings& settings)
+  {
+    this->Settings = settings;
+    this->Modified();
+  }
 
 protected:
   vtkRedGreenRefiner();
   ~vtkRedGreenRefiner() override;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  std::string CheckSettings() override;
+  bool Execute(vtkUnstructuredGrid* input, const vtkLevelSetSampler* levelSet,
+    vtkInformationVector** inputVector, vtkUnstructuredGrid* output) override;
 
-  int MaxLevel = 2;
-  bool RefineInterface = true;
-  bool RefineCurvature = false;
-  double CurvatureFactor = 1.0;
+  crystalmesh::RefinementSettings Settings;
   char* IndicatorArrayName = nullptr;
-  double IndicatorThreshold = 0.0;
-  double MemoryLimit = 0.0;
 
 private:
   vtkRedGreenRefiner(const vtkRedGreenRefiner&) = delete;

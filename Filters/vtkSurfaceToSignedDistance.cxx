@@ -1,7 +1,10 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSurfaceToSignedDistance.h"
 
-#include "vtkCrystalMeshOpenVDB.h"
-#include "vtkCrystalMeshSMP.h"
+#include "vtkCrystalMeshDataSupport.h"
+#include "vtkCrystalMeshLevelSetSupport.h"
+
+#include "Common/Threads.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -17,7 +20,7 @@ vtkStandardNewMacro(vtkSurfaceToSignedDistance);
 
 vtkSurfaceToSignedDistance::vtkSurfaceToSignedDistance()
 {
-  this->SetOutputArrayName("SignedDistance");
+  this->SetOutputArrayName(crystalmesh::DefaultLevelSetArray);
 }
 
 vtkSurfaceToSignedDistance::~vtkSurfaceToSignedDistance()
@@ -48,11 +51,11 @@ bool vtkSurfaceToSignedDistance::ComputeBox(vtkPolyData* input, crystalmesh::Dis
     return false;
   }
   std::string error;
-  if (!crystalmesh::MakeDistanceBox(bounds, this->VoxelSize, this->Dimension, this->Padding,
-        this->MemoryLimit, box, error))
+  const crystalmesh::SurfaceLevelSetSettings& s = this->Settings;
+  if (!crystalmesh::MakeDistanceBox(bounds, s.VoxelSize, s.Dimension, s.Padding, s.MemoryLimit, box, error))
   {
-    vtkErrorMacro(<< error << " (VoxelSize " << this->VoxelSize << ", Dimension "
-                  << this->Dimension << ", Padding " << this->Padding << ")");
+    vtkErrorMacro(<< error << " (VoxelSize " << s.VoxelSize << ", Dimension " << s.Dimension
+                  << ", Padding " << s.Padding << ")");
     return false;
   }
   return true;
@@ -62,12 +65,7 @@ bool vtkSurfaceToSignedDistance::ComputeBox(vtkPolyData* input, crystalmesh::Dis
 int vtkSurfaceToSignedDistance::RequestInformation(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The image's extent follows the surface's bounds, so the surface must be
-  // up to date before the pipeline can be told the extent.
-  if (vtkAlgorithm* upstream = this->GetInputAlgorithm(0, 0))
-  {
-    upstream->Update(this->GetInputConnection(0, 0)->GetIndex());
-  }
+  crystalmesh::UpdateInputData(this); // the box follows the input's data
   crystalmesh::DistanceBox box;
   if (!this->ComputeBox(vtkPolyData::GetData(inputVector[0]), box))
   {
@@ -105,7 +103,7 @@ int vtkSurfaceToSignedDistance::RequestData(
   }
   this->UpdateProgress(0.05);
 
-  if (!crystalmesh::MeshToDistanceImage(mesh, box, this->OutputArrayName, output,
+  if (!crystalmesh::DistanceImage(mesh, box, this->OutputArrayName, output,
         crystalmesh::AlgorithmProgress(this, 0.05, 1), error))
   {
     vtkErrorMacro(<< error);
@@ -119,10 +117,10 @@ int vtkSurfaceToSignedDistance::RequestData(
 void vtkSurfaceToSignedDistance::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "VoxelSize: " << this->VoxelSize << "\n";
-  os << indent << "Dimension: " << this->Dimension << "\n";
-  os << indent << "Padding: " << this->Padding << "\n";
+  os << indent << "VoxelSize: " << this->Settings.VoxelSize << "\n";
+  os << indent << "Dimension: " << this->Settings.Dimension << "\n";
+  os << indent << "Padding: " << this->Settings.Padding << "\n";
   os << indent << "OutputArrayName: " << (this->OutputArrayName ? this->OutputArrayName : "(none)")
      << "\n";
-  os << indent << "MemoryLimit: " << this->MemoryLimit << "\n";
+  os << indent << "MemoryLimit: " << this->Settings.MemoryLimit << "\n";
 }

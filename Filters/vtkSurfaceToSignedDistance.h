@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSurfaceToSignedDistance
  * @brief   Closed triangle surface -> signed distance image (negative inside).
@@ -17,13 +18,18 @@
  * (first-order) estimate beyond, a few percent high far from the surface.
  *
  * Output: vtkImageData with the float point array `OutputArrayName`
- * (default "SignedDistance").
+ * (default "SignedDistance"). The distance is crystalmesh::MeshToDistance
+ * (Core/LevelSet/DistanceField.h); the defaults are
+ * crystalmesh::SurfaceLevelSetSettings (Core/Settings.h).
  */
 #ifndef vtkSurfaceToSignedDistance_h
 #define vtkSurfaceToSignedDistance_h
 
 #include "CrystalMeshFiltersModule.h"
+#include "vtkCrystalMeshSettingMacros.h"
 #include "vtkImageAlgorithm.h"
+
+#include "Settings.h" // for SurfaceLevelSetSettings
 
 class vtkPolyData;
 namespace crystalmesh
@@ -40,20 +46,17 @@ public:
 
   ///@{
   /** Voxel size in world units; 0 (default) means use Dimension. */
-  vtkSetMacro(VoxelSize, double);
-  vtkGetMacro(VoxelSize, double);
+  vtkCrystalMeshSettingMacro(VoxelSize, double, VoxelSize);
   ///@}
 
   ///@{
   /** Voxels along the longest side of the surface's bounds (default 128). */
-  vtkSetMacro(Dimension, int);
-  vtkGetMacro(Dimension, int);
+  vtkCrystalMeshSettingMacro(Dimension, int, Dimension);
   ///@}
 
   ///@{
   /** Voxels added around the bounds on every side (default 6). */
-  vtkSetMacro(Padding, int);
-  vtkGetMacro(Padding, int);
+  vtkCrystalMeshSettingMacro(Padding, int, Padding);
   ///@}
 
   ///@{
@@ -67,8 +70,7 @@ public:
    * Refuse boxes whose memory estimate exceeds this many bytes; 0 (default)
    * means 80% of the machine's physical memory.
    */
-  vtkSetMacro(MemoryLimit, double);
-  vtkGetMacro(MemoryLimit, double);
+  vtkCrystalMeshSettingMacro(MemoryLimit, double, MemoryLimit);
   ///@}
 
 protected:
@@ -79,11 +81,8 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double VoxelSize = 0.0;
-  int Dimension = 128;
-  int Padding = 6;
+  crystalmesh::SurfaceLevelSetSettings Settings;
   char* OutputArrayName = nullptr;
-  double MemoryLimit = 0.0;
 
 private:
   // The output's box for this input and these properties; false after an error.

@@ -1,6 +1,9 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTetQuality.h"
 
-#include "vtkCrystalMeshLatticeGrid.h"
+#include "vtkCrystalMeshDataSupport.h"
+
+#include "Common/TetQuality.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -8,7 +11,6 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
-#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -25,12 +27,6 @@ vtkStandardNewMacro(vtkTetQuality);
 
 namespace
 {
-// Face k is opposite vertex k.
-constexpr int TetFaces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
-// Edge (i, j) lies on the two faces opposite the other two vertices.
-constexpr int TetEdges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
-constexpr int EdgeOther[6][2] = { { 2, 3 }, { 1, 3 }, { 1, 2 }, { 0, 3 }, { 0, 2 }, { 0, 1 } };
-
 struct QualityFunctor
 {
   vtkUnstructuredGrid* Grid;
@@ -66,8 +62,8 @@ struct QualityFunctor
       {
         points->GetPoint(ids->GetId(k), p[k]);
       }
-      double q[4];
-      vtkTetQuality::ComputeTetQuality(p[0], p[1], p[2], p[3], q[0], q[1], q[2], q[3]);
+      const crystalmesh::TetQuality t = crystalmesh::ComputeTetQuality(p[0], p[1], p[2], p[3]);
+      const double q[4] = { t.AspectRatio, t.MinDihedral, t.MaxDihedral, t.Volume };
       this->Aspect->SetValue(c, q[0]);
       this->MinDih->SetValue(c, q[1]);
       this->MaxDih->SetValue(c, q[2]);
@@ -103,87 +99,6 @@ struct QualityFunctor
   }
 };
 
-void Cross(const double a[3], const double b[3], double c[3])
-{
-  vtkMath::Cross(a, b, c);
-}
-}
-
-//------------------------------------------------------------------------------
-void vtkTetQuality::ComputeTetQuality(const double p0[3], const double p1[3], const double p2[3],
-  const double p3[3], double& aspectRatio, double& minDihedral, double& maxDihedral,
-  double& volume)
-{
-  const double* p[4] = { p0, p1, p2, p3 };
-  double longest = 0.0;
-  for (const auto& e : TetEdges)
-  {
-    longest = std::max(longest, std::sqrt(vtkMath::Distance2BetweenPoints(p[e[0]], p[e[1]])));
-  }
-  double a[3], b[3], c[3], n[3];
-  for (int i = 0; i < 3; ++i)
-  {
-    a[i] = p1[i] - p0[i];
-    b[i] = p2[i] - p0[i];
-    c[i] = p3[i] - p0[i];
-  }
-  Cross(a, b, n);
-  const double vol6 = vtkMath::Dot(n, c);
-  volume = vol6 / 6.0;
-
-  // Outward normals of the four faces (length = twice the face area).
-  double normals[4][3];
-  double minAltitude = std::numeric_limits<double>::infinity();
-  for (int f = 0; f < 4; ++f)
-  {
-    const double* u = p[TetFaces[f][0]];
-    const double* v = p[TetFaces[f][1]];
-    const double* w = p[TetFaces[f][2]];
-    double e1[3], e2[3], toOpposite[3];
-    for (int i = 0; i < 3; ++i)
-    {
-      e1[i] = v[i] - u[i];
-      e2[i] = w[i] - u[i];
-      toOpposite[i] = p[f][i] - u[i];
-    }
-    Cross(e1, e2, normals[f]);
-    if (vtkMath::Dot(normals[f], toOpposite) > 0)
-    {
-      for (double& x : normals[f])
-      {
-        x = -x;
-      }
-    }
-    const double area2 = vtkMath::Norm(normals[f]);
-    if (area2 > 0)
-    {
-      minAltitude = std::min(minAltitude, std::abs(vol6) / area2);
-    }
-    else
-    {
-      minAltitude = 0;
-    }
-  }
-  aspectRatio = minAltitude > 0 ? longest / minAltitude : std::numeric_limits<double>::infinity();
-
-  minDihedral = 180.0;
-  maxDihedral = 0.0;
-  if (vol6 == 0.0)
-  {
-    minDihedral = 0.0;
-    maxDihedral = 180.0;
-    return;
-  }
-  for (const auto& o : EdgeOther)
-  {
-    const double* nk = normals[o[0]];
-    const double* nl = normals[o[1]];
-    const double denom = vtkMath::Norm(nk) * vtkMath::Norm(nl);
-    const double cosAngle = denom > 0 ? -vtkMath::Dot(nk, nl) / denom : 1.0;
-    const double angle = vtkMath::DegreesFromRadians(std::acos(std::clamp(cosAngle, -1.0, 1.0)));
-    minDihedral = std::min(minDihedral, angle);
-    maxDihedral = std::max(maxDihedral, angle);
-  }
 }
 
 //------------------------------------------------------------------------------
@@ -194,16 +109,11 @@ bool vtkTetQuality::AddQualityArrays(vtkUnstructuredGrid* grid)
   {
     return false;
   }
-  auto makeArray = [n](const char* name) {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    a->SetNumberOfTuples(n);
-    return a;
-  };
-  auto aspect = makeArray("AspectRatio");
-  auto minDih = makeArray("MinDihedralAngle");
-  auto maxDih = makeArray("MaxDihedralAngle");
-  auto vol = makeArray("Volume");
+  using crystalmesh::NewArray;
+  auto aspect = NewArray<vtkDoubleArray>("AspectRatio", n);
+  auto minDih = NewArray<vtkDoubleArray>("MinDihedralAngle", n);
+  auto maxDih = NewArray<vtkDoubleArray>("MaxDihedralAngle", n);
+  auto vol = NewArray<vtkDoubleArray>("Volume", n);
 
   QualityFunctor functor{ grid, aspect, minDih, maxDih, vol, {}, {} };
   if (n > 0)
@@ -240,15 +150,9 @@ bool vtkTetQuality::AddQualityArrays(vtkUnstructuredGrid* grid)
 
   // The same figures as single values with plain names, for ParaView's
   // Information panel (it shows field data, one range per component).
-  auto addCount = [grid](const char* name, vtkIdType value) {
-    vtkNew<vtkIdTypeArray> a;
-    a->SetName(name);
-    a->InsertNextValue(value);
-    grid->GetFieldData()->AddArray(a);
-  };
-  auto addValue = [grid](const char* name, double value) {
-    crystalmesh::AddFieldValue(grid->GetFieldData(), name, value);
-  };
+  vtkFieldData* fd = grid->GetFieldData();
+  auto addCount = [fd](const char* name, vtkIdType value) { crystalmesh::AddFieldCount(fd, name, value); };
+  auto addValue = [fd](const char* name, double value) { crystalmesh::AddFieldValue(fd, name, value); };
   const bool any = n > 0;
   addCount("MeshTets", n);
   addCount("MeshPoints", grid->GetNumberOfPoints());

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkTetQuality
  * @brief   The one quality helper every CrystalMesh stage uses.
@@ -12,8 +13,9 @@
  * <= 0), `MeshMinDihedralAngle`, `MeshMaxDihedralAngle`, `MeshMaxAspectRatio`,
  * `MeshMeanAspectRatio` (both over tets of finite aspect ratio).
  *
- * The loop over tets runs in vtkSMPTools with Initialize/Reduce, after
- * vtkMeshQuality.
+ * The figures of one tet come from crystalmesh::ComputeTetQuality
+ * (Core/Common/TetQuality.h); the loop over tets runs in vtkSMPTools with
+ * Initialize/Reduce, after vtkMeshQuality.
  */
 #ifndef vtkTetQuality_h
 #define vtkTetQuality_h
@@ -29,16 +31,6 @@ public:
   static vtkTetQuality* New();
   vtkTypeMacro(vtkTetQuality, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  /**
-   * Quality of one tetrahedron with corners p0..p3. Outputs aspect ratio,
-   * min and max dihedral angle in degrees and the signed volume (positive
-   * when (p1-p0, p2-p0, p3-p0) is right-handed). A degenerate tet gets an
-   * infinite aspect ratio and dihedral angles of 0 and 180.
-   */
-  static void ComputeTetQuality(const double p0[3], const double p1[3], const double p2[3],
-    const double p3[3], double& aspectRatio, double& minDihedral, double& maxDihedral,
-    double& volume);
 
   /**
    * Compute the quality cell arrays and the field-data summary for every cell

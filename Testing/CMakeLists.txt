@@ -1,4 +1,6 @@
-# ctest: C++ unit tests (Testing/Cxx) and pvpython tests (Testing/Python).
+# SPDX-License-Identifier: BSD-3-Clause
+# ctest: Core unit tests (Testing/Core, linking the algorithm alone), C++
+# tests of the VTK layer (Testing/Cxx) and pvpython tests (Testing/Python).
 # Every Python test is a standalone pvpython script; the environment below
 # tells it where the build and the shipped data are.
 find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
@@ -20,6 +22,7 @@ list(APPEND crystalmesh_test_env
 list(APPEND crystalmesh_test_env
   "CRYSTALMESH_MESHIO_PYTHON=${CMAKE_BINARY_DIR}/venv/bin/python")
 
+add_subdirectory(Core)
 add_subdirectory(Cxx)
 
 # crystalmesh_python_test(NAME script.py [LABELS ...])
@@ -58,7 +61,7 @@ if (PARAVIEW_EXECUTABLE)
   add_test(NAME GUI.smoke
     COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/gui/run_gui_smoke.py"
             "${PARAVIEW_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/gui/gui_smoke.py"
-            "${CMAKE_CURRENT_SOURCE_DIR}/../Plugin/CrystalMesh.xml"
+            "${CMAKE_SOURCE_DIR}/Plugin"
     WORKING_DIRECTORY "${workdir}")
   set_tests_properties(GUI.smoke PROPERTIES ENVIRONMENT "${crystalmesh_test_env}" TIMEOUT 300)
 

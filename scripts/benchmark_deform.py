@@ -1,5 +1,6 @@
 #!/usr/bin/env pvpython
-"""Benchmark of the deformation test (issue 8): steps per second and total
+# SPDX-License-Identifier: BSD-3-Clause
+"""Benchmark of the deformation simulation (issue 8): steps per second and total
 time per scenario on bunny meshes of about 20,000 and 100,000 tets.
 
     pvpython scripts/benchmark_deform.py [--cells 11,21] [--frames 21]
@@ -7,7 +8,7 @@ time per scenario on bunny meshes of about 20,000 and 100,000 tets.
         [--threads N] [--markdown]
 
 Each mesh is made once by crystalmesh (--levels 1, default compression);
-each scenario then runs in-process through vtkDeformationTest. The time is
+each scenario then runs in-process through vtkDeformationSimulation. The time is
 the simulation's own (SimulationSeconds: model set-up, the stable step's
 power iterations and every step), not the table or the frame output."""
 import argparse
@@ -19,7 +20,7 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "build", "lib", "python3", "dist-packages"))
-from crystalmesh import vtkDeformationTest  # noqa: E402
+from crystalmesh import vtkDeformationSimulation  # noqa: E402
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader  # noqa: E402
 
 BIN = os.environ.get("CRYSTALMESH_BIN", os.path.join(ROOT, "build", "bin", "crystalmesh"))
@@ -47,7 +48,7 @@ def main():
             reader.Update()
             tets = reader.GetOutput().GetNumberOfCells()
             for scenario in args.scenarios.split(","):
-                test = vtkDeformationTest()
+                test = vtkDeformationSimulation()
                 test.SetInputConnection(reader.GetOutputPort())
                 test.SetScenario({"contraction": 0, "compression": 1, "twist": 2}[scenario])
                 test.SetNumberOfFrames(args.frames)

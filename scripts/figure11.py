@@ -1,4 +1,5 @@
 #!/usr/bin/env pvpython
+# SPDX-License-Identifier: BSD-3-Clause
 """README's figure after the paper's figure 11, headless: the relative change
 of the max aspect ratio against time during an isometric contraction of the
 muscle shape (Data/muscle.ply, tendon cells marked by
@@ -24,7 +25,7 @@ from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader  # noqa: E402
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "build", "lib", "python3", "dist-packages"))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
-from crystalmesh import vtkDeformationTest  # noqa: E402
+from crystalmesh import vtkDeformationSimulation  # noqa: E402
 import muscle_shape  # noqa: E402
 
 METHODS = [("optimization", "optimization (paper 8)"), ("mass-spring", "mass-spring (7.1)"),
@@ -34,7 +35,7 @@ METHODS = [("optimization", "optimization (paper 8)"), ("mass-spring", "mass-spr
 def contraction(vtu, steps_per_frame, frames):
     reader = vtkXMLUnstructuredGridReader()
     reader.SetFileName(vtu)
-    test = vtkDeformationTest()
+    test = vtkDeformationSimulation()
     test.SetInputConnection(reader.GetOutputPort())
     test.SetScenarioToContraction()
     test.SetStepsPerFrame(steps_per_frame)

@@ -1,4 +1,5 @@
 #!/usr/bin/env pvpython
+# SPDX-License-Identifier: BSD-3-Clause
 """The shipped muscle-like shape of issue 8 (paper section 10's biceps
 stand-in): a spindle belly with a tendon at each end, from implicit
 functions, along x.
@@ -12,7 +13,7 @@ BELLY_RADIUS), each tendon a capsule of TENDON_RADIUS out to
 flying edges. `mesh` runs crystalmesh on Data/muscle.ply with --compression
 METHOD and marks the tendon cells: the cell array `Tendon` is 1 for cells
 whose centroid is beyond +-TENDON_FROM along x (where the belly has thinned
-to the tendon), which vtkDeformationTest reads (never active, stiffer)."""
+to the tendon), which vtkDeformationSimulation reads (never active, stiffer)."""
 import os
 import subprocess
 import sys

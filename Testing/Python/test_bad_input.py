@@ -1,4 +1,5 @@
 #!/usr/bin/env pvpython
+# SPDX-License-Identifier: BSD-3-Clause
 """Bad input is refused with a clear message, by the filters and by the CLI.
 
 Run as:  pvpython --force-offscreen-rendering test_bad_input.py
@@ -219,20 +220,17 @@ def label_image(n=14):
 
 
 def sdf(surface, **settings):
-    alg = vtkSurfaceToSignedDistance()
-    alg.SetInputData(surface)
-    for key, value in settings.items():
-        getattr(alg, "Set" + key)(value)
-    return alg
+    return cmtest.configured(vtkSurfaceToSignedDistance(), surface, **settings)
+
+
+def labels(**settings):
+    return cmtest.configured(vtkLabelsToSignedDistance(), label_image(), **settings)
 
 
 def lattice(image, array=None, **settings):
-    alg = vtkBCCLatticeSource()
-    alg.SetInputData(image)
+    alg = cmtest.configured(vtkBCCLatticeSource(), image, **settings)
     if array:
         alg.SetInputArrayToProcess(0, 0, 0, 0, array)
-    for key, value in settings.items():
-        getattr(alg, "Set" + key)(value)
     return alg
 
 
@@ -311,31 +309,34 @@ def case_f_dimension_zero():
 MEMORY_WORDS = ["would need", "GiB", "allowed", "use at most"]
 
 
-def suggested_count(message):
+LATTICE_ADVICE = ["cells along the longest side", "smaller NumberOfCells"]
+SDF_ADVICE = ["voxels along the longest side", "voxel size of at least"]
+
+
+def expect_coarser_advice(alg, advice, fed, asked):
+    """`alg` refuses a request too large for its memory limit and suggests a
+    count of cells or voxels coarser than the `asked` one; returns it too."""
+    fed, message = expect_filter_error(alg, MEMORY_WORDS + advice, fed)
     m = re.search(r"use at most (\d+)", message)
     require(m, f"no suggested resolution in {message!r}")
-    return int(m.group(1))
+    n = int(m.group(1))
+    require(1 <= n < asked, f"the suggested {n} is not coarser than {asked}")
+    return fed, message, n
 
 
 def case_g_lattice_default_limit():
     cells = 100000
-    fed, message = expect_filter_error(
-        lattice(level_set_image(ball(4.0)), NumberOfCells=cells),
-        MEMORY_WORDS + ["cells along the longest side", "smaller NumberOfCells"],
-        f"lattice SetNumberOfCells({cells}), default memory limit")
-    n = suggested_count(message)
-    require(1 <= n < cells, f"the suggested {n} cells is not coarser than {cells}")
+    fed, message, _ = expect_coarser_advice(
+        lattice(level_set_image(ball(4.0)), NumberOfCells=cells), LATTICE_ADVICE,
+        f"lattice SetNumberOfCells({cells}), default memory limit", cells)
     return fed, message
 
 
 def case_g_lattice_small_limit():
     limit = 1.0e6
-    fed, message = expect_filter_error(
-        lattice(level_set_image(ball(4.0)), NumberOfCells=16, MemoryLimit=limit),
-        MEMORY_WORDS + ["cells along the longest side", "smaller NumberOfCells"],
-        f"lattice SetNumberOfCells(16), SetMemoryLimit({limit:g})")
-    n = suggested_count(message)
-    require(1 <= n < 16, f"the suggested {n} cells is not coarser than 16")
+    fed, message, n = expect_coarser_advice(
+        lattice(level_set_image(ball(4.0)), NumberOfCells=16, MemoryLimit=limit), LATTICE_ADVICE,
+        f"lattice SetNumberOfCells(16), SetMemoryLimit({limit:g})", 16)
     # Taking the advice must work under the same limit.
     retry = lattice(level_set_image(ball(4.0)), NumberOfCells=n, MemoryLimit=limit)
     watch = ErrorWatch(retry)
@@ -348,51 +349,32 @@ def case_g_lattice_small_limit():
 
 def case_g_sdf_default_limit():
     dim = 100000
-    fed, message = expect_filter_error(
-        sdf(sphere_surface(), Dimension=dim),
-        MEMORY_WORDS + ["voxels along the longest side", "voxel size of at least"],
-        f"SDF SetDimension({dim}), default memory limit")
-    n = suggested_count(message)
-    require(1 <= n < dim, f"the suggested {n} voxels is not coarser than {dim}")
+    fed, message, _ = expect_coarser_advice(
+        sdf(sphere_surface(), Dimension=dim), SDF_ADVICE,
+        f"SDF SetDimension({dim}), default memory limit", dim)
     return fed, message
 
 
 def case_g_sdf_small_limit():
     limit = 1.0e6
-    fed, message = expect_filter_error(
-        sdf(sphere_surface(), MemoryLimit=limit),
-        MEMORY_WORDS + ["voxels along the longest side", "voxel size of at least"],
-        f"SDF default Dimension 128, SetMemoryLimit({limit:g})")
-    n = suggested_count(message)
-    require(1 <= n < 128, f"the suggested {n} voxels is not coarser than 128")
+    fed, message, _ = expect_coarser_advice(
+        sdf(sphere_surface(), MemoryLimit=limit), SDF_ADVICE,
+        f"SDF default Dimension 128, SetMemoryLimit({limit:g})", 128)
     return fed, message
 
 
 def case_g_labels_small_limit():
-    alg = vtkLabelsToSignedDistance()
-    alg.SetInputData(label_image())
-    alg.SetLabelValue(1)
-    alg.SetMemoryLimit(1000)
-    return expect_filter_error(alg, MEMORY_WORDS,
+    return expect_filter_error(labels(LabelValue=1, MemoryLimit=1000), MEMORY_WORDS,
                                "label image (label 1 present), SetMemoryLimit(1000)")
 
 
 def case_h_missing_label():
-    alg = vtkLabelsToSignedDistance()
-    alg.SetInputData(label_image())
-    alg.SetMode(0)
-    alg.SetLabelValue(7)
-    fed, message = expect_filter_error(alg, ["label 7", "values 0 1"],
-                                       "label image of 0 and 1, SetLabelValue(7)")
-    return fed, message
+    return expect_filter_error(labels(Mode=0, LabelValue=7), ["label 7", "values 0 1"],
+                               "label image of 0 and 1, SetLabelValue(7)")
 
 
 def case_h_threshold_too_high():
-    alg = vtkLabelsToSignedDistance()
-    alg.SetInputData(label_image())
-    alg.SetMode(1)
-    alg.SetThreshold(5)
-    return expect_filter_error(alg, ["threshold 5", "from 0 to 1"],
+    return expect_filter_error(labels(Mode=1, Threshold=5), ["threshold 5", "from 0 to 1"],
                                "label image of 0 and 1, Threshold mode, SetThreshold(5)")
 
 

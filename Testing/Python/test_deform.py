@@ -1,4 +1,5 @@
-"""The deformation test (issue 8) end to end, small enough for ctest: the
+# SPDX-License-Identifier: BSD-3-Clause
+"""The deformation simulation (issue 8) end to end, small enough for ctest: the
 bunny at --cells 6 --levels 1, compressed by each method (optimization,
 mass-spring, fem), runs every scenario (contraction, compression, twist)
 through crystalmesh-deform to its end with no inverted tet, and the .pvd,
@@ -19,7 +20,7 @@ from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
-from crystalmesh import vtkDeformationTest
+from crystalmesh import vtkDeformationSimulation
 
 import cmtest
 from cmtest import require, run_case
@@ -93,7 +94,7 @@ def scenario_case(method, scenario, shape="bunny"):
 
 def case_filter_temporal():
     rest = cmtest.read_vtu(bunny("fem"))
-    test = vtkDeformationTest()
+    test = vtkDeformationSimulation()
     test.SetInputData(rest)
     test.SetScenarioToContraction()
     test.SetNumberOfFrames(5)
@@ -140,7 +141,7 @@ def case_fibre_array():
     fibres = numpy_to_vtk(np.tile([0.0, 0.0, 2.0], (mesh.GetNumberOfCells(), 1)), deep=True)
     fibres.SetName("Fibres")
     mesh.GetCellData().AddArray(fibres)
-    test = vtkDeformationTest()
+    test = vtkDeformationSimulation()
     test.SetInputData(mesh)
     test.SetFibreArrayName("Fibres")
     test.SetNumberOfFrames(2)
@@ -158,7 +159,7 @@ def case_fibre_array():
 
 
 def case_bad_input():
-    test = vtkDeformationTest()
+    test = vtkDeformationSimulation()
     test.SetInputData(vtkUnstructuredGrid())
     errors = []
     test.AddObserver(vtkCommand.ErrorEvent, lambda o, e: errors.append(e))
@@ -183,7 +184,7 @@ def case_plugin_proxy():
     from paraview import simple as pv
     pv.LoadPlugin(cmtest.PLUGIN, remote=False)
     reader = pv.XMLUnstructuredGridReader(FileName=[bunny("fem")])
-    test = pv.DeformationTest(Input=reader, Scenario="Compression", NumberOfFrames=4,
+    test = pv.DeformationSimulation(Input=reader, Scenario="Compression", NumberOfFrames=4,
                               StepsPerFrame=10)
     times = list(test.TimestepValues)
     require(len(times) == 4 and times[-1] == 1, f"TimestepValues {times}")

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The conservative discard never removes a tet that meets the surface: on an
 analytic sphere, every tet the discard removed is checked by brute force
 (dense barycentric samples, and its nearest point to the centre)."""
@@ -24,10 +25,7 @@ img.GetPointData().AddArray(phi)
 
 
 def lattice(cells, discard):
-    alg = vtkBCCLatticeSource()
-    alg.SetInputData(img)
-    alg.SetNumberOfCells(cells)
-    alg.SetDiscard(discard)
+    alg = cmtest.configured(vtkBCCLatticeSource(), img, NumberOfCells=cells, Discard=discard)
     alg.Update()
     g = alg.GetOutput()
     lc = vtk_to_numpy(g.GetPointData().GetArray("LatticeCoordinates"))

@@ -1,20 +1,13 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Image regression of the finished mesh: vtkCrystallineMesher on
 Data/bunny.ply (--cells 12 --levels 1, optimization compression), its surface
 with edges coloured by AspectRatio (blue 1.4 to red 4), compared with
 Testing/Data/Baseline/bunny_mesh.png. CRYSTALMESH_NEW_BASELINE=1 rewrites it."""
-from vtkmodules.vtkIOPLY import vtkPLYReader
-from crystalmesh import vtkCrystallineMesher
-
 import cmrender
 import cmtest
 from cmtest import check
 
-reader = vtkPLYReader()
-reader.SetFileName(cmtest.data("bunny.ply"))
-mesher = vtkCrystallineMesher()
-mesher.SetInputConnection(reader.GetOutputPort())
-mesher.SetNumberOfCells(12)
-mesher.SetLevels(1)
+mesher = cmtest.shape_mesher("bunny.ply", 12, 1)
 mesher.Update()
 mesh = mesher.GetOutput()
 check(mesh.GetNumberOfCells() > 5000, f"the mesh has tets ({mesh.GetNumberOfCells()})")

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Physics-based compression (issue 6) end to end, small enough for ctest:
 the bunny and the eight at --cells 8 --levels 1 (quick), compressed by
 mass-springs and by finite elements through the CLI, checked by the
@@ -9,8 +10,7 @@ step limit. Also: the filter reports its run, stops at MaxSteps and says so,
 aborts cleanly, and the CLI refuses bad material values. The --cells 8
 --levels 3 figures on every shape are scripts/benchmark_physics.py's."""
 from vtkmodules.vtkCommonCore import vtkCommand
-from vtkmodules.vtkIOPLY import vtkPLYReader
-from crystalmesh import vtkBoundaryCompressor, vtkCrystallineMesher
+from crystalmesh import vtkBoundaryCompressor
 
 import cmtest
 from cmtest import require, run_case
@@ -36,16 +36,7 @@ def physics(shape, method):
 
 
 def bunny_mesher(method, **settings):
-    reader = vtkPLYReader()
-    reader.SetFileName(cmtest.data("bunny.ply"))
-    mesher = vtkCrystallineMesher()
-    mesher.SetInputConnection(reader.GetOutputPort())
-    mesher.SetNumberOfCells(6)
-    mesher.SetLevels(1)
-    mesher.SetCompressionMethod(method)
-    for name, value in settings.items():
-        getattr(mesher, "Set" + name)(value)
-    return mesher
+    return cmtest.shape_mesher("bunny.ply", 6, 1, CompressionMethod=method, **settings)
 
 
 def case_step_limit():

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The four stages built one by one in pvpython give exactly the mesh
 vtkCrystallineMesher gives in one step (same points, tets and quality), on a
 surface (bunny) and on a level-set image with the surface for the fit
@@ -5,10 +6,8 @@ surface (bunny) and on a level-set image with the surface for the fit
 
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOPLY import vtkPLYReader
 from crystalmesh import (vtkBCCLatticeSource, vtkBoundaryCompressor, vtkCrystallineMesher,
-                         vtkEnvelopedNodeSelector, vtkOFFReader, vtkRedGreenRefiner,
-                         vtkSurfaceToSignedDistance)
+                         vtkEnvelopedNodeSelector, vtkRedGreenRefiner, vtkSurfaceToSignedDistance)
 
 import cmtest
 from cmtest import require, run_case
@@ -17,8 +16,7 @@ CELLS, LEVELS = 10, 2
 
 
 def read_surface(name):
-    reader = vtkPLYReader() if name.endswith(".ply") else vtkOFFReader()
-    reader.SetFileName(cmtest.data(name))
+    reader = cmtest.surface_reader(name)
     reader.Update()
     return reader.GetOutput()
 
@@ -65,10 +63,7 @@ def same_mesh(a, b, what):
 def case_surface():
     surface = read_surface("bunny.ply")
     staged, _ = stage_by_stage(surface)
-    mesher = vtkCrystallineMesher()
-    mesher.SetInputData(surface)
-    mesher.SetNumberOfCells(CELLS)
-    mesher.SetLevels(LEVELS)
+    mesher = cmtest.configured(vtkCrystallineMesher(), surface, NumberOfCells=CELLS, Levels=LEVELS)
     mesher.Update()
     out = mesher.GetOutput()
     names = out.GetFieldData().GetAbstractArray("StageNames")
@@ -81,11 +76,8 @@ def case_surface():
 def case_level_set_with_surface():
     surface = read_surface("elephant.off")
     staged, level_set = stage_by_stage(surface)
-    mesher = vtkCrystallineMesher()
-    mesher.SetInputData(0, level_set)
+    mesher = cmtest.configured(vtkCrystallineMesher(), level_set, NumberOfCells=CELLS, Levels=LEVELS)
     mesher.SetInputData(1, surface)
-    mesher.SetNumberOfCells(CELLS)
-    mesher.SetLevels(LEVELS)
     mesher.Update()
     return same_mesh(staged, mesher.GetOutput(), "elephant level set")
 

@@ -1,23 +1,23 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The ParaView plugin loads in pvpython and its proxies run the pipeline on
 Data/bunny.ply; the Python package imports; the XML enumerations match the
-C++ enums."""
-import os
-import xml.etree.ElementTree as ET
-
+C++ enums; the writer proxies run the writer factory. (The XML defaults are
+pinned to the classes' by test_settings.py.)"""
 import cmtest
 from cmtest import check
 
 # The Python package of the VTK module.
 import crystalmesh
-for name in ("vtkSurfaceToSignedDistance", "vtkLabelsToSignedDistance", "vtkOpenVDBReader",
+for name in ("vtkSurfaceToSignedDistance", "vtkLabelsToSignedDistance", "vtkVDBLevelSetReader",
              "vtkBCCLatticeSource", "vtkRedGreenRefiner", "vtkEnvelopedNodeSelector",
-             "vtkLevelSetSampler", "vtkTetQuality",
-             "vtkOFFReader", "vtkBoundaryCompressor", "vtkCrystallineMesher", "vtkDeformationTest"):
+             "vtkLevelSetSampler", "vtkTetQuality", "vtkMeshStageAlgorithm",
+             "vtkOFFSurfaceReader", "vtkBoundaryCompressor", "vtkCrystallineMesher",
+             "vtkDeformationSimulation", "vtkTetMeshWriterFactory"):
     check(hasattr(crystalmesh, name), f"crystalmesh.{name} importable")
 
 # The solver-format writers.
 WRITER_CLASSES = ("vtkTetMeshWriter", "vtkGmshMeshWriter", "vtkMeditMeshWriter",
-                  "vtkTetGenMeshWriter", "vtkAbaqusMeshWriter")
+                  "vtkTetGenMeshWriter", "vtkAbaqusMeshWriter", "vtkTetMeshFileWriter")
 for name in WRITER_CLASSES:
     check(hasattr(crystalmesh, name), f"crystalmesh.{name} importable")
 
@@ -27,7 +27,7 @@ pv.LoadPlugin(cmtest.PLUGIN, remote=False)
 # paraview.simple names each proxy after its label.
 for proxy in ("SurfaceToSignedDistance", "LabelsToSignedDistance", "BCCLattice", "RedGreenRefiner",
               "EnvelopedNodeSelector", "BoundaryCompressor", "CrystallineMesher",
-              "OpenVDBLevelSetReader", "OFFSurfaceReader", "DeformationTest"):
+              "OpenVDBLevelSetReader", "OFFSurfaceReader", "DeformationSimulation"):
     check(hasattr(pv, proxy), f"paraview.simple.{proxy} after LoadPlugin")
 
 bunny = pv.PLYReader(FileNames=[cmtest.data("bunny.ply")])
@@ -101,7 +101,7 @@ off.UpdatePipeline()
 check(off.GetDataInformation().GetNumberOfCells() == 634, "eight.off has 634 faces")
 
 # Enumerations in the XML match the C++ enum values.
-xml = ET.parse(os.path.join(cmtest.SOURCE, "Plugin", "CrystalMesh.xml"))
+xml = cmtest.plugin_xml()
 mode = xml.find(".//SourceProxy[@name='LabelsToSignedDistance']/IntVectorProperty[@name='Mode']")
 entries = {e.get("text"): int(e.get("value")) for e in mode.iter("Entry")}
 check(entries == {"Label": crystalmesh.vtkLabelsToSignedDistance.LABEL,
@@ -122,25 +122,12 @@ for proxy, prop, want in (
                                                       "Curvature": CM.CURVATURE}),
         ("CrystallineMesher", "LastStage", {"Lattice": CM.LATTICE, "Refine": CM.REFINE,
                                             "Select": CM.SELECT, "Compress": CM.COMPRESS}),
-        ("DeformationTest", "Scenario", {"Contraction": crystalmesh.vtkDeformationTest.CONTRACTION,
-                                         "Compression": crystalmesh.vtkDeformationTest.COMPRESSION,
-                                         "Twist": crystalmesh.vtkDeformationTest.TWIST})):
+        ("DeformationSimulation", "Scenario",
+         {"Contraction": crystalmesh.vtkDeformationSimulation.CONTRACTION,
+          "Compression": crystalmesh.vtkDeformationSimulation.COMPRESSION,
+          "Twist": crystalmesh.vtkDeformationSimulation.TWIST})):
     got = enum(proxy, prop)
     check(got == want, f"{proxy}.{prop} enumeration {got}")
-# The XML defaults of the mesher and the compressor are the classes' own
-# (one set of defaults): every numeric property with a Get method.
-for proxy, cls in (("CrystallineMesher", CM), ("BoundaryCompressor", BC),
-                   ("DeformationTest", crystalmesh.vtkDeformationTest)):
-    instance = cls()
-    for node in xml.findall(f".//SourceProxy[@name='{proxy}']/*[@default_values]"):
-        getter = getattr(instance, "Get" + node.get("name"), None)
-        if getter is None or node.tag not in ("IntVectorProperty", "DoubleVectorProperty"):
-            continue
-        want = [float(v) for v in node.get("default_values").split()]
-        got = getter()
-        got = [float(g) for g in (got if isinstance(got, tuple) else (got,))]
-        check(all(abs(a - b) <= 1e-9 * max(1, abs(b)) for a, b in zip(want, got)),
-              f"{proxy} {node.get('name')} XML default {want} is the class's {got}")
 # Every XML proxy names a class the module exports, and every property's command exists.
 for proxy in xml.iter("SourceProxy"):
     cls = getattr(crystalmesh, proxy.get("class"), None)
@@ -150,7 +137,8 @@ for proxy in xml.iter("SourceProxy"):
         if cmd and cls is not None:
             check(hasattr(cls, cmd), f"{proxy.get('class')}.{cmd} exists")
 # Every writer proxy names a writer class of the module with its commands,
-# and is registered for File > Save Data under its extension.
+# and is registered for File > Save Data under its extension, which the
+# writer factory maps to the format of the same name.
 from paraview import servermanager as sm  # noqa: E402
 pxm = sm.ProxyManager().SMProxyManager
 writer_proxies = list(xml.iter("WriterProxy"))
@@ -166,6 +154,8 @@ for proxy in writer_proxies:
     check(pxm.GetPrototypeProxy("writers", proxy.get("name")) is not None,
           f"writer proxy {proxy.get('name')} is defined after LoadPlugin")
     ext = proxy.find("Hints/WriterFactory").get("extensions")
+    check(crystalmesh.vtkTetMeshWriterFactory.GetFormat("plugin_check." + ext) == ext,
+          f"the writer factory has the format .{ext}")
     writer = pv.CreateWriter("plugin_check." + ext, mesher)
     check(writer is not None and writer.GetXMLName() == proxy.get("name"),
           f"Save Data of .{ext} picks {writer.GetXMLName() if writer else None}, "

@@ -1,12 +1,10 @@
-"""Plugin/CrystalMesh.xml guides a GUI user: every proxy of every group has
+# SPDX-License-Identifier: BSD-3-Clause
+"""The plugin's XML (Plugin/*.xml) guides a GUI user: every proxy of every group has
 short and long help and a description; every property has documentation;
 every number has a domain (range, boolean, enumeration or array range);
 every filter's properties sit in property groups (each in one group); every
 filter that outputs tets asks for Surface With Edges; and the settings a
 first user should not need are marked advanced."""
-import os
-import xml.etree.ElementTree as ET
-
 import cmtest
 from cmtest import check
 
@@ -33,7 +31,7 @@ ADVANCED = {
                           "FullSweeps", "Voxels", "LastStage", "MendAspectRatio"},
 }
 
-root = ET.parse(os.path.join(cmtest.SOURCE, "Plugin", "CrystalMesh.xml")).getroot()
+root = cmtest.plugin_xml().getroot()
 count = 0
 for group in root:
     for proxy in group:

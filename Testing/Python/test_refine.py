@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Red-green refinement on the shipped shapes at --cells 16 --levels 3, checked
 independently: meshcheck (conforming, no hanging nodes, nothing inverted),
 every red tet congruent to the BCC tet, every green family one of the paper's
@@ -32,10 +33,8 @@ for shape in sys.argv[1:] or ("bunny.ply", "dragon.ply", "elephant.off", "eight.
           f"deviation aspect {dev_aspect:.1e} dihedral {dev_dihedral:.1e} deg; green families {counts}, "
           f"{len(bad)} bad; worst green aspect {worst_green:.4f}; largest level jump {jump}; "
           f"levels {a['level'].min()}..{a['level'].max()}")
-    check(rep["conforming"] == 1, f"{shape}: conforming")
-    check(rep["hanging_nodes"] == 0, f"{shape}: hanging nodes {rep['hanging_nodes']}")
-    check(rep["inverted"] == 0, f"{shape}: inverted {rep['inverted']}")
-    check(rep["faces_shared_by_more_than_2"] == 0, f"{shape}: overlapping tets")
+    cmtest.check_report(rep, shape, conforming=1, hanging_nodes=0, inverted=0,
+                        faces_shared_by_more_than_2=0)
     check(dev_aspect < 1e-6, f"{shape}: a red tet's aspect ratio is off sqrt 2 by {dev_aspect}")
     check(dev_dihedral < 1e-6, f"{shape}: a red tet's dihedral angles are off 60/90 by {dev_dihedral}")
     check(not bad, f"{shape}: green families matching no pattern: {bad[:10]}")

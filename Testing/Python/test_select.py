@@ -1,13 +1,13 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Enveloped-node selection on the shipped surfaces, checked by meshcheck:
 manifold, conforming, no tet with four boundary nodes, no interior edge joining
 two boundary nodes, nothing inverted, one boundary component per piece, and the
 boundary's Euler characteristic where the genus is resolved. The repair's
 passes and bisections are counted, and an unmet requirement must come with an
 error that says so."""
-from vtkmodules.vtkIOPLY import vtkPLYReader
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.vtkConstants import VTK_STRING
-from crystalmesh import vtkBCCLatticeSource, vtkEnvelopedNodeSelector, vtkSurfaceToSignedDistance
+from crystalmesh import vtkBCCLatticeSource, vtkEnvelopedNodeSelector
 
 import cmtest
 from cmtest import check
@@ -43,12 +43,9 @@ for shape in GENUS:
               f"{rep['tets_with_4_boundary_nodes']}, bad edges "
               f"{rep['interior_edges_joining_boundary_nodes']}, inverted {rep['inverted']}, "
               f"components {rep['boundary_components']}, Euler {euler}")
-        check(rep["manifold"] == 1, f"{tag}: manifold")
-        check(rep["conforming"] == 1, f"{tag}: conforming")
-        check(rep["tets_with_4_boundary_nodes"] == 0, f"{tag}: tets with 4 boundary nodes")
-        check(rep["interior_edges_joining_boundary_nodes"] == 0, f"{tag}: bad interior edges")
-        check(rep["inverted"] == 0, f"{tag}: inverted")
-        check(rep["boundary_components"] == 1, f"{tag}: {rep['boundary_components']} boundary components")
+        cmtest.check_report(rep, tag, manifold=1, conforming=1, tets_with_4_boundary_nodes=0,
+                            interior_edges_joining_boundary_nodes=0, inverted=0,
+                            boundary_components=1)
         check(passes >= 1 and bisected >= 0 and added >= 0, f"{tag}: repair figures present")
         check(fd.GetArray("Manifold").GetValue(0) == rep["manifold"], f"{tag}: Manifold figure agrees")
         bn = g.GetPointData().GetArray("BoundaryNode")
@@ -59,14 +56,7 @@ for shape in GENUS:
                   f"{tag}: Euler characteristic {euler}, shape's {2 - 2 * GENUS[shape]}")
 
 # An unmet requirement without repair must come with an error that says so.
-reader = vtkPLYReader()
-reader.SetFileName(cmtest.data("dragon.ply"))
-sdf = vtkSurfaceToSignedDistance()
-sdf.SetInputConnection(reader.GetOutputPort())
-sdf.SetDimension(64)
-lattice = vtkBCCLatticeSource()
-lattice.SetInputConnection(sdf.GetOutputPort())
-lattice.SetNumberOfCells(8)
+sdf, lattice = cmtest.shape_lattice("dragon.ply", 64, 8)
 messages = []
 
 
@@ -104,7 +94,9 @@ sel.SetInputConnection(1, sdf.GetOutputPort())
 sel.SetEnvelopeFraction(0.9)
 sel.AddObserver("ErrorEvent", on_error)
 sel.Update()
-check(messages and "--cells" in messages[0] and "--levels" in messages[0]
-      and sel.GetOutput().GetNumberOfCells() == 0, f"no enveloped node: {messages}")
+# The filter's message speaks in property names (the command line adds its flags).
+check(messages and "NumberOfCells" in messages[0] and "MaxLevel" in messages[0]
+      and "--" not in messages[0] and sel.GetOutput().GetNumberOfCells() == 0,
+      f"no enveloped node: {messages}")
 print("no enveloped node ->", messages[0].split("): ")[-1].strip() if messages else None)
 cmtest.finish()

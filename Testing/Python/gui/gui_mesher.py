@@ -1,17 +1,20 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Runs inside the real paraview GUI (paraview --script=...), with the plugin
 # auto-loaded from PV_PLUGIN_PATH: File > Open Data/bunny.ply, Filters >
 # CrystalMesh > Crystalline Mesher with its defaults, shown the way Apply
 # shows it (the same pipeline controller), then a screenshot of the render
 # view at a fixed size and camera. Writes gui_mesher.json and gui_mesher.png
 # in the working directory; run_gui_mesher.py judges them.
-import json
 import os
 
 from paraview import simple as pv
 
+import cmgui
+
 SIZE = [600, 420]
-result = {"errors": []}
-try:
+
+
+def run(result):
     # File > Open: the reader ParaView's reader factory picks for .ply.
     bunny = pv.OpenDataFile(os.path.join(os.environ["CRYSTALMESH_DATA"], "bunny.ply"))
     result["reader"] = bunny.GetXMLName()
@@ -51,10 +54,6 @@ try:
     pv.Render(view)
     result["view_size"] = list(view.ViewSize)
     pv.SaveScreenshot("gui_mesher.png", view, ImageResolution=SIZE, TransparentBackground=0)
-except Exception:  # reported, judged by the runner
-    import traceback
-    result["errors"].append(traceback.format_exc())
-finally:
-    with open("gui_mesher.json", "w") as f:
-        json.dump(result, f, indent=1, default=str)
-    os._exit(0)
+
+
+cmgui.report_and_exit("gui_mesher.json", run)

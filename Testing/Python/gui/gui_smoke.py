@@ -1,20 +1,25 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Runs inside the real paraview GUI (paraview --script=...), with
 # the plugin auto-loaded from PV_PLUGIN_PATH. Writes what it found to
 # gui_smoke.json in the working directory; run_gui_smoke.py judges it.
 # Every proxy of every ProxyGroup of the plugin's XML is looked up, so
 # filters, readers and writers are all covered as they are added.
-import json
+import glob
 import os
 import xml.etree.ElementTree as ET
 
 from paraview import servermanager as sm
 from paraview import simple as pv
 
-result = {"proxies": {}, "errors": []}
-try:
-    xml = ET.parse(os.environ["CRYSTALMESH_XML"])
+import cmgui
+
+
+def run(result):
+    # CRYSTALMESH_XML: the plugin's folder of XML files, one per stage.
+    groups = [group for path in sorted(glob.glob(os.path.join(os.environ["CRYSTALMESH_XML"], "*.xml")))
+              for group in ET.parse(path).getroot()]
     pxm = sm.ProxyManager().SMProxyManager
-    for group in xml.getroot():
+    for group in groups:
         for proxy in group:
             name = proxy.get("name")
             proto = pxm.GetPrototypeProxy(group.get("name"), name)
@@ -49,11 +54,6 @@ try:
     # File > Save Data of the lattice (tets) as Gmsh, through the GUI's writer factory.
     pv.SaveData("gui_smoke.msh", proxy=lattice)
     result["saved_msh_head"] = open("gui_smoke.msh").read(64) if os.path.exists("gui_smoke.msh") else ""
-except Exception:  # reported, judged by the runner
-    import traceback
-    result["errors"].append(traceback.format_exc())
-finally:
-    with open("gui_smoke.json", "w") as f:
-        json.dump(result, f, indent=1, default=str)
-    # The GUI has no quit call for a --script; leave once the results are on disk.
-    os._exit(0)
+
+
+cmgui.report_and_exit("gui_smoke.json", run, {"proxies": {}})

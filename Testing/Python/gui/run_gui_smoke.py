@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """GUI smoke test: start the real paraview client with the plugin on
 PV_PLUGIN_PATH, run gui_smoke.py in it, and list every proxy of every
 ProxyGroup of the plugin's XML (filters, readers, writers) with what the GUI
@@ -7,22 +8,21 @@ File > Open, writers' by File > Save Data for a tet mesh (the four solver
 writers: .inp, .mesh, .msh, .node), the lattice shows in a view as Surface
 With Edges, and Save Data writes it as Gmsh 4.1 from the GUI.
 
-usage: pvpython run_gui_smoke.py PARAVIEW GUI_SCRIPT PLUGIN_XML
+usage: pvpython run_gui_smoke.py PARAVIEW GUI_SCRIPT PLUGIN_DIR  (its *.xml)
 """
 import os
 import sys
-import xml.etree.ElementTree as ET
 
 import cmgui
 import cmtest
 from cmtest import check
 
-paraview, script, xml = sys.argv[1:4]
+paraview, script, plugin_dir = sys.argv[1:4]
 expected = [(group.get("name"), proxy.get("name"))
-            for group in ET.parse(xml).getroot() for proxy in group]
+            for group in cmtest.plugin_xml().getroot() for proxy in group]
 if os.path.exists("gui_smoke.msh"):
     os.remove("gui_smoke.msh")  # the GUI script writes it anew
-p, r = cmgui.run_paraview_script(paraview, script, "gui_smoke.json", {"CRYSTALMESH_XML": xml},
+p, r = cmgui.run_paraview_script(paraview, script, "gui_smoke.json", {"CRYSTALMESH_XML": plugin_dir},
                                  timeout=180)
 check(r is not None, "the GUI ran the script: " + p.stderr[-2000:])
 if r is not None:

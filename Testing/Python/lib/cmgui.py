@@ -1,10 +1,12 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Run a script inside the real paraview GUI client, for the GUI tests.
 
 The script runs with `paraview --dr --script=SCRIPT` (--dr: no user settings),
 the plugin auto-loaded from PV_PLUGIN_PATH, under the display ctest runs in
 (scripts/test.sh starts Xvfb) or its own xvfb-run when there is none. The GUI
 has no way to report back but files: the script writes RESULT (JSON) in the
-working directory and leaves with os._exit(0)."""
+working directory and leaves with os._exit(0): report_and_exit does that
+for it."""
 import json
 import os
 import subprocess
@@ -29,3 +31,20 @@ def run_paraview_script(paraview, script, result, env=None, timeout=240):
         return p, None
     with open(result) as f:
         return p, json.load(f)
+
+
+def report_and_exit(result_file, run, result=None):
+    """Inside the GUI: `run(result)` fills the result dict; an exception it
+    raises goes to result["errors"] for the runner to judge. The result is
+    written to `result_file` and the GUI left, as it has no quit call for a
+    --script."""
+    result = {"errors": [], **(result or {})}
+    try:
+        run(result)
+    except Exception:
+        import traceback
+        result["errors"].append(traceback.format_exc())
+    finally:
+        with open(result_file, "w") as f:
+            json.dump(result, f, indent=1, default=str)
+        os._exit(0)

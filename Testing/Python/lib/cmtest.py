@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Small helpers shared by the pvpython tests: paths from ctest's environment,
 running the CLI, checking with the independent meshcheck, and failing loudly."""
 import faulthandler
@@ -21,6 +22,58 @@ def data(name):
     return os.path.join(DATA, name)
 
 
+def plugin_xml():
+    """The plugin's Server Manager XML (Plugin/*.xml, one file per stage) as
+    one ElementTree root holding every ProxyGroup of every file."""
+    import glob
+    import xml.etree.ElementTree as ET
+    root = ET.Element("ServerManagerConfiguration")
+    for path in sorted(glob.glob(os.path.join(SOURCE, "Plugin", "*.xml"))):
+        for group in ET.parse(path).getroot():
+            root.append(group)
+    return ET.ElementTree(root)
+
+
+def surface_reader(shape):
+    """A reader of a shipped surface (.ply or .off), not yet updated."""
+    from crystalmesh import vtkOFFSurfaceReader
+    from vtkmodules.vtkIOPLY import vtkPLYReader
+    reader = vtkOFFSurfaceReader() if shape.endswith(".off") else vtkPLYReader()
+    reader.SetFileName(data(shape))
+    return reader
+
+
+def configured(alg, input_data=None, **settings):
+    """`alg` fed `input_data` (when given), each setting applied through its Set method."""
+    if input_data is not None:
+        alg.SetInputData(input_data)
+    for key, value in settings.items():
+        getattr(alg, "Set" + key)(value)
+    return alg
+
+
+def shape_lattice(shape, voxels, cells):
+    """The first stages on a shipped surface, not yet updated: its reader ->
+    vtkSurfaceToSignedDistance (`voxels` along the longest side) ->
+    vtkBCCLatticeSource (`cells` along it). Returns (sdf, lattice)."""
+    from crystalmesh import vtkBCCLatticeSource, vtkSurfaceToSignedDistance
+    reader = surface_reader(shape)  # held until connected: an output port does not keep its producer
+    sdf = configured(vtkSurfaceToSignedDistance(), Dimension=voxels)
+    sdf.SetInputConnection(reader.GetOutputPort())
+    lattice = configured(vtkBCCLatticeSource(), NumberOfCells=cells)
+    lattice.SetInputConnection(sdf.GetOutputPort())
+    return sdf, lattice
+
+
+def shape_mesher(shape, cells, levels, **settings):
+    """vtkCrystallineMesher on a shipped surface with `settings`, not yet updated."""
+    from crystalmesh import vtkCrystallineMesher
+    mesher = configured(vtkCrystallineMesher(), NumberOfCells=cells, Levels=levels, **settings)
+    reader = surface_reader(shape)  # held until connected: an output port does not keep its producer
+    mesher.SetInputConnection(reader.GetOutputPort())
+    return mesher
+
+
 def read_vtu(path):
     """The vtkUnstructuredGrid in a .vtu file."""
     from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
@@ -40,6 +93,12 @@ def check(cond, what):
 
 class CheckFailed(Exception):
     """A property a case checks does not hold."""
+
+
+def check_report(rep, tag, **want):
+    """check() each meshcheck figure named in `want` has its wanted value."""
+    for key, value in want.items():
+        check(rep[key] == value, f"{tag}: {key} is {rep[key]}, want {value}")
 
 
 def require(condition, message):

@@ -1,0 +1,74 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# CrystalMesh::Core: the algorithm in plain C++, one folder per stage. It uses
+# VTK only for vtkIdType and vtkSMPTools; Eigen for small dense algebra and
+# conjugate gradients, OpenVDB for distance fields. Not wrapped: the VTK
+# modules (Filters, IO, Simulation) are its users.
+set(sources
+  Common/Memory.cxx
+  Common/MeshFaces.cxx
+  Common/TetQuality.cxx
+  Common/Threads.cxx
+  LevelSet/DistanceField.cxx
+  LevelSet/LevelSetGrid.cxx
+  LevelSet/VDBFile.cxx
+  Lattice/Lattice.cxx
+  Lattice/LatticeMesh.cxx
+  Lattice/RedGreen.cxx
+  Lattice/Refinement.cxx
+  Selection/Selection.cxx
+  Selection/Topology.cxx
+  Compression/Compress.cxx
+  Compression/CompressionMesh.cxx
+  Compression/Mend.cxx
+  Compression/NodeSearch.cxx
+  Compression/Optimizer.cxx
+  Compression/QualityMetric.cxx
+  Compression/SurfaceProjector.cxx
+  Compression/TargetShape.cxx
+  Physics/DeformableModel.cxx
+  Physics/DeformationSimulation.cxx
+  Physics/FiniteElementModel.cxx
+  Physics/Integrator.cxx
+  Physics/MassSpringModel.cxx
+  Physics/Muscle.cxx
+  Physics/PhysicsCompression.cxx)
+set(headers
+  Settings.h
+  Common/Geometry.h
+  Common/Memory.h
+  Common/MeshFaces.h
+  Common/Progress.h
+  Common/TetQuality.h
+  Common/Threads.h
+  LevelSet/DistanceField.h
+  LevelSet/LevelSetGrid.h
+  LevelSet/VDBFile.h
+  Lattice/Lattice.h
+  Lattice/LatticeMesh.h
+  Lattice/RedGreen.h
+  Lattice/Refinement.h
+  Selection/Selection.h
+  Selection/Topology.h
+  Compression/Compress.h
+  Compression/CompressionMesh.h
+  Compression/CompressionReport.h
+  Compression/Mend.h
+  Compression/NodeSearch.h
+  Compression/Optimizer.h
+  Compression/QualityMetric.h
+  Compression/SurfaceProjector.h
+  Compression/TargetShape.h
+  Physics/DeformableModel.h
+  Physics/DeformationSimulation.h
+  Physics/Integrator.h
+  Physics/Muscle.h
+  Physics/PhysicsCompression.h)
+
+vtk_module_add_module(CrystalMesh::Core
+  HEADER_DIRECTORIES
+  SOURCES ${sources}
+  HEADERS ${headers})
+vtk_module_link(CrystalMesh::Core
+  PUBLIC Eigen3::Eigen
+  PRIVATE OpenVDB::openvdb TBB::tbb)
+crystalmesh_warnings(CrystalMesh::Core)

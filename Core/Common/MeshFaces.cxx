@@ -1,0 +1,140 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Common/MeshFaces.h"
+
+#include "Common/Geometry.h"
+
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace crystalmesh
+{
+std::vector<FaceUse> SortedFaceUses(const std::vector<Tet>& tets)
+{
+  std::vector<FaceUse> uses(4 * tets.size());
+  vtkSMPTools::For(0, static_cast<vtkIdType>(tets.size()), [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType t = b; t < e; ++t)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        FaceUse& u = uses[4 * t + k];
+        for (int c = 0; c < 3; ++c)
+        {
+          u.Corners[c] = tets[t][OtherCorners[k][c]];
+        }
+        std::sort(u.Corners.begin(), u.Corners.end());
+        u.Tet = t;
+        u.Opposite = k;
+      }
+    }
+  });
+  vtkSMPTools::Sort(uses.begin(), uses.end());
+  return uses;
+}
+
+namespace
+{
+// The first tet that refers to a missing point or repeats a node, as a message.
+std::string BadTet(const std::vector<Tet>& tets, vtkIdType numPoints)
+{
+  std::ostringstream m;
+  for (size_t t = 0; t < tets.size(); ++t)
+  {
+    const auto& tet = tets[t];
+    for (int a = 0; a < 4; ++a)
+    {
+      if (tet[a] < 0 || tet[a] >= numPoints)
+      {
+        m << "tet " << t << " refers to point " << tet[a] << ", but the mesh has " << numPoints
+          << " points";
+        return m.str();
+      }
+      for (int b = a + 1; b < 4; ++b)
+      {
+        if (tet[a] == tet[b])
+        {
+          m << "tet " << t << " uses point " << tet[a]
+            << " twice: the mesh has a degenerate cell; remove it (e.g. with vtkCleanUnstructuredGrid "
+               "and a threshold on Volume) before writing";
+          return m.str();
+        }
+      }
+    }
+  }
+  return std::string();
+}
+}
+
+//------------------------------------------------------------------------------
+bool FindBoundaryFaces(const std::vector<Tet>& tets, const std::vector<Point>& points,
+  std::vector<BoundaryFace>& faces, std::string& error)
+{
+  faces.clear();
+  error = BadTet(tets, static_cast<vtkIdType>(points.size()));
+  if (!error.empty())
+  {
+    return false;
+  }
+  const std::vector<FaceUse> uses = SortedFaceUses(tets);
+  ForEachFace(uses, [&](size_t first, size_t count) {
+    if (count == 1)
+    {
+      faces.push_back({ {}, uses[first].Tet, uses[first].Opposite });
+    }
+    else if (count > 2 && error.empty())
+    {
+      const auto& c = uses[first].Corners;
+      std::ostringstream m;
+      m << "the triangle (" << c[0] << ", " << c[1] << ", " << c[2] << ") is a face of " << count
+        << " tets (" << uses[first].Tet << ", " << uses[first + 1].Tet << ", "
+        << uses[first + 2].Tet << (count > 3 ? ", ..." : "")
+        << "): the mesh is not conforming, so it has no boundary a solver could use; write a "
+           "conforming tet mesh such as vtkCrystallineMesher's output";
+      error = m.str();
+    }
+  });
+  if (!error.empty())
+  {
+    faces.clear();
+    return false;
+  }
+  std::sort(faces.begin(), faces.end(), [](const BoundaryFace& a, const BoundaryFace& b) {
+    return a.Tet != b.Tet ? a.Tet < b.Tet : a.Opposite < b.Opposite;
+  });
+  for (BoundaryFace& face : faces)
+  {
+    const auto& tet = tets[face.Tet];
+    for (int k = 0; k < 3; ++k)
+    {
+      face.Nodes[k] = tet[TetFaces[face.Opposite][k]];
+    }
+    // Outward from the geometry, so an inverted tet still gets an outward
+    // face; a flat tet keeps the table's winding.
+    double u[3], v[3], w[3], n[3];
+    Sub(points[face.Nodes[1]].data(), points[face.Nodes[0]].data(), u);
+    Sub(points[face.Nodes[2]].data(), points[face.Nodes[0]].data(), v);
+    Sub(points[tet[face.Opposite]].data(), points[face.Nodes[0]].data(), w);
+    Cross(u, v, n);
+    if (Dot(n, w) > 0)
+    {
+      std::swap(face.Nodes[1], face.Nodes[2]);
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+std::vector<char> BoundaryNodeFlags(vtkIdType numberOfPoints, const std::vector<BoundaryFace>& faces)
+{
+  std::vector<char> flags(numberOfPoints, 0);
+  for (const auto& f : faces)
+  {
+    for (const vtkIdType n : f.Nodes)
+    {
+      flags[n] = 1;
+    }
+  }
+  return flags;
+}
+}

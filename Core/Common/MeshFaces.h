@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The faces of a tet mesh, matched: the one place that finds which faces two
+// tets share and which lie on the boundary (used by the selection, the
+// compression mesh and the solver writers).
+#ifndef crystalmesh_MeshFaces_h
+#define crystalmesh_MeshFaces_h
+
+#include "CrystalMeshCoreModule.h"
+
+#include "Common/Geometry.h"
+
+#include "vtkType.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace crystalmesh
+{
+using Tet = std::array<vtkIdType, 4>;
+
+/** One tet's use of a face: the face opposite corner Opposite of tet Tet. */
+struct FaceUse
+{
+  std::array<vtkIdType, 3> Corners; // sorted
+  vtkIdType Tet;
+  int Opposite;
+  bool operator<(const FaceUse& o) const
+  {
+    return this->Corners != o.Corners ? this->Corners < o.Corners
+      : this->Tet != o.Tet            ? this->Tet < o.Tet
+                                      : this->Opposite < o.Opposite;
+  }
+};
+
+/**
+ * Every face of every tet, sorted by corners, then tet, then opposite corner,
+ * so the uses of one face are adjacent and the order does not depend on the
+ * thread count. A conforming mesh's boundary faces are used once, its
+ * interior faces twice.
+ */
+CRYSTALMESHCORE_EXPORT std::vector<FaceUse> SortedFaceUses(const std::vector<Tet>& tets);
+
+/** Calls visit(first, count) for each distinct face of sorted `uses`: uses[first .. first + count). */
+template <typename Visit>
+void ForEachFace(const std::vector<FaceUse>& uses, Visit visit)
+{
+  for (size_t i = 0; i < uses.size();)
+  {
+    size_t j = i + 1;
+    while (j < uses.size() && uses[j].Corners == uses[i].Corners)
+    {
+      ++j;
+    }
+    visit(i, j - i);
+    i = j;
+  }
+}
+
+/**
+ * A triangle on the mesh boundary: a face of exactly one tet, wound so that
+ * (n1 - n0) x (n2 - n0) points out of the mesh, away from the tet's fourth node.
+ */
+struct BoundaryFace
+{
+  std::array<vtkIdType, 3> Nodes;
+  vtkIdType Tet;
+  int Opposite; // the local index (0..3) in Tet of the node the face does not hold
+};
+
+/**
+ * The boundary faces of `tets` (corners index `points`), sorted by tet and
+ * then by Opposite. False, with a message for a user in `error`, when a tet
+ * refers to a missing point or repeats a node, or a face is shared by more
+ * than two tets (not a conforming tet mesh, so no boundary a solver could use).
+ */
+CRYSTALMESHCORE_EXPORT bool FindBoundaryFaces(const std::vector<Tet>& tets,
+  const std::vector<Point>& points, std::vector<BoundaryFace>& faces, std::string& error);
+
+/** 1 for every point that is a corner of a boundary face, 0 for the others. */
+CRYSTALMESHCORE_EXPORT std::vector<char> BoundaryNodeFlags(
+  vtkIdType numberOfPoints, const std::vector<BoundaryFace>& faces);
+}
+
+#endif

@@ -1,0 +1,224 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Compression/CompressionMesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace crystalmesh
+{
+//------------------------------------------------------------------------------
+bool CompressionMesh::Build(std::vector<Point> points, const std::vector<Tet>& tets, std::string& error)
+{
+  this->X = std::move(points);
+  this->Tets = tets;
+  const vtkIdType n = this->NumberOfNodes();
+  this->InputNode.resize(n);
+  std::iota(this->InputNode.begin(), this->InputNode.end(), 0);
+  this->InputTet.resize(this->Tets.size());
+  std::iota(this->InputTet.begin(), this->InputTet.end(), 0);
+  for (auto& t : this->Tets)
+  {
+    for (vtkIdType v : t)
+    {
+      if (v < 0 || v >= n)
+      {
+        error = "a tet refers to a point that does not exist";
+        return false;
+      }
+    }
+    const double v6 = Volume6(this->X[t[0]].data(), this->X[t[1]].data(), this->X[t[2]].data(),
+      this->X[t[3]].data());
+    if (v6 == 0 || !std::isfinite(v6))
+    {
+      error = "the input has a degenerate (zero-volume) tet; compress the output of "
+              "vtkEnvelopedNodeSelector, whose tets are all well shaped";
+      return false;
+    }
+    if (v6 < 0)
+    {
+      std::swap(t[2], t[3]);
+    }
+  }
+
+  // Boundary faces: those of one tet only, kept with that tet's outward order.
+  const std::vector<FaceUse> uses = SortedFaceUses(this->Tets);
+  this->Faces.clear();
+  ForEachFace(uses, [&](size_t first, size_t count) {
+    if (count == 1)
+    {
+      const Tet& t = this->Tets[uses[first].Tet];
+      const int* f = TetFaces[uses[first].Opposite];
+      this->Faces.push_back({ t[f[0]], t[f[1]], t[f[2]] });
+    }
+  });
+  this->Boundary.assign(n, 0);
+  for (const auto& f : this->Faces)
+  {
+    for (vtkIdType v : f)
+    {
+      this->Boundary[v] = 1;
+    }
+  }
+  this->BuildAdjacency();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void CompressionMesh::BuildAdjacency()
+{
+  const vtkIdType n = this->NumberOfNodes();
+  auto fill = [n](Adjacency& adj, auto forEachPair) {
+    adj.Start.assign(n + 1, 0);
+    forEachPair([&](vtkIdType node, vtkIdType) { ++adj.Start[node + 1]; });
+    std::partial_sum(adj.Start.begin(), adj.Start.end(), adj.Start.begin());
+    adj.Items.resize(adj.Start[n]);
+    std::vector<vtkIdType> cursor(adj.Start.begin(), adj.Start.end() - 1);
+    forEachPair([&](vtkIdType node, vtkIdType item) { adj.Items[cursor[node]++] = item; });
+  };
+  fill(this->NodeTets, [this](auto emit) {
+    for (size_t c = 0; c < this->Tets.size(); ++c)
+      for (vtkIdType v : this->Tets[c])
+        emit(v, static_cast<vtkIdType>(c));
+  });
+  fill(this->NodeFaces, [this](auto emit) {
+    for (size_t f = 0; f < this->Faces.size(); ++f)
+      for (vtkIdType v : this->Faces[f])
+        emit(v, static_cast<vtkIdType>(f));
+  });
+  fill(this->NodeNodes, [this](auto emit) {
+    for (const auto& t : this->Tets)
+      for (const auto& e : TetEdges)
+      {
+        emit(t[e[0]], t[e[1]]);
+        emit(t[e[1]], t[e[0]]);
+      }
+  });
+  // Each edge was listed once per tet around it: keep it once.
+  Adjacency unique;
+  unique.Start.assign(n + 1, 0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    std::vector<vtkIdType> row(this->NodeNodes.Begin(i), this->NodeNodes.End(i));
+    std::sort(row.begin(), row.end());
+    row.erase(std::unique(row.begin(), row.end()), row.end());
+    unique.Items.insert(unique.Items.end(), row.begin(), row.end());
+    unique.Start[i + 1] = static_cast<vtkIdType>(unique.Items.size());
+  }
+  this->NodeNodes = std::move(unique);
+}
+
+//------------------------------------------------------------------------------
+void CompressionMesh::BoundaryNormal(vtkIdType i, double n[3]) const
+{
+  n[0] = n[1] = n[2] = 0;
+  for (const vtkIdType* f = this->NodeFaces.Begin(i); f != this->NodeFaces.End(i); ++f)
+  {
+    const auto& t = this->Faces[*f];
+    double e1[3], e2[3], c[3];
+    Sub(this->X[t[1]].data(), this->X[t[0]].data(), e1);
+    Sub(this->X[t[2]].data(), this->X[t[0]].data(), e2);
+    Cross(e1, e2, c);
+    for (int k = 0; k < 3; ++k)
+    {
+      n[k] += c[k];
+    }
+  }
+  const double len = std::sqrt(Dot(n, n));
+  if (len > 0)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      n[k] /= len;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+double CompressionMesh::ShortestEdge() const
+{
+  double shortest2 = std::numeric_limits<double>::max();
+  for (const auto& t : this->Tets)
+  {
+    for (const auto& e : TetEdges)
+    {
+      shortest2 = std::min(shortest2, Distance2(this->X[t[e[0]]].data(), this->X[t[e[1]]].data()));
+    }
+  }
+  return std::sqrt(shortest2);
+}
+
+//------------------------------------------------------------------------------
+std::vector<std::vector<vtkIdType>> CompressionMesh::SweepGroups() const
+{
+  const vtkIdType n = this->NumberOfNodes();
+  // Rings by breadth-first distance from the boundary.
+  std::vector<int> ring(n, -1);
+  std::vector<std::vector<vtkIdType>> rings(1);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (this->Boundary[i])
+    {
+      ring[i] = 0;
+      rings[0].push_back(i);
+    }
+  }
+  while (!rings.back().empty())
+  {
+    std::vector<vtkIdType> next;
+    for (vtkIdType i : rings.back())
+    {
+      for (const vtkIdType* j = this->NodeNodes.Begin(i); j != this->NodeNodes.End(i); ++j)
+      {
+        if (ring[*j] < 0)
+        {
+          ring[*j] = static_cast<int>(rings.size());
+          next.push_back(*j);
+        }
+      }
+    }
+    std::sort(next.begin(), next.end());
+    rings.push_back(std::move(next));
+  }
+  rings.pop_back();
+  // Greedy colouring within each ring.
+  std::vector<int> colour(n, -1);
+  std::vector<std::vector<vtkIdType>> groups;
+  for (const auto& r : rings)
+  {
+    std::vector<std::vector<vtkIdType>> byColour;
+    for (vtkIdType i : r)
+    {
+      std::vector<char> used;
+      for (const vtkIdType* j = this->NodeNodes.Begin(i); j != this->NodeNodes.End(i); ++j)
+      {
+        if (ring[*j] == ring[i] && colour[*j] >= 0)
+        {
+          if (static_cast<size_t>(colour[*j]) >= used.size())
+          {
+            used.resize(colour[*j] + 1, 0);
+          }
+          used[colour[*j]] = 1;
+        }
+      }
+      int c = 0;
+      while (c < static_cast<int>(used.size()) && used[c])
+      {
+        ++c;
+      }
+      colour[i] = c;
+      if (static_cast<size_t>(c) >= byColour.size())
+      {
+        byColour.resize(c + 1);
+      }
+      byColour[c].push_back(i);
+    }
+    for (auto& g : byColour)
+    {
+      groups.push_back(std::move(g));
+    }
+  }
+  return groups;
+}
+}

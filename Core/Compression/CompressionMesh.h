@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The tet mesh every compression method moves: positions, positively oriented
+// tets, the boundary triangles, and node-to-tet, node-to-triangle and
+// node-to-node adjacency.
+#ifndef crystalmesh_CompressionMesh_h
+#define crystalmesh_CompressionMesh_h
+
+#include "CrystalMeshCoreModule.h"
+#include "Common/Geometry.h"
+#include "Common/MeshFaces.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace crystalmesh
+{
+/** Compressed sparse rows: the items of row i are Items[Start[i] .. Start[i+1]). */
+struct Adjacency
+{
+  std::vector<vtkIdType> Start;
+  std::vector<vtkIdType> Items;
+  vtkIdType Size(vtkIdType i) const { return this->Start[i + 1] - this->Start[i]; }
+  const vtkIdType* Begin(vtkIdType i) const { return this->Items.data() + this->Start[i]; }
+  const vtkIdType* End(vtkIdType i) const { return this->Items.data() + this->Start[i + 1]; }
+};
+
+struct CRYSTALMESHCORE_EXPORT CompressionMesh
+{
+  std::vector<Point> X;
+  std::vector<Tet> Tets;
+  std::vector<std::array<vtkIdType, 3>> Faces; // boundary triangles, wound outward
+  std::vector<char> Boundary;                  // per node
+  Adjacency NodeTets, NodeFaces, NodeNodes;
+  // The input's index of each node and tet: the identity, until edge
+  // collapses (Compression/Mend.h) remove some.
+  std::vector<vtkIdType> InputNode, InputTet;
+
+  /**
+   * Build from points and tets (any consistent orientation), with identity
+   * InputNode and InputTet. False with a message when a tet is degenerate or
+   * the orientations disagree.
+   */
+  bool Build(std::vector<Point> points, const std::vector<Tet>& tets, std::string& error);
+
+  vtkIdType NumberOfNodes() const { return static_cast<vtkIdType>(this->X.size()); }
+
+  /** Area-weighted mean outward normal of the boundary triangles at node i (unit). */
+  void BoundaryNormal(vtkIdType i, double n[3]) const;
+
+  /** The shortest edge of any tet. */
+  double ShortestEdge() const;
+
+  /**
+   * Groups of nodes for Gauss-Seidel sweeps that can run in parallel: the
+   * boundary first, then each ring of interior neighbours inward; within a
+   * ring, greedy colours, so no two nodes of a group share a tet.
+   */
+  std::vector<std::vector<vtkIdType>> SweepGroups() const;
+
+private:
+  void BuildAdjacency();
+};
+}
+
+#endif

@@ -1,0 +1,389 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Compression/NodeSearch.h"
+
+#include "LevelSet/LevelSetGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace crystalmesh
+{
+namespace
+{
+constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+// splitmix64: a per-(node, sweep) seed, so pattern directions do not depend
+// on which thread runs a node.
+uint64_t Mix(uint64_t x)
+{
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+double Uniform(uint64_t& state) // in [0, 1)
+{
+  state = Mix(state);
+  return static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0);
+}
+}
+
+//------------------------------------------------------------------------------
+bool NodeSearch::Unsettled(vtkIdType i) const
+{
+  int64_t latest = this->Moved[i];
+  for (const vtkIdType* j = this->Mesh.NodeNodes.Begin(i); j != this->Mesh.NodeNodes.End(i); ++j)
+  {
+    latest = std::max(latest, this->Moved[*j]);
+  }
+  return latest >= this->Settled[i];
+}
+
+//------------------------------------------------------------------------------
+double NodeSearch::MinTetQuality(vtkIdType i) const
+{
+  double q = Infinity;
+  for (const vtkIdType* c = this->Mesh.NodeTets.Begin(i); c != this->Mesh.NodeTets.End(i); ++c)
+  {
+    const auto& t = this->Mesh.Tets[*c];
+    q = std::min(q,
+      TetOptimizationQuality(this->Mesh.X[t[0]].data(), this->Mesh.X[t[1]].data(),
+        this->Mesh.X[t[2]].data(), this->Mesh.X[t[3]].data(), this->Metric));
+    if (q == -Infinity)
+    {
+      break;
+    }
+  }
+  return q;
+}
+
+//------------------------------------------------------------------------------
+double NodeSearch::MinTriangleQuality(vtkIdType i) const
+{
+  double q = Infinity;
+  for (const vtkIdType* f = this->Mesh.NodeFaces.Begin(i); f != this->Mesh.NodeFaces.End(i); ++f)
+  {
+    const auto& t = this->Mesh.Faces[*f];
+    q = std::min(q,
+      TriangleOptimizationQuality(
+        this->Mesh.X[t[0]].data(), this->Mesh.X[t[1]].data(), this->Mesh.X[t[2]].data()));
+  }
+  return q;
+}
+
+//------------------------------------------------------------------------------
+// Soft minimum of the node's tet metrics: smooth where the plain minimum has
+// ridges that a pattern search cannot climb.
+double NodeSearch::SoftTetQuality(vtkIdType i) const
+{
+  const double p = this->Settings.SoftMinSharpness;
+  if (p <= 0)
+  {
+    return this->MinTetQuality(i);
+  }
+  double qs[64];
+  int n = 0;
+  double m = Infinity;
+  for (const vtkIdType* c = this->Mesh.NodeTets.Begin(i); c != this->Mesh.NodeTets.End(i) && n < 64; ++c)
+  {
+    const auto& t = this->Mesh.Tets[*c];
+    qs[n] = TetOptimizationQuality(this->Mesh.X[t[0]].data(), this->Mesh.X[t[1]].data(),
+      this->Mesh.X[t[2]].data(), this->Mesh.X[t[3]].data(), this->Metric);
+    if (qs[n] == -Infinity)
+    {
+      return -Infinity;
+    }
+    m = std::min(m, qs[n]);
+    ++n;
+  }
+  double sum = 0;
+  for (int k = 0; k < n; ++k)
+  {
+    sum += std::exp(-p * (qs[k] - m));
+  }
+  return m - std::log(sum) / p;
+}
+
+//------------------------------------------------------------------------------
+// The node's objective at its current position.
+double NodeSearch::Objective(vtkIdType i) const
+{
+  const double q = this->SoftTetQuality(i);
+  if (q == -Infinity || !this->Mesh.Boundary[i])
+  {
+    return q;
+  }
+  return q + this->MinTriangleQuality(i);
+}
+
+//------------------------------------------------------------------------------
+// The smallest distance from node i to the opposite face of its tets.
+double NodeSearch::SmallestAltitude(vtkIdType i) const
+{
+  double h = Infinity;
+  for (const vtkIdType* c = this->Mesh.NodeTets.Begin(i); c != this->Mesh.NodeTets.End(i); ++c)
+  {
+    const auto& t = this->Mesh.Tets[*c];
+    const int k = static_cast<int>(std::find(t.begin(), t.end(), i) - t.begin());
+    const double* a = this->Mesh.X[t[TetFaces[k][0]]].data();
+    const double* b = this->Mesh.X[t[TetFaces[k][1]]].data();
+    const double* d = this->Mesh.X[t[TetFaces[k][2]]].data();
+    double e1[3], e2[3], nrm[3];
+    Sub(b, a, e1);
+    Sub(d, a, e2);
+    Cross(e1, e2, nrm);
+    const double area2 = std::sqrt(Dot(nrm, nrm));
+    const double v6 = Volume6(this->Mesh.X[t[0]].data(), this->Mesh.X[t[1]].data(),
+      this->Mesh.X[t[2]].data(), this->Mesh.X[t[3]].data());
+    if (area2 > 0)
+    {
+      h = std::min(h, std::abs(v6) / area2);
+    }
+  }
+  return std::isfinite(h) ? h : 0;
+}
+
+//------------------------------------------------------------------------------
+// Move boundary node i by `fraction` of phi along the mesh normal, halving
+// the move while it would invert a tet or push one below the quality floor.
+// The full move lands on the shape itself (closest surface point, or along
+// grad phi onto phi = 0) and is taken whenever it inverts nothing: the
+// pattern search then repairs the quality.
+void NodeSearch::MoveBoundaryNode(vtkIdType i, double fraction) const
+{
+  auto& x = this->Mesh.X[i];
+  const Point start = x;
+  this->Moved[i] = this->Clock; // (moved or not: a neighbour may have been)
+  if (fraction >= 1)
+  {
+    // All the way if that inverts nothing, else as far towards it as the
+    // quality floor allows (a later sweep goes on from there).
+    Point landed = start;
+    this->Shape.Land(landed.data(), this->Slack, this->Tolerance);
+    const double floor = std::min(this->MinTetQuality(i), 0.0);
+    for (const double t : { 1.0, 0.5, 0.25 })
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        x[c] = start[c] + t * (landed[c] - start[c]);
+      }
+      const double q = this->MinTetQuality(i);
+      if (q > -Infinity && (t == 1.0 || q >= floor))
+      {
+        return;
+      }
+    }
+    x = start;
+  }
+  const double phi = this->Shape.LevelSet().EvaluatePhi(start.data());
+  if (std::abs(phi) <= this->Tolerance)
+  {
+    return;
+  }
+  double n[3];
+  this->Mesh.BoundaryNormal(i, n);
+  const double floor = std::min(this->MinTetQuality(i), 0.0);
+  double amount = fraction;
+  for (int attempt = 0; attempt < 5; ++attempt, amount *= 0.5)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      x[c] = start[c] - amount * phi * n[c];
+    }
+    const double q = this->MinTetQuality(i);
+    if (q > -Infinity && q >= floor)
+    {
+      return;
+    }
+  }
+  x = start;
+}
+
+//------------------------------------------------------------------------------
+// A boundary node's trial position goes back onto the shape (in the full
+// sweeps) or onto its own level of phi (before them); interior nodes are free.
+void NodeSearch::Constrain(vtkIdType i, double x[3], bool onShape, double level) const
+{
+  if (!this->Mesh.Boundary[i])
+  {
+    return;
+  }
+  if (onShape)
+  {
+    this->Shape.Land(x, this->Slack, this->Tolerance);
+  }
+  else
+  {
+    this->Shape.LevelSet().ProjectToLevel(x, level, this->Tolerance, 2);
+  }
+}
+
+//------------------------------------------------------------------------------
+// The search directions of node i: for a boundary node equally spaced in its
+// tangent plane from a random offset, for an interior one a Fibonacci spiral
+// of points on the sphere under a random rotation. Returns how many.
+int NodeSearch::Directions(vtkIdType i, uint64_t& seed, int scale, double dirs[32][3]) const
+{
+  if (this->Mesh.Boundary[i])
+  {
+    double n[3], t1[3], t2[3];
+    this->Mesh.BoundaryNormal(i, n);
+    const double helper[3] = { std::abs(n[0]) < 0.6 ? 1.0 : 0.0, std::abs(n[0]) < 0.6 ? 0.0 : 1.0, 0 };
+    Cross(n, helper, t1);
+    const double l1 = std::sqrt(Dot(t1, t1));
+    for (double& v : t1)
+    {
+      v /= l1;
+    }
+    Cross(n, t1, t2);
+    const int count = std::min(scale * this->Settings.PatternDirectionsBoundary, 32);
+    const double offset = Uniform(seed) * 2 * M_PI;
+    for (int k = 0; k < count; ++k)
+    {
+      const double a = offset + 2 * M_PI * k / count;
+      for (int c = 0; c < 3; ++c)
+      {
+        dirs[k][c] = std::cos(a) * t1[c] + std::sin(a) * t2[c];
+      }
+    }
+    return count;
+  }
+  const int count = std::min(scale * this->Settings.PatternDirectionsInterior, 32);
+  // A random unit quaternion rotates the spiral.
+  double q[4], norm = 0;
+  do
+  {
+    norm = 0;
+    for (double& v : q)
+    {
+      v = 2 * Uniform(seed) - 1;
+      norm += v * v;
+    }
+  } while (norm > 1 || norm < 1e-6);
+  norm = std::sqrt(norm);
+  for (double& v : q)
+  {
+    v /= norm;
+  }
+  const double w = q[0], a = q[1], b = q[2], c = q[3];
+  const double R[3][3] = { { 1 - 2 * (b * b + c * c), 2 * (a * b - w * c), 2 * (a * c + w * b) },
+    { 2 * (a * b + w * c), 1 - 2 * (a * a + c * c), 2 * (b * c - w * a) },
+    { 2 * (a * c - w * b), 2 * (b * c + w * a), 1 - 2 * (a * a + b * b) } };
+  for (int k = 0; k < count; ++k)
+  {
+    const double z = 1 - (2 * k + 1.0) / count;
+    const double r = std::sqrt(std::max(0.0, 1 - z * z));
+    const double phi = k * M_PI * (3 - std::sqrt(5.0));
+    const double d[3] = { r * std::cos(phi), r * std::sin(phi), z };
+    for (int row = 0; row < 3; ++row)
+    {
+      dirs[k][row] = Dot(R[row], d);
+    }
+  }
+  return count;
+}
+
+//------------------------------------------------------------------------------
+// Smart Laplacian: move node i to the centroid of its neighbours (the
+// boundary neighbours, landed on the shape, for a boundary node) when that is
+// better than `best`. It makes the long moves that small pattern steps would
+// take many sweeps for.
+bool NodeSearch::TryLaplacian(vtkIdType i, bool onShape, double level, double& best) const
+{
+  const bool boundary = this->Mesh.Boundary[i] != 0;
+  auto& x = this->Mesh.X[i];
+  const Point from = x;
+  double c[3] = { 0, 0, 0 };
+  int n = 0;
+  for (const vtkIdType* j = this->Mesh.NodeNodes.Begin(i); j != this->Mesh.NodeNodes.End(i); ++j)
+  {
+    if (!boundary || this->Mesh.Boundary[*j])
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        c[k] += this->Mesh.X[*j][k];
+      }
+      ++n;
+    }
+  }
+  if (n == 0)
+  {
+    return false;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    x[k] = c[k] / n;
+  }
+  this->Constrain(i, x.data(), onShape, level);
+  const double q = this->Objective(i);
+  if (q > best)
+  {
+    best = q;
+    return true;
+  }
+  x = from;
+  return false;
+}
+
+//------------------------------------------------------------------------------
+bool NodeSearch::Search(vtkIdType i, int sweep, double threshold, bool onShape, int scale) const
+{
+  if (!this->Unsettled(i) || this->MinTetQuality(i) >= threshold)
+  {
+    return false;
+  }
+  auto& x = this->Mesh.X[i];
+  uint64_t seed = Mix(static_cast<uint64_t>(i) * 0x100000001b3ULL + static_cast<uint64_t>(sweep));
+  double dirs[32][3];
+  const int count = this->Directions(i, seed, scale, dirs);
+  const double level = this->Mesh.Boundary[i] ? this->Shape.LevelSet().EvaluatePhi(x.data()) : 0;
+
+  double best = this->Objective(i);
+  const bool movedByLaplacian = this->Settings.Laplacian && this->TryLaplacian(i, onShape, level, best);
+  double step = this->Settings.InitialStepFraction * this->SmallestAltitude(i);
+  int strikes = 0, moves = 0, next = 0;
+  while (strikes < this->Settings.Strikes && moves < scale * this->Settings.MaxMovesPerNode && step > 0)
+  {
+    const Point from = x;
+    bool improved = false;
+    Point bestX = from;
+    for (int k = 0; k < count && !improved; ++k)
+    {
+      const double* d = dirs[(next + k) % count];
+      for (int c = 0; c < 3; ++c)
+      {
+        x[c] = from[c] + step * d[c];
+      }
+      this->Constrain(i, x.data(), onShape, level);
+      const double q = this->Objective(i);
+      if (q > best)
+      {
+        best = q;
+        improved = true;
+        bestX = x;
+        next = (next + k) % count;
+      }
+    }
+    if (improved)
+    {
+      x = bestX;
+      ++moves;
+    }
+    else
+    {
+      x = from;
+      ++strikes;
+      step *= 0.5;
+    }
+  }
+  if (moves > 0 || movedByLaplacian)
+  {
+    this->Moved[i] = this->Clock;
+  }
+  // Stopped by strikes: settled until a neighbour moves. Stopped by the
+  // move cap: search again next sweep.
+  this->Settled[i] = strikes >= this->Settings.Strikes ? this->Clock + 1 : -1;
+  return true;
+}
+}

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The optimization method's work on one node (paper section 8): the boundary
+// move along the normal, and the pattern search on the node's quality.
+// Internal to Compression/Optimizer.cxx.
+#ifndef crystalmesh_NodeSearch_h
+#define crystalmesh_NodeSearch_h
+
+#include "Compression/CompressionMesh.h"
+#include "Compression/QualityMetric.h"
+#include "Compression/TargetShape.h"
+#include "Settings.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace crystalmesh
+{
+/**
+ * A sweep runs it over the nodes of a group (an independent set): each node
+ * is moved by only one thread, and no other node of the group shares a tet
+ * with it, so writing X[i] in place is race-free and order-independent.
+ */
+struct NodeSearch
+{
+  CompressionMesh& Mesh;
+  const TargetShape& Shape;
+  const OptimizationSettings& Settings;
+  QualityMetric Metric; // what the search maximizes
+  double Tolerance;     // level-set projection accuracy
+  double Slack;         // how far from the shape a landed boundary node may stay
+  // When each node last moved and was last searched to a standstill, in
+  // group steps: a node none of whose neighbours moved since is skipped.
+  // Each stamp is written only by its node's thread.
+  mutable std::vector<int64_t> Moved, Settled;
+  int64_t Clock = 0;
+
+  /** Move boundary node i by `fraction` of phi along the mesh normal (see the .cxx). */
+  void MoveBoundaryNode(vtkIdType i, double fraction) const;
+
+  /**
+   * Pattern search on node i: first improving direction wins; no improvement
+   * at a step size is a strike and halves the step. Boundary nodes stay on
+   * the shape (`onShape`) or their own level of phi. Skips (returns false)
+   * a settled node or one whose worst tet is at least `threshold`.
+   */
+  bool Search(vtkIdType i, int sweep, double threshold, bool onShape, int scale = 1) const;
+
+  double MinTetQuality(vtkIdType i) const;
+
+private:
+  bool Unsettled(vtkIdType i) const;
+  double MinTriangleQuality(vtkIdType i) const;
+  double SoftTetQuality(vtkIdType i) const;
+  double Objective(vtkIdType i) const;
+  double SmallestAltitude(vtkIdType i) const;
+  void Constrain(vtkIdType i, double x[3], bool onShape, double level) const;
+  int Directions(vtkIdType i, uint64_t& seed, int scale, double dirs[32][3]) const;
+  bool TryLaplacian(vtkIdType i, bool onShape, double level, double& best) const;
+};
+}
+
+#endif

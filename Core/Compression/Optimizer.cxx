@@ -1,0 +1,268 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Compression/Optimizer.h"
+
+#include "Compression/Mend.h"
+#include "Compression/NodeSearch.h"
+#include "LevelSet/LevelSetGrid.h"
+
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace crystalmesh
+{
+namespace
+{
+constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+// Every tet's metric, in parallel.
+std::vector<double> TetQualities(const CompressionMesh& mesh, const QualityMetric& metric)
+{
+  std::vector<double> q(mesh.Tets.size());
+  vtkSMPTools::For(0, static_cast<vtkIdType>(mesh.Tets.size()), [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType c = b; c < e; ++c)
+    {
+      const auto& t = mesh.Tets[c];
+      q[c] = TetOptimizationQuality(
+        mesh.X[t[0]].data(), mesh.X[t[1]].data(), mesh.X[t[2]].data(), mesh.X[t[3]].data(), metric);
+    }
+  });
+  return q;
+}
+
+double Worst(const std::vector<double>& qualities)
+{
+  return qualities.empty() ? Infinity : *std::min_element(qualities.begin(), qualities.end());
+}
+
+// One run's sweeps, in the order the paper gives them.
+struct Sweeps
+{
+  Sweeps(CompressionMesh& mesh, const TargetShape& shape, const OptimizationSettings& settings,
+    double fitTolerance, const Progress& progress)
+    : Mesh(mesh)
+    , Shape(shape)
+    , Settings(settings)
+    , Slack(fitTolerance)
+    , Report(progress)
+    , Metric(QualityMetric::Weighted(settings.AngleWeight, settings.CapWeight))
+    , PolishMetric(
+        QualityMetric::AspectWithin(settings.PolishDihedralRange[0], settings.PolishDihedralRange[1]))
+    , Tolerance(1e-3 * shape.LevelSet().GetVoxelSize())
+    , Compression(settings.PartialSweeps + settings.FullSweeps)
+  {
+  }
+
+  // Partial then full sweeps: the boundary groups move, then every group is
+  // searched, from the boundary inward and back. False when aborted.
+  bool Compress(CompressionReport& report, std::string& error);
+  // PolishSweeps on the nodes of the worst tets and their neighbours,
+  // searched with twice the directions and moves, boundary kept on the shape.
+  bool Polish(NodeSearch& polish, const std::vector<std::vector<vtkIdType>>& groups, bool advance);
+  // Rounds of collapses and flips, each followed by the polish.
+  bool Mend(CompressionReport& report);
+  bool Aborted(double fraction) const { return this->Report && this->Report(fraction); }
+
+  CompressionMesh& Mesh;
+  const TargetShape& Shape;
+  const OptimizationSettings& Settings;
+  const double Slack; // how far from the shape a landed boundary node may stay
+  const Progress& Report;
+  const QualityMetric Metric, PolishMetric;
+  const double Tolerance; // level-set projection accuracy
+  const int Compression;  // sweeps before the polish
+  // The compression's groups and stamps, which the first polish goes on with.
+  std::vector<std::vector<vtkIdType>> Groups;
+  std::vector<int64_t> Moved, Settled;
+  int64_t Clock = 0;
+};
+
+//------------------------------------------------------------------------------
+bool Sweeps::Compress(CompressionReport& report, std::string& error)
+{
+  NodeSearch opt{ this->Mesh, this->Shape, this->Settings, this->Metric, this->Tolerance,
+    this->Slack, std::vector<int64_t>(this->Mesh.NumberOfNodes(), 0),
+    std::vector<int64_t>(this->Mesh.NumberOfNodes(), -1) };
+  this->Groups = this->Mesh.SweepGroups();
+  size_t boundaryGroups = 0; // the first groups are the boundary ring
+  while (boundaryGroups < this->Groups.size() && !this->Groups[boundaryGroups].empty() &&
+    this->Mesh.Boundary[this->Groups[boundaryGroups][0]])
+  {
+    ++boundaryGroups;
+  }
+  const double reference = ReferenceQuality(this->Metric);
+  double optimizedSum = 0;
+  for (int s = 0; s < this->Compression; ++s)
+  {
+    if (this->Aborted(static_cast<double>(s) / this->Compression))
+    {
+      return false;
+    }
+    const double fraction = s < this->Settings.PartialSweeps ? this->Settings.PartialFraction : 1.0;
+    for (size_t g = 0; g < boundaryGroups; ++g)
+    {
+      ++opt.Clock;
+      const auto& group = this->Groups[g];
+      vtkSMPTools::For(0, static_cast<vtkIdType>(group.size()), [&](vtkIdType b, vtkIdType e) {
+        for (vtkIdType k = b; k < e; ++k)
+        {
+          opt.MoveBoundaryNode(group[k], fraction);
+        }
+      });
+    }
+    const double worst = Worst(TetQualities(this->Mesh, this->Metric));
+    if (worst == -Infinity)
+    {
+      error = "a tet inverted during compression (a bug: please report it with the input)";
+      return false;
+    }
+    const double threshold = worst + this->Settings.SkipFraction * (reference - worst);
+    vtkIdType optimized = 0;
+    for (size_t k = 0; k < this->Groups.size(); ++k)
+    {
+      const auto& group = this->Groups[s % 2 == 0 ? k : this->Groups.size() - 1 - k];
+      ++opt.Clock;
+      vtkSMPThreadLocal<vtkIdType> count(0);
+      vtkSMPTools::For(0, static_cast<vtkIdType>(group.size()), [&](vtkIdType b, vtkIdType e) {
+        vtkIdType& n = count.Local();
+        for (vtkIdType j = b; j < e; ++j)
+        {
+          n += opt.Search(group[j], s, threshold, fraction >= 1) ? 1 : 0;
+        }
+      });
+      for (vtkIdType n : count)
+      {
+        optimized += n;
+      }
+    }
+    optimizedSum += static_cast<double>(optimized) / std::max<vtkIdType>(1, this->Mesh.NumberOfNodes());
+    ++report.Sweeps;
+  }
+  report.MeanOptimizedFraction = report.Sweeps ? optimizedSum / report.Sweeps : 0;
+  this->Moved = std::move(opt.Moved);
+  this->Settled = std::move(opt.Settled);
+  this->Clock = opt.Clock;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool Sweeps::Polish(
+  NodeSearch& polish, const std::vector<std::vector<vtkIdType>>& groups, bool advance)
+{
+  // Progress advances over the first polish; the ones after the mend report
+  // where it ended.
+  const double total = this->Compression + this->Settings.PolishSweeps;
+  const double polishReference = ReferenceQuality(this->PolishMetric);
+  for (int p = 0; p < this->Settings.PolishSweeps; ++p)
+  {
+    if (this->Aborted((this->Compression + (advance ? p : this->Settings.PolishSweeps - 1)) / total))
+    {
+      return false;
+    }
+    const std::vector<double> qualities = TetQualities(this->Mesh, this->PolishMetric);
+    const double worst = Worst(qualities);
+    const double threshold = worst + 0.25 * (polishReference - worst);
+    std::vector<char> mark(this->Mesh.NumberOfNodes(), 0);
+    for (size_t c = 0; c < this->Mesh.Tets.size(); ++c)
+    {
+      if (qualities[c] < threshold)
+      {
+        for (vtkIdType v : this->Mesh.Tets[c])
+        {
+          mark[v] = 1;
+        }
+      }
+    }
+    std::vector<char> ring = mark;
+    for (vtkIdType i = 0; i < this->Mesh.NumberOfNodes(); ++i)
+    {
+      if (mark[i])
+      {
+        for (const vtkIdType* j = this->Mesh.NodeNodes.Begin(i); j != this->Mesh.NodeNodes.End(i); ++j)
+        {
+          ring[*j] = 1;
+        }
+      }
+    }
+    for (size_t k = 0; k < groups.size(); ++k)
+    {
+      std::vector<vtkIdType> members;
+      for (vtkIdType i : groups[p % 2 == 0 ? k : groups.size() - 1 - k])
+      {
+        if (ring[i])
+        {
+          members.push_back(i);
+        }
+      }
+      ++polish.Clock;
+      vtkSMPTools::For(0, static_cast<vtkIdType>(members.size()), [&](vtkIdType b, vtkIdType e) {
+        for (vtkIdType j = b; j < e; ++j)
+        {
+          polish.Settled[members[j]] = -1; // polish searches them regardless
+          polish.Search(members[j], this->Compression + p, Infinity, true, 2);
+        }
+      });
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool Sweeps::Mend(CompressionReport& report)
+{
+  const ShapeDistance distance = [this](const double* x) { return this->Shape.Distance(x); };
+  for (int r = 0; this->Settings.MendAspectRatio > 0 && r < this->Settings.MendRounds; ++r)
+  {
+    const MendReport mended =
+      MendBadTets(this->Mesh, this->Settings.MendAspectRatio, this->PolishMetric, distance, this->Slack);
+    if (mended.Collapses + mended.Flips == 0)
+    {
+      break;
+    }
+    report.CollapsedEdges += mended.Collapses;
+    report.Flips += mended.Flips;
+    NodeSearch again{ this->Mesh, this->Shape, this->Settings, this->PolishMetric, this->Tolerance,
+      this->Slack, std::vector<int64_t>(this->Mesh.NumberOfNodes(), 0),
+      std::vector<int64_t>(this->Mesh.NumberOfNodes(), -1) };
+    again.Clock = 1;
+    if (!this->Polish(again, this->Mesh.SweepGroups(), false))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+}
+
+//------------------------------------------------------------------------------
+bool OptimizeCompression(CompressionMesh& mesh, const TargetShape& shape,
+  const OptimizationSettings& settings, double fitTolerance, const Progress& progress,
+  CompressionReport& report, std::string& error)
+{
+  report = CompressionReport();
+  Sweeps run(mesh, shape, settings, fitTolerance, progress);
+  if (!run.Compress(report, error))
+  {
+    error = error.empty() ? "compression aborted" : error;
+    return false;
+  }
+  NodeSearch polish{ mesh, shape, settings, run.PolishMetric, run.Tolerance, fitTolerance,
+    std::move(run.Moved), std::move(run.Settled) };
+  polish.Clock = run.Clock;
+  if (!run.Polish(polish, run.Groups, true) || !run.Mend(report))
+  {
+    error = "compression aborted";
+    return false;
+  }
+  shape.MeasureFit(mesh, fitTolerance, report);
+  report.WorstQuality = Worst(TetQualities(mesh, run.Metric));
+  if (progress)
+  {
+    progress(1.0);
+  }
+  return true;
+}
+}

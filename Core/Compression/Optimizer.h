@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Stage 4, method Optimization (paper section 8): the boundary moved onto the
+// shape in sweeps, each followed by a pattern search on the nodes' quality,
+// then a polish and the mend.
+#ifndef crystalmesh_Optimizer_h
+#define crystalmesh_Optimizer_h
+
+#include "CrystalMeshCoreModule.h"
+#include "Common/Progress.h"
+#include "Compression/CompressionMesh.h"
+#include "Compression/CompressionReport.h"
+#include "Compression/TargetShape.h"
+#include "Settings.h"
+
+#include <string>
+
+namespace crystalmesh
+{
+/**
+ * Boundary nodes move along the mesh normal by a fraction of phi (PartialSweeps
+ * sweeps of PartialFraction, then FullSweeps landing on the shape, within
+ * `fitTolerance` world units), each move followed by a pattern-search sweep
+ * of the nodes below the SkipFraction threshold; then PolishSweeps on the
+ * worst tets' neighbourhoods, then MendRounds of edge collapses and flips on
+ * the tets still above MendAspectRatio, each followed by polish. Never
+ * inverts a tet. Deterministic for any thread count (groups are independent
+ * sets). False with `error` on abort.
+ */
+CRYSTALMESHCORE_EXPORT bool OptimizeCompression(CompressionMesh& mesh, const TargetShape& shape,
+  const OptimizationSettings& settings, double fitTolerance, const Progress& progress,
+  CompressionReport& report, std::string& error);
+}
+
+#endif

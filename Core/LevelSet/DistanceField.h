@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Polygons to a signed distance grid with OpenVDB, and the grid's box: the
+// one definition of distance, sign, box and memory limit that every level-set
+// source (surface, label image, .vdb file) shares.
+#ifndef crystalmesh_DistanceField_h
+#define crystalmesh_DistanceField_h
+
+#include "CrystalMeshCoreModule.h"
+#include "Common/Progress.h"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace crystalmesh
+{
+/** Triangles and quads over shared points: the shape a distance is measured to. */
+struct DistanceMesh
+{
+  std::vector<std::array<float, 3>> Points;
+  std::vector<std::array<uint32_t, 3>> Triangles;
+  std::vector<std::array<uint32_t, 4>> Quads;
+};
+
+/** A regular grid of cubic voxels: Dimensions points from Origin, x fastest. */
+struct DistanceBox
+{
+  double Origin[3] = { 0, 0, 0 };
+  double VoxelSize = 1;
+  int Dimensions[3] = { 0, 0, 0 };
+  int Extent[6] = { 0, -1, 0, -1, 0, -1 };
+  size_t NumberOfPoints() const
+  {
+    return static_cast<size_t>(this->Dimensions[0]) * this->Dimensions[1] * this->Dimensions[2];
+  }
+};
+
+/**
+ * The box for a shape with `bounds`: voxels of `voxelSize` (> 0), or
+ * `voxelsAlongLongestSide` of them along the longest side, plus `padding`
+ * voxels on each side, the shape centred. False with a message for a user
+ * (what is wrong and a resolution that fits) when the sizes are not finite
+ * and positive, or the box would exceed `memoryLimit` bytes (0 = 80% of
+ * physical memory).
+ */
+CRYSTALMESHCORE_EXPORT bool MakeDistanceBox(const double bounds[6], double voxelSize,
+  int voxelsAlongLongestSide, int padding, double memoryLimit, DistanceBox& box,
+  std::string& error);
+
+/**
+ * The signed distance to `mesh` (negative inside) at every voxel of `box`,
+ * into `phi` (box.NumberOfPoints() floats, x fastest): exact within three
+ * voxels of the surface, extended to the whole box by fast sweeping (a
+ * first-order estimate, a few percent high far away, never +-background).
+ * Self-intersecting and non-manifold closed meshes are fine. `progress` may
+ * abort: then this returns false with `error` set.
+ */
+CRYSTALMESHCORE_EXPORT bool MeshToDistance(const DistanceMesh& mesh, const DistanceBox& box,
+  float* phi, const Progress& progress, std::string& error);
+}
+
+#endif

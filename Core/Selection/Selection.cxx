@@ -1,0 +1,260 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Selection/Selection.h"
+
+#include "Common/Geometry.h"
+#include "Lattice/LatticeMesh.h"
+#include "LevelSet/LevelSetGrid.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <unordered_set>
+
+namespace crystalmesh
+{
+namespace
+{
+Edge MakeEdge(vtkIdType a, vtkIdType b)
+{
+  return a < b ? Edge(a, b) : Edge(b, a);
+}
+
+// The selection's state between passes: the hierarchy's tets as a mesh, phi
+// at its nodes, and the nodes the repair has enveloped (by lattice key).
+struct Selector
+{
+  RedGreenHierarchy& Hierarchy;
+  LatticeFrame& Frame;
+  const LevelSetGrid& LevelSet;
+  const SelectionSettings& Settings;
+  std::vector<uint8_t> Masks;
+  std::vector<EmittedTet> Emitted;
+  std::vector<Tet> Tets;
+  std::vector<uint64_t> Keys;
+  std::vector<float> Phi;
+  std::unordered_set<uint64_t> Added;
+  // The kept tets of the last pass and their index in Emitted.
+  std::vector<Tet> Kept;
+  std::vector<size_t> KeptFrom;
+
+  // The conforming tets of the hierarchy, numbered, with phi at their nodes.
+  void Rebuild()
+  {
+    this->Hierarchy.Canonicalize();
+    this->Hierarchy.Close(this->Masks);
+    this->Emitted = this->Hierarchy.Emit(this->Masks);
+    LatticeMesh mesh(this->Emitted);
+    this->Phi = mesh.SamplePhi(this->Frame, this->LevelSet);
+    this->Tets = std::move(mesh.Tets);
+    this->Keys = std::move(mesh.Keys);
+  }
+
+  // Keep the tets with an enveloped node: inside, every incident edge at
+  // least EnvelopeFraction inside, or enveloped by the repair.
+  void Select()
+  {
+    const size_t numPoints = this->Keys.size();
+    std::vector<char> enveloped(numPoints);
+    for (size_t v = 0; v < numPoints; ++v)
+    {
+      enveloped[v] = this->Phi[v] < 0;
+    }
+    const double fraction = this->Settings.EnvelopeFraction;
+    for (const Tet& t : this->Tets)
+    {
+      for (const auto& e : TetEdges)
+      {
+        const vtkIdType a = t[e[0]], b = t[e[1]];
+        const double pa = this->Phi[a], pb = this->Phi[b];
+        if (pa < 0 && pb >= 0 && pa / (pa - pb) < fraction)
+        {
+          enveloped[a] = 0;
+        }
+        if (pb < 0 && pa >= 0 && pb / (pb - pa) < fraction)
+        {
+          enveloped[b] = 0;
+        }
+      }
+    }
+    for (size_t v = 0; v < numPoints; ++v)
+    {
+      if (this->Added.count(this->Keys[v]))
+      {
+        enveloped[v] = 1;
+      }
+    }
+    this->Kept.clear();
+    this->KeptFrom.clear();
+    for (size_t c = 0; c < this->Tets.size(); ++c)
+    {
+      const Tet& t = this->Tets[c];
+      if (enveloped[t[0]] || enveloped[t[1]] || enveloped[t[2]] || enveloped[t[3]])
+      {
+        this->Kept.push_back(t);
+        this->KeptFrom.push_back(c);
+      }
+    }
+  }
+
+  // Bisect the bad interior edges and every kept edge at a non-manifold node
+  // through the hierarchy; returns how many edges.
+  size_t Bisect(const Topology& topo)
+  {
+    std::vector<char> badNode(this->Keys.size(), 0);
+    for (vtkIdType v : topo.NonManifold)
+    {
+      badNode[v] = 1;
+    }
+    // Edge -> a kept tet holding it, for just the edges to bisect.
+    const std::set<Edge> bad(topo.BadEdges.begin(), topo.BadEdges.end());
+    std::map<Edge, size_t> toBisect;
+    for (size_t k = 0; k < this->Kept.size(); ++k)
+    {
+      for (const auto& e : TetEdges)
+      {
+        const Edge edge = MakeEdge(this->Kept[k][e[0]], this->Kept[k][e[1]]);
+        if (badNode[edge.first] || badNode[edge.second] || bad.count(edge))
+        {
+          toBisect.emplace(edge, k);
+        }
+      }
+    }
+    // Finer points need one more level of integer resolution.
+    this->Hierarchy.RefineUnits(1);
+    this->Frame.Unit *= 0.5;
+    std::unordered_set<uint64_t> scaledAdded;
+    for (uint64_t k : this->Added)
+    {
+      const auto p = RedGreenHierarchy::Unkey(k);
+      scaledAdded.insert(RedGreenHierarchy::Key({ 2 * p[0], 2 * p[1], 2 * p[2] }));
+    }
+    this->Added.swap(scaledAdded);
+    std::vector<char> split(this->Hierarchy.Leaves.size(), 0);
+    for (const auto& b : toBisect)
+    {
+      auto p = RedGreenHierarchy::Unkey(this->Keys[b.first.first]);
+      auto q = RedGreenHierarchy::Unkey(this->Keys[b.first.second]);
+      for (auto* x : { &p, &q })
+      {
+        for (auto& c : *x)
+        {
+          c *= 2;
+        }
+      }
+      const int64_t leaf = this->Emitted[this->KeptFrom[b.second]].Leaf;
+      const auto& corners = this->Hierarchy.Leaves[leaf].V;
+      const bool leafEdge = std::find(corners.begin(), corners.end(), p) != corners.end() &&
+        std::find(corners.begin(), corners.end(), q) != corners.end();
+      if (leafEdge)
+      {
+        this->Hierarchy.Forced.insert(RedGreenHierarchy::Key(RedGreenHierarchy::Midpoint(p, q)));
+      }
+      else
+      {
+        split[leaf] = 1; // an edge inside a green family: refine its red parent
+      }
+    }
+    this->Hierarchy.SplitLeaves(split);
+    this->Rebuild();
+    return toBisect.size();
+  }
+
+  // Envelop the remaining problem nodes (and, if asked, the degree-three
+  // ones); returns how many are new.
+  size_t AddNodes(const Topology& topo)
+  {
+    const size_t before = this->Added.size();
+    auto addNode = [&](vtkIdType v) { this->Added.insert(this->Keys[v]); };
+    if (this->Settings.AddProblemNodes)
+    {
+      for (vtkIdType v : topo.NonManifold)
+      {
+        addNode(v);
+      }
+      for (const Edge& e : topo.BadEdges)
+      {
+        addNode(this->Phi[e.first] <= this->Phi[e.second] ? e.first : e.second);
+      }
+    }
+    if (this->Settings.AddDegreeThreeNodes)
+    {
+      for (vtkIdType v : topo.DegreeThree)
+      {
+        addNode(v);
+      }
+    }
+    return this->Added.size() - before;
+  }
+
+  // Select, bisect and add nodes until the topology holds or nothing is left
+  // to try; counts the passes, bisected edges and added nodes in `report`.
+  bool Run(const Progress& progress, SelectionReport& report, std::string& error)
+  {
+    this->Rebuild();
+    int bisections = 0;
+    for (;; ++report.Passes)
+    {
+      if (progress && progress(0.9 * report.Passes / this->Settings.MaxIterations))
+      {
+        error = "selection aborted";
+        return false;
+      }
+      this->Select();
+      if (this->Kept.empty())
+      {
+        error = "no node is enveloped (inside the shape with every edge at least " +
+          std::to_string(this->Settings.EnvelopeFraction) +
+          " inside): the lattice is too coarse for the shape. Raise the number of cells "
+          "(NumberOfCells) or the refinement levels (MaxLevel)";
+        return false;
+      }
+      const Topology topo = AnalyzeTopology(static_cast<vtkIdType>(this->Keys.size()), this->Kept);
+      const bool degreeThree = this->Settings.AddDegreeThreeNodes && !topo.DegreeThree.empty();
+      if ((topo.Holds() && !degreeThree) || report.Passes + 1 >= this->Settings.MaxIterations)
+      {
+        break;
+      }
+      if (!topo.Holds() && bisections < this->Settings.BisectionPasses)
+      {
+        report.EdgesBisected += this->Bisect(topo);
+        ++bisections;
+        continue;
+      }
+      const size_t added = this->AddNodes(topo);
+      report.NodesAdded += added;
+      if (added == 0)
+      {
+        break; // nothing left to try
+      }
+    }
+    ++report.Passes;
+    return true;
+  }
+};
+}
+
+//------------------------------------------------------------------------------
+bool SelectEnvelopedTets(RedGreenHierarchy& hierarchy, LatticeFrame& frame,
+  const LevelSetGrid& levelSet, const SelectionSettings& settings, const Progress& progress,
+  std::vector<EmittedTet>& kept, SelectionReport& report, std::string& error)
+{
+  report = SelectionReport();
+  {
+    // The selector's meshes are freed before the kept tets are analysed.
+    Selector s{ hierarchy, frame, levelSet, settings, {}, {}, {}, {}, {}, {}, {}, {} };
+    if (!s.Run(progress, report, error))
+    {
+      return false;
+    }
+    kept.clear();
+    kept.reserve(s.KeptFrom.size());
+    for (size_t k : s.KeptFrom)
+    {
+      kept.push_back(s.Emitted[k]);
+    }
+  }
+  const LatticeMesh output(kept);
+  report.Final = AnalyzeTopology(output.NumberOfNodes(), output.Tets);
+  return true;
+}
+}

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Between VTK's data objects and Core's plain arrays: the helpers every
+// CrystalMesh filter, reader, writer and the simulation share.
+#ifndef vtkCrystalMeshDataSupport_h
+#define vtkCrystalMeshDataSupport_h
+
+#include "CrystalMeshFiltersModule.h"
+
+#include "Common/Geometry.h"
+#include "Common/MeshFaces.h"
+#include "Common/Progress.h"
+
+#include "vtkSmartPointer.h"
+
+#include <string>
+#include <vector>
+
+class vtkAlgorithm;
+class vtkFieldData;
+class vtkPoints;
+class vtkUnstructuredGrid;
+
+namespace crystalmesh
+{
+/** The first cell of `grid` that is not a VTK_TETRA, or -1 when all are. */
+CRYSTALMESHFILTERS_EXPORT vtkIdType FirstNonTet(vtkUnstructuredGrid* grid);
+
+/** The corners of every cell of a tet-only grid (callers check FirstNonTet). */
+CRYSTALMESHFILTERS_EXPORT std::vector<Tet> TetsOf(vtkUnstructuredGrid* grid);
+
+/** The positions of every point of `grid`. */
+CRYSTALMESHFILTERS_EXPORT std::vector<Point> PointsOf(vtkUnstructuredGrid* grid);
+
+/** Make `tets` the cells of `grid` (VTK_TETRA, corners as given). */
+CRYSTALMESHFILTERS_EXPORT void SetTetCells(vtkUnstructuredGrid* grid, const std::vector<Tet>& tets);
+
+/** `count` new double-precision points, not yet placed (CrystalMesh keeps positions in double). */
+CRYSTALMESHFILTERS_EXPORT vtkSmartPointer<vtkPoints> NewPoints(vtkIdType count);
+
+/** A new data array named `name` with `tuples` tuples of `components` values, not yet filled. */
+template <class ArrayType>
+vtkSmartPointer<ArrayType> NewArray(const char* name, vtkIdType tuples, int components = 1)
+{
+  auto array = vtkSmartPointer<ArrayType>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(tuples);
+  return array;
+}
+
+/** Add a one-value field array (a figure for ParaView's Information panel): double, int, id or string. */
+CRYSTALMESHFILTERS_EXPORT void AddFieldValue(vtkFieldData* data, const char* name, double value);
+CRYSTALMESHFILTERS_EXPORT void AddFieldInt(vtkFieldData* data, const char* name, int value);
+CRYSTALMESHFILTERS_EXPORT void AddFieldCount(vtkFieldData* data, const char* name, vtkIdType value);
+CRYSTALMESHFILTERS_EXPORT void AddFieldString(vtkFieldData* data, const char* name, const char* value);
+
+/** The array name `algorithm`'s input array 0 asks for, or null when none is set. */
+CRYSTALMESHFILTERS_EXPORT const char* RequestedArrayName(vtkAlgorithm* algorithm);
+
+/**
+ * The text of a VTK error or warning event (its call data) without VTK's
+ * "file, line / class (address):" prefix and trailing white space.
+ */
+CRYSTALMESHFILTERS_EXPORT std::string MessageText(const void* callData);
+
+/**
+ * `algorithm`'s progress for Core: a fraction f is reported as from + (to -
+ * from) f, and the algorithm's abort flag is returned.
+ */
+CRYSTALMESHFILTERS_EXPORT Progress AlgorithmProgress(vtkAlgorithm* algorithm, double from, double to);
+}
+
+#endif

@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTetMeshWriterFactory.h"
+
+#include "vtkAbaqusMeshWriter.h"
+#include "vtkGmshMeshWriter.h"
+#include "vtkMeditMeshWriter.h"
+#include "vtkTetGenMeshWriter.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkXMLUnstructuredGridWriter.h"
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+
+vtkStandardNewMacro(vtkTetMeshWriterFactory);
+
+namespace
+{
+// The formats, by extension.
+struct Format
+{
+  const char* Extension;
+  vtkAlgorithm* (*Make)();
+};
+
+template <typename Writer>
+vtkAlgorithm* Make()
+{
+  return Writer::New();
+}
+
+vtkAlgorithm* MakeVTU()
+{
+  vtkXMLUnstructuredGridWriter* writer = vtkXMLUnstructuredGridWriter::New();
+  writer->SetDataModeToAppended();
+  writer->SetCompressorTypeToZLib();
+  return writer;
+}
+
+const Format Formats[] = { { "vtu", &MakeVTU }, { "msh", &Make<vtkGmshMeshWriter> },
+  { "mesh", &Make<vtkMeditMeshWriter> }, { "node", &Make<vtkTetGenMeshWriter> },
+  { "inp", &Make<vtkAbaqusMeshWriter> } };
+
+const Format* Find(const char* fileName)
+{
+  std::string f = fileName ? fileName : "";
+  std::transform(f.begin(), f.end(), f.begin(), [](unsigned char c) { return std::tolower(c); });
+  for (const Format& format : Formats)
+  {
+    const std::string tail = std::string(".") + format.Extension;
+    if (f.size() > tail.size() && f.compare(f.size() - tail.size(), tail.size(), tail) == 0)
+    {
+      return &format;
+    }
+  }
+  return nullptr;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkAlgorithm* vtkTetMeshWriterFactory::NewWriter(const char* fileName)
+{
+  const Format* format = Find(fileName);
+  if (!format)
+  {
+    return nullptr;
+  }
+  vtkAlgorithm* writer = format->Make();
+  if (auto xml = vtkXMLUnstructuredGridWriter::SafeDownCast(writer))
+  {
+    xml->SetFileName(fileName);
+  }
+  else
+  {
+    vtkTetMeshWriter::SafeDownCast(writer)->SetFileName(fileName);
+  }
+  return writer;
+}
+
+//------------------------------------------------------------------------------
+int vtkTetMeshWriterFactory::Write(vtkAlgorithm* writer)
+{
+  if (auto xml = vtkXMLUnstructuredGridWriter::SafeDownCast(writer))
+  {
+    return xml->Write();
+  }
+  auto solver = vtkTetMeshWriter::SafeDownCast(writer);
+  return solver ? solver->Write() : 0;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkTetMeshWriterFactory::GetFormat(const char* fileName)
+{
+  const Format* format = Find(fileName);
+  return format ? format->Extension : "";
+}
+
+//------------------------------------------------------------------------------
+const char* vtkTetMeshWriterFactory::GetFormatList()
+{
+  return ".vtu (VTK), .msh (Gmsh 4.1), .mesh (Medit), .node (TetGen .node/.ele/.face) or .inp "
+         "(Abaqus)";
+}
+
+//------------------------------------------------------------------------------
+void vtkTetMeshWriterFactory::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Formats: " << GetFormatList() << "\n";
+}

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkTetMeshWriterFactory
+ * @brief   The writer for a tet mesh file, by the file's extension.
+ *
+ * The one table of the formats CrystalMesh writes: .vtu (VTK XML, appended
+ * and zlib-compressed, every array), .msh (Gmsh 4.1), .mesh (Medit), .node
+ * (TetGen .node/.ele/.face) and .inp (Abaqus). The command line, the
+ * examples and ParaView's Save Data (through vtkTetMeshFileWriter, whose
+ * proxies' extensions Testing/Python/test_plugin.py pins to this table) all
+ * pick their writer here.
+ */
+#ifndef vtkTetMeshWriterFactory_h
+#define vtkTetMeshWriterFactory_h
+
+#include "CrystalMeshIOModule.h"
+#include "vtkObject.h"
+#include "vtkWrappingHints.h"
+
+class vtkAlgorithm;
+
+class CRYSTALMESHIO_EXPORT vtkTetMeshWriterFactory : public vtkObject
+{
+public:
+  static vtkTetMeshWriterFactory* New();
+  vtkTypeMacro(vtkTetMeshWriterFactory, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * A new writer for `fileName` (its FileName set), chosen by the name's
+   * extension (case does not matter), or null for an extension no format has:
+   * a vtkXMLUnstructuredGridWriter or a vtkTetMeshWriter.
+   */
+  VTK_NEWINSTANCE static vtkAlgorithm* NewWriter(const char* fileName);
+
+  /** Write() of a writer NewWriter made; 1 on success. */
+  static int Write(vtkAlgorithm* writer);
+
+  /** The format's key ("vtu", "msh", "mesh", "node", "inp") for `fileName`, or "" for none. */
+  static const char* GetFormat(const char* fileName);
+
+  /** The formats for a message: ".vtu (VTK), .msh (Gmsh 4.1), ...". */
+  static const char* GetFormatList();
+
+protected:
+  vtkTetMeshWriterFactory() = default;
+  ~vtkTetMeshWriterFactory() override = default;
+
+private:
+  vtkTetMeshWriterFactory(const vtkTetMeshWriterFactory&) = delete;
+  void operator=(const vtkTetMeshWriterFactory&) = delete;
+};
+
+#endif

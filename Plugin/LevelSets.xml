@@ -1,0 +1,119 @@
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
+<!-- Level sets: a surface or a label image to a signed distance image (Filters/). -->
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="SurfaceToSignedDistance" class="vtkSurfaceToSignedDistance"
+                 label="Surface To Signed Distance">
+      <Documentation short_help="Closed surface to a signed distance image."
+                     long_help="Samples the exact signed distance to a closed triangle surface (negative inside) on a regular image, with OpenVDB.">
+        Samples the exact signed distance to a closed triangle surface on a
+        regular image covering its bounds plus Padding voxels: true distances
+        in the whole box, negative inside. Copes with self-intersecting
+        surfaces. Open surfaces are refused. The output feeds BCC Lattice.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>A closed triangle surface.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Dimension" command="SetDimension" number_of_elements="1" default_values="128">
+        <IntRangeDomain name="range" min="8" max="1024"/>
+        <Documentation>Voxels along the longest side of the surface's bounds (used when Voxel Size is 0).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="VoxelSize" command="SetVoxelSize" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Voxel size in world units; 0 means use Dimension.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Padding" command="SetPadding" number_of_elements="1" default_values="6" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="64"/>
+        <Documentation>Voxels added around the bounds on every side.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="OutputArrayName" command="SetOutputArrayName" number_of_elements="1" default_values="SignedDistance" panel_visibility="advanced">
+        <Documentation>Name of the output signed distance array.</Documentation>
+      </StringVectorProperty>
+      <PropertyGroup label="Resolution">
+        <Property name="Dimension"/>
+        <Property name="VoxelSize"/>
+        <Property name="Padding"/>
+      </PropertyGroup>
+      <PropertyGroup label="Output">
+        <Property name="OutputArrayName"/>
+      </PropertyGroup>
+      <Hints><ShowInMenu category="CrystalMesh"/></Hints>
+    </SourceProxy>
+
+    <SourceProxy name="LabelsToSignedDistance" class="vtkLabelsToSignedDistance"
+                 label="Labels To Signed Distance">
+      <Documentation short_help="Label or mask image to a signed distance image."
+                     long_help="Selects one label (or a threshold) of a segmented image and turns it into a smooth signed distance image.">
+        Selects the voxels equal to Label Value (or at least Threshold),
+        smooths the mask, extracts its 0.5 isosurface and samples the exact
+        signed distance to it (negative inside) on a regular image.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkImageData"/></DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"/>
+        <Documentation>A label or mask image.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputScalars" label="Labels" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2" animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The point array that holds the labels.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Mode" command="SetMode" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Label"/>
+          <Entry value="1" text="Threshold"/>
+        </EnumerationDomain>
+        <Documentation>Label: inside is Label Value. Threshold: inside is at least Threshold.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="LabelValue" command="SetLabelValue" number_of_elements="1" default_values="1">
+        <ArrayRangeDomain name="range" default_mode="max">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+            <Property name="SelectInputScalars" function="ArraySelection"/>
+          </RequiredProperties>
+        </ArrayRangeDomain>
+        <Documentation>The label of the shape (Mode = Label). Defaults to the largest label of the image (255, the liver, in Data/liver.mha; 1 in a 0/1 mask).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Mode" value="0"/></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Threshold" command="SetThreshold" number_of_elements="1" default_values="0.5">
+        <ArrayRangeDomain name="range" default_mode="mid">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+            <Property name="SelectInputScalars" function="ArraySelection"/>
+          </RequiredProperties>
+        </ArrayRangeDomain>
+        <Documentation>Voxels at least this value are inside (Mode = Threshold). Defaults to the middle of the image's range (0.5 in a 0/1 mask).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Mode" value="1"/></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SmoothingSigma" command="SetSmoothingSigma" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="5"/>
+        <Documentation>Gaussian standard deviation, in input voxels, applied to the mask before its surface is taken.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="VoxelSize" command="SetVoxelSize" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Output voxel size; 0 means the input's smallest spacing.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Padding" command="SetPadding" number_of_elements="1" default_values="6" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="64"/>
+        <Documentation>Voxels added around the shape on every side.</Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Shape">
+        <Property name="SelectInputScalars"/>
+        <Property name="Mode"/>
+        <Property name="LabelValue"/>
+        <Property name="Threshold"/>
+      </PropertyGroup>
+      <PropertyGroup label="Smoothing and resolution">
+        <Property name="SmoothingSigma"/>
+        <Property name="VoxelSize"/>
+        <Property name="Padding"/>
+      </PropertyGroup>
+      <Hints><ShowInMenu category="CrystalMesh"/></Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Unit tests of the mend (Core/Compression/Mend.h): on a Kuhn box with one node
+// pushed out of shape, the edge collapses and flips remove the bad tets,
+// keep the box whole (volume, boundary) and every rule of the selection, and
+// keep the surviving nodes where they were.
+#include "TestHarness.h"
+#include "TestMeshes.h"
+#include "Common/TetQuality.h"
+#include "Compression/Mend.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace
+{
+using crystalmesh::CompressionMesh;
+
+struct Figures
+{
+  double WorstAspect = 0, Volume = 0;
+  int Inverted = 0, FourBoundary = 0, InteriorBoundaryEdges = 0;
+  size_t BoundaryFaces = 0;
+};
+
+Figures Measure(const CompressionMesh& mesh)
+{
+  Figures f;
+  std::set<std::pair<vtkIdType, vtkIdType>> edges;
+  for (const auto& t : mesh.Tets)
+  {
+    const crystalmesh::TetQuality q = crystalmesh::ComputeTetQuality(
+      mesh.X[t[0]].data(), mesh.X[t[1]].data(), mesh.X[t[2]].data(), mesh.X[t[3]].data());
+    const double aspect = q.AspectRatio, volume = q.Volume;
+    f.WorstAspect = std::max(f.WorstAspect, aspect);
+    f.Volume += volume;
+    f.Inverted += volume <= 0 ? 1 : 0;
+    int boundary = 0;
+    for (vtkIdType v : t)
+    {
+      boundary += mesh.Boundary[v];
+    }
+    f.FourBoundary += boundary == 4 ? 1 : 0;
+    for (const auto& e : crystalmesh::TetEdges)
+    {
+      edges.insert(std::minmax(t[e[0]], t[e[1]]));
+    }
+  }
+  std::set<std::pair<vtkIdType, vtkIdType>> boundaryEdges;
+  for (const auto& t : mesh.Faces)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      boundaryEdges.insert(std::minmax(t[k], t[(k + 1) % 3]));
+    }
+  }
+  for (const auto& e : edges)
+  {
+    f.InteriorBoundaryEdges +=
+      mesh.Boundary[e.first] && mesh.Boundary[e.second] && !boundaryEdges.count(e) ? 1 : 0;
+  }
+  f.BoundaryFaces = mesh.Faces.size();
+  return f;
+}
+
+// Push node `node` of a 3x3x3 Kuhn box by `shift` and mend what is above `limit`.
+void PushAndMend(const char* what, vtkIdType node, const std::array<double, 3>& shift, double limit)
+{
+  CompressionMesh mesh = crystalmesh_test::KuhnBox(3, 3, 3);
+  for (int k = 0; k < 3; ++k)
+  {
+    mesh.X[node][k] += shift[k];
+  }
+  const CompressionMesh input = mesh;
+  const Figures before = Measure(mesh);
+  CHECK(before.Inverted == 0 && before.WorstAspect > limit,
+    what << ": the pushed box has no inverted tet and a tet above " << limit << " (worst "
+         << before.WorstAspect << ")");
+  const auto metric = crystalmesh::QualityMetric::AspectWithin(20, 133);
+  // The shape is the box [0, 3]^3: distance to its surface.
+  const crystalmesh::ShapeDistance box = [](const double* x) {
+    double inside = 3, outside = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      inside = std::min({ inside, x[k], 3 - x[k] });
+      const double out = std::max({ 0.0, -x[k], x[k] - 3 });
+      outside += out * out;
+    }
+    return outside > 0 ? std::sqrt(outside) : std::abs(inside);
+  };
+  crystalmesh::MendReport total;
+  for (int round = 0; round < 4; ++round)
+  {
+    const auto r = crystalmesh::MendBadTets(mesh, limit, metric, box, 1e-9);
+    total.Collapses += r.Collapses;
+    total.Flips += r.Flips;
+  }
+  const Figures after = Measure(mesh);
+  std::cout << what << ": worst aspect " << before.WorstAspect << " -> " << after.WorstAspect
+            << " by " << total.Collapses << " collapses and " << total.Flips << " flips\n";
+  CHECK(total.Collapses + total.Flips > 0, what << ": nothing was mended");
+  CHECK(after.WorstAspect < before.WorstAspect, what << ": the worst aspect ratio did not fall");
+  CHECK(after.Inverted == 0, what << ": " << after.Inverted << " inverted tets");
+  CHECK(std::abs(after.Volume - 27) < 1e-9, what << ": the box's volume is " << after.Volume);
+  CHECK(after.FourBoundary <= before.FourBoundary,
+    what << ": tets with four boundary nodes " << before.FourBoundary << " -> " << after.FourBoundary);
+  CHECK(after.InteriorBoundaryEdges <= before.InteriorBoundaryEdges,
+    what << ": interior edges joining boundary nodes " << before.InteriorBoundaryEdges << " -> "
+         << after.InteriorBoundaryEdges);
+  // Boundary collapses remove two boundary triangles each; flips none.
+  CHECK(after.BoundaryFaces <= before.BoundaryFaces, what << ": boundary triangles were added");
+  CHECK(input.NumberOfNodes() - mesh.NumberOfNodes() == total.Collapses,
+    what << ": each collapse removes one node");
+  bool kept = mesh.InputNode.size() == mesh.X.size() && mesh.InputTet.size() == mesh.Tets.size();
+  for (vtkIdType i = 0; kept && i < mesh.NumberOfNodes(); ++i)
+  {
+    kept = mesh.X[i] == input.X[mesh.InputNode[i]];
+  }
+  CHECK(kept, what << ": a surviving node moved, or InputNode does not name it");
+  for (vtkIdType t : mesh.InputTet)
+  {
+    CHECK(t >= 0 && t < static_cast<vtkIdType>(input.Tets.size()), what << ": InputTet out of range");
+  }
+  // A limit above the worst tet changes nothing.
+  const auto none = crystalmesh::MendBadTets(mesh, after.WorstAspect + 1, metric, box, 1e-9);
+  CHECK(none.Collapses + none.Flips == 0, what << ": changes with no tet above the limit");
+}
+}
+
+int main()
+{
+  // Node (1,1,1) is interior; (2,1,1) is its neighbour along x: crowd them.
+  const vtkIdType interior = 1 + 4 * (1 + 4 * 1);
+  PushAndMend("interior node crowding its neighbour", interior, { 0.8, 0, 0 }, 4.0);
+  // Node (1,1,0) is on the bottom face: crowd it towards (2,1,0) within the face.
+  const vtkIdType onFace = 1 + 4 * 1;
+  PushAndMend("boundary node crowding its neighbour", onFace, { 0.8, 0, 0 }, 4.0);
+  // Node (1,1,1) pressed towards the bottom face: flat tets under it.
+  PushAndMend("interior node pressed flat", interior, { 0.1, 0.25, -0.7 }, 4.0);
+  return TEST_RESULT();
+}
