@@ -2,6 +2,7 @@
 # C++ tests of the VTK layer: each a small program that returns non-zero on failure.
 foreach (test IN ITEMS TestLevelSetSampler TestTetQualityArrays TestVDBLevelSetReader)
   add_executable(${test} ${test}.cxx)
+  # TestHarness.h, the check macros the Core tests use too.
   target_include_directories(${test} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Core")
   target_link_libraries(${test} PRIVATE CrystalMesh::Filters CrystalMesh::IO VTK::CommonCore
     VTK::CommonDataModel VTK::CommonExecutionModel)
