@@ -270,13 +270,12 @@ std::string DistanceArray(vtkImageData* image, const Options& o, const ArgumentP
   const std::string why = vtkLevelSetSampler::Validate(image, name.c_str());
   if (!why.empty())
   {
-    vtkDataArray* a = pd->GetArray(name.c_str());
-    double range[2] = { 0, 0 };
-    if (a)
-      a->GetRange(range);
-    const bool looksLikeLabels = a && range[0] >= 0 && why.find("zero crossing") != std::string::npos;
-    Fail("'" + o.Input + "': " + cli.InFlags(why) +
-      (looksLikeLabels ? ". If this is a label image, add --label L or --threshold T" : ""));
+    // The filters' advice for label images names a filter; here it is a flag.
+    std::string message = cli.InFlags(why);
+    const std::string hint = vtkLevelSetSampler::LabelImageHint();
+    if (const size_t at = message.find(hint); at != std::string::npos)
+      message.replace(at, hint.size(), "If this is a label image, add --label L or --threshold T");
+    Fail("'" + o.Input + "': " + message);
   }
   return name;
 }

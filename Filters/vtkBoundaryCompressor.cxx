@@ -183,11 +183,15 @@ void vtkBoundaryCompressor::AddFigures(const crystalmesh::CompressionReport& rep
         << ") before the boundary fitted and the mesh settled: raise MaxSteps");
     }
   }
-  if (method != NONE && !fits)
+  // BoundaryFits records the strict test. A near miss (within twice the
+  // tolerance, as a node or two held back by the quality bounds leave it;
+  // more sweeps do not move them) is not worth a warning on every run: warn
+  // when the boundary clearly stays off the shape.
+  if (method != NONE && report.MaxBoundaryDistance > 2 * tolerance)
   {
     vtkWarningMacro("the boundary is up to " << report.MaxBoundaryDistance / finestEdge
       << " finest edges from the shape (tolerance " << this->Settings.FitTolerance
-      << "): add FullSweeps, or refine more (MaxLevel) where the shape has thin or sharp parts");
+      << "): refine more (MaxLevel) where the shape has thin or sharp parts, or add FullSweeps");
   }
 }
 

@@ -22,6 +22,7 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
+#include "vtkTable.h"
 #include "vtkTimerLog.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -35,8 +36,16 @@ vtkStandardNewMacro(vtkCrystallineMesher);
 vtkCrystallineMesher::vtkCrystallineMesher()
 {
   this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2); // 1: the quality summary table
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, crystalmesh::DefaultLevelSetArray);
+}
+
+//------------------------------------------------------------------------------
+int vtkCrystallineMesher::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkUnstructuredGrid" : "vtkTable");
+  return 1;
 }
 
 //------------------------------------------------------------------------------
@@ -325,7 +334,9 @@ int vtkCrystallineMesher::RequestData(
     surface = fit;
   }
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  vtkTable* summary = vtkTable::GetData(outputVector, 1);
   output->Initialize();
+  summary->Initialize();
 
   Run run(this, vtkPolyData::SafeDownCast(input) != nullptr);
   std::string arrayName;
@@ -340,6 +351,7 @@ int vtkCrystallineMesher::RequestData(
   // Whatever the last stage, the GUI colours the mesh by AspectRatio.
   vtkTetQuality::MakeAspectRatioActive(output);
   run.AddRecords(output->GetFieldData());
+  vtkTetQuality::SummaryTable(output->GetFieldData(), summary);
   this->SetProgressText(nullptr);
   this->UpdateProgress(1.0);
   return 1;

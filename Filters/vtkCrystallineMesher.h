@@ -15,7 +15,8 @@
  * output is the last stage's, with field data recording each stage:
  * `StageNames`, `StageSeconds`, `StageTets`, `StagePoints`,
  * `StageMaxAspectRatio`, `StageMinDihedralAngle`, `StageMaxDihedralAngle`.
- * Progress runs across all stages; GetProgressText() names the current one
+ * Output port 1: the mesh's quality at a glance, a vtkTable of Figure and
+ * Value rows (vtkTetQuality::SummaryTable). Progress runs across all stages; GetProgressText() names the current one
  * and GetStageProgress() is its own fraction. Errors of a stage come out as
  * this filter's, prefixed with the stage name. The defaults are
  * crystalmesh::MesherSettings (Core/Settings.h), which holds each stage's.
@@ -141,6 +142,7 @@ protected:
   ~vtkCrystallineMesher() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   crystalmesh::MesherSettings Settings;

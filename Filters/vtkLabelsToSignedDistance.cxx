@@ -134,12 +134,12 @@ std::string vtkLabelsToSignedDistance::NoSelectionMessage(vtkDataArray* labels) 
 
 //------------------------------------------------------------------------------
 bool vtkLabelsToSignedDistance::ComputeRegion(vtkInformationVector** inputVector, int lo[3],
-  int hi[3], crystalmesh::DistanceBox& box)
+  int hi[3], crystalmesh::DistanceBox& box, std::string& error)
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   if (!input || input->GetNumberOfPoints() == 0)
   {
-    vtkErrorMacro("the label image is empty: connect a vtkImageData of labels or a mask");
+    error = "the label image is empty: connect a vtkImageData of labels or a mask";
     return false;
   }
   vtkDataArray* labels = this->GetInputArrayToProcess(0, inputVector);
@@ -155,16 +155,20 @@ bool vtkLabelsToSignedDistance::ComputeRegion(vtkInformationVector** inputVector
     {
       names << (a ? ", '" : "'") << (pd->GetArrayName(a) ? pd->GetArrayName(a) : "") << "'";
     }
-    vtkErrorMacro("the label image has no point array "
+    std::ostringstream msg;
+    msg << "the label image has no point array "
       << (wanted ? std::string("named '") + wanted + "'" : std::string("of scalars"))
       << "; its point arrays are: "
       << (pd->GetNumberOfArrays() ? names.str() : std::string("(none)"))
-      << ". Choose the label array (SetInputArrayToProcess)");
+      << ". Choose the label array (SetInputArrayToProcess)";
+    error = msg.str();
     return false;
   }
   if (!std::isfinite(this->Settings.SmoothingSigma) || this->Settings.SmoothingSigma < 0 || this->Settings.SmoothingSigma > 20)
   {
-    vtkErrorMacro("SmoothingSigma must be between 0 and 20 voxels, got " << this->Settings.SmoothingSigma);
+    std::ostringstream msg;
+    msg << "SmoothingSigma must be between 0 and 20 voxels, got " << this->Settings.SmoothingSigma;
+    error = msg.str();
     return false;
   }
 
@@ -173,7 +177,7 @@ bool vtkLabelsToSignedDistance::ComputeRegion(vtkInformationVector** inputVector
   input->GetDimensions(dims);
   if (this->SelectedBox(labels, dims, lo, hi) == 0)
   {
-    vtkErrorMacro(<< this->NoSelectionMessage(labels));
+    error = this->NoSelectionMessage(labels);
     return false;
   }
 
@@ -190,12 +194,14 @@ bool vtkLabelsToSignedDistance::ComputeRegion(vtkInformationVector** inputVector
   }
   const double voxel =
     this->Settings.VoxelSize > 0 ? this->Settings.VoxelSize : std::min({ spacing[0], spacing[1], spacing[2] });
-  std::string error;
+  std::string boxError;
   if (!std::isfinite(this->Settings.VoxelSize) || this->Settings.VoxelSize < 0 ||
-    !crystalmesh::MakeDistanceBox(bounds, voxel, 0, this->Settings.Padding, this->Settings.MemoryLimit, box, error))
+    !crystalmesh::MakeDistanceBox(bounds, voxel, 0, this->Settings.Padding, this->Settings.MemoryLimit, box, boxError))
   {
-    vtkErrorMacro(<< (error.empty() ? "VoxelSize must be finite and not negative" : error)
-                  << " (VoxelSize " << this->Settings.VoxelSize << ", Padding " << this->Settings.Padding << ")");
+    std::ostringstream msg;
+    msg << (boxError.empty() ? "VoxelSize must be finite and not negative" : boxError)
+        << " (VoxelSize " << this->Settings.VoxelSize << ", Padding " << this->Settings.Padding << ")";
+    error = msg.str();
     return false;
   }
   return true;
@@ -208,10 +214,14 @@ int vtkLabelsToSignedDistance::RequestInformation(
   crystalmesh::UpdateInputData(this); // the box follows the input's data
   int lo[3], hi[3];
   crystalmesh::DistanceBox box;
-  if (!this->ComputeRegion(inputVector, lo, hi, box))
+  std::string error;
+  if (!this->ComputeRegion(inputVector, lo, hi, box, error))
   {
-    vtkImageData::GetData(outputVector)->Initialize(); // no stale image after an error
-    return 0;
+    // Not an error yet: ParaView asks for information while the panel's
+    // defaults (the label array, LabelValue) are still being set. The
+    // output keeps the input's box, and RequestData reports the problem.
+    vtkImageData::GetData(outputVector)->Initialize(); // no stale image
+    return 1;
   }
   crystalmesh::PublishBox(outputVector->GetInformationObject(0), box);
   return 1;
@@ -237,8 +247,10 @@ int vtkLabelsToSignedDistance::RequestData(
   output->Initialize();
   int lo[3], hi[3];
   crystalmesh::DistanceBox box;
-  if (!this->ComputeRegion(inputVector, lo, hi, box))
+  std::string error;
+  if (!this->ComputeRegion(inputVector, lo, hi, box, error))
   {
+    vtkErrorMacro(<< error);
     return 0;
   }
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
@@ -314,7 +326,7 @@ int vtkLabelsToSignedDistance::RequestData(
   this->UpdateProgress(0.3);
 
   crystalmesh::DistanceMesh mesh;
-  std::string error, warning;
+  std::string warning;
   if (!crystalmesh::PolyDataToDistanceMesh(contour->GetOutput(), false, mesh, error, warning))
   {
     vtkErrorMacro(<< error);

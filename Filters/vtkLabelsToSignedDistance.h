@@ -98,9 +98,11 @@ private:
   vtkIdType SelectedBox(vtkDataArray* labels, const int dims[3], int lo[3], int hi[3]) const;
   // Why no voxel is selected, naming the labels the image holds.
   std::string NoSelectionMessage(vtkDataArray* labels) const;
-  // Index box of the selected voxels and the output's box; false after an error.
+  // Index box of the selected voxels and the output's box; false with the
+  // reason in `error` (RequestData reports it; RequestInformation may come
+  // before the GUI has set the defaults).
   bool ComputeRegion(vtkInformationVector** inputVector, int lo[3], int hi[3],
-    crystalmesh::DistanceBox& box);
+    crystalmesh::DistanceBox& box, std::string& error);
 
   vtkLabelsToSignedDistance(const vtkLabelsToSignedDistance&) = delete;
   void operator=(const vtkLabelsToSignedDistance&) = delete;

@@ -48,6 +48,18 @@ std::string vtkLevelSetSampler::Validate(vtkImageData* image, const char* name)
       msg << " (none)";
     }
     msg << ". Choose the signed distance array (SetInputArrayToProcess)";
+    // Only never-negative arrays (labels, masks): none of them is a distance.
+    bool allLabels = pd->GetNumberOfArrays() > 0;
+    for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+    {
+      double range[2];
+      vtkDataArray* other = pd->GetArray(a);
+      allLabels = allLabels && other && (other->GetRange(range, 0), range[0] >= 0);
+    }
+    if (allLabels)
+    {
+      msg << ". " << LabelImageHint();
+    }
     return msg.str();
   }
   if (array->GetNumberOfComponents() != 1)
@@ -79,11 +91,20 @@ std::string vtkLevelSetSampler::Validate(vtkImageData* image, const char* name)
   {
     msg << "the level set array '" << name << "' has no zero crossing (values from " << range[0]
         << " to " << range[1]
-        << "); a signed distance must be negative inside the shape and positive outside. "
-           "Check the sign convention, the array, or that the image covers the whole shape";
+        << "); a signed distance must be negative inside the shape and positive outside. ";
+    // Labels and masks are never negative: the likeliest mistake.
+    msg << (range[0] >= 0 ? LabelImageHint()
+                          : "Check the sign convention, the array, or that the image covers the whole shape");
     return msg.str();
   }
   return std::string();
+}
+
+//------------------------------------------------------------------------------
+const char* vtkLevelSetSampler::LabelImageHint()
+{
+  return "If this is a label image or a mask, make its signed distance first with Labels To "
+         "Signed Distance (vtkLabelsToSignedDistance)";
 }
 
 //------------------------------------------------------------------------------

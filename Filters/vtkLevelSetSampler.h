@@ -85,6 +85,9 @@ public:
    */
   static std::string Validate(vtkImageData* image, const char* name);
 
+  /** The advice Validate gives when the array looks like labels (never negative). */
+  static const char* LabelImageHint();
+
 protected:
   vtkLevelSetSampler() = default;
   ~vtkLevelSetSampler() override = default;

@@ -13,6 +13,8 @@
 #include "vtkIdTypeArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkTable.h"
+#include "vtkStringArray.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkSMPThreadLocal.h"
@@ -165,6 +167,49 @@ bool vtkTetQuality::AddQualityArrays(vtkUnstructuredGrid* grid)
       ? functor.Total.Sum[0] / static_cast<double>(functor.Total.FiniteAspect)
       : 0.0);
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkTetQuality::SummaryTable(vtkFieldData* fd, vtkTable* table)
+{
+  vtkNew<vtkStringArray> figures;
+  figures->SetName("Figure");
+  vtkNew<vtkDoubleArray> values;
+  values->SetName("Value");
+  auto row = [&](const char* figure, const char* array, int component = 0) {
+    if (vtkDataArray* a = vtkArrayDownCast<vtkDataArray>(fd->GetAbstractArray(array)))
+    {
+      figures->InsertNextValue(figure);
+      values->InsertNextValue(a->GetComponent(0, component));
+    }
+  };
+  row("Tets", "MeshTets");
+  row("Points", "MeshPoints");
+  row("Inverted tets", "MeshInvertedTets");
+  row("Min dihedral angle (degrees)", "MeshMinDihedralAngle");
+  row("Max dihedral angle (degrees)", "MeshMaxDihedralAngle");
+  row("Max aspect ratio", "MeshMaxAspectRatio");
+  row("Mean aspect ratio", "MeshMeanAspectRatio");
+  vtkDataArray* distance = vtkArrayDownCast<vtkDataArray>(fd->GetAbstractArray("BoundaryDistanceMax"));
+  vtkDataArray* edge = vtkArrayDownCast<vtkDataArray>(fd->GetAbstractArray("FinestEdge"));
+  if (distance && edge && edge->GetComponent(0, 0) > 0)
+  {
+    figures->InsertNextValue("Boundary fit (finest edges)");
+    values->InsertNextValue(distance->GetComponent(0, 0) / edge->GetComponent(0, 0));
+  }
+  if (vtkDataArray* seconds = vtkArrayDownCast<vtkDataArray>(fd->GetAbstractArray("StageSeconds")))
+  {
+    double total = 0;
+    for (vtkIdType i = 0; i < seconds->GetNumberOfTuples(); ++i)
+    {
+      total += seconds->GetComponent(i, 0);
+    }
+    figures->InsertNextValue("Seconds");
+    values->InsertNextValue(total);
+  }
+  table->Initialize();
+  table->AddColumn(figures);
+  table->AddColumn(values);
 }
 
 //------------------------------------------------------------------------------

@@ -23,6 +23,8 @@
 #include "CrystalMeshFiltersModule.h"
 #include "vtkObject.h"
 
+class vtkFieldData;
+class vtkTable;
 class vtkUnstructuredGrid;
 
 class CRYSTALMESHFILTERS_EXPORT vtkTetQuality : public vtkObject
@@ -46,6 +48,14 @@ public:
    * the grid has no `AspectRatio` cell array.
    */
   static bool MakeAspectRatioActive(vtkUnstructuredGrid* grid);
+
+  /**
+   * The mesh-wide figures of `fd` (AddQualityArrays' Mesh* values, and the
+   * boundary fit and stage times when present) as a two-column table,
+   * Figure and Value, one readable row each: what ParaView's spreadsheet
+   * shows well, where its Information panel shows ranges and cut numbers.
+   */
+  static void SummaryTable(vtkFieldData* fd, vtkTable* table);
 
 protected:
   vtkTetQuality() = default;

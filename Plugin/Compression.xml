@@ -58,11 +58,11 @@
         <Documentation>Weight of the term against large dihedral angles (0 = the paper's metric).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="SoftMinSharpness" command="SetSoftMinSharpness" number_of_elements="1" default_values="20" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Sharpness of the soft minimum over a node's tets (0 = the plain minimum, on whose ridges the search stalls).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="PolishSweeps" command="SetPolishSweeps" number_of_elements="1" default_values="4" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="100"/>
+        <IntRangeDomain name="range" min="0" max="20"/>
         <Documentation>Sweeps after the full ones over the worst tets' neighbourhoods, for the best aspect ratio within Polish Dihedral Range.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="PolishDihedralRange" command="SetPolishDihedralRange" number_of_elements="2" default_values="20 133" panel_visibility="advanced">
@@ -70,11 +70,11 @@
         <Documentation>Dihedral angles (degrees) the polish sweeps keep tets within while they improve the aspect ratio.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MendAspectRatio" command="SetMendAspectRatio" number_of_elements="1" default_values="4" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <DoubleRangeDomain name="range" min="0" max="10"/>
         <Documentation>Tets still above this aspect ratio after the polish get the best edge collapse or 2-3/3-2 flip that improves them and keeps the boundary rules, then more polish (0 = off). The MendCollapses and MendFlips field arrays count them.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MaxMovesPerNode" command="SetMaxMovesPerNode" number_of_elements="1" default_values="30" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="1" max="1000"/>
+        <IntRangeDomain name="range" min="1" max="100"/>
         <Documentation>The most accepted pattern-search moves per node and sweep.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="FitTolerance" command="SetFitTolerance" number_of_elements="1" default_values="0.05" panel_visibility="advanced">
@@ -82,7 +82,7 @@
         <Documentation>How far from the shape a boundary node may stay, as a fraction of the finest edge.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="YoungsModulus" command="SetYoungsModulus" number_of_elements="1" default_values="1">
-        <DoubleRangeDomain name="range" min="1e-12" max="1e12"/>
+        <DoubleRangeDomain name="range" min="1e-12"/>
         <Documentation>MassSpring, FiniteElement: the material's Young's modulus (only its ratio to Density matters to the mesh).</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="2 3"/></Hints>
       </DoubleVectorProperty>
@@ -92,17 +92,17 @@
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="2 3"/></Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Damping" command="SetDamping" number_of_elements="1" default_values="0.3">
-        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <DoubleRangeDomain name="range" min="0" max="3"/>
         <Documentation>MassSpring, FiniteElement: damping proportional to stiffness, in times sound takes to cross the body (1 damps the slowest mode about critically); integrated implicitly.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="2 3"/></Hints>
       </DoubleVectorProperty>
       <IntVectorProperty name="MaxSteps" command="SetMaxSteps" number_of_elements="1" default_values="3000">
-        <IntRangeDomain name="range" min="1" max="100000"/>
+        <IntRangeDomain name="range" min="1"/>
         <Documentation>MassSpring, FiniteElement: the most time steps; the run stops earlier when the boundary fits and the mesh has settled.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="2 3"/></Hints>
       </IntVectorProperty>
       <DoubleVectorProperty name="Density" command="SetDensity" number_of_elements="1" default_values="1" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="1e-12" max="1e12"/>
+        <DoubleRangeDomain name="range" min="1e-12"/>
         <Documentation>MassSpring, FiniteElement: the material's density.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="TimeStepFraction" command="SetTimeStepFraction" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
@@ -110,11 +110,11 @@
         <Documentation>MassSpring, FiniteElement: the time step as a fraction of the largest stable explicit one.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="ForceStiffness" command="SetForceStiffness" number_of_elements="1" default_values="1" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <DoubleRangeDomain name="range" min="0" max="10"/>
         <Documentation>MassSpring, FiniteElement: strength of the force boundary conditions, relative to the stiffness of the tets under a boundary node.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ForceSteps" command="SetForceSteps" number_of_elements="1" default_values="200" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="100000"/>
+        <IntRangeDomain name="range" min="0"/>
         <Documentation>MassSpring, FiniteElement: the most steps with force boundary conditions before velocity ones (fewer when the boundary stops approaching).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="VelocityRate" command="SetVelocityRate" number_of_elements="1" default_values="0.1" panel_visibility="advanced">

@@ -31,7 +31,7 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="CellSize" command="SetCellSize" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Coarse cube size H in world units; 0 means use Number Of Cells.</Documentation>
+        <Documentation>0 = automatic (the default): the size comes from Number Of Cells. Otherwise the coarse cube size H in world units.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Discard" command="SetDiscard" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>

@@ -22,7 +22,7 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="VoxelSize" command="SetVoxelSize" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Voxel size in world units; 0 means use Dimension.</Documentation>
+        <Documentation>0 = automatic (the default): the size comes from Dimension. Otherwise the voxel size in world units.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Padding" command="SetPadding" number_of_elements="1" default_values="6" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="64"/>
@@ -96,7 +96,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="VoxelSize" command="SetVoxelSize" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Output voxel size; 0 means the input's smallest spacing.</Documentation>
+        <Documentation>0 = automatic (the default): the input's smallest spacing. Otherwise the output voxel size in world units.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Padding" command="SetPadding" number_of_elements="1" default_values="6" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="64"/>

@@ -11,9 +11,11 @@
         selected for a robust topology, and the boundary compressed onto the
         shape by optimization. Apply it straight to a loaded surface such as
         Data/bunny.ply. The mesh shows as Surface With Edges coloured by
-        AspectRatio; the Information panel's field data give the mesh-wide
-        figures (MeshTets, MeshMinDihedralAngle, MeshMaxDihedralAngle,
-        MeshMaxAspectRatio, ...) and the record of every stage (Stage*).
+        AspectRatio. Its second output, Quality Summary, is a table of the
+        mesh-wide figures (tets, points, inverted tets, dihedral angles,
+        aspect ratios, boundary fit, seconds) that opens in a spreadsheet
+        view; the mesh's field data keep the same figures (MeshTets,
+        MeshMinDihedralAngle, ...) and the record of every stage (Stage*).
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
@@ -30,12 +32,16 @@
         <Hints><Optional/></Hints>
         <Documentation>Optional, for a level set input: the surface it was made from, fitted exactly.</Documentation>
       </InputProperty>
+      <OutputPort name="Mesh" index="0"/>
+      <OutputPort name="Quality Summary" index="1"/>
       <StringVectorProperty name="SelectInputScalars" label="Signed Distance" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2" animateable="0" panel_visibility="advanced">
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
         </ArrayListDomain>
         <Documentation>For a level set input: the signed distance point array.</Documentation>
+        <!-- A surface input has no arrays to pick: show this for images only. -->
+        <Hints><PropertyWidgetDecorator type="InputDataTypeDecorator" name="vtkImageData" mode="visibility"/></Hints>
       </StringVectorProperty>
       <IntVectorProperty name="NumberOfCells" command="SetNumberOfCells" number_of_elements="1" default_values="16">
         <IntRangeDomain name="range" min="1" max="256"/>
@@ -67,7 +73,7 @@
         <Documentation>Optimization: fit the boundary to the shape, optimizing quality. MassSpring, FiniteElement: compress the mesh as an elastic body (paper section 7). None: the candidate mesh.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="YoungsModulus" command="SetYoungsModulus" number_of_elements="1" default_values="1">
-        <DoubleRangeDomain name="range" min="1e-12" max="1e12"/>
+        <DoubleRangeDomain name="range" min="1e-12"/>
         <Documentation>MassSpring, FiniteElement: the material's Young's modulus (only its ratio to Density matters to the mesh).</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="2 3"/></Hints>
       </DoubleVectorProperty>
@@ -77,24 +83,24 @@
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="2 3"/></Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Damping" command="SetDamping" number_of_elements="1" default_values="0.3">
-        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <DoubleRangeDomain name="range" min="0" max="3"/>
         <Documentation>MassSpring, FiniteElement: damping proportional to stiffness, in times sound takes to cross the body (1 damps the slowest mode about critically); integrated implicitly.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="2 3"/></Hints>
       </DoubleVectorProperty>
       <IntVectorProperty name="MaxSteps" command="SetMaxSteps" number_of_elements="1" default_values="3000">
-        <IntRangeDomain name="range" min="1" max="100000"/>
+        <IntRangeDomain name="range" min="1"/>
         <Documentation>MassSpring, FiniteElement: the most time steps; the run stops earlier when the boundary fits and the mesh has settled.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="2 3"/></Hints>
       </IntVectorProperty>
       <DoubleVectorProperty name="MendAspectRatio" command="SetMendAspectRatio" number_of_elements="1" default_values="4" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <DoubleRangeDomain name="range" min="0" max="10"/>
         <Documentation>Optimization: tets still above this aspect ratio after the polish get the best edge collapse or 2-3/3-2 flip that improves them and keeps the boundary rules (0 = off).</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="0"/></Hints>
       </DoubleVectorProperty>
 
       <DoubleVectorProperty name="CellSize" command="SetCellSize" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Coarse cube size in world units; overrides Number Of Cells when positive.</Documentation>
+        <Documentation>0 = automatic (the default): the size comes from Number Of Cells. Otherwise the coarse cube size in world units.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="EnvelopeFraction" command="SetEnvelopeFraction" number_of_elements="1" default_values="0.25" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="0.95"/>
@@ -109,8 +115,9 @@
         <Documentation>Compression sweeps that move the boundary all the way.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Voxels" command="SetVoxels" number_of_elements="1" default_values="0" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="1024"/>
-        <Documentation>Level-set voxels along the longest side of a surface input (0 = 2 per finest cube, 64 to 384).</Documentation>
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>0 = automatic (the default): 2 voxels per finest cube, 64 to 384. Otherwise the level-set voxels along the longest side of a surface input.</Documentation>
+        <Hints><PropertyWidgetDecorator type="InputDataTypeDecorator" name="vtkPolyData" mode="visibility"/></Hints>
       </IntVectorProperty>
       <IntVectorProperty name="LastStage" command="SetLastStage" number_of_elements="1" default_values="3" panel_visibility="advanced">
         <EnumerationDomain name="enum">
@@ -148,7 +155,8 @@
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="CrystalMesh"/>
-        <RepresentationType view="RenderView" type="Surface With Edges"/>
+        <RepresentationType view="RenderView" type="Surface With Edges" port="0"/>
+        <View type="SpreadSheetView" port="1"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -40,7 +40,7 @@
         <Documentation>Passes that bisect bad edges red-green before nodes are added instead.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="20" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="1" max="1000"/>
+        <IntRangeDomain name="range" min="1" max="100"/>
         <Documentation>The most selection passes before giving up with an error.</Documentation>
       </IntVectorProperty>
       <PropertyGroup label="Envelope">

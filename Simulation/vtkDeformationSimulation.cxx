@@ -29,6 +29,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 vtkStandardNewMacro(vtkDeformationSimulation);
@@ -40,12 +41,14 @@ struct vtkDeformationSimulation::Cache
   crystalmesh::DeformationResult Result;
   std::vector<std::array<double, 3>> Fibres;
   vtkNew<vtkTable> Table;
+  vtkNew<vtkTable> Chart;
 };
 
 //------------------------------------------------------------------------------
 vtkDeformationSimulation::vtkDeformationSimulation()
 {
-  this->SetNumberOfOutputPorts(2);
+  this->SetNumberOfOutputPorts(3);
+  this->SetFibreArrayName("None"); // ParaView's no-array entry: the principal axis
   this->SetTendonArrayName("Tendon");
 }
 
@@ -206,6 +209,32 @@ void QualityTable(const crystalmesh::CompressionMesh& mesh,
     }
   }
 }
+
+// Figure 11's series for a line chart, on one scale: the angles in degrees
+// and the aspect change in percent (as a fraction it would read as a flat
+// line beside angles near 130). Only these columns, so a chart shows them
+// by default; the full record stays on port 1.
+void ChartTable(vtkTable* table, vtkTable* chart)
+{
+  chart->AddColumn(table->GetColumnByName("Time"));
+  auto change = vtkSmartPointer<vtkDoubleArray>::New();
+  change->SetName("MaxAspectChangePercent");
+  vtkDataArray* relative = vtkArrayDownCast<vtkDataArray>(table->GetColumnByName("RelativeMaxAspectChange"));
+  for (vtkIdType r = 0; r < relative->GetNumberOfTuples(); ++r)
+  {
+    change->InsertNextValue(100 * relative->GetComponent(r, 0));
+  }
+  chart->AddColumn(change);
+  chart->AddColumn(table->GetColumnByName("MinDihedralAngle"));
+  chart->AddColumn(table->GetColumnByName("MaxDihedralAngle"));
+}
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeformationSimulation::UsesFibreArray() const
+{
+  // "None" is what ParaView's array list offers for no array.
+  return this->FibreArrayName && *this->FibreArrayName && strcmp(this->FibreArrayName, "None") != 0;
 }
 
 //------------------------------------------------------------------------------
@@ -226,8 +255,7 @@ bool vtkDeformationSimulation::Simulate(vtkUnstructuredGrid* input)
     return false;
   }
   std::vector<std::array<double, 3>> fibres;
-  if (this->FibreArrayName && *this->FibreArrayName &&
-    !FibresFromArray(input, this->FibreArrayName, fibres, error))
+  if (this->UsesFibreArray() && !FibresFromArray(input, this->FibreArrayName, fibres, error))
   {
     vtkErrorMacro(<< error);
     return false;
@@ -272,6 +300,7 @@ bool vtkDeformationSimulation::Simulate(vtkUnstructuredGrid* input)
   run->Rest = vtkSmartPointer<vtkUnstructuredGrid>::New();
   run->Rest->ShallowCopy(input);
   QualityTable(mesh, run->Result, run->Table);
+  ChartTable(run->Table, run->Chart);
   run->InputTime = input->GetMTime();
   run->FilterTime = this->GetMTime();
   this->Run = std::move(run);
@@ -349,8 +378,10 @@ int vtkDeformationSimulation::RequestData(
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkTable* table = vtkTable::GetData(outputVector, 1);
+  vtkTable* chart = vtkTable::GetData(outputVector, 2);
   output->Initialize();
   table->Initialize();
+  chart->Initialize();
 
   if (!input || input->GetNumberOfCells() == 0)
   {
@@ -365,6 +396,7 @@ int vtkDeformationSimulation::RequestData(
     return 0;
   }
   table->ShallowCopy(this->Run->Table);
+  chart->ShallowCopy(this->Run->Chart);
   const bool timed = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
   this->OutputFrame(
     timed ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()) : 0, timed, output);

@@ -37,7 +37,9 @@
  * vtkTetQuality arrays. Output port 1: a vtkTable, one row per frame: Time,
  * MaxAspectRatio, MinDihedralAngle, MaxDihedralAngle, InvertedTets,
  * RelativeMaxAspectChange (max aspect / frame 0's - 1, figure 11), Load
- * (activation or load, 0..1) and Energy. The simulation runs once and is
+ * (activation or load, 0..1) and Energy. Output port 2: figure 11's series
+ * for a line chart, on one scale: Time, MaxAspectChangePercent,
+ * MinDihedralAngle and MaxDihedralAngle. The simulation runs once and is
  * cached: changing the time only picks another frame. An inverted tet does
  * not stop it (its volume term is clamped): it is counted in the table.
  */
@@ -100,8 +102,8 @@ public:
 
   ///@{
   /**
-   * The fibre direction array (cell or point vectors; default none: the
-   * principal axis) and the tendon marker cell array (default `Tendon`;
+   * The fibre direction array (cell or point vectors; the default "None",
+   * ParaView's no-array entry, and empty mean the principal axis) and the tendon marker cell array (default `Tendon`;
    * absent: no tendon).
    */
   vtkSetStringMacro(FibreArrayName);
@@ -140,6 +142,8 @@ protected:
 
   crystalmesh::DeformationSettings Settings;
   char* FibreArrayName = nullptr;
+  // FibreArrayName names an array (not empty, not "None").
+  bool UsesFibreArray() const;
   char* TendonArrayName = nullptr;
 
 private:

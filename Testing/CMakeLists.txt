@@ -74,6 +74,19 @@ if (PARAVIEW_EXECUTABLE)
             "${PARAVIEW_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/gui/gui_mesher.py"
     WORKING_DIRECTORY "${workdir}")
   set_tests_properties(GUI.mesher_screenshot PROPERTIES ENVIRONMENT "${crystalmesh_test_env}" TIMEOUT 600)
+
+  # The GUI creates every proxy of the plugin and runs README's paths, and
+  # no error or warning reaches its Output Messages (the GUI issue).
+  # It opens the .vdb Cxx.TestVDBLevelSetReader writes.
+  set(workdir "${CMAKE_CURRENT_BINARY_DIR}/work/gui_messages")
+  file(MAKE_DIRECTORY "${workdir}")
+  add_test(NAME GUI.messages
+    COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/gui/run_gui_messages.py"
+            "${PARAVIEW_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/gui/gui_messages.py"
+            "${CMAKE_SOURCE_DIR}/Plugin" "${CMAKE_CURRENT_BINARY_DIR}/Cxx/sphere.vdb"
+    WORKING_DIRECTORY "${workdir}")
+  set_tests_properties(GUI.messages PROPERTIES ENVIRONMENT "${crystalmesh_test_env}" TIMEOUT 900
+    FIXTURES_REQUIRED vdb_sphere)
 endif ()
 
 # Every example script (Examples/*.py but its helper examplelib.py) runs as a

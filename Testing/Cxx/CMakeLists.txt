@@ -12,3 +12,5 @@ foreach (test IN ITEMS TestLevelSetSampler TestTetQualityArrays TestVDBLevelSetR
 endforeach ()
 # Writing the .vdb fixture needs OpenVDB itself.
 target_link_libraries(TestVDBLevelSetReader PRIVATE OpenVDB::openvdb)
+# It writes sphere.vdb, which GUI.messages opens.
+set_tests_properties(Cxx.TestVDBLevelSetReader PROPERTIES FIXTURES_SETUP vdb_sphere)

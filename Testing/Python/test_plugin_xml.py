@@ -3,8 +3,15 @@
 short and long help and a description; every property has documentation;
 every number has a domain (range, boolean, enumeration or array range);
 every filter's properties sit in property groups (each in one group); every
-filter that outputs tets asks for Surface With Edges; and the settings a
-first user should not need are marked advanced."""
+filter that outputs tets asks for Surface With Edges; the settings a first
+user should not need are marked advanced; properties that apply to one
+kind of input or one scenario show only then (SHOWN_WHEN); and every slider (a range domain
+with a minimum and a maximum: ParaView draws those as sliders) has its
+default inside the range and away from its ends, so the slider can move
+both ways. Settings whose useful values span decades (moduli, densities) or
+that default to an end (0 = off) get an entry box: a range with a minimum
+only. ArrayRangeDomain sliders take their range from the data: the GUI test
+(Python.gui_messages) checks those on real inputs."""
 import cmtest
 from cmtest import check
 
@@ -31,6 +38,45 @@ ADVANCED = {
                           "FullSweeps", "Voxels", "LastStage", "MendAspectRatio"},
 }
 
+# Properties that apply to one kind of input or one choice show only then:
+# (proxy, property) -> the decorator's type and what it waits for.
+SHOWN_WHEN = {
+    ("CrystallineMesher", "SelectInputScalars"): ("InputDataTypeDecorator", "vtkImageData"),
+    ("CrystallineMesher", "Voxels"): ("InputDataTypeDecorator", "vtkPolyData"),
+    ("DeformationSimulation", "MaxActiveStress"): ("GenericDecorator", "0"),
+    ("DeformationSimulation", "CompressionStrain"): ("GenericDecorator", "1"),
+    ("DeformationSimulation", "TwistAngle"): ("GenericDecorator", "2"),
+}
+
+
+def shown_when(prop):
+    """(decorator type, its data type or value) of a visibility decorator, or None."""
+    for d in prop.iter("PropertyWidgetDecorator"):
+        if d.get("mode") == "visibility":
+            return d.get("type"), d.get("name") or d.get("value")
+    return None
+
+
+# How far from either end of its slider a default must sit, as a fraction of
+# the range: at 5% the handle is clearly off the end and can be moved back.
+SLIDER_MARGIN = 0.05
+
+
+def check_slider(where, prop):
+    """A slider's default lies within its range, SLIDER_MARGIN away from the ends."""
+    for domain in prop:
+        if domain.tag not in ("IntRangeDomain", "DoubleRangeDomain"):
+            continue
+        if domain.get("min") is None or domain.get("max") is None:
+            continue  # an entry box, not a slider
+        low, high = float(domain.get("min")), float(domain.get("max"))
+        for default in (prop.get("default_values") or "").split():
+            margin = SLIDER_MARGIN * (high - low)
+            check(low + margin <= float(default) <= high - margin,
+                  f"{where}: default {default} sits inside its slider [{domain.get('min')}, "
+                  f"{domain.get('max')}], not within {SLIDER_MARGIN:.0%} of an end")
+
+
 root = cmtest.plugin_xml().getroot()
 count = 0
 for group in root:
@@ -52,6 +98,10 @@ for group in root:
                     prop.get("information_only") != "1" and (name, pname) not in UNBOUNDED:
                 check(any(child.tag in NUMBER_DOMAINS for child in prop),
                       f"{name}.{pname}: a domain (range, boolean or enumeration)")
+            check_slider(f"{name}.{pname}", prop)
+            if (name, pname) in SHOWN_WHEN:
+                check(shown_when(prop) == SHOWN_WHEN[(name, pname)],
+                      f"{name}.{pname}: shown only when {SHOWN_WHEN[(name, pname)]} ({shown_when(prop)})")
             if group.get("name") == "filters" and prop.tag != "InputProperty":
                 check(grouped.count(pname) == 1,
                       f"{name}.{pname}: in exactly one property group ({grouped.count(pname)})")
