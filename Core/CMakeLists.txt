@@ -10,7 +10,9 @@ set(sources
   Common/Threads.cxx
   LevelSet/DistanceField.cxx
   LevelSet/LevelSetGrid.cxx
+  LevelSet/SurfaceAnalysis.cxx
   LevelSet/VDBFile.cxx
+  LevelSet/WindingNumber.cxx
   Lattice/Lattice.cxx
   Lattice/LatticeMesh.cxx
   Lattice/RedGreen.cxx
@@ -42,7 +44,9 @@ set(headers
   Common/Threads.h
   LevelSet/DistanceField.h
   LevelSet/LevelSetGrid.h
+  LevelSet/SurfaceAnalysis.h
   LevelSet/VDBFile.h
+  LevelSet/WindingNumber.h
   Lattice/Lattice.h
   Lattice/LatticeMesh.h
   Lattice/RedGreen.h

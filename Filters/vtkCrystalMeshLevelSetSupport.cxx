@@ -59,6 +59,19 @@ bool DistanceImage(const DistanceMesh& mesh, const DistanceBox& box, const char*
 }
 
 //------------------------------------------------------------------------------
+void AddSurfaceReport(vtkFieldData* fd, const SurfaceReport& report, bool winding)
+{
+  AddFieldInt(fd, "SurfaceWindingNumber", winding ? 1 : 0);
+  AddFieldCount(fd, "SurfaceHoles", static_cast<vtkIdType>(report.Holes));
+  AddFieldValue(fd, "SurfaceHoleLength", report.HoleLength);
+  AddFieldCount(fd, "SurfaceParts", static_cast<vtkIdType>(report.Parts));
+  AddFieldCount(fd, "SurfaceMisorientedEdges", static_cast<vtkIdType>(report.MisorientedEdges));
+  AddFieldCount(fd, "SurfaceFlippedTriangles", static_cast<vtkIdType>(report.FlippedTriangles));
+  AddFieldCount(fd, "SurfaceDroppedTriangles", static_cast<vtkIdType>(report.DroppedTriangles));
+  AddFieldValue(fd, "SurfaceWeldTolerance", report.WeldTolerance);
+}
+
+//------------------------------------------------------------------------------
 bool PolygonBounds(vtkPolyData* surface, double bounds[6])
 {
   bounds[0] = bounds[2] = bounds[4] = VTK_DOUBLE_MAX;
@@ -87,12 +100,12 @@ bool PolygonBounds(vtkPolyData* surface, double bounds[6])
 }
 
 //------------------------------------------------------------------------------
-bool PolyDataToDistanceMesh(vtkPolyData* input, bool requireClosed, DistanceMesh& mesh,
+bool PolyDataToDistanceMesh(vtkPolyData* input, DistanceMesh& mesh, SurfaceReport& report,
   std::string& error, std::string& warning)
 {
   if (!input || input->GetNumberOfPolys() == 0)
   {
-    error = "the input surface has no polygons: connect a closed triangle surface "
+    error = "the input surface has no polygons: connect a triangle surface "
             "(.stl, .obj, .ply, .off, .vtp)";
     return false;
   }
@@ -110,7 +123,6 @@ bool PolyDataToDistanceMesh(vtkPolyData* input, bool requireClosed, DistanceMesh
   clean->Update();
   vtkPolyData* surface = clean->GetOutput();
 
-  std::unordered_map<uint64_t, int> edgeUses;
   auto iter = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
   for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
   {
@@ -120,12 +132,6 @@ bool PolyDataToDistanceMesh(vtkPolyData* input, bool requireClosed, DistanceMesh
     if (npts < 3)
     {
       continue;
-    }
-    for (vtkIdType e = 0; e < npts; ++e)
-    {
-      uint64_t a = static_cast<uint64_t>(pts[e]);
-      uint64_t b = static_cast<uint64_t>(pts[(e + 1) % npts]);
-      ++edgeUses[a < b ? (a << 32) | b : (b << 32) | a];
     }
     if (npts == 4)
     {
@@ -146,25 +152,6 @@ bool PolyDataToDistanceMesh(vtkPolyData* input, bool requireClosed, DistanceMesh
     error = "the input surface has no polygons with three or more corners";
     return false;
   }
-  vtkIdType open = 0, overShared = 0;
-  for (const auto& e : edgeUses)
-  {
-    open += e.second == 1 ? 1 : 0;
-    overShared += e.second > 2 ? 1 : 0;
-  }
-  if (requireClosed && open > 0)
-  {
-    error = "the input surface is not closed: " + std::to_string(open) +
-      " edges belong to only one polygon. Fill its holes first (for example vtkFillHolesFilter "
-      "or MeshLab's 'Close Holes'), or give a signed distance image";
-    return false;
-  }
-  if (overShared > 0)
-  {
-    warning = std::to_string(overShared) +
-      " edges are shared by more than two polygons; the sign of the distance may be wrong near "
-      "them";
-  }
   mesh.Points.resize(surface->GetNumberOfPoints());
   for (vtkIdType p = 0; p < surface->GetNumberOfPoints(); ++p)
   {
@@ -172,6 +159,20 @@ bool PolyDataToDistanceMesh(vtkPolyData* input, bool requireClosed, DistanceMesh
     surface->GetPoint(p, x);
     mesh.Points[p] = { static_cast<float>(x[0]), static_cast<float>(x[1]),
       static_cast<float>(x[2]) };
+  }
+  report = SurfaceReport();
+  AnalyzeSurface(mesh, report);
+  if (!report.Watertight())
+  {
+    RepairSurface(mesh, report);
+    mesh.SignByWindingNumber = true;
+    warning = report.Summary();
+  }
+  else if (report.NonManifoldEdges > 0)
+  {
+    warning = std::to_string(report.NonManifoldEdges) +
+      " edges are shared by more than two polygons; the sign of the distance may be wrong near "
+      "them";
   }
   return true;
 }

@@ -8,10 +8,12 @@
 #include "CrystalMeshFiltersModule.h"
 
 #include "LevelSet/DistanceField.h"
+#include "LevelSet/SurfaceAnalysis.h"
 
 #include <string>
 
 class vtkAlgorithm;
+class vtkFieldData;
 class vtkImageData;
 class vtkInformation;
 class vtkPolyData;
@@ -43,12 +45,24 @@ CRYSTALMESHFILTERS_EXPORT bool DistanceImage(const DistanceMesh& mesh, const Dis
 CRYSTALMESHFILTERS_EXPORT bool PolygonBounds(vtkPolyData* surface, double bounds[6]);
 
 /**
- * Copy `surface`'s polygons into `mesh` after merging coincident points;
- * with `requireClosed`, refuse (false, `error` set) a surface with an edge
- * used by only one polygon. `warning` is set for edges used by more than two.
+ * Copy `surface`'s polygons into `mesh` after merging coincident points, and
+ * say what it is (Core/LevelSet/SurfaceAnalysis.h): a closed, consistently
+ * oriented surface is kept as it is, for OpenVDB's sign; anything else
+ * (holes, several overlapping parts, flipped or misoriented triangles, a
+ * soup) is repaired and marked to be signed by the winding number. False,
+ * with `error`, only when there are no polygons. `warning` says what was
+ * found when it is not a plain closed surface.
  */
-CRYSTALMESHFILTERS_EXPORT bool PolyDataToDistanceMesh(vtkPolyData* surface, bool requireClosed,
-  DistanceMesh& mesh, std::string& error, std::string& warning);
+CRYSTALMESHFILTERS_EXPORT bool PolyDataToDistanceMesh(vtkPolyData* surface, DistanceMesh& mesh,
+  SurfaceReport& report, std::string& error, std::string& warning);
+
+/**
+ * `report` as field data of a level set (SurfaceWindingNumber 1 when the
+ * winding number gave the sign, SurfaceHoles, SurfaceHoleLength,
+ * SurfaceParts, SurfaceMisorientedEdges, SurfaceFlippedTriangles,
+ * SurfaceDroppedTriangles, SurfaceWeldTolerance).
+ */
+CRYSTALMESHFILTERS_EXPORT void AddSurfaceReport(vtkFieldData* fd, const SurfaceReport& report, bool winding);
 }
 
 #endif

@@ -341,6 +341,15 @@ int vtkCrystallineMesher::RequestData(
   Run run(this, vtkPolyData::SafeDownCast(input) != nullptr);
   std::string arrayName;
   vtkSmartPointer<vtkImageData> levelSet = run.LevelSet(input, inputVector, arrayName);
+  vtkDataArray* winding =
+    levelSet ? levelSet->GetFieldData()->GetArray("SurfaceWindingNumber") : nullptr;
+  if (winding && winding->GetComponent(0, 0) != 0)
+  {
+    // An open or inconsistent surface: its holes have no triangles to fit,
+    // so the boundary fits the level set (the winding number's 1/2
+    // isosurface over holes, the exact distance's zero elsewhere).
+    surface = nullptr;
+  }
   vtkSmartPointer<vtkUnstructuredGrid> mesh =
     levelSet ? run.Mesh(levelSet, arrayName, surface) : nullptr;
   if (!mesh)
@@ -348,6 +357,17 @@ int vtkCrystallineMesher::RequestData(
     return 0;
   }
   output->ShallowCopy(mesh);
+  // What the level set found of the input surface (SurfaceHoles, ...).
+  vtkFieldData* found = levelSet->GetFieldData();
+  for (int a = 0; a < found->GetNumberOfArrays(); ++a)
+  {
+    const char* name = found->GetArrayName(a);
+    if (name && std::string(name).rfind("Surface", 0) == 0)
+    {
+      output->GetFieldData()->AddArray(found->GetAbstractArray(a));
+    }
+  }
+  crystalmesh::AddFieldInt(output->GetFieldData(), "FitToSurface", surface ? 1 : 0);
   // Whatever the last stage, the GUI colours the mesh by AspectRatio.
   vtkTetQuality::MakeAspectRatioActive(output);
   run.AddRecords(output->GetFieldData());

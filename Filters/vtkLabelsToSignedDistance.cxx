@@ -326,8 +326,9 @@ int vtkLabelsToSignedDistance::RequestData(
   this->UpdateProgress(0.3);
 
   crystalmesh::DistanceMesh mesh;
+  crystalmesh::SurfaceReport report;
   std::string warning;
-  if (!crystalmesh::PolyDataToDistanceMesh(contour->GetOutput(), false, mesh, error, warning))
+  if (!crystalmesh::PolyDataToDistanceMesh(contour->GetOutput(), mesh, report, error, warning))
   {
     vtkErrorMacro(<< error);
     return 0;

@@ -5,6 +5,7 @@
 #include "vtkCrystalMeshLevelSetSupport.h"
 
 #include "Common/Threads.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -91,15 +92,16 @@ int vtkSurfaceToSignedDistance::RequestData(
     return 0;
   }
   crystalmesh::DistanceMesh mesh;
+  crystalmesh::SurfaceReport report;
   std::string error, warning;
-  if (!crystalmesh::PolyDataToDistanceMesh(input, true, mesh, error, warning))
+  if (!crystalmesh::PolyDataToDistanceMesh(input, mesh, report, error, warning))
   {
     vtkErrorMacro(<< error);
     return 0;
   }
   if (!warning.empty())
   {
-    vtkWarningMacro(<< warning);
+    vtkWarningMacro(<< warning); // what a user should know of the surface, not an error
   }
   this->UpdateProgress(0.05);
 
@@ -110,6 +112,7 @@ int vtkSurfaceToSignedDistance::RequestData(
     output->Initialize();
     return 0;
   }
+  crystalmesh::AddSurfaceReport(output->GetFieldData(), report, mesh.SignByWindingNumber);
   return 1;
 }
 

@@ -4,17 +4,22 @@
   <ProxyGroup name="filters">
     <SourceProxy name="SurfaceToSignedDistance" class="vtkSurfaceToSignedDistance"
                  label="Surface To Signed Distance">
-      <Documentation short_help="Closed surface to a signed distance image."
-                     long_help="Samples the exact signed distance to a closed triangle surface (negative inside) on a regular image, with OpenVDB.">
-        Samples the exact signed distance to a closed triangle surface on a
-        regular image covering its bounds plus Padding voxels: true distances
-        in the whole box, negative inside. Copes with self-intersecting
-        surfaces. Open surfaces are refused. The output feeds BCC Lattice.
+      <Documentation short_help="Any triangle surface to a signed distance image."
+                     long_help="Samples the exact distance to a triangle surface on a regular image, negative inside: OpenVDB's sign for a closed surface, the generalized winding number's for open, overlapping or misoriented ones.">
+        Samples the exact distance to a triangle surface on a regular image
+        covering its bounds plus Padding voxels: true distances in the whole
+        box, negative inside. One closed, consistently oriented part takes
+        OpenVDB's sign (self-intersections are fine); anything else (holes,
+        several overlapping or nested parts, flipped or misoriented
+        triangles, soups) takes the generalized winding number's, which spans
+        holes: a warning says what was found, and the field data count it
+        (SurfaceHoles, SurfaceParts, ...). A shape with no inside (a single
+        sheet) is refused. The output feeds BCC Lattice.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
-        <Documentation>A closed triangle surface.</Documentation>
+        <Documentation>A triangle surface: closed, or open, holed, in overlapping or flipped parts, or a soup.</Documentation>
       </InputProperty>
       <IntVectorProperty name="Dimension" command="SetDimension" number_of_elements="1" default_values="128">
         <IntRangeDomain name="range" min="8" max="1024"/>

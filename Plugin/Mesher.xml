@@ -5,7 +5,8 @@
     <SourceProxy name="CrystallineMesher" class="vtkCrystallineMesher" label="Crystalline Mesher">
       <Documentation short_help="Mesh a surface or a level set with well-shaped tetrahedra for large deformation."
                      long_help="The whole CrystalMesh pipeline (Molino, Bridson, Teran, Fedkiw 2003) in one filter: BCC lattice, red-green refinement near the surface, topology selection, and compression onto the surface by optimization.">
-        Meshes the inside of a closed surface or a level set image: a BCC
+        Meshes the inside of a surface (closed, or open, holed, overlapping:
+        the winding number says what is inside) or a level set image: a BCC
         lattice of Number Of Cells cubes along the longest side, refined Levels
         times red-green near the surface, the tets around enveloped nodes
         selected for a robust topology, and the boundary compressed onto the
@@ -24,7 +25,7 @@
           <DataType value="vtkImageData"/>
         </DataTypeDomain>
         <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" optional="1"/>
-        <Documentation>A closed triangle surface, or a level set image (signed distance, negative inside).</Documentation>
+        <Documentation>A triangle surface (closed or not), or a level set image (signed distance, negative inside).</Documentation>
       </InputProperty>
       <InputProperty name="Surface" port_index="1" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>

@@ -40,12 +40,21 @@ endfunction()
 
 file(GLOB crystalmesh_python_tests RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}/Python"
   "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_*.py")
-list(REMOVE_ITEM crystalmesh_python_tests "test_refine.py")
+list(REMOVE_ITEM crystalmesh_python_tests "test_refine.py" "test_fuzz_soups.py" "test_open_surfaces.py")
 foreach (script IN LISTS crystalmesh_python_tests)
   get_filename_component(name "${script}" NAME_WE)
   string(REGEX REPLACE "^test_" "" name "${name}")
   crystalmesh_python_test("${name}" "${script}")
 endforeach ()
+# Every kind of surface a user brings, made procedurally: two halves.
+crystalmesh_python_test("open_surfaces_a" "test_open_surfaces.py" bunny_holes cup overlapping
+  flipped_part nested_hollow sheet_refused)
+crystalmesh_python_test("open_surfaces_b" "test_open_surfaces.py" misoriented
+  duplicated_degenerate_nonmanifold soup_welded soup_gaps many_pieces)
+# 200 random soups, in two halves that run side by side.
+crystalmesh_python_test("fuzz_soups_a" "test_fuzz_soups.py" 0 100)
+crystalmesh_python_test("fuzz_soups_b" "test_fuzz_soups.py" 100 100)
+set_tests_properties(Python.fuzz_soups_a Python.fuzz_soups_b PROPERTIES TIMEOUT 1200)
 # Refinement at --cells 16 --levels 3 makes 1-2 million tets per shape and its
 # independent checks take minutes each: one test per shape.
 foreach (shape IN ITEMS bunny.ply dragon.ply elephant.off eight.off)

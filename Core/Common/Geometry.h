@@ -13,6 +13,19 @@ namespace crystalmesh
 using Point = std::array<double, 3>;
 
 /**
+ * How many steps of `step` cover `length`: ceil(length / step), except that
+ * a quotient within 1e-9 (relative) above a whole number counts as that
+ * number. A length divided by (length / n) comes out a hair above n at some
+ * scales and not at others, and a step more would move the whole grid: the
+ * same shape scaled must get the same grid.
+ */
+inline double StepsToCover(double length, double step)
+{
+  const double q = length / step;
+  return std::ceil(q - 1e-9 * std::abs(q));
+}
+
+/**
  * A tetrahedron's six edges (corner pairs). Edge e and edge OppositeEdge[e]
  * share no corner.
  */

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Lattice/Lattice.h"
 
+#include "Common/Geometry.h"
 #include "Common/Memory.h"
 #include "LevelSet/LevelSetGrid.h"
 
@@ -54,7 +55,7 @@ std::string PlanLattice(
   auto count = [&](double H, double n[3]) {
     for (int a = 0; a < 3; ++a)
     {
-      n[a] = std::ceil((bounds[2 * a + 1] - bounds[2 * a]) / H) + 2; // one cube of margin each side
+      n[a] = StepsToCover(bounds[2 * a + 1] - bounds[2 * a], H) + 2; // one cube of margin each side
     }
     return EstimateLatticeBytes(n[0], n[1], n[2]);
   };

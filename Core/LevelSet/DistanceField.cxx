@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "LevelSet/DistanceField.h"
 
+#include "Common/Geometry.h"
 #include "Common/Memory.h"
+#include "LevelSet/WindingNumber.h"
 
 #include "vtkSMPTools.h"
 
@@ -13,6 +15,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <atomic>
+#include <limits>
 #include <mutex>
 #include <sstream>
 
@@ -50,7 +54,7 @@ void BoxSize(const double bounds[6], double voxelSize, int padding, double dims[
   for (int a = 0; a < 3; ++a)
   {
     const double length = bounds[2 * a + 1] - bounds[2 * a];
-    dims[a] = std::max(1.0, std::ceil(length / voxelSize)) + 1.0 + 2.0 * padding;
+    dims[a] = std::max(1.0, StepsToCover(length, voxelSize)) + 1.0 + 2.0 * padding;
   }
   // The float image, OpenVDB's tree and the mask fast sweeping builds.
   bytes = dims[0] * dims[1] * dims[2] * (4.0 + 8.0 + 4.0);
@@ -110,8 +114,8 @@ struct IndexSpaceMesh
 // voxel (measured on the bunny), which the compressed boundary would inherit:
 // near the surface, keep the sign but take the exact distance to the closest
 // polygon.
-openvdb::FloatGrid::Ptr ExactBand(
-  const IndexSpaceMesh& mesh, const openvdb::math::Transform& xform, Interrupter& interrupter)
+openvdb::FloatGrid::Ptr ExactBand(const IndexSpaceMesh& mesh, const openvdb::math::Transform& xform,
+  Interrupter& interrupter, bool alwaysExact)
 {
   const float band = static_cast<float>(NarrowBandVoxels);
   openvdb::tools::QuadAndTriangleDataAdapter<openvdb::Vec3s, openvdb::Vec4I> adapter(
@@ -141,7 +145,7 @@ openvdb::FloatGrid::Ptr ExactBand(
       const double u = mesh.Distance(static_cast<size_t>(p), v.getCoord().asVec3d());
       // A renormalized value far below the exact distance marks a voxel
       // whose sign is in doubt: keep that small value there.
-      if (u < ExactBandVoxels && std::abs(*v) >= 0.5f * u)
+      if (alwaysExact || (u < ExactBandVoxels && std::abs(*v) >= 0.5f * u))
       {
         v.setValue(std::copysign(static_cast<float>(u), *v));
       }
@@ -167,6 +171,286 @@ void CopyOut(const openvdb::FloatGrid& grid, const DistanceBox& box, float* out)
           row[i] = scale * acc.getValue(openvdb::Coord(i, j, static_cast<int>(k)));
         }
       }
+    }
+  });
+}
+
+// Inside (-1) or outside (+1) for every voxel of the box, x fastest, from
+// the winding number: inside where |w| > 1/2 (the absolute value makes a
+// flipped part a body, and an inward shell inside an outward one a hollow).
+// w is smooth away from the triangles, so it is evaluated at the corners of
+// blocks of Block voxels and a block no triangle's bounds come near, whose
+// corners agree with a margin, takes their side; others split in eight,
+// down to single voxels.
+class WindingSigns
+{
+public:
+  static constexpr int Block = 8;
+  static constexpr double Margin = 0.1; // corners this far from 1/2 may fill a block
+  static constexpr double CloseToHalf = 0.05, CloseAccuracy = 8.0;
+  // Inside is |w| above 1/2 by more than the tree's error: one open triangle
+  // or sheet has |w| up to exactly 1/2 beside it, and must not come out inside.
+  static constexpr float Threshold = 0.5f + 1e-3f;
+
+  WindingSigns(const DistanceMesh& mesh, const DistanceBox& box)
+    : Box(box)
+    , Winding(IndexSpace(mesh.Points, box), mesh.Triangles)
+    , Near(box.NumberOfPoints(), 0)
+    , Values(box.NumberOfPoints(), 0.0f)
+  {
+    // Voxels within a voxel of a triangle's bounds: w may jump there.
+    const int* d = box.Dimensions;
+    for (const auto& t : mesh.Triangles)
+    {
+      int lo[3], hi[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        double l = HUGE_VAL, h = -HUGE_VAL;
+        for (int k = 0; k < 3; ++k)
+        {
+          const double x = (mesh.Points[t[k]][a] - box.Origin[a]) / box.VoxelSize;
+          l = std::min(l, x);
+          h = std::max(h, x);
+        }
+        lo[a] = std::max(0, static_cast<int>(std::floor(l)) - 1);
+        hi[a] = std::min(d[a] - 1, static_cast<int>(std::ceil(h)) + 1);
+      }
+      for (int k = lo[2]; k <= hi[2]; ++k)
+      {
+        for (int j = lo[1]; j <= hi[1]; ++j)
+        {
+          std::fill_n(&this->Near[this->Index(lo[0], j, k)], hi[0] - lo[0] + 1, 1);
+        }
+      }
+    }
+  }
+
+  // Fills Values; false when `progress` aborted.
+  bool Run(const Progress& progress, double from, double to)
+  {
+    const int* d = this->Box.Dimensions;
+    const int blocks[3] = { (d[0] + Block - 1) / Block, (d[1] + Block - 1) / Block,
+      (d[2] + Block - 1) / Block };
+    std::atomic<int> done(0);
+    std::atomic<bool> aborted(false);
+    vtkSMPTools::For(0, static_cast<vtkIdType>(blocks[2]), [&](vtkIdType k0, vtkIdType k1) {
+      for (vtkIdType bk = k0; bk < k1 && !aborted; ++bk)
+      {
+        for (int bj = 0; bj < blocks[1]; ++bj)
+        {
+          for (int bi = 0; bi < blocks[0]; ++bi)
+          {
+            const int lo[3] = { bi * Block, bj * Block, static_cast<int>(bk) * Block };
+            const int hi[3] = { std::min(lo[0] + Block, d[0]), std::min(lo[1] + Block, d[1]),
+              std::min(lo[2] + Block, d[2]) };
+            this->Fill(lo, hi);
+          }
+        }
+        const int n = ++done;
+        if (progress && vtkSMPTools::GetSingleThread() &&
+          progress(from + (to - from) * n / blocks[2]))
+        {
+          aborted = true;
+        }
+      }
+    });
+    return !aborted;
+  }
+
+  /** |w| per voxel where it was evaluated; 1 or 0 inside blocks that took their corners' side. */
+  const std::vector<float>& GetValues() const { return this->Values; }
+  bool Inside(size_t voxel) const { return this->Values[voxel] > Threshold; }
+  size_t Index(int i, int j, int k) const
+  {
+    return (static_cast<size_t>(k) * this->Box.Dimensions[1] + j) * this->Box.Dimensions[0] + i;
+  }
+
+private:
+  // |w| at voxel (i, j, k). Close to 1/2 the tree's error could decide the
+  // side (and differently for the same shape at another scale): there it is
+  // evaluated again, much closer.
+  double W(int i, int j, int k) const
+  {
+    const double p[3] = { double(i), double(j), double(k) };
+    const double w = std::abs(this->Winding.Evaluate(p));
+    return std::abs(w - Threshold) < CloseToHalf ? std::abs(this->Winding.Evaluate(p, CloseAccuracy)) : w;
+  }
+
+  // The tree is built and queried in the box's index space, where the same
+  // shape at any scale has the same coordinates.
+  static std::vector<std::array<float, 3>> IndexSpace(
+    const std::vector<std::array<float, 3>>& points, const DistanceBox& box)
+  {
+    std::vector<std::array<float, 3>> index(points.size());
+    for (size_t p = 0; p < points.size(); ++p)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        index[p][a] = static_cast<float>((points[p][a] - box.Origin[a]) / box.VoxelSize);
+      }
+    }
+    return index;
+  }
+
+  // The voxels [lo, hi) (half-open per axis): one side for all when no
+  // triangle comes near and the corner voxels agree, else split in eight.
+  void Fill(const int lo[3], const int hi[3])
+  {
+    const bool single = hi[0] - lo[0] == 1 && hi[1] - lo[1] == 1 && hi[2] - lo[2] == 1;
+    if (single)
+    {
+      this->Values[this->Index(lo[0], lo[1], lo[2])] = static_cast<float>(this->W(lo[0], lo[1], lo[2]));
+      return;
+    }
+    if (!this->TouchesTriangles(lo, hi))
+    {
+      double w0 = 0;
+      bool agree = true;
+      for (int c = 0; c < 8 && agree; ++c)
+      {
+        const double w = this->W(c & 1 ? hi[0] - 1 : lo[0], c & 2 ? hi[1] - 1 : lo[1], c & 4 ? hi[2] - 1 : lo[2]);
+        w0 = c == 0 ? w : w0;
+        agree = std::abs(w - Threshold) > Margin && (w > Threshold) == (w0 > Threshold);
+      }
+      if (agree)
+      {
+        this->Set(lo, hi, w0 > Threshold ? 1.0f : 0.0f);
+        return;
+      }
+    }
+    const int mid[3] = { (lo[0] + hi[0] + 1) / 2, (lo[1] + hi[1] + 1) / 2, (lo[2] + hi[2] + 1) / 2 };
+    for (int c = 0; c < 8; ++c)
+    {
+      const int a[3] = { c & 1 ? mid[0] : lo[0], c & 2 ? mid[1] : lo[1], c & 4 ? mid[2] : lo[2] };
+      const int b[3] = { c & 1 ? hi[0] : mid[0], c & 2 ? hi[1] : mid[1], c & 4 ? hi[2] : mid[2] };
+      if (a[0] < b[0] && a[1] < b[1] && a[2] < b[2])
+      {
+        this->Fill(a, b);
+      }
+    }
+  }
+
+  bool TouchesTriangles(const int lo[3], const int hi[3]) const
+  {
+    for (int z = lo[2]; z < hi[2]; ++z)
+    {
+      for (int y = lo[1]; y < hi[1]; ++y)
+      {
+        const int8_t* row = &this->Near[this->Index(lo[0], y, z)];
+        if (std::find(row, row + (hi[0] - lo[0]), 1) != row + (hi[0] - lo[0]))
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  void Set(const int lo[3], const int hi[3], float value)
+  {
+    for (int z = lo[2]; z < hi[2]; ++z)
+    {
+      for (int y = lo[1]; y < hi[1]; ++y)
+      {
+        std::fill_n(&this->Values[this->Index(lo[0], y, z)], hi[0] - lo[0], value);
+      }
+    }
+  }
+
+  const DistanceBox& Box;
+  const WindingNumber Winding;
+  std::vector<int8_t> Near;
+  std::vector<float> Values;
+};
+
+// The signed distance of the winding path, into `phi` (world units): exact
+// within the band about the triangles; where the winding number's side
+// changes away from them (across a hole), the distance to where |w| = 1/2
+// between the two voxels, linearly interpolated (so a voxel on that surface
+// gets about 0, whichever side rounding puts it); and elsewhere the distance
+// to those, by two chamfer passes over the box's 3 x 3 x 3 neighbourhoods
+// (weights 1, sqrt 2, sqrt 3 voxels: a few percent high at most). The sign
+// is the winding number's.
+void WindingDistance(
+  const openvdb::FloatGrid& band, const WindingSigns& signs, const DistanceBox& box, float* phi)
+{
+  const int nx = box.Dimensions[0], ny = box.Dimensions[1], nz = box.Dimensions[2];
+  const float h = static_cast<float>(box.VoxelSize);
+  const size_t n = box.NumberOfPoints();
+  float* d = phi; // the unsigned distance first, signed at the end
+  std::fill_n(d, n, std::numeric_limits<float>::max());
+  for (auto v = band.cbeginValueOn(); v; ++v)
+  {
+    const openvdb::Coord c = v.getCoord();
+    if (c[0] >= 0 && c[1] >= 0 && c[2] >= 0 && c[0] < nx && c[1] < ny && c[2] < nz)
+    {
+      d[signs.Index(c[0], c[1], c[2])] = h * std::abs(*v);
+    }
+  }
+  const auto& w = signs.GetValues();
+  const size_t stride[3] = { 1, static_cast<size_t>(nx), static_cast<size_t>(nx) * ny };
+  for (int k = 0; k < nz; ++k)
+  {
+    for (int j = 0; j < ny; ++j)
+    {
+      for (int i = 0; i < nx; ++i)
+      {
+        const size_t at = signs.Index(i, j, k);
+        const int index[3] = { i, j, k };
+        for (int a = 0; a < 3; ++a)
+        {
+          const size_t next = at + stride[a];
+          // A change of side with no triangle near: the hole's 1/2 isosurface.
+          if (index[a] + 1 < box.Dimensions[a] && signs.Inside(at) != signs.Inside(next) && d[at] > h &&
+            d[next] > h)
+          {
+            const float t = std::clamp((WindingSigns::Threshold - w[at]) / (w[next] - w[at]), 0.0f, 1.0f);
+            d[at] = std::min(d[at], t * h);
+            d[next] = std::min(d[next], (1 - t) * h);
+          }
+        }
+      }
+    }
+  }
+  const float weight[4] = { 0, h, std::sqrt(2.0f) * h, std::sqrt(3.0f) * h };
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    const int step = pass == 0 ? 1 : -1;
+    for (int k = pass == 0 ? 0 : nz - 1; k >= 0 && k < nz; k += step)
+    {
+      for (int j = pass == 0 ? 0 : ny - 1; j >= 0 && j < ny; j += step)
+      {
+        for (int i = pass == 0 ? 0 : nx - 1; i >= 0 && i < nx; i += step)
+        {
+          float& here = d[signs.Index(i, j, k)];
+          // The 13 neighbours already visited in this pass's order.
+          for (int dk = -1; dk <= 0; ++dk)
+          {
+            for (int dj = -1; dj <= 1; ++dj)
+            {
+              for (int di = -1; di <= 1; ++di)
+              {
+                if (dk == 0 && (dj > 0 || (dj == 0 && di >= 0)))
+                {
+                  continue;
+                }
+                const int x = i + step * di, y = j + step * dj, z = k + step * dk;
+                if (x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz)
+                {
+                  continue;
+                }
+                here = std::min(here, d[signs.Index(x, y, z)] + weight[std::abs(di) + std::abs(dj) + std::abs(dk)]);
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+  vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      phi[i] = signs.Inside(static_cast<size_t>(i)) ? -d[i] : d[i];
     }
   });
 }
@@ -245,11 +529,35 @@ bool MeshToDistance(const DistanceMesh& mesh, const DistanceBox& box, float* phi
   std::call_once(initialized, [] { openvdb::initialize(); });
   const IndexSpaceMesh indexMesh(mesh, box);
   openvdb::math::Transform::Ptr xform = openvdb::math::Transform::createLinearTransform(1.0);
-  Interrupter interrupter{ &progress, 0.0, 0.6 };
+  const bool winding = mesh.SignByWindingNumber;
+  Interrupter interrupter{ &progress, 0.0, winding ? 0.2 : 0.6 };
   openvdb::FloatGrid::Ptr grid;
   try
   {
-    grid = ExactBand(indexMesh, *xform, interrupter);
+    grid = ExactBand(indexMesh, *xform, interrupter, winding);
+    if (winding && !interrupter.Interrupted && grid)
+    {
+      WindingSigns signs(mesh, box);
+      if (!signs.Run(progress, 0.2, 0.8))
+      {
+        error = "the signed distance computation was aborted";
+        return false;
+      }
+      const auto& w = signs.GetValues();
+      if (std::none_of(w.begin(), w.end(), [](float v) { return v > WindingSigns::Threshold; }))
+      {
+        error = "the surface has no inside: its winding number is below 1/2 everywhere (a single "
+                "open sheet or a plane encloses nothing). Give a closed surface, a shape with a "
+                "volume, or a signed distance image";
+        return false;
+      }
+      WindingDistance(*grid, signs, box, phi);
+      if (progress)
+      {
+        progress(1.0);
+      }
+      return true;
+    }
     if (!interrupter.Interrupted && grid)
     {
       // Fast sweeping extends the band to every voxel of the box: true

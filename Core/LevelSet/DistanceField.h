@@ -21,6 +21,10 @@ struct DistanceMesh
   std::vector<std::array<float, 3>> Points;
   std::vector<std::array<uint32_t, 3>> Triangles;
   std::vector<std::array<uint32_t, 4>> Quads;
+  // False: a closed, consistently oriented surface, signed by OpenVDB. True:
+  // anything else (open, overlapping, misoriented), signed by the winding
+  // number; RepairSurface (LevelSet/SurfaceAnalysis.h) prepares it.
+  bool SignByWindingNumber = false;
 };
 
 /** A regular grid of cubic voxels: Dimensions points from Origin, x fastest. */
@@ -53,8 +57,13 @@ CRYSTALMESHCORE_EXPORT bool MakeDistanceBox(const double bounds[6], double voxel
  * into `phi` (box.NumberOfPoints() floats, x fastest): exact within three
  * voxels of the surface, extended to the whole box by fast sweeping (a
  * first-order estimate, a few percent high far away, never +-background).
- * Self-intersecting and non-manifold closed meshes are fine. `progress` may
- * abort: then this returns false with `error` set.
+ * Self-intersecting and non-manifold closed meshes are fine. With
+ * mesh.SignByWindingNumber the distance's magnitude is the same (exact near
+ * the triangles) and its sign comes from the generalized winding number w:
+ * negative where |w| > 1/2 (LevelSet/WindingNumber.h), so open surfaces,
+ * soups and overlapping or flipped parts have an inside; false with a
+ * message when nothing is inside. `progress` may abort: then this returns
+ * false with `error` set.
  */
 CRYSTALMESHCORE_EXPORT bool MeshToDistance(const DistanceMesh& mesh, const DistanceBox& box,
   float* phi, const Progress& progress, std::string& error);

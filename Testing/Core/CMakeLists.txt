@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Unit tests of Core: each links CrystalMesh::Core directly (the algorithm,
 # without VTK's pipeline) and returns non-zero on failure.
-foreach (test IN ITEMS TestTetQuality TestSurfaceProjector TestMend TestPhysicsCompression TestDeformation)
+foreach (test IN ITEMS TestTetQuality TestSurfaceProjector TestMend TestPhysicsCompression TestDeformation
+    TestWindingNumber)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE CrystalMesh::Core)
   target_compile_options(${test} PRIVATE ${crystalmesh_warning_flags})

@@ -13,7 +13,9 @@ sentence); RequestData must report failure to the executive; and the output
 must be empty (no points, no cells).
 
   a. empty vtkPolyData -> vtkSurfaceToSignedDistance
-  b. open surfaces (sphere minus one triangle, a plane) -> "not closed"
+  b. a surface with no inside (a plane) -> "no inside"; a sphere minus one
+     triangle is not bad input any more: it is meshed, with a warning that
+     names its hole (the winding number spans it)
   c. a level set with a NaN (and one with an infinity) -> lattice names NaN
   d. a level set without zero crossing -> "zero crossing"
   e. lattice asked for "NoSuchArray" -> names it and lists the arrays present
@@ -54,7 +56,6 @@ from vtkmodules.vtkCommonCore import vtkFloatArray, vtkPoints, vtkUnsignedCharAr
 from vtkmodules.vtkCommonDataModel import (VTK_HEXAHEDRON, vtkImageData, vtkPolyData,
                                             vtkUnstructuredGrid)
 from vtkmodules.vtkFiltersSources import vtkPlaneSource, vtkSphereSource
-from vtkmodules.vtkIOGeometry import vtkSTLWriter
 from vtkmodules.vtkIOXML import (
     vtkXMLImageDataWriter,
     vtkXMLPolyDataWriter,
@@ -240,12 +241,29 @@ def case_a_empty_polydata():
 
 
 def case_b_open_sphere():
-    return expect_filter_error(sdf(open_sphere(), Dimension=32), ["not closed", "3 edges"],
-                               "sphere minus one triangle -> vtkSurfaceToSignedDistance")
+    """Not an error: a level set, a warning naming the hole, and the field data."""
+    alg = sdf(open_sphere(), Dimension=32)
+    watch = ErrorWatch(alg)
+    warnings = []
+
+    @calldata_type(VTK_STRING)
+    def on_warning(obj, event, message):
+        warnings.append(message)
+    alg.AddObserver("WarningEvent", on_warning)
+    alg.Update()
+    fed = "sphere minus one triangle -> vtkSurfaceToSignedDistance"
+    require(not watch.errors, f"{fed}: no error ({watch.errors})")
+    out = alg.GetOutput()
+    holes = out.GetFieldData().GetArray("SurfaceHoles")
+    require(out.GetNumberOfPoints() > 0 and holes is not None and holes.GetTuple1(0) == 1,
+            f"{fed}: a level set with SurfaceHoles 1 ({holes.GetTuple1(0) if holes else None})")
+    message = strip_vtk_prefix("\n".join(warnings))
+    require("1 hole" in message and "3 open edges" in message, f"{fed}: the warning names the hole: {message!r}")
+    return fed, one_line(message)
 
 
 def case_b_plane():
-    return expect_filter_error(sdf(plane_surface(), Dimension=32), ["not closed", "edges"],
+    return expect_filter_error(sdf(plane_surface(), Dimension=32), ["no inside", "sheet"],
                                "4x4 vtkPlaneSource -> vtkSurfaceToSignedDistance")
 
 
@@ -439,9 +457,9 @@ def case_l_mesher_empty_polydata():
 
 
 def case_l_mesher_open_surface():
-    return expect_filter_error(mesher(open_sphere(), NumberOfCells=4, Levels=0),
-                               ["level set", "not closed"],
-                               "sphere minus one triangle -> vtkCrystallineMesher")
+    return expect_filter_error(mesher(plane_surface(), NumberOfCells=4, Levels=0),
+                               ["level set", "no inside"],
+                               "4x4 vtkPlaneSource -> vtkCrystallineMesher")
 
 
 def case_l_mesher_cells_zero():
@@ -521,13 +539,6 @@ def expect_cli_error(args, keywords, workdir, max_seconds=None):
 
 def write_inputs(tmp):
     files = {}
-    stl = vtkSTLWriter()
-    stl.SetFileName(os.path.join(tmp, "open_sphere.stl"))
-    stl.SetInputData(open_sphere())
-    stl.SetFileTypeToBinary()
-    require(stl.Write() == 1, "could not write open_sphere.stl")
-    files["open_stl"] = stl.GetFileName()
-
     vtp = vtkXMLPolyDataWriter()
     vtp.SetFileName(os.path.join(tmp, "plane.vtp"))
     vtp.SetInputData(plane_surface())
@@ -570,8 +581,7 @@ def cli_cases(tmp, files):
          ["--cell-size", "positive", "0"]),
         ("i.cli --voxel-size -1", [BUNNY, "--voxel-size", "-1", "-o", out],
          ["--voxel-size", "positive", "-1"]),
-        ("i.cli open surface .stl", [files["open_stl"], "-o", out], ["not closed", "edges"]),
-        ("i.cli open surface .vtp", [files["open_vtp"], "-o", out], ["not closed", "edges"]),
+        ("i.cli plane .vtp", [files["open_vtp"], "-o", out], ["no inside", "sheet"]),
         ("i.cli NaN in .vti", [files["nan_vti"], "-o", out], ["NaN", ARRAY]),
         ("i.cli no zero crossing .vti", [files["positive_vti"], "-o", out], ["zero crossing"]),
         ("i.cli --array NoSuchArray", [files["good_vti"], "--array", "NoSuchArray", "-o", out],
@@ -637,7 +647,7 @@ def main():
         ("k.compress NaN level set", case_k_compress_nan),
         ("k.compress surface without polygons", case_k_compress_surface_without_polygons),
         ("l.mesher empty polydata", case_l_mesher_empty_polydata),
-        ("l.mesher open surface", case_l_mesher_open_surface),
+        ("l.mesher plane", case_l_mesher_open_surface),
         ("l.mesher NumberOfCells 0", case_l_mesher_cells_zero),
         ("l.mesher no zero crossing", case_l_mesher_no_zero_crossing),
     ]

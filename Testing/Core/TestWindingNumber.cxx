@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The winding number: 1 inside and 0 outside a closed outward sphere, -1
+// inside a flipped one, 2 where two overlap; close to 1/2 across the hole of
+// an open hemisphere cap's rim plane; and the tree of dipoles agrees with the
+// exact sum (to 1e-2 at the default accuracy, 4e-3 measured, and better
+// when it is raised)
+// at random points near and far.
+#include "LevelSet/WindingNumber.h"
+
+#include "TestHarness.h"
+
+#include <cmath>
+#include <random>
+
+namespace
+{
+using Points = std::vector<std::array<float, 3>>;
+using Triangles = std::vector<std::array<uint32_t, 3>>;
+
+// A UV sphere, outward (or inward when flipped); only the upper part
+// (z > cut x radius) when cut > -1, leaving a hole below.
+void Sphere(const double centre[3], double radius, bool flip, double cut, Points& points,
+  Triangles& triangles)
+{
+  const int nu = 48, nv = 24;
+  const uint32_t base = static_cast<uint32_t>(points.size());
+  for (int j = 0; j <= nv; ++j)
+  {
+    const double theta = 3.14159265358979 * j / nv;
+    for (int i = 0; i < nu; ++i)
+    {
+      const double phi = 2 * 3.14159265358979 * i / nu;
+      points.push_back({ static_cast<float>(centre[0] + radius * std::sin(theta) * std::cos(phi)),
+        static_cast<float>(centre[1] + radius * std::sin(theta) * std::sin(phi)),
+        static_cast<float>(centre[2] + radius * std::cos(theta)) });
+    }
+  }
+  for (int j = 0; j < nv; ++j)
+  {
+    if (std::cos(3.14159265358979 * (j + 1) / nv) < cut)
+    {
+      continue; // below the cut: the hole
+    }
+    for (int i = 0; i < nu; ++i)
+    {
+      const uint32_t a = base + j * nu + i, b = base + j * nu + (i + 1) % nu;
+      const uint32_t c = a + nu, d = b + nu;
+      // Outward: seen from outside, counter-clockwise.
+      std::array<uint32_t, 3> t1{ a, c, d }, t2{ a, d, b };
+      if (flip)
+      {
+        std::swap(t1[1], t1[2]);
+        std::swap(t2[1], t2[2]);
+      }
+      triangles.push_back(t1);
+      triangles.push_back(t2);
+    }
+  }
+}
+}
+
+int main()
+{
+  const double origin[3] = { 0, 0, 0 }, shifted[3] = { 0.8, 0, 0 };
+  {
+    Points p;
+    Triangles t;
+    Sphere(origin, 1.0, false, -2, p, t);
+    crystalmesh::WindingNumber w(p, t);
+    const double inside[3] = { 0.1, 0.2, -0.3 }, outside[3] = { 1.5, 0.2, 0 };
+    CHECK(std::abs(w.Evaluate(inside) - 1) < 5e-3, "1 inside a closed sphere: " << w.Evaluate(inside));
+    CHECK(std::abs(w.Evaluate(outside)) < 5e-3, "0 outside it: " << w.Evaluate(outside));
+  }
+  {
+    Points p;
+    Triangles t;
+    Sphere(origin, 1.0, true, -2, p, t);
+    crystalmesh::WindingNumber w(p, t);
+    const double inside[3] = { 0.1, 0.2, -0.3 };
+    CHECK(std::abs(w.Evaluate(inside) + 1) < 5e-3, "-1 inside a flipped sphere: " << w.Evaluate(inside));
+  }
+  {
+    Points p;
+    Triangles t;
+    Sphere(origin, 1.0, false, -2, p, t);
+    Sphere(shifted, 1.0, false, -2, p, t);
+    crystalmesh::WindingNumber w(p, t);
+    const double both[3] = { 0.4, 0, 0 }, one[3] = { -0.6, 0, 0 };
+    CHECK(std::abs(w.Evaluate(both) - 2) < 2e-2, "2 where two spheres overlap: " << w.Evaluate(both));
+    CHECK(std::abs(w.Evaluate(one) - 1) < 2e-2, "1 in one of them: " << w.Evaluate(one));
+  }
+  {
+    // Open below z = -0.5: the hole's disc (z = -0.5) is spanned near
+    // w = 1/2; above it is inside, far below outside.
+    Points p;
+    Triangles t;
+    Sphere(origin, 1.0, false, -0.5, p, t);
+    crystalmesh::WindingNumber w(p, t);
+    const double middle[3] = { 0, 0, 0.2 }, hole[3] = { 0, 0, -0.5 }, below[3] = { 0, 0, -3 };
+    CHECK(w.Evaluate(middle) > 0.75, "inside an open sphere: " << w.Evaluate(middle));
+    CHECK(std::abs(w.Evaluate(hole) - 0.5) < 0.1, "about 1/2 in its hole: " << w.Evaluate(hole));
+    CHECK(w.Evaluate(below) < 0.1, "outside, below the hole: " << w.Evaluate(below));
+  }
+  {
+    // The tree against the exact sum, at random points in and around two
+    // overlapping spheres with a hole.
+    Points p;
+    Triangles t;
+    Sphere(origin, 1.0, false, -0.3, p, t);
+    Sphere(shifted, 0.7, true, -2, p, t);
+    crystalmesh::WindingNumber fast(p, t), finer(p, t, 4.0);
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> u(-2.5, 2.5);
+    double worst = 0, worstFiner = 0;
+    for (int i = 0; i < 3000; ++i)
+    {
+      const double x[3] = { u(random), u(random), u(random) };
+      const double exact = fast.Exact(x);
+      worst = std::max(worst, std::abs(fast.Evaluate(x) - exact));
+      worstFiner = std::max(worstFiner, std::abs(finer.Evaluate(x) - exact));
+    }
+    std::cout << "tree against exact: worst " << worst << " (accuracy 2), " << worstFiner
+              << " (accuracy 4), " << t.size() << " triangles" << std::endl;
+    CHECK(worst < 1e-2, "the tree agrees with the exact sum: " << worst);
+    CHECK(worstFiner < worst, "a higher accuracy is closer: " << worstFiner << " vs " << worst);
+  }
+  return TEST_RESULT();
+}

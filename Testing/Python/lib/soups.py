@@ -1,0 +1,137 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""Surfaces as users bring them, made procedurally for the tests: open,
+holed, overlapping, flipped, nested, soups, many pieces. Each maker returns
+(points, triangles) as numpy arrays; `polydata` turns them into a
+vtkPolyData. `winding_volume` measures the volume where the generalized
+winding number's magnitude is above 1/2 with an independent numpy sum of
+solid angles, for comparing a mesh's volume with."""
+import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+
+
+def sphere(centre=(0, 0, 0), radius=1.0, nu=48, nv=24):
+    """A closed UV sphere, outward."""
+    theta = np.linspace(0, np.pi, nv + 1)[1:-1]
+    phi = np.linspace(0, 2 * np.pi, nu, endpoint=False)
+    t, p = np.meshgrid(theta, phi, indexing="ij")
+    ring = np.stack([np.sin(t) * np.cos(p), np.sin(t) * np.sin(p), np.cos(t)], -1).reshape(-1, 3)
+    pts = np.vstack([[0, 0, 1], ring, [0, 0, -1]]) * radius + np.asarray(centre, float)
+    tris = []
+    rows = nv - 1
+    idx = lambda j, i: 1 + j * nu + (i % nu)  # noqa: E731
+    for i in range(nu):
+        tris.append([0, idx(0, i), idx(0, i + 1)])
+        tris.append([len(pts) - 1, idx(rows - 1, i + 1), idx(rows - 1, i)])
+    for j in range(rows - 1):
+        for i in range(nu):
+            a, b, c, d = idx(j, i), idx(j, i + 1), idx(j + 1, i), idx(j + 1, i + 1)
+            tris += [[a, c, d], [a, d, b]]
+    return pts, np.array(tris, np.int64)
+
+
+def box(lo, hi):
+    """A closed axis-aligned box, outward."""
+    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+    corners = np.array([[x, y, z] for z in (0, 1) for y in (0, 1) for x in (0, 1)], float)
+    pts = lo + corners * (hi - lo)
+    quads = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]]
+    tris = [[q[0], q[1], q[2]] for q in quads] + [[q[0], q[2], q[3]] for q in quads]
+    return pts, np.array(tris, np.int64)
+
+
+def cylinder_cup(radius=0.5, height=1.0, n=64, rows=16):
+    """A cup: a cylinder's side and bottom, its top open (outward)."""
+    a = np.linspace(0, 2 * np.pi, n, endpoint=False)
+    z = np.linspace(0, height, rows + 1)
+    ring = np.stack([radius * np.cos(a), radius * np.sin(a)], -1)
+    pts = [np.column_stack([ring, np.full(n, zz)]) for zz in z]
+    pts = np.vstack(pts + [[0, 0, 0]])
+    centre = len(pts) - 1
+    tris = []
+    for j in range(rows):
+        for i in range(n):
+            p, q = j * n + i, j * n + (i + 1) % n
+            tris += [[p, q, q + n], [p, q + n, p + n]]
+    for i in range(n):
+        tris.append([centre, (i + 1) % n, i])
+    return pts, np.array(tris, np.int64)
+
+
+def join(*parts):
+    """Several surfaces as one, points not shared."""
+    pts, tris, offset = [], [], 0
+    for p, t in parts:
+        pts.append(p)
+        tris.append(t + offset)
+        offset += len(p)
+    return np.vstack(pts), np.vstack(tris)
+
+
+def flip(part):
+    p, t = part
+    return p, t[:, [0, 2, 1]]
+
+
+def cut_holes(part, centres, radius):
+    """Drop the triangles whose centroid lies within `radius` of a centre."""
+    p, t = part
+    centroid = p[t].mean(axis=1)
+    keep = np.ones(len(t), bool)
+    for c in np.atleast_2d(centres):
+        keep &= np.linalg.norm(centroid - c, axis=1) > radius
+    return p, t[keep]
+
+
+def unweld(part, jitter=0.0, rng=None):
+    """A soup: every triangle its own three points, moved by up to `jitter`."""
+    p, t = part
+    pts = p[t].reshape(-1, 3).copy()
+    if jitter:
+        pts += (rng or np.random.default_rng(0)).uniform(-jitter, jitter, pts.shape)
+    return pts, np.arange(len(pts)).reshape(-1, 3)
+
+
+def polydata(part):
+    p, t = part
+    pd = vtkPolyData()
+    points = vtkPoints()
+    points.SetData(numpy_to_vtk(np.ascontiguousarray(p, float), deep=1))
+    pd.SetPoints(points)
+    cells = vtkCellArray()
+    offsets = np.arange(0, 3 * len(t) + 1, 3, dtype=np.int64)
+    cells.SetData(numpy_to_vtkIdTypeArray(offsets, deep=1),
+                  numpy_to_vtkIdTypeArray(np.ascontiguousarray(t.reshape(-1), np.int64), deep=1))
+    pd.SetPolys(cells)
+    return pd
+
+
+def winding_number(part, q):
+    """The generalized winding number at points q (n x 3), summed exactly
+    over every triangle (Van Oosterom and Strackee), in blocks."""
+    p, t = part
+    a, b, c = p[t[:, 0]], p[t[:, 1]], p[t[:, 2]]
+    w = np.zeros(len(q))
+    for s in range(0, len(q), 256):
+        x = q[s:s + 256, None, :]
+        u, v, z = a[None] - x, b[None] - x, c[None] - x
+        lu, lv, lz = (np.linalg.norm(e, axis=2) for e in (u, v, z))
+        det = np.einsum("ijk,ijk->ij", u, np.cross(v, z))
+        den = lu * lv * lz + np.einsum("ijk,ijk->ij", u, v) * lz + \
+            np.einsum("ijk,ijk->ij", u, z) * lv + np.einsum("ijk,ijk->ij", v, z) * lu
+        w[s:s + 256] = 2 * np.arctan2(det, den).sum(axis=1) / (4 * np.pi)
+    return w
+
+
+def winding_volume(part, n=48):
+    """The volume where |w| > 1/2, by the midpoint rule on an n^3 grid
+    over the surface's bounds (its error is about a cell's layer)."""
+    p, _ = part
+    lo, hi = p.min(axis=0), p.max(axis=0)
+    pad = 0.02 * (hi - lo).max()
+    lo, hi = lo - pad, hi + pad
+    axes = [lo[a] + (np.arange(n) + 0.5) * (hi[a] - lo[a]) / n for a in range(3)]
+    q = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3)
+    inside = np.abs(winding_number(part, q)) > 0.5
+    return inside.mean() * np.prod(hi - lo)

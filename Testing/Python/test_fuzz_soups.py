@@ -1,0 +1,108 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""Fuzzing the surface input: random soups, each a random union of spheres
+and boxes with random holes cut, parts flipped, triangles duplicated and
+points jittered, meshed in-process by vtkCrystallineMesher at --cells 10.
+Every run must end in a valid mesh (by the independent meshcheck: no
+inverted tet, a manifold conforming boundary, no tet with four boundary
+nodes, no interior edge joining two boundary nodes) or in a clear error (a
+message, and no output); nothing may crash or hang (a watchdog ends a case
+after 120 s). The seed of every failure is printed and written to
+fuzz_failures.json, so `test_fuzz_soups.py --seeds S` reruns it.
+
+usage: pvpython test_fuzz_soups.py FIRST COUNT | --seeds S [S ...]
+(scripts/fuzz_soups.py runs thousands and summarizes them)"""
+import json
+import os
+import sys
+
+import numpy as np
+from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+
+import cmtest
+import soups
+from cmtest import require
+from crystalmesh.CrystalMeshFilters import vtkCrystallineMesher
+
+CELLS = 10
+
+
+def random_soup(seed):
+    """A random union of 1 to 4 primitives with holes, flips, duplicates and noise."""
+    rng = np.random.default_rng(seed)
+    parts = []
+    for _ in range(rng.integers(1, 5)):
+        centre = rng.uniform(-0.5, 0.5, 3)
+        if rng.random() < 0.6:
+            part = soups.sphere(centre, rng.uniform(0.2, 0.6), nu=int(rng.integers(12, 40)),
+                                nv=int(rng.integers(8, 20)))
+        else:
+            half = rng.uniform(0.15, 0.5, 3)
+            part = soups.box(centre - half, centre + half)
+        if rng.random() < 0.4:  # holes
+            p = part[0]
+            centres = p[rng.choice(len(p), int(rng.integers(1, 4)))]
+            cut = soups.cut_holes(part, centres, rng.uniform(0.02, 0.25))
+            part = cut if len(cut[1]) else part
+        if rng.random() < 0.25:
+            part = soups.flip(part)
+        parts.append(part)
+    pts, tris = soups.join(*parts)
+    if rng.random() < 0.3:  # duplicated triangles
+        tris = np.vstack([tris, tris[rng.choice(len(tris), max(1, len(tris) // 20))]])
+    if rng.random() < 0.3:  # some triangles misoriented
+        flip = rng.random(len(tris)) < 0.1
+        tris[flip] = tris[flip][:, [0, 2, 1]]
+    if rng.random() < 0.3:  # an unwelded soup, jittered
+        pts, tris = soups.unweld((pts, tris), rng.uniform(0, 1e-3), rng)
+    elif rng.random() < 0.5:  # noise on shared points
+        pts = pts + rng.normal(0, rng.uniform(0, 3e-3), pts.shape)
+    return pts, tris
+
+
+def run_seed(seed):
+    part = random_soup(seed)
+    mesher = vtkCrystallineMesher()
+    mesher.SetInputData(soups.polydata(part))
+    mesher.SetNumberOfCells(CELLS)
+    mesher.SetLevels(0)
+    errors = []
+    mesher.AddObserver(vtkCommand.ErrorEvent, lambda caller, event: errors.append(event))
+    mesher.Update()
+    grid = mesher.GetOutput()
+    if grid.GetNumberOfCells() == 0:
+        require(errors, "no mesh and no error")
+        return "error (clear: no mesh)"
+    out = f"fuzz_{seed}.vtu"
+    w = vtkXMLUnstructuredGridWriter()
+    w.SetFileName(out)
+    w.SetInputData(grid)
+    w.Write()
+    r = cmtest.meshcheck(out)
+    os.remove(out)
+    for path in (out + ".meshcheck.json",):
+        if os.path.exists(path):
+            os.remove(path)
+    for key, want in (("inverted", 0), ("manifold", 1), ("conforming", 1),
+                      ("tets_with_4_boundary_nodes", 0), ("interior_edges_joining_boundary_nodes", 0)):
+        require(r[key] == want, f"{key} is {r[key]}, want {want}")
+    return f"{r['tets']} tets, dihedral {r['min_dihedral']:.1f}-{r['max_dihedral']:.1f}, aspect {r['max_aspect']:.2f}"
+
+
+def main(argv):
+    if argv and argv[0] == "--seeds":
+        seeds = [int(s) for s in argv[1:]]
+    else:
+        first, count = int(argv[0]), int(argv[1])
+        seeds = list(range(first, first + count))
+    for seed in seeds:
+        cmtest.run_case(f"seed {seed}", lambda: run_seed(seed), watchdog_s=120)
+    failed = [int(name.split()[1]) for name in cmtest._failures]
+    with open("fuzz_failures.json", "w") as f:
+        json.dump({"seeds": seeds[:1] + seeds[-1:], "failed": failed}, f)
+    if failed:
+        print("failed seeds (rerun with --seeds):", " ".join(map(str, failed)))
+    cmtest.finish()
+
+
+main(sys.argv[1:])

@@ -1,0 +1,180 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""Any surface a user brings is meshed, not refused (issue "any surface"):
+open, holed, overlapping, flipped, misoriented, nested, with duplicated,
+degenerate and non-manifold triangles, unwelded soups, thousands of
+pieces, at tiny and huge scales. Each input is made here (Testing/Python/
+lib/soups.py, or the shipped bunny with holes cut), meshed by the CLI at
+--cells 32 --levels 0, and judged by the independent meshcheck:
+
+- no inverted tet, a manifold conforming boundary, no tet with four
+  boundary nodes, no interior edge joining two boundary nodes;
+- every dihedral angle within 20-135 degrees, max aspect ratio at most 4;
+- the volume within 3% of the winding-number volume: the union's exact
+  volume for closed parts, numpy's independent winding-number volume for
+  the cup, the closed bunny's mesh for the bunny with holes;
+- the field data say what was found (holes, parts, orientation), and the
+  CLI printed it as a warning, not an error;
+- a single open sheet, which has no inside, is refused with a message that
+  says so, and nothing is written.
+
+usage: pvpython test_open_surfaces.py [CASE ...]
+"""
+import math
+import os
+import sys
+
+import numpy as np
+from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+
+import cmtest
+import soups
+from cmtest import require
+
+SPHERE = 4 / 3 * math.pi
+
+
+def lens(r, d):
+    """The volume two spheres of radius r, centres d apart, share."""
+    return math.pi * (4 * r + d) * (2 * r - d) ** 2 / 12
+
+
+def write(part, name):
+    path = os.path.abspath(name + ".vtp")
+    w = vtkXMLPolyDataWriter()
+    w.SetFileName(path)
+    w.SetInputData(soups.polydata(part))
+    w.Write()
+    return path
+
+
+def bunny_part():
+    r = cmtest.surface_reader("bunny.ply")
+    r.Update()
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    pd = r.GetOutput()
+    pts = vtk_to_numpy(pd.GetPoints().GetData()).astype(float)
+    tris = vtk_to_numpy(pd.GetPolys().GetConnectivityArray()).reshape(-1, 3).astype(np.int64)
+    return pts, tris
+
+
+def mesh(path, name, scale_check=None):
+    """Mesh with the CLI; returns (meshcheck report, field data dict, stderr)."""
+    out = os.path.abspath(name + ".vtu")
+    if os.path.exists(out):
+        os.remove(out)
+    p = cmtest.run_cli(path, "-o", out, "--cells", 32, "--levels", 0, "--quiet")
+    require(p.returncode == 0, f"crystalmesh failed: {p.stderr.strip()[-500:]}")
+    require("error" not in p.stderr.lower(), f"the CLI printed an error: {p.stderr.strip()[-300:]}")
+    grid = cmtest.read_vtu(out)
+    fd = grid.GetFieldData()
+    field = {fd.GetArrayName(i): fd.GetArray(i).GetTuple1(0) for i in range(fd.GetNumberOfArrays())
+             if fd.GetArray(i) is not None and fd.GetArray(i).GetNumberOfComponents() == 1}
+    return cmtest.meshcheck(out), field, p.stderr, grid
+
+
+def judge(r, volume, tolerance=0.03):
+    for key, want in (("inverted", 0), ("manifold", 1), ("conforming", 1),
+                      ("tets_with_4_boundary_nodes", 0), ("interior_edges_joining_boundary_nodes", 0)):
+        require(r[key] == want, f"{key} is {r[key]}, want {want}")
+    require(r["min_dihedral"] >= 20 and r["max_dihedral"] <= 135,
+            f"dihedral angles {r['min_dihedral']:.1f}-{r['max_dihedral']:.1f}, want within 20-135")
+    require(r["max_aspect"] <= 4.0, f"max aspect {r['max_aspect']:.2f}, want at most 4")
+    error = r["volume"] / volume - 1
+    require(abs(error) <= tolerance, f"volume {r['volume']:.5g} is {100 * error:+.2f}% from {volume:.5g}")
+    return f"{r['tets']} tets, dihedral {r['min_dihedral']:.1f}-{r['max_dihedral']:.1f}, " \
+           f"aspect {r['max_aspect']:.2f}, volume {100 * error:+.2f}%"
+
+
+def case(name, part, volume, expect, winding=True):
+    """A made input: mesh it, judge it, and check what the field data say
+    (`winding`: the winding number gave the sign; welded soups are closed)."""
+    def run():
+        r, field, stderr, _ = mesh(write(part, name), name)
+        for key, test in expect.items():
+            require(key in field and test(field[key]), f"{key} is {field.get(key)}")
+        require(field.get("SurfaceWindingNumber") == (1 if winding else 0),
+                f"signed by the {'winding number' if winding else 'closed surface'}")
+        require(not winding or "winding number" in stderr, "the CLI warned what it found")
+        return judge(r, volume) + f"; holes {field.get('SurfaceHoles'):.0f}, parts {field.get('SurfaceParts'):.0f}"
+    return run
+
+
+def bunny_with_holes():
+    part = bunny_part()
+    p = part[0]
+    lo, hi = p.min(axis=0), p.max(axis=0)
+    base = p[p[:, 1] < lo[1] + 0.04 * (hi[1] - lo[1])]
+    rng = np.random.default_rng(3)
+    centres = np.vstack([base.mean(axis=0), p[rng.choice(len(p), 3, replace=False)]])
+    holed = soups.cut_holes(part, centres, 0.03 * (hi - lo).max())
+    holed = (holed[0], holed[1][~np.all(holed[0][holed[1]][:, :, 1] < lo[1] + 0.04 * (hi[1] - lo[1]), axis=1)])
+
+    def run():
+        closed, _, _, _ = mesh(cmtest.data("bunny.ply"), "bunny_closed")
+        r, field, stderr, _ = mesh(write(holed, "bunny_holes"), "bunny_holes")
+        require(field.get("SurfaceHoles", 0) >= 4, f"holes found: {field.get('SurfaceHoles')}")
+        require(field.get("FitToSurface") == 0, "over holes the boundary fits the level set")
+        require("hole" in stderr, "the CLI warned of the holes")
+        return judge(r, closed["volume"]) + f"; {field['SurfaceHoles']:.0f} holes, " \
+            f"boundary {field['SurfaceHoleLength']:.3f}"
+    return run
+
+
+def sheet():
+    """A flat open sheet has no inside: a clear error, nothing written."""
+    p = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], float)
+    part = (p, np.array([[0, 1, 2], [0, 2, 3]]))
+    out = os.path.abspath("sheet.vtu")
+    if os.path.exists(out):
+        os.remove(out)
+    proc = cmtest.run_cli(write(part, "sheet"), "-o", out, "--cells", 16, "--levels", 0, "--quiet")
+    require(proc.returncode != 0, "a sheet is refused")
+    require("no inside" in proc.stderr, f"the message says why: {proc.stderr.strip()[-300:]}")
+    require(not os.path.exists(out), "nothing is written")
+    return proc.stderr.strip().splitlines()[-1][:160]
+
+
+def cases():
+    rng = np.random.default_rng(11)
+    one = soups.sphere(radius=0.5)
+    d = 0.5
+    misoriented = soups.sphere(radius=0.5)
+    flips = rng.random(len(misoriented[1])) < 0.3
+    misoriented[1][flips] = misoriented[1][flips][:, [0, 2, 1]]
+    dup = soups.sphere(radius=0.5)
+    extra = dup[1][rng.choice(len(dup[1]), 100)]
+    degenerate = np.column_stack([dup[1][:20, 0], dup[1][:20, 0], dup[1][:20, 1]])
+    fin_pts = np.vstack([dup[0], [[0.9, 0, 0.3]]])
+    fin = np.array([[dup[1][0, 0], dup[1][0, 1], len(dup[0])]])
+    pieces = [soups.box((0.9 * i, 0.9 * j, 0.9 * k), (0.9 * i + 1, 0.9 * j + 1, 0.9 * k + 1))
+              for i in range(12) for j in range(12) for k in range(12)]
+    side = 0.9 * 11 + 1
+    cup = soups.cylinder_cup()
+    yield "bunny_holes", bunny_with_holes()
+    yield "cup", case("cup", cup, soups.winding_volume(cup, 40), {"SurfaceHoles": lambda v: v == 1})
+    yield "overlapping", case("overlapping", soups.join(one, soups.sphere((d, 0, 0), 0.5)),
+                              2 * SPHERE / 8 - lens(0.5, d), {"SurfaceParts": lambda v: v == 2})
+    yield "flipped_part", case("flipped_part", soups.join(one, soups.flip(soups.sphere((1.5, 0, 0), 0.5))),
+                               2 * SPHERE / 8, {"SurfaceParts": lambda v: v == 2})
+    yield "misoriented", case("misoriented", misoriented, SPHERE / 8,
+                              {"SurfaceFlippedTriangles": lambda v: v > 0})
+    yield "nested_hollow", case("nested_hollow", soups.join(soups.sphere(radius=1.0),
+                                                            soups.flip(soups.sphere(radius=0.5))),
+                                SPHERE * (1 - 0.125), {"SurfaceParts": lambda v: v == 2})
+    yield "duplicated_degenerate_nonmanifold", case(
+        "duplicated_degenerate_nonmanifold", (fin_pts, np.vstack([dup[1], extra, degenerate, fin])),
+        SPHERE / 8, {"SurfaceDroppedTriangles": lambda v: v >= 100})
+    yield "soup_welded", case("soup_welded", soups.unweld(one), SPHERE / 8,
+                              {"SurfaceParts": lambda v: v == 1}, winding=False)
+    yield "soup_gaps", case("soup_gaps", soups.unweld(one, 1e-4, rng), SPHERE / 8,
+                            {"SurfaceHoles": lambda v: v > 100})
+    yield "many_pieces", case("many_pieces", soups.join(*pieces), side ** 3,
+                              {"SurfaceParts": lambda v: v == 1728})
+    yield "sheet_refused", sheet
+
+
+wanted = set(sys.argv[1:])
+for name, run in cases():
+    if not wanted or name in wanted:
+        cmtest.run_case(name, run, watchdog_s=600)
+cmtest.finish()
