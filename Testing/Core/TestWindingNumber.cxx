@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The winding number: 1 inside and 0 outside a closed outward sphere, -1
-// inside a flipped one, 2 where two overlap; close to 1/2 across the hole of
-// an open hemisphere cap's rim plane; and the tree of dipoles agrees with the
-// exact sum (to 1e-2 at the default accuracy, 4e-3 measured, and better
-// when it is raised)
-// at random points near and far.
+// inside a flipped one, 2 where two overlap; close to 1/2 across the hole
+// of a sphere cut below z = -0.5; and the tree of dipoles agrees with the
+// exact sum at random points near and far (to 1e-2 at the default
+// accuracy, 4e-3 measured, and closer when it is raised).
 #include "LevelSet/WindingNumber.h"
 
 #include "TestHarness.h"
