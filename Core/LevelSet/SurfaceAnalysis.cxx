@@ -153,7 +153,8 @@ void AnalyzeSurface(const DistanceMesh& mesh, SurfaceReport& report)
   report.Parts = partRoots.size();
   report.OpenEdges = report.NonManifoldEdges = report.MisorientedEdges = 0;
   report.HoleLength = 0;
-  for (const auto& e : EdgeMap(mesh))
+  const auto edges = EdgeMap(mesh);
+  for (const auto& e : edges)
   {
     const uint32_t a = static_cast<uint32_t>(e.first >> 32), b = static_cast<uint32_t>(e.first);
     if (e.second.Count == 1)
@@ -174,7 +175,7 @@ void AnalyzeSurface(const DistanceMesh& mesh, SurfaceReport& report)
       ++report.MisorientedEdges;
     }
   }
-  for (const auto& e : EdgeMap(mesh))
+  for (const auto& e : edges)
   {
     if (e.second.Count == 1)
     {

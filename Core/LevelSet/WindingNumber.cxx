@@ -15,6 +15,17 @@ double Dot(const double a[3], const double b[3])
 {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
+
+// Half the cross product of a triangle's edges (corners x[0..8]): its area
+// times its unit normal, the normal's direction its corner order.
+void AreaVector(const double* x, double n[3])
+{
+  const double e1[3] = { x[3] - x[0], x[4] - x[1], x[5] - x[2] };
+  const double e2[3] = { x[6] - x[0], x[7] - x[1], x[8] - x[2] };
+  n[0] = 0.5 * (e1[1] * e2[2] - e1[2] * e2[1]);
+  n[1] = 0.5 * (e1[2] * e2[0] - e1[0] * e2[2]);
+  n[2] = 0.5 * (e1[0] * e2[1] - e1[1] * e2[0]);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -70,10 +81,8 @@ int32_t WindingNumber::Build(uint32_t first, uint32_t count)
   for (auto t = begin; t != end; ++t)
   {
     const double* x = t->data();
-    const double e1[3] = { x[3] - x[0], x[4] - x[1], x[5] - x[2] };
-    const double e2[3] = { x[6] - x[0], x[7] - x[1], x[8] - x[2] };
-    const double n[3] = { 0.5 * (e1[1] * e2[2] - e1[2] * e2[1]), 0.5 * (e1[2] * e2[0] - e1[0] * e2[2]),
-      0.5 * (e1[0] * e2[1] - e1[1] * e2[0]) };
+    double n[3];
+    AreaVector(x, n);
     const double a = std::sqrt(Dot(n, n));
     for (int k = 0; k < 3; ++k)
     {
@@ -95,10 +104,8 @@ int32_t WindingNumber::Build(uint32_t first, uint32_t count)
   for (auto t = begin; t != end; ++t)
   {
     const double* x = t->data();
-    const double e1[3] = { x[3] - x[0], x[4] - x[1], x[5] - x[2] };
-    const double e2[3] = { x[6] - x[0], x[7] - x[1], x[8] - x[2] };
-    const double n[3] = { 0.5 * (e1[1] * e2[2] - e1[2] * e2[1]), 0.5 * (e1[2] * e2[0] - e1[0] * e2[2]),
-      0.5 * (e1[0] * e2[1] - e1[1] * e2[0]) };
+    double n[3];
+    AreaVector(x, n);
     // About c: g the centroid, u the corners; the triangle's exact moments
     // are int (x - c) = A g and int (x - c)(x - c)^T = A (sum u u^T + 9 g g^T) / 12.
     double g[3], u[3][3];
