@@ -6,7 +6,6 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCrystalMeshDataSupport.h"
-#include "vtkCleanPolyData.h"
 #include "vtkDataObject.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -15,10 +14,15 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
-#include <unordered_map>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <numeric>
+#include <vector>
 
 namespace crystalmesh
 {
@@ -100,65 +104,123 @@ bool PolygonBounds(vtkPolyData* surface, double bounds[6])
 }
 
 //------------------------------------------------------------------------------
-bool PolyDataToDistanceMesh(vtkPolyData* input, DistanceMesh& mesh, SurfaceReport& report,
-  std::string& error, std::string& warning)
+namespace
 {
-  if (!input || input->GetNumberOfPolys() == 0)
+// For each point, the smallest index of a point with exactly the same
+// coordinates (-0 equal to 0, as vtkMergePoints with tolerance 0 has it). A
+// parallel sort, where a locator's buckets would be crowded by the millions of
+// points of an unwelded soup. False if a coordinate is NaN or infinite.
+bool EqualPoints(vtkPoints* points, std::vector<vtkIdType>& first)
+{
+  const vtkIdType n = points->GetNumberOfPoints();
+  std::vector<std::array<double, 3>> x(static_cast<size_t>(n));
+  std::atomic<bool> finite(true);
+  vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType p = b; p < e; ++p)
+    {
+      points->GetPoint(p, x[p].data());
+      for (double& c : x[p])
+      {
+        finite = finite && std::isfinite(c);
+        c += 0.0; // -0 becomes +0
+      }
+    }
+  });
+  if (!finite)
   {
-    error = "the input surface has no polygons: connect a triangle surface "
-            "(.stl, .obj, .ply, .off, .vtp)";
     return false;
   }
-  // Merge coincident points so that closedness is judged on the shape, not on
-  // how the file stored it (STL repeats every vertex).
-  vtkNew<vtkPolyData> polys;
-  polys->SetPoints(input->GetPoints());
-  polys->SetPolys(input->GetPolys());
-  vtkNew<vtkCleanPolyData> clean;
-  clean->SetInputData(polys);
-  clean->PointMergingOn();
-  clean->SetTolerance(0.0);
-  clean->ConvertPolysToLinesOff();
-  clean->ConvertLinesToPointsOff();
-  clean->Update();
-  vtkPolyData* surface = clean->GetOutput();
+  std::vector<vtkIdType> order(static_cast<size_t>(n));
+  std::iota(order.begin(), order.end(), vtkIdType(0));
+  vtkSMPTools::Sort(order.begin(), order.end(),
+    [&x](vtkIdType a, vtkIdType b) { return x[a] < x[b] || (x[a] == x[b] && a < b); });
+  first.resize(static_cast<size_t>(n));
+  for (size_t i = 0; i < order.size(); ++i)
+  {
+    first[order[i]] = i > 0 && x[order[i]] == x[order[i - 1]] ? first[order[i - 1]] : order[i];
+  }
+  return true;
+}
 
-  auto iter = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
+// Merge equal points so that closedness is judged on the shape, not on how
+// the file stored it (STL repeats every vertex). Numbers and drops exactly as
+// vtkCleanPolyData (tolerance 0, polygons only) does, so closed inputs keep
+// their meshes: points in the order the polygons first use them, repeated
+// consecutive corners removed, polygons left with fewer than 3 dropped.
+bool WeldEqualPoints(vtkPolyData* input, DistanceMesh& mesh, std::string& error)
+{
+  std::vector<vtkIdType> first;
+  if (!EqualPoints(input->GetPoints(), first))
+  {
+    error = "the input surface has points with NaN or infinite coordinates: remove or fix them";
+    return false;
+  }
+  std::vector<vtkIdType> welded(first.size(), -1);
+  std::vector<vtkIdType> corners;
+  vtkIdType used = 0;
+  auto iter = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
   for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
   {
     vtkIdType npts;
     const vtkIdType* pts;
     iter->GetCurrentCell(npts, pts);
-    if (npts < 3)
+    corners.clear();
+    for (vtkIdType k = 0; k < npts; ++k)
     {
-      continue;
+      vtkIdType& id = welded[first[pts[k]]];
+      if (id < 0)
+      {
+        id = used++;
+        double x[3];
+        input->GetPoint(pts[k], x);
+        mesh.Points.push_back({ static_cast<float>(x[0]), static_cast<float>(x[1]),
+          static_cast<float>(x[2]) });
+      }
+      if (corners.empty() || id != corners.back())
+      {
+        corners.push_back(id);
+      }
     }
-    if (npts == 4)
+    if (corners.size() > 2 && corners.front() == corners.back())
     {
-      mesh.Quads.push_back({ static_cast<uint32_t>(pts[0]), static_cast<uint32_t>(pts[1]),
-        static_cast<uint32_t>(pts[2]), static_cast<uint32_t>(pts[3]) });
+      corners.pop_back();
+    }
+    if (corners.size() == 4)
+    {
+      mesh.Quads.push_back({ static_cast<uint32_t>(corners[0]), static_cast<uint32_t>(corners[1]),
+        static_cast<uint32_t>(corners[2]), static_cast<uint32_t>(corners[3]) });
     }
     else
     {
-      for (vtkIdType k = 1; k + 1 < npts; ++k)
+      for (size_t k = 1; k + 1 < corners.size(); ++k)
       {
-        mesh.Triangles.push_back({ static_cast<uint32_t>(pts[0]), static_cast<uint32_t>(pts[k]),
-          static_cast<uint32_t>(pts[k + 1]) });
+        mesh.Triangles.push_back({ static_cast<uint32_t>(corners[0]),
+          static_cast<uint32_t>(corners[k]), static_cast<uint32_t>(corners[k + 1]) });
       }
     }
+  }
+  return true;
+}
+}
+
+//------------------------------------------------------------------------------
+bool PolyDataToDistanceMesh(vtkPolyData* input, DistanceMesh& mesh, SurfaceReport& report,
+  std::string& error, std::string& warning)
+{
+  if (!input || input->GetNumberOfPolys() == 0 || !input->GetPoints())
+  {
+    error = "the input surface has no polygons: connect a triangle surface "
+            "(.stl, .obj, .ply, .off, .vtp)";
+    return false;
+  }
+  if (!WeldEqualPoints(input, mesh, error))
+  {
+    return false;
   }
   if (mesh.Triangles.empty() && mesh.Quads.empty())
   {
     error = "the input surface has no polygons with three or more corners";
     return false;
-  }
-  mesh.Points.resize(surface->GetNumberOfPoints());
-  for (vtkIdType p = 0; p < surface->GetNumberOfPoints(); ++p)
-  {
-    double x[3];
-    surface->GetPoint(p, x);
-    mesh.Points[p] = { static_cast<float>(x[0]), static_cast<float>(x[1]),
-      static_cast<float>(x[2]) };
   }
   report = SurfaceReport();
   AnalyzeSurface(mesh, report);
