@@ -57,12 +57,12 @@ def bunny_part():
     return pts, tris
 
 
-def mesh(path, name, scale_check=None):
-    """Mesh with the CLI; returns (meshcheck report, field data dict, stderr)."""
+def mesh(path, name, cells=32):
+    """Mesh with the CLI; returns (meshcheck report, field data dict, stderr, grid)."""
     out = os.path.abspath(name + ".vtu")
     if os.path.exists(out):
         os.remove(out)
-    p = cmtest.run_cli(path, "-o", out, "--cells", 32, "--levels", 0, "--quiet")
+    p = cmtest.run_cli(path, "-o", out, "--cells", cells, "--levels", 0, "--quiet")
     require(p.returncode == 0, f"crystalmesh failed: {p.stderr.strip()[-500:]}")
     require("error" not in p.stderr.lower(), f"the CLI printed an error: {p.stderr.strip()[-300:]}")
     grid = cmtest.read_vtu(out)
@@ -134,6 +134,37 @@ def sheet():
     return proc.stderr.strip().splitlines()[-1][:160]
 
 
+def scaled():
+    """The cup scaled by 1e-6 and 1e6 gives the mesh at scale 1, scaled: the
+    same tets on the same nodes, the same quality and volume. The level set
+    agrees to float rounding (about 1e-5 voxel), but the optimizer's choices
+    amplify rounding, so node positions are compared to a tolerance."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    cup = soups.cylinder_cup()
+    runs = {}
+    for scale in (1.0, 1e-6, 1e6):
+        name = f"cup_scaled_{scale:g}"
+        r, field, _, grid = mesh(write((cup[0] * scale, cup[1]), name), name, cells=16)
+        runs[scale] = (r, vtk_to_numpy(grid.GetPoints().GetData()) / scale,
+                       vtk_to_numpy(grid.GetCells().GetConnectivityArray()))
+    r1, p1, c1 = runs[1.0]
+    size = np.ptp(cup[0], axis=0).max()
+    worst = 0.0
+    for scale in (1e-6, 1e6):
+        r, p, c = runs[scale]
+        require(p.shape == p1.shape and np.array_equal(c, c1),
+                f"at {scale:g}: {r['tets']} tets on {len(p)} nodes, at 1: {r1['tets']} on {len(p1)}")
+        volume = r["volume"] / scale ** 3 / r1["volume"] - 1
+        require(abs(volume) < 1e-3, f"at {scale:g} the volume differs by {100 * volume:+.3f}%")
+        for key, tolerance in (("min_dihedral", 1.0), ("max_dihedral", 1.0), ("max_aspect", 0.1)):
+            require(abs(r[key] - r1[key]) <= tolerance, f"at {scale:g} {key} is {r[key]:.2f}, at 1 {r1[key]:.2f}")
+        moved = np.linalg.norm(p - p1, axis=1) / size
+        require(moved.max() < 0.02, f"at {scale:g} a node is {100 * moved.max():.2f}% of the size away")
+        worst = max(worst, moved.max())
+    return f"{r1['tets']} tets at 1, 1e-6 and 1e6, same connectivity; nodes within " \
+        f"{100 * worst:.2f}% of the size, volume and quality equal"
+
+
 def cases():
     rng = np.random.default_rng(11)
     one = soups.sphere(radius=0.5)
@@ -170,6 +201,7 @@ def cases():
                             {"SurfaceHoles": lambda v: v > 100})
     yield "many_pieces", case("many_pieces", soups.join(*pieces), side ** 3,
                               {"SurfaceParts": lambda v: v == 1728})
+    yield "scaled", scaled
     yield "sheet_refused", sheet
 
 
