@@ -9,6 +9,10 @@ selection, cut open by a plane so the coarse interior and the fine boundary
 show (after the paper's figure 3), tets coloured by RefinementLevel.
 Documentation/bunny_compressed.png: the same mesh after compression, cut open
 the same way, tets coloured by AspectRatio (blue 1.4 to red 4).
+Documentation/teapot_open_shells.png: a teapot made of separate open shells
+(Testing/Python/lib/soups.py's teapot_like: body open at the top, a lid, an
+open spout and handle pushed into the body) meshed at --cells 32 --levels 0,
+cut open the same way, tets coloured by AspectRatio.
 Documentation/bunny_quality_histogram.png: histograms of the tets' aspect
 ratio and of their smallest and largest dihedral angles in the default bunny
 mesh (`crystalmesh Data/bunny.ply`), drawn with matplotlib (headless Agg).
@@ -68,7 +72,7 @@ def quality_histogram(mesh_file, out):
     plt.close(fig)
 
 
-def cutaway(mesh_file):
+def cutaway(mesh_file, normal=(0.3, 0.0, 1.0)):
     """Whole tets on one side of a plane through the middle: a cutaway."""
     reader = vtkXMLUnstructuredGridReader()
     reader.SetFileName(mesh_file)
@@ -76,7 +80,7 @@ def cutaway(mesh_file):
     bounds = reader.GetOutput().GetBounds()
     plane = vtkPlane()
     plane.SetOrigin(0.5 * (bounds[0] + bounds[1]), 0, 0.5 * (bounds[4] + bounds[5]))
-    plane.SetNormal(0.3, 0.0, 1.0)
+    plane.SetNormal(*normal)
     cut = vtkExtractGeometry()
     cut.SetInputConnection(reader.GetOutputPort())
     cut.SetImplicitFunction(plane)
@@ -107,6 +111,21 @@ with tempfile.TemporaryDirectory() as tmp:
         cmrender.render(cut.GetOutputPort(), out, size=(640, 560), cell_array=array,
                         lut=lut, azimuth=10, elevation=30, zoom=1.3)
         print("wrote", out)
+    import soups
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+    surface, mesh = os.path.join(tmp, "teapot.vtp"), os.path.join(tmp, "teapot.vtu")
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(surface)
+    writer.SetInputData(soups.polydata(soups.teapot_like()))
+    writer.Write()
+    subprocess.run([os.path.join(ROOT, "build", "bin", "crystalmesh"), surface, "-o", mesh,
+                    "--cells", "32", "--levels", "0", "--quiet"], check=True)
+    out = os.path.join(ROOT, "Documentation", "teapot_open_shells.png")
+    cut = cutaway(mesh, normal=(0.0, 1.0, 0.0))  # the plane of the spout and handle
+    cmrender.render(cut.GetOutputPort(), out, size=(640, 480), cell_array="AspectRatio",
+                    lut=cmrender.quality_lut(1.4, 4.0), azimuth=-20, elevation=15, zoom=1.2,
+                    view=((0, 1, 0), (0, 0, 1)))  # facing the cut, z up
+    print("wrote", out)
     mesh = os.path.join(tmp, "default.vtu")
     subprocess.run([os.path.join(ROOT, "build", "bin", "crystalmesh"),
                     os.path.join(ROOT, "Data", "bunny.ply"), "-o", mesh, "--quiet"], check=True)

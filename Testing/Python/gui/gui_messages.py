@@ -9,7 +9,10 @@
 # - "apply ...": README's paths with their defaults: the bunny through
 #   Crystalline Mesher; the liver through Labels To Signed Distance and
 #   Crystalline Mesher, at the defaults and at Voxel Size 2; the deformation
-#   simulation, 3 frames, on the default bunny mesh.
+#   simulation, 3 frames, on the default bunny mesh;
+# - "expected warning: ...": an open cup (written here, opened as File > Open
+#   does) through Surface To Signed Distance and Crystalline Mesher, which
+#   mesh it and warn what they found.
 #
 # It also records every numeric property's range domain against its value,
 # on these real inputs (ArrayRangeDomain sliders take their range from the
@@ -188,6 +191,30 @@ def run(result):
     result["chart_x"] = line.XArrayName
     result["chart_use_index"] = line.UseIndexForXAxis
     screenshot("gui_chart.png", chart, [640, 420])
+
+    # Path 4: an open surface, a cup: meshed, with a warning (not an error)
+    # that says what was found.
+    import soups
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(os.path.abspath("gui_open_cup.vtp"))
+    writer.SetInputData(soups.polydata(soups.cylinder_cup()))
+    writer.Write()
+    cup = pv.OpenDataFile(os.path.abspath("gui_open_cup.vtp"))
+    apply("open cup reader", cup, view)
+    open_sdf = create("SurfaceToSignedDistance on an open cup", pv.SurfaceToSignedDistance, result, Input=cup)
+    open_sdf.Dimension = 48
+    step[0] = "expected warning: SurfaceToSignedDistance on an open cup"
+    pv.UpdatePipeline(proxy=open_sdf)
+    open_mesher = create("CrystallineMesher on an open cup", pv.CrystallineMesher, result, Input=cup)
+    open_mesher.NumberOfCells = 12
+    step[0] = "expected warning: CrystallineMesher on an open cup"
+    pv.UpdatePipeline(proxy=open_mesher)
+    step[0] = "idle"
+    result["open_tets"] = open_mesher.GetDataInformation().GetNumberOfCells()
+    fd = sm.Fetch(open_mesher).GetFieldData()
+    result["open_field"] = {name: fd.GetArray(name).GetTuple1(0) for name in ("SurfaceWindingNumber", "SurfaceHoles")
+                            if fd.GetArray(name) is not None}
 
     # Crystalline Mesher on a raw label image: a clear message, expected.
     raw = create("CrystallineMesher on a label image", pv.CrystallineMesher, result, Input=liver)

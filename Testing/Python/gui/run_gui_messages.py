@@ -11,6 +11,9 @@ output window (Output Messages) at error or warning level. Judged here:
   simulation with 3 frames on the default bunny mesh; nor does the
   terminal (ParaView's log) show an ERR or WARN line outside the expected
   step;
+- an open cup, through Surface To Signed Distance and Crystalline Mesher, is
+  meshed, with warnings (no error) that name its hole, and the mesh's field
+  data say the winding number signed it;
 - Crystalline Mesher on a raw label image fails with a message that says
   to use Labels To Signed Distance;
 - every slider (a range domain with a minimum and a maximum, the data-driven
@@ -59,11 +62,20 @@ if r is not None:
             check(name in created, f"{group} {name} created on a valid input")
     # The log on the terminal agrees: no ERR or WARN line but the expected ones.
     log = [line for line in p.stderr.splitlines() if " ERR| " in line or " WARN| " in line]
-    expected_log = [line for line in log if "vtkCrystallineMesher" in line or "vtkExecutive" in line]
-    check(len(log) == len(expected_log) and len(expected_log) <= 2,
-          f"the terminal log has only the expected raw-label-image error ({len(log)} lines: "
-          + " / ".join(line[-200:] for line in log[:6]) + ")")
-    raw = [m["text"] for m in messages if m["step"].startswith("expected")]
+    open_log = [line for line in log if " WARN| " in line and "winding number" in line]
+    expected_log = [line for line in log if " ERR| " in line and
+                    ("vtkCrystallineMesher" in line or "vtkExecutive" in line)]
+    check(len(log) == len(expected_log) + len(open_log) and len(expected_log) <= 2,
+          f"the terminal log has only the expected raw-label-image error and open-cup warnings ({len(log)} "
+          "lines: " + " / ".join(line[-200:] for line in log[:6]) + ")")
+    opened = [m for m in messages if m["step"].startswith("expected warning")]
+    check(opened and all(m["level"] == "warning" for m in opened) and any("hole" in m["text"] for m in opened),
+          "the open cup gives warnings, not errors, that name its hole: "
+          + " / ".join(f"{m['level']}: {m['text'].strip()[:200]}" for m in opened))
+    check(r.get("open_tets", 0) > 1000, f"the open cup is meshed ({r.get('open_tets')} tets)")
+    check(r.get("open_field") == {"SurfaceWindingNumber": 1, "SurfaceHoles": 1},
+          f"its field data: signed by the winding number, one hole ({r.get('open_field')})")
+    raw = [m["text"] for m in messages if m["step"].startswith("expected:")]
     check(any("Labels To Signed Distance" in text for text in raw),
           "Crystalline Mesher on a raw label image says to use Labels To Signed Distance: "
           + (raw[0].strip()[:300] if raw else "(no message)"))

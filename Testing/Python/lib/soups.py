@@ -59,6 +59,59 @@ def cylinder_cup(radius=0.5, height=1.0, n=64, rows=16):
     return pts, np.array(tris, np.int64)
 
 
+def revolve(radius, z, n=64, closed_bottom=False):
+    """A surface of revolution about z through the profile (radius[i], z[i]),
+    open at both ends unless closed_bottom puts a fan at the first ring."""
+    a = np.linspace(0, 2 * np.pi, n, endpoint=False)
+    pts = np.vstack([np.column_stack([r * np.cos(a), r * np.sin(a), np.full(n, zz)])
+                     for r, zz in zip(radius, z)])
+    tris = []
+    for j in range(len(z) - 1):
+        for i in range(n):
+            p, q = j * n + i, j * n + (i + 1) % n
+            tris += [[p, q, q + n], [p, q + n, p + n]]
+    if closed_bottom:
+        pts = np.vstack([pts, [[0, 0, z[0]]]])
+        tris += [[len(pts) - 1, (i + 1) % n, i] for i in range(n)]
+    return pts, np.array(tris, np.int64)
+
+
+def tube(path, radius, n=24):
+    """An open tube (no end caps) of `radius` along a polyline `path`."""
+    path = np.asarray(path, float)
+    rings = []
+    for k in range(len(path)):
+        d = path[min(k + 1, len(path) - 1)] - path[max(k - 1, 0)]
+        d /= np.linalg.norm(d)
+        u = np.cross(d, [0, 1, 0] if abs(d[1]) < 0.9 else [1, 0, 0])
+        u /= np.linalg.norm(u)
+        v = np.cross(d, u)
+        a = np.linspace(0, 2 * np.pi, n, endpoint=False)[:, None]
+        rings.append(path[k] + radius * (np.cos(a) * u + np.sin(a) * v))
+    pts = np.vstack(rings)
+    tris = []
+    for j in range(len(path) - 1):
+        for i in range(n):
+            p, q = j * n + i, j * n + (i + 1) % n
+            tris += [[p, q + n, q], [p, p + n, q + n]]
+    return pts, np.array(tris, np.int64)
+
+
+def teapot_like():
+    """A teapot made as modellers make one, of separate open shells: a body
+    open at the top, a lid (a dome open underneath) resting over the opening,
+    a spout and a handle (open tubes) pushed into the body."""
+    z = np.linspace(0, 1, 17)
+    body = revolve(0.5 + 0.22 * np.sin(np.pi * z) - 0.1 * z, z, closed_bottom=True)
+    t = np.linspace(0, np.radians(70), 9)  # its rim on the body's opening, radius 0.4
+    lid = revolve(0.43 * np.sin(t)[::-1], (0.853 + 0.43 * np.cos(t))[::-1])
+    s = np.linspace(0, 1, 9)[:, None]
+    spout = tube((1 - s) * np.array([0.45, 0, 0.35]) + s * np.array([1.05, 0, 0.9]), 0.12)
+    a = np.linspace(np.radians(60), np.radians(300), 13)
+    handle = tube(np.column_stack([-0.55 + 0.32 * np.cos(a), np.zeros_like(a), 0.5 + 0.32 * np.sin(a)]), 0.1)
+    return join(body, lid, spout, handle)
+
+
 def join(*parts):
     """Several surfaces as one, points not shared."""
     pts, tris, offset = [], [], 0
