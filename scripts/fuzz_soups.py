@@ -1,0 +1,91 @@
+#!/usr/bin/env pvpython
+# SPDX-License-Identifier: BSD-3-Clause
+"""The bigger fuzz run: the random soups of Python.fuzz_soups (Testing/
+Python/test_fuzz_soups.py, the same generator and checks) for many seeds,
+each in a child pvpython so a crash or hang is caught and counted, not fatal.
+Prints one line per seed and a summary: valid meshes, clear errors, topology
+failures, crashes or hangs, and how many meshes fall outside 20-135 degrees
+or above max aspect 4 (quality at these coarse lattices is reported, not
+required). Failing seeds go to fuzz_soups_failures.json; rerun one with
+`pvpython Testing/Python/test_fuzz_soups.py --seeds S`.
+
+usage: pvpython scripts/fuzz_soups.py [--first 0] [--count 5000] [--batch 50]
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+TEST = os.path.join(ROOT, "Testing", "Python", "test_fuzz_soups.py")
+LINE = re.compile(r"^(PASS|FAIL) seed (\d+): (.*)$")
+QUALITY = re.compile(r"(\d+) tets, dihedral ([\d.]+)-([\d.]+), aspect ([\d.]+)")
+
+
+def environment():
+    env = dict(os.environ)
+    env.setdefault("VTK_SMP_MAX_THREADS", "1")
+    env["PYTHONPATH"] = os.pathsep.join([os.path.join(ROOT, "build", "lib", "python3", "dist-packages"),
+                                         os.path.join(ROOT, "Testing", "Python", "lib"),
+                                         env.get("PYTHONPATH", "")])
+    env.setdefault("CRYSTALMESH_DATA", os.path.join(ROOT, "Data"))
+    env.setdefault("CRYSTALMESH_BIN", os.path.join(ROOT, "build", "bin", "crystalmesh"))
+    return env
+
+
+def run_batch(seeds, env, workdir):
+    """The seeds' outcome: {seed: (PASS|FAIL|CRASH, text)}."""
+    proc = subprocess.run(["pvpython", TEST, "--seeds", *map(str, seeds)], cwd=workdir, env=env,
+                          capture_output=True, text=True, timeout=150 * len(seeds))
+    seen = {}
+    for line in proc.stdout.splitlines():
+        m = LINE.match(line)
+        if m:
+            seen[int(m.group(2))] = (m.group(1), m.group(3))
+    missing = [s for s in seeds if s not in seen]
+    if missing:  # the child died (crash or watchdog) at the first missing seed
+        seen[missing[0]] = ("CRASH", (proc.stderr.strip().splitlines() or ["no output"])[-1][:200])
+        if len(missing) > 1:
+            seen.update(run_batch(missing[1:], env, workdir))
+    return seen
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--first", type=int, default=0)
+    ap.add_argument("--count", type=int, default=5000)
+    ap.add_argument("--batch", type=int, default=50)
+    args = ap.parse_args()
+    env, workdir = environment(), os.path.abspath("fuzz_soups_work")
+    os.makedirs(workdir, exist_ok=True)
+    outcome, start = {}, time.time()
+    seeds = list(range(args.first, args.first + args.count))
+    for b in range(0, len(seeds), args.batch):
+        outcome.update(run_batch(seeds[b:b + args.batch], env, workdir))
+        done = min(b + args.batch, len(seeds))
+        print(f"fuzz: {done}/{len(seeds)} seeds, {time.time() - start:.0f} s", file=sys.stderr, flush=True)
+    meshes = [QUALITY.search(t) for k, t in outcome.values() if k == "PASS" and QUALITY.search(t)]
+    errors = sum(1 for k, t in outcome.values() if k == "PASS" and t.startswith("error"))
+    failed = sorted(s for s, (k, _) in outcome.items() if k == "FAIL")
+    crashed = sorted(s for s, (k, _) in outcome.items() if k == "CRASH")
+    angles = [m for m in meshes if float(m.group(2)) < 20 or float(m.group(3)) > 135]
+    aspect = [m for m in meshes if float(m.group(4)) > 4.0]
+    print(f"{len(seeds)} soups (seeds {seeds[0]}-{seeds[-1]}) in {time.time() - start:.0f} s: "
+          f"{len(meshes)} valid meshes, {errors} clear errors, {len(failed)} topology failures, "
+          f"{len(crashed)} crashes or hangs")
+    if meshes:
+        low = min(float(m.group(2)) for m in meshes)
+        high = max(float(m.group(3)) for m in meshes)
+        worst = max(float(m.group(4)) for m in meshes)
+        print(f"quality: {len(angles)} meshes outside 20-135 degrees, {len(aspect)} above aspect 4; "
+              f"worst {low:.1f}-{high:.1f} degrees, aspect {worst:.2f}")
+    with open("fuzz_soups_failures.json", "w") as f:
+        json.dump({"failed": failed, "crashed": crashed,
+                   "messages": {s: outcome[s][1] for s in failed + crashed}}, f, indent=1)
+    sys.exit(1 if failed or crashed else 0)
+
+
+main()
