@@ -154,6 +154,11 @@ void AddOptions(ArgumentParser& cli, Options& o, vtkCrystallineMesher* m, vtkLab
     "the polish (0 turns it off)",
     Show(m->GetMendAspectRatio()), [m](double v) { m->SetMendAspectRatio(v); },
     [](double v) { return v == 0 || (v >= 1.5 && v <= 1000) ? "" : "must be 0 (off) or an aspect ratio between 1.5 and 1000"; });
+  cli.Number("--relax-distance", "D",
+    "optimization, for a level set or an open surface (no exact surface to fit): then let the "
+    "boundary of tets still above the mend's aspect ratio stand off the shape by up to D finest "
+    "edges to improve them (0 keeps the boundary on the shape)",
+    Show(m->GetRelaxDistance()), [m](double v) { m->SetRelaxDistance(v); }, Between(0, 10));
   cli.Number("--envelope-fraction", "F",
     "select: how far inside, as a fraction of each incident edge, a node must be to be enveloped",
     Show(m->GetEnvelopeFraction()), [m](double v) { m->SetEnvelopeFraction(v); },
@@ -192,7 +197,7 @@ void AddOptions(ArgumentParser& cli, Options& o, vtkCrystallineMesher* m, vtkLab
          { "CellSize", "--cell-size" }, { "Levels", "--levels" }, { "MaxLevel", "--levels" },
          { "CurvatureFactor", "--curvature-factor" }, { "EnvelopeFraction", "--envelope-fraction" },
          { "YoungsModulus", "--youngs-modulus" }, { "PoissonRatio", "--poisson-ratio" },
-         { "Damping", "--damping" }, { "MaxSteps", "--max-steps" }, { "MendAspectRatio", "--mend-aspect" },
+         { "Damping", "--damping" }, { "MaxSteps", "--max-steps" }, { "MendAspectRatio", "--mend-aspect" }, { "RelaxDistance", "--relax-distance" },
          { "VoxelSize", "--voxel-size" }, { "Dimension", "--voxels" }, { "LabelValue", "--label L" },
          { "Threshold", "--threshold T" }, { "SmoothingSigma", "--smoothing" },
          { "SetInputArrayToProcess", "--array NAME" } })

@@ -93,6 +93,12 @@ struct OptimizationSettings
   double PolishDihedralRange[2] = { 20, 133 }; // degrees the polish keeps tets within
   double MendAspectRatio = 4; // then mend tets above this aspect ratio (0: never)
   int MendRounds = 4;         // rounds of mending, each followed by polish sweeps
+  // Then, when the shape is a level set's zero (no surface to fit: a label
+  // image, a .vdb, a surface signed by the winding number), the boundary
+  // nodes of tets still above MendAspectRatio may stand off it by up to this
+  // many finest edges where that improves them (features finer than the
+  // lattice: sharp concave creases, slits). 0: never.
+  double RelaxDistance = 0.5;
   int MaxMovesPerNode = 30;
   int PatternDirectionsInterior = 7;
   int PatternDirectionsBoundary = 5;

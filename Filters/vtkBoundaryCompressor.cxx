@@ -211,6 +211,7 @@ void vtkBoundaryCompressor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PolishDihedralRange: " << o.PolishDihedralRange[0] << " "
      << o.PolishDihedralRange[1] << "\n";
   os << indent << "MendAspectRatio: " << o.MendAspectRatio << "\n";
+  os << indent << "RelaxDistance: " << o.RelaxDistance << "\n";
   os << indent << "SoftMinSharpness: " << o.SoftMinSharpness << "\n";
   os << indent << "MaxMovesPerNode: " << o.MaxMovesPerNode << "\n";
   os << indent << "FitTolerance: " << this->Settings.FitTolerance << "\n";

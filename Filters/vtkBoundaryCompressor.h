@@ -151,6 +151,22 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Then, when the shape is the level set's zero (no Surface input, or a
+   * surface the winding number signed), the nodes of tets still above
+   * MendAspectRatio are searched again with the boundary free to stand off
+   * the shape by up to this many finest lattice edges, where that improves
+   * them: where the shape has features finer than the lattice (a sharp
+   * concave crease where parts meet, a slit), a boundary pinned to it can
+   * only squash its tets, and the level set is itself only as exact as its
+   * voxels. A Surface input is always fitted exactly. 0 keeps every boundary
+   * node on the shape (default 0.5). The fit figures say how far the
+   * boundary ended from the shape.
+   */
+  vtkCrystalMeshClampedSettingMacro(RelaxDistance, double, Optimization.RelaxDistance, 0.0, 10.0);
+  ///@}
+
+  ///@{
   /** Most accepted pattern-search moves per node and sweep (default 30). */
   vtkCrystalMeshClampedSettingMacro(MaxMovesPerNode, int, Optimization.MaxMovesPerNode, 1, 1000);
   ///@}

@@ -99,6 +99,12 @@ public:
    * (0 turns it off; default 4, as the compressor's).
    */
   vtkCrystalMeshClampedSettingMacro(MendAspectRatio, double, Compression.Optimization.MendAspectRatio, 0.0, 1000.0);
+  /**
+   * vtkBoundaryCompressor's RelaxDistance: how many finest edges the boundary
+   * of tets still above MendAspectRatio may stand off the shape to improve
+   * them (0: never; default 0.5).
+   */
+  vtkCrystalMeshClampedSettingMacro(RelaxDistance, double, Compression.Optimization.RelaxDistance, 0.0, 10.0);
   ///@}
 
   ///@{

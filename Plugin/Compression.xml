@@ -73,6 +73,10 @@
         <DoubleRangeDomain name="range" min="0" max="10"/>
         <Documentation>Tets still above this aspect ratio after the polish get the best edge collapse or 2-3/3-2 flip that improves them and keeps the boundary rules, then more polish (0 = off). The MendCollapses and MendFlips field arrays count them.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="RelaxDistance" command="SetRelaxDistance" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="2"/>
+        <Documentation>Optimization, when the shape is the level set's zero (no surface to fit): then the boundary of tets still above Mend Aspect Ratio may stand off the shape by up to this many finest lattice edges where that improves them (sharp concave creases, slits finer than the lattice); 0 keeps the boundary on the shape. The fit figures say how far it ended.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="MaxMovesPerNode" command="SetMaxMovesPerNode" number_of_elements="1" default_values="30" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="100"/>
         <Documentation>The most accepted pattern-search moves per node and sweep.</Documentation>
@@ -136,6 +140,7 @@
         <Property name="PolishSweeps"/>
         <Property name="PolishDihedralRange"/>
         <Property name="MendAspectRatio"/>
+        <Property name="RelaxDistance"/>
       </PropertyGroup>
       <PropertyGroup label="Physics (MassSpring, FiniteElement)">
         <Property name="YoungsModulus"/>

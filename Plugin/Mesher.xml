@@ -98,6 +98,11 @@
         <Documentation>Optimization: tets still above this aspect ratio after the polish get the best edge collapse or 2-3/3-2 flip that improves them and keeps the boundary rules (0 = off).</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="0"/></Hints>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="RelaxDistance" command="SetRelaxDistance" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="2"/>
+        <Documentation>Optimization, when the shape is the level set's zero (a label image, a .vdb, a surface the winding number signed): then the boundary of tets still above Mend Aspect Ratio may stand off the shape by up to this many finest lattice edges where that improves them (sharp concave creases, slits finer than the lattice); 0 keeps the boundary on the shape. The fit figures say how far it ended.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="0"/></Hints>
+      </DoubleVectorProperty>
 
       <DoubleVectorProperty name="CellSize" command="SetCellSize" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
@@ -146,6 +151,7 @@
         <Property name="Damping"/>
         <Property name="MaxSteps"/>
         <Property name="MendAspectRatio"/>
+        <Property name="RelaxDistance"/>
       </PropertyGroup>
       <PropertyGroup label="Level set">
         <Property name="SelectInputScalars"/>

@@ -48,7 +48,8 @@ bool Compress(CompressionMesh& mesh, const TargetShape& shape, const Compression
   switch (settings.Method)
   {
     case CompressionSettings::OPTIMIZATION:
-      done = OptimizeCompression(mesh, shape, settings.Optimization, fitTolerance, progress, report, error);
+      done = OptimizeCompression(
+        mesh, shape, settings.Optimization, fitTolerance, finestEdge, progress, report, error);
       break;
     case CompressionSettings::MASS_SPRING:
     case CompressionSettings::FINITE_ELEMENT:

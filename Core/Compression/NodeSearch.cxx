@@ -209,6 +209,15 @@ void NodeSearch::Constrain(vtkIdType i, double x[3], bool onShape, double level)
   {
     return;
   }
+  if (this->Band > 0)
+  {
+    const double phi = this->Shape.LevelSet().EvaluatePhi(x);
+    if (std::abs(phi) > this->Band)
+    {
+      this->Shape.LevelSet().ProjectToLevel(x, std::copysign(this->Band, phi), this->Tolerance, 2);
+    }
+    return;
+  }
   if (onShape)
   {
     this->Shape.Land(x, this->Slack, this->Tolerance);
@@ -225,7 +234,7 @@ void NodeSearch::Constrain(vtkIdType i, double x[3], bool onShape, double level)
 // of points on the sphere under a random rotation. Returns how many.
 int NodeSearch::Directions(vtkIdType i, uint64_t& seed, int scale, double dirs[32][3]) const
 {
-  if (this->Mesh.Boundary[i])
+  if (this->Mesh.Boundary[i] && this->Band <= 0)
   {
     double n[3], t1[3], t2[3];
     this->Mesh.BoundaryNormal(i, n);

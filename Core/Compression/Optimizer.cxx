@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Compression/Optimizer.h"
 
+#include "Common/TetQuality.h"
+
 #include "Compression/Mend.h"
 #include "Compression/NodeSearch.h"
 #include "LevelSet/LevelSetGrid.h"
@@ -64,6 +66,11 @@ struct Sweeps
   bool Polish(NodeSearch& polish, const std::vector<std::vector<vtkIdType>>& groups, bool advance);
   // Rounds of collapses and flips, each followed by the polish.
   bool Mend(CompressionReport& report);
+  // Where tets are still bad (features finer than the lattice: sharp
+  // concave creases, slits), their boundary nodes may stand off the shape
+  // by up to `band` if that is what it takes to improve them; only when the
+  // shape is a level set's zero, not a surface.
+  bool Relax(double band);
   bool Aborted(double fraction) const { return this->Report && this->Report(fraction); }
 
   CompressionMesh& Mesh;
@@ -238,9 +245,79 @@ bool Sweeps::Mend(CompressionReport& report)
 }
 
 //------------------------------------------------------------------------------
+bool Sweeps::Relax(double band)
+{
+  // A true surface is fitted exactly; a level set's zero is itself only as
+  // exact as its voxels (about half a finest edge at the default resolution).
+  if (band <= 0 || this->Settings.MendAspectRatio <= 0 || this->Shape.Surface())
+  {
+    return true;
+  }
+  NodeSearch relax{ this->Mesh, this->Shape, this->Settings, this->PolishMetric, this->Tolerance,
+    this->Slack, std::vector<int64_t>(this->Mesh.NumberOfNodes(), 0),
+    std::vector<int64_t>(this->Mesh.NumberOfNodes(), -1) };
+  relax.Band = band;
+  relax.Clock = 1;
+  const auto groups = this->Mesh.SweepGroups();
+  for (int p = 0; p < this->Settings.PolishSweeps; ++p)
+  {
+    std::vector<char> mark(this->Mesh.NumberOfNodes(), 0);
+    bool any = false;
+    for (const auto& t : this->Mesh.Tets)
+    {
+      const TetQuality q = ComputeTetQuality(this->Mesh.X[t[0]].data(), this->Mesh.X[t[1]].data(),
+        this->Mesh.X[t[2]].data(), this->Mesh.X[t[3]].data());
+      if (q.AspectRatio > this->Settings.MendAspectRatio)
+      {
+        any = true;
+        for (vtkIdType v : t)
+        {
+          mark[v] = 1;
+        }
+      }
+    }
+    if (!any)
+    {
+      break;
+    }
+    std::vector<char> ring = mark;
+    for (vtkIdType i = 0; i < this->Mesh.NumberOfNodes(); ++i)
+    {
+      if (mark[i])
+      {
+        for (const vtkIdType* j = this->Mesh.NodeNodes.Begin(i); j != this->Mesh.NodeNodes.End(i); ++j)
+        {
+          ring[*j] = 1;
+        }
+      }
+    }
+    for (size_t k = 0; k < groups.size(); ++k)
+    {
+      std::vector<vtkIdType> members;
+      for (vtkIdType i : groups[p % 2 == 0 ? k : groups.size() - 1 - k])
+      {
+        if (ring[i])
+        {
+          members.push_back(i);
+        }
+      }
+      ++relax.Clock;
+      vtkSMPTools::For(0, static_cast<vtkIdType>(members.size()), [&](vtkIdType b, vtkIdType e) {
+        for (vtkIdType j = b; j < e; ++j)
+        {
+          relax.Settled[members[j]] = -1;
+          relax.Search(members[j], 1000 + p, Infinity, true, 2);
+        }
+      });
+    }
+  }
+  return !this->Aborted(1.0);
+}
+
+//------------------------------------------------------------------------------
 bool OptimizeCompression(CompressionMesh& mesh, const TargetShape& shape,
-  const OptimizationSettings& settings, double fitTolerance, const Progress& progress,
-  CompressionReport& report, std::string& error)
+  const OptimizationSettings& settings, double fitTolerance, double finestEdge,
+  const Progress& progress, CompressionReport& report, std::string& error)
 {
   report = CompressionReport();
   Sweeps run(mesh, shape, settings, fitTolerance, progress);
@@ -252,7 +329,8 @@ bool OptimizeCompression(CompressionMesh& mesh, const TargetShape& shape,
   NodeSearch polish{ mesh, shape, settings, run.PolishMetric, run.Tolerance, fitTolerance,
     std::move(run.Moved), std::move(run.Settled) };
   polish.Clock = run.Clock;
-  if (!run.Polish(polish, run.Groups, true) || !run.Mend(report))
+  if (!run.Polish(polish, run.Groups, true) || !run.Mend(report) ||
+    !run.Relax(settings.RelaxDistance * finestEdge))
   {
     error = "compression aborted";
     return false;

@@ -22,13 +22,15 @@ namespace crystalmesh
  * `fitTolerance` world units), each move followed by a pattern-search sweep
  * of the nodes below the SkipFraction threshold; then PolishSweeps on the
  * worst tets' neighbourhoods, then MendRounds of edge collapses and flips on
- * the tets still above MendAspectRatio, each followed by polish. Never
- * inverts a tet. Deterministic for any thread count (groups are independent
- * sets). False with `error` on abort.
+ * the tets still above MendAspectRatio, each followed by polish; then, when
+ * the shape has no surface (a level set's zero), the relax: the nodes of the
+ * tets still above it searched again with the boundary free to stand off the
+ * shape by up to RelaxDistance x `finestEdge`. Never inverts a tet. Deterministic for any thread count
+ * (groups are independent sets). False with `error` on abort.
  */
 CRYSTALMESHCORE_EXPORT bool OptimizeCompression(CompressionMesh& mesh, const TargetShape& shape,
-  const OptimizationSettings& settings, double fitTolerance, const Progress& progress,
-  CompressionReport& report, std::string& error);
+  const OptimizationSettings& settings, double fitTolerance, double finestEdge,
+  const Progress& progress, CompressionReport& report, std::string& error);
 }
 
 #endif

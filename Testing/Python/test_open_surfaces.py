@@ -14,6 +14,9 @@ lib/soups.py, or the shipped bunny with holes cut), meshed by the CLI at
   the cup, the closed bunny's mesh for the bunny with holes;
 - the field data say what was found (holes, parts, orientation), and the
   CLI printed it as a warning, not an error;
+- a teapot of open shells (body open at the top, lid, spout and handle
+  tubes pushed into the body) is one body;
+- the cup scaled by 1e-6 and 1e6 gives the same mesh, scaled;
 - a single open sheet, which has no inside, is refused with a message that
   says so, and nothing is written.
 
@@ -57,12 +60,12 @@ def bunny_part():
     return pts, tris
 
 
-def mesh(path, name, cells=32):
+def mesh(path, name, cells=32, *extra):
     """Mesh with the CLI; returns (meshcheck report, field data dict, stderr, grid)."""
     out = os.path.abspath(name + ".vtu")
     if os.path.exists(out):
         os.remove(out)
-    p = cmtest.run_cli(path, "-o", out, "--cells", cells, "--levels", 0, "--quiet")
+    p = cmtest.run_cli(path, "-o", out, "--cells", cells, "--levels", 0, "--quiet", *extra)
     require(p.returncode == 0, f"crystalmesh failed: {p.stderr.strip()[-500:]}")
     require("error" not in p.stderr.lower(), f"the CLI printed an error: {p.stderr.strip()[-300:]}")
     grid = cmtest.read_vtu(out)
@@ -97,6 +100,24 @@ def case(name, part, volume, expect, winding=True):
         require(not winding or "winding number" in stderr, "the CLI warned what it found")
         return judge(r, volume) + f"; holes {field.get('SurfaceHoles'):.0f}, parts {field.get('SurfaceParts'):.0f}"
     return run
+
+
+def teapot():
+    """The teapot of open shells; and without the relax (--relax-distance 0)
+    its spout's and handle's creases squash tets, which the relax mends."""
+    part = soups.teapot_like()
+    run = case("teapot_open_shells", part, soups.winding_volume(part, 40),
+               {"SurfaceParts": lambda v: v == 4, "SurfaceHoles": lambda v: v >= 4})
+
+    def both():
+        figures = run()
+        pinned, _, _, _ = mesh(os.path.abspath("teapot_open_shells.vtp"), "teapot_pinned", 32,
+                               "--relax-distance", 0)
+        require(pinned["max_aspect"] > 4.0, f"without the relax max aspect {pinned['max_aspect']:.2f}, "
+                "so this input tests it")
+        return figures + f"; without the relax {pinned['min_dihedral']:.1f}-{pinned['max_dihedral']:.1f}, " \
+            f"aspect {pinned['max_aspect']:.2f}"
+    return both
 
 
 def bunny_with_holes():
@@ -201,6 +222,7 @@ def cases():
                             {"SurfaceHoles": lambda v: v > 100})
     yield "many_pieces", case("many_pieces", soups.join(*pieces), side ** 3,
                               {"SurfaceParts": lambda v: v == 1728})
+    yield "teapot_open_shells", teapot()
     yield "scaled", scaled
     yield "sheet_refused", sheet
 

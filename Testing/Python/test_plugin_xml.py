@@ -30,12 +30,13 @@ ADVANCED = {
     "RedGreenRefiner": {"IndicatorArrayName", "IndicatorThreshold"},
     "EnvelopedNodeSelector": {"AddProblemNodes", "BisectionPasses", "MaxIterations"},
     "BoundaryCompressor": {"PartialFraction", "SkipFraction", "CapWeight", "SoftMinSharpness",
-                           "PolishSweeps", "PolishDihedralRange", "MendAspectRatio", "MaxMovesPerNode",
+                           "PolishSweeps", "PolishDihedralRange", "MendAspectRatio", "RelaxDistance",
+                           "MaxMovesPerNode",
                            "FitTolerance",
                            "Density", "TimeStepFraction", "ForceStiffness", "ForceSteps",
                            "VelocityRate"},
     "CrystallineMesher": {"SelectInputScalars", "CellSize", "EnvelopeFraction", "PartialSweeps",
-                          "FullSweeps", "Voxels", "LastStage", "MendAspectRatio"},
+                          "FullSweeps", "Voxels", "LastStage", "MendAspectRatio", "RelaxDistance"},
 }
 
 # Properties that apply to one kind of input or one choice show only then:
