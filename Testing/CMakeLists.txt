@@ -48,9 +48,10 @@ foreach (script IN LISTS crystalmesh_python_tests)
 endforeach ()
 # Every kind of surface a user brings, made procedurally: two halves.
 crystalmesh_python_test("open_surfaces_a" "test_open_surfaces.py" bunny_holes cup overlapping
-  flipped_part nested_hollow scaled sheet_refused)
+  flipped_part nested_hollow scaled newell_teapot sheet_refused)
 crystalmesh_python_test("open_surfaces_b" "test_open_surfaces.py" misoriented
-  duplicated_degenerate_nonmanifold soup_welded soup_gaps many_pieces teapot_open_shells)
+  duplicated_degenerate_nonmanifold soup_welded soup_gaps many_pieces teapot_open_shells
+  spot_uv_seams)
 # 200 random soups, in two halves that run side by side.
 crystalmesh_python_test("fuzz_soups_a" "test_fuzz_soups.py" 0 100)
 crystalmesh_python_test("fuzz_soups_b" "test_fuzz_soups.py" 100 100)

@@ -16,6 +16,8 @@ lib/soups.py, or the shipped bunny with holes cut), meshed by the CLI at
   CLI printed it as a warning, not an error;
 - a teapot of open shells (body open at the top, lid, spout and handle
   tubes pushed into the body) is one body;
+- the public Newell teapot (open lid, body, spout) and Spot (split at its
+  UV seams; welded by position it is closed), as people download them;
 - the cup scaled by 1e-6 and 1e6 gives the same mesh, scaled;
 - a single open sheet, which has no inside, is refused with a message that
   says so, and nothing is written.
@@ -118,6 +120,33 @@ def teapot():
         return figures + f"; without the relax {pinned['min_dihedral']:.1f}-{pinned['max_dihedral']:.1f}, " \
             f"aspect {pinned['max_aspect']:.2f}"
     return both
+
+
+def public_model(name, holes, parts):
+    """A public model as people download it (Data/teapot.obj: the Newell
+    teapot's open lid, body and spout; Data/spot.obj: split at its UV
+    seams), meshed as it is; its volume against the exact enclosed volume
+    (divergence theorem) when it is closed, else numpy's winding-number
+    volume on a 24^3 grid (within about 1% on the teapot)."""
+    def run():
+        path = cmtest.data(name)
+        reader = cmtest.surface_reader(name)
+        reader.Update()
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+        pd = reader.GetOutput()
+        part = (vtk_to_numpy(pd.GetPoints().GetData()).astype(float),
+                vtk_to_numpy(pd.GetPolys().GetConnectivityArray()).reshape(-1, 3).astype(np.int64))
+        r, field, stderr, _ = mesh(path, name.split(".")[0])
+        require(field.get("SurfaceHoles") == holes and field.get("SurfaceParts") == parts,
+                f"found {field.get('SurfaceHoles')} holes and {field.get('SurfaceParts')} parts, "
+                f"want {holes} and {parts}")
+        if holes == 0:
+            p, t = part
+            volume = abs(np.einsum("ij,ij->i", p[t[:, 0]], np.cross(p[t[:, 1]], p[t[:, 2]])).sum()) / 6
+        else:
+            volume = soups.winding_volume(part, 24)
+        return judge(r, volume) + f"; {holes} holes, {parts} parts"
+    return run
 
 
 def bunny_with_holes():
@@ -223,6 +252,8 @@ def cases():
     yield "many_pieces", case("many_pieces", soups.join(*pieces), side ** 3,
                               {"SurfaceParts": lambda v: v == 1728})
     yield "teapot_open_shells", teapot()
+    yield "newell_teapot", public_model("teapot.obj", 6, 3)
+    yield "spot_uv_seams", public_model("spot.obj", 0, 1)
     yield "scaled", scaled
     yield "sheet_refused", sheet
 

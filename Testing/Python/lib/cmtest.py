@@ -35,10 +35,12 @@ def plugin_xml():
 
 
 def surface_reader(shape):
-    """A reader of a shipped surface (.ply or .off), not yet updated."""
+    """A reader of a shipped surface (.ply, .off or .obj), not yet updated."""
     from crystalmesh import vtkOFFSurfaceReader
+    from vtkmodules.vtkIOGeometry import vtkOBJReader
     from vtkmodules.vtkIOPLY import vtkPLYReader
-    reader = vtkOFFSurfaceReader() if shape.endswith(".off") else vtkPLYReader()
+    reader = vtkOFFSurfaceReader() if shape.endswith(".off") else \
+        vtkOBJReader() if shape.endswith(".obj") else vtkPLYReader()
     reader.SetFileName(data(shape))
     return reader
 
