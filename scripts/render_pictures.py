@@ -9,10 +9,10 @@ selection, cut open by a plane so the coarse interior and the fine boundary
 show (after the paper's figure 3), tets coloured by RefinementLevel.
 Documentation/bunny_compressed.png: the same mesh after compression, cut open
 the same way, tets coloured by AspectRatio (blue 1.4 to red 4).
-Documentation/teapot_open_shells.png: a teapot made of separate open shells
-(Testing/Python/lib/soups.py's teapot_like: body open at the top, a lid, an
-open spout and handle pushed into the body) meshed at --cells 32 --levels 0,
-cut open the same way, tets coloured by AspectRatio.
+Documentation/teapot_open_shells.png: the Newell teapot as people download
+it (Data/teapot.obj: lid, body and spout are separate open shells) meshed at
+--cells 32 --levels 0, cut open through its spout and handle, tets coloured
+by AspectRatio.
 Documentation/bunny_quality_histogram.png: histograms of the tets' aspect
 ratio and of their smallest and largest dihedral angles in the default bunny
 mesh (`crystalmesh Data/bunny.ply`), drawn with matplotlib (headless Agg).
@@ -111,20 +111,13 @@ with tempfile.TemporaryDirectory() as tmp:
         cmrender.render(cut.GetOutputPort(), out, size=(640, 560), cell_array=array,
                         lut=lut, azimuth=10, elevation=30, zoom=1.3)
         print("wrote", out)
-    import soups
-    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
-    surface, mesh = os.path.join(tmp, "teapot.vtp"), os.path.join(tmp, "teapot.vtu")
-    writer = vtkXMLPolyDataWriter()
-    writer.SetFileName(surface)
-    writer.SetInputData(soups.polydata(soups.teapot_like()))
-    writer.Write()
-    subprocess.run([os.path.join(ROOT, "build", "bin", "crystalmesh"), surface, "-o", mesh,
-                    "--cells", "32", "--levels", "0", "--quiet"], check=True)
+    mesh = os.path.join(tmp, "teapot.vtu")
+    subprocess.run([os.path.join(ROOT, "build", "bin", "crystalmesh"), os.path.join(ROOT, "Data", "teapot.obj"),
+                    "-o", mesh, "--cells", "32", "--levels", "0", "--quiet"], check=True)
     out = os.path.join(ROOT, "Documentation", "teapot_open_shells.png")
-    cut = cutaway(mesh, normal=(0.0, 1.0, 0.0))  # the plane of the spout and handle
-    cmrender.render(cut.GetOutputPort(), out, size=(640, 480), cell_array="AspectRatio",
-                    lut=cmrender.quality_lut(1.4, 4.0), azimuth=-20, elevation=15, zoom=1.2,
-                    view=((0, 1, 0), (0, 0, 1)))  # facing the cut, z up
+    cut = cutaway(mesh, normal=(0.0, 0.0, 1.0))  # the plane of the spout and handle (y is up)
+    cmrender.render(cut.GetOutputPort(), out, size=(640, 420), cell_array="AspectRatio",
+                    lut=cmrender.quality_lut(1.4, 4.0), azimuth=-20, elevation=15, zoom=1.3)
     print("wrote", out)
     mesh = os.path.join(tmp, "default.vtu")
     subprocess.run([os.path.join(ROOT, "build", "bin", "crystalmesh"),

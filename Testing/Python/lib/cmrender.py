@@ -56,13 +56,13 @@ def offscreen_window(size):
     return win
 
 
-def place_camera(ren, azimuth, elevation, zoom, view=((0, 0, 1), (0, 1, 0))):
-    """The fixed view: from `view`'s direction (+z) with its up (y), fitted
-    to the renderer's props, then turned by azimuth and elevation and zoomed."""
+def place_camera(ren, azimuth, elevation, zoom):
+    """The fixed view: from +z, y up, fitted to the renderer's props, then
+    turned by azimuth and elevation and zoomed."""
     cam = ren.GetActiveCamera()
-    cam.SetPosition(*view[0])
+    cam.SetPosition(0, 0, 1)
     cam.SetFocalPoint(0, 0, 0)
-    cam.SetViewUp(*view[1])
+    cam.SetViewUp(0, 1, 0)
     ren.ResetCamera()
     cam.Azimuth(azimuth)
     cam.Elevation(elevation)
@@ -85,7 +85,7 @@ def write_png(win, png):
 
 
 def render(port, png, size=(400, 400), cell_array=None, lut=None, azimuth=30, elevation=20,
-           color=(0.85, 0.55, 0.45), zoom=1.0, view=((0, 0, 1), (0, 1, 0))):
+           color=(0.85, 0.55, 0.45), zoom=1.0):
     """Render the outer surface of the dataset at `port` to `png`; returns the
     vtkWindowToImageFilter (its output is the image)."""
     surface, mapper, actor = surface_actor(port, cell_array, lut, color)
@@ -94,7 +94,7 @@ def render(port, png, size=(400, 400), cell_array=None, lut=None, azimuth=30, el
     ren.SetBackground(1, 1, 1)
     win = offscreen_window(size)
     win.AddRenderer(ren)
-    place_camera(ren, azimuth, elevation, zoom, view)
+    place_camera(ren, azimuth, elevation, zoom)
     ren.ResetCameraClippingRange()
     return write_png(win, png)
 
