@@ -71,6 +71,11 @@ struct Sweeps
   // by up to `band` if that is what it takes to improve them; only when the
   // shape is a level set's zero, not a surface.
   bool Relax(double band);
+  // One sweep of `search` (with twice the directions and moves) over the
+  // marked nodes and their neighbours, group by group, in the order of
+  // sweep p; settled nodes are searched regardless.
+  void SearchAround(NodeSearch& search, const std::vector<char>& mark,
+    const std::vector<std::vector<vtkIdType>>& groups, int p, int sweep) const;
   bool Aborted(double fraction) const { return this->Report && this->Report(fraction); }
 
   CompressionMesh& Mesh;
@@ -156,6 +161,42 @@ bool Sweeps::Compress(CompressionReport& report, std::string& error)
 }
 
 //------------------------------------------------------------------------------
+void Sweeps::SearchAround(NodeSearch& search, const std::vector<char>& mark,
+  const std::vector<std::vector<vtkIdType>>& groups, int p, int sweep) const
+{
+    std::vector<char> ring = mark;
+    for (vtkIdType i = 0; i < this->Mesh.NumberOfNodes(); ++i)
+    {
+      if (mark[i])
+      {
+        for (const vtkIdType* j = this->Mesh.NodeNodes.Begin(i); j != this->Mesh.NodeNodes.End(i); ++j)
+        {
+          ring[*j] = 1;
+        }
+      }
+    }
+    for (size_t k = 0; k < groups.size(); ++k)
+    {
+      std::vector<vtkIdType> members;
+      for (vtkIdType i : groups[p % 2 == 0 ? k : groups.size() - 1 - k])
+      {
+        if (ring[i])
+        {
+          members.push_back(i);
+        }
+      }
+      ++search.Clock;
+      vtkSMPTools::For(0, static_cast<vtkIdType>(members.size()), [&](vtkIdType b, vtkIdType e) {
+        for (vtkIdType j = b; j < e; ++j)
+        {
+          search.Settled[members[j]] = -1;
+          search.Search(members[j], sweep, Infinity, true, 2);
+        }
+      });
+    }
+}
+
+//------------------------------------------------------------------------------
 bool Sweeps::Polish(
   NodeSearch& polish, const std::vector<std::vector<vtkIdType>>& groups, bool advance)
 {
@@ -183,36 +224,7 @@ bool Sweeps::Polish(
         }
       }
     }
-    std::vector<char> ring = mark;
-    for (vtkIdType i = 0; i < this->Mesh.NumberOfNodes(); ++i)
-    {
-      if (mark[i])
-      {
-        for (const vtkIdType* j = this->Mesh.NodeNodes.Begin(i); j != this->Mesh.NodeNodes.End(i); ++j)
-        {
-          ring[*j] = 1;
-        }
-      }
-    }
-    for (size_t k = 0; k < groups.size(); ++k)
-    {
-      std::vector<vtkIdType> members;
-      for (vtkIdType i : groups[p % 2 == 0 ? k : groups.size() - 1 - k])
-      {
-        if (ring[i])
-        {
-          members.push_back(i);
-        }
-      }
-      ++polish.Clock;
-      vtkSMPTools::For(0, static_cast<vtkIdType>(members.size()), [&](vtkIdType b, vtkIdType e) {
-        for (vtkIdType j = b; j < e; ++j)
-        {
-          polish.Settled[members[j]] = -1; // polish searches them regardless
-          polish.Search(members[j], this->Compression + p, Infinity, true, 2);
-        }
-      });
-    }
+    this->SearchAround(polish, mark, groups, p, this->Compression + p);
   }
   return true;
 }
@@ -280,36 +292,7 @@ bool Sweeps::Relax(double band)
     {
       break;
     }
-    std::vector<char> ring = mark;
-    for (vtkIdType i = 0; i < this->Mesh.NumberOfNodes(); ++i)
-    {
-      if (mark[i])
-      {
-        for (const vtkIdType* j = this->Mesh.NodeNodes.Begin(i); j != this->Mesh.NodeNodes.End(i); ++j)
-        {
-          ring[*j] = 1;
-        }
-      }
-    }
-    for (size_t k = 0; k < groups.size(); ++k)
-    {
-      std::vector<vtkIdType> members;
-      for (vtkIdType i : groups[p % 2 == 0 ? k : groups.size() - 1 - k])
-      {
-        if (ring[i])
-        {
-          members.push_back(i);
-        }
-      }
-      ++relax.Clock;
-      vtkSMPTools::For(0, static_cast<vtkIdType>(members.size()), [&](vtkIdType b, vtkIdType e) {
-        for (vtkIdType j = b; j < e; ++j)
-        {
-          relax.Settled[members[j]] = -1;
-          relax.Search(members[j], 1000 + p, Infinity, true, 2);
-        }
-      });
-    }
+    this->SearchAround(relax, mark, groups, p, 1000 + p);
   }
   return !this->Aborted(1.0);
 }
