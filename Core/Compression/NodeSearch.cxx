@@ -141,7 +141,23 @@ double NodeSearch::SmallestAltitude(vtkIdType i) const
       h = std::min(h, std::abs(v6) / area2);
     }
   }
-  return std::isfinite(h) ? h : 0;
+  if (!std::isfinite(h))
+  {
+    return 0;
+  }
+  // A node pressed (all but) onto a neighbour or an opposite face has no
+  // altitude to scale its steps by, and would stay stuck there: it steps by
+  // its edges' length instead.
+  double edges = 0;
+  int n = 0;
+  for (const vtkIdType* j = this->Mesh.NodeNodes.Begin(i); j != this->Mesh.NodeNodes.End(i); ++j, ++n)
+  {
+    double d[3];
+    Sub(this->Mesh.X[*j].data(), this->Mesh.X[i].data(), d);
+    edges += std::sqrt(Dot(d, d));
+  }
+  const double mean = n ? edges / n : 0;
+  return h < 1e-6 * mean ? 0.1 * mean : h;
 }
 
 //------------------------------------------------------------------------------
