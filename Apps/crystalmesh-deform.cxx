@@ -22,6 +22,7 @@
 #include "vtkOutputWindow.h"
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
+#include "vtkTetMeshWriterFactory.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkUnstructuredGridReader.h"
 #include "vtkVariant.h"
@@ -180,9 +181,9 @@ void WriteFrames(vtkDeformationSimulation* test, vtkTable* table, const std::str
   pvd << "<?xml version=\"1.0\"?>\n"
       << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
       << "  <Collection>\n";
-  vtkNew<vtkXMLUnstructuredGridWriter> writer;
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();
+  // The factory's .vtu writer: its text records are bytes that meshio reads.
+  auto writer = vtkSmartPointer<vtkAlgorithm>::Take(vtkTetMeshWriterFactory::NewWriter("frame.vtu"));
+  auto xml = vtkXMLUnstructuredGridWriter::SafeDownCast(writer);
   Watch watch;
   watch.Attach(writer);
   for (vtkIdType f = 0; f < table->GetNumberOfRows(); ++f)
@@ -191,9 +192,9 @@ void WriteFrames(vtkDeformationSimulation* test, vtkTable* table, const std::str
     test->UpdateTimeStep(t);
     char name[64];
     std::snprintf(name, sizeof(name), "frame_%04lld.vtu", static_cast<long long>(f));
-    writer->SetInputData(test->GetOutput());
-    writer->SetFileName((dir + "/" + name).c_str());
-    if (!writer->Write())
+    xml->SetInputData(test->GetOutput());
+    xml->SetFileName((dir + "/" + name).c_str());
+    if (!vtkTetMeshWriterFactory::Write(xml))
       Fail("cannot write '" + dir + "/" + name + "'" + (watch.Errors.empty() ? "" : ": " + watch.Errors), 1);
     pvd << "    <DataSet timestep=\"" << std::setprecision(17) << t << "\" group=\"\" part=\"0\" file=\""
         << dirName << "/" << name << "\"/>\n";

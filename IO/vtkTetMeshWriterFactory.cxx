@@ -6,7 +6,12 @@
 #include "vtkMeditMeshWriter.h"
 #include "vtkTetGenMeshWriter.h"
 
+#include "vtkDataObject.h"
+#include "vtkFieldData.h"
 #include "vtkObjectFactory.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkXMLUnstructuredGridWriter.h"
 
 #include <algorithm>
@@ -79,11 +84,58 @@ vtkAlgorithm* vtkTetMeshWriterFactory::NewWriter(const char* fileName)
 }
 
 //------------------------------------------------------------------------------
+// meshio (and other readers of .vtu outside VTK) know only numeric arrays, and
+// stop at a String one ("Illegal data type 'String'"). In the file each text
+// record is therefore bytes: a UInt8 array of the same name, holding its
+// values' UTF-8, each ended by a NUL. Python: bytes(a).decode().split("\0")[:-1].
+namespace
+{
+vtkSmartPointer<vtkFieldData> TextAsBytes(vtkFieldData* data)
+{
+  auto copy = vtkSmartPointer<vtkFieldData>::New();
+  for (int k = 0; k < data->GetNumberOfArrays(); ++k) // (in order, so the file's order is kept)
+  {
+    vtkAbstractArray* array = data->GetAbstractArray(k);
+    auto text = vtkStringArray::SafeDownCast(array);
+    if (!text)
+    {
+      copy->AddArray(array);
+      continue;
+    }
+    vtkNew<vtkUnsignedCharArray> bytes;
+    bytes->SetName(text->GetName());
+    for (vtkIdType i = 0; i < text->GetNumberOfValues(); ++i)
+    {
+      for (unsigned char c : text->GetValue(i))
+      {
+        bytes->InsertNextValue(c);
+      }
+      bytes->InsertNextValue(0);
+    }
+    copy->AddArray(bytes);
+  }
+  return copy;
+}
+}
+
+//------------------------------------------------------------------------------
 int vtkTetMeshWriterFactory::Write(vtkAlgorithm* writer)
 {
   if (auto xml = vtkXMLUnstructuredGridWriter::SafeDownCast(writer))
   {
-    return xml->Write();
+    vtkDataObject* input = xml->GetInputDataObject(0, 0);
+    if (!input)
+    {
+      return xml->Write(); // (reports the missing input)
+    }
+    vtkSmartPointer<vtkDataObject> portable;
+    portable.TakeReference(input->NewInstance());
+    portable->ShallowCopy(input);
+    portable->SetFieldData(TextAsBytes(input->GetFieldData()));
+    xml->SetInputDataObject(portable);
+    const int written = xml->Write();
+    xml->SetInputDataObject(input);
+    return written;
   }
   auto solver = vtkTetMeshWriter::SafeDownCast(writer);
   return solver ? solver->Write() : 0;

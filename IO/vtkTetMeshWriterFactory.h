@@ -33,7 +33,11 @@ public:
    */
   VTK_NEWINSTANCE static vtkAlgorithm* NewWriter(const char* fileName);
 
-  /** Write() of a writer NewWriter made; 1 on success. */
+  /**
+   * Write() of a writer NewWriter made; 1 on success. A .vtu gets its field
+   * data's text records as bytes (UTF-8, see the .cxx), so readers outside VTK
+   * such as meshio can read it.
+   */
   static int Write(vtkAlgorithm* writer);
 
   /** The format's key ("vtu", "msh", "mesh", "node", "inp") for `fileName`, or "" for none. */

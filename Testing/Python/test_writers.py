@@ -23,8 +23,9 @@ For every file the test requires, against the mesh that was written:
     of the boundary triangles.
 
 Meshes: the bunny through the CLI (--cells 8 --levels 1) for every extension,
-compared with the same run's .vtu (read by VTK: meshio 5.3.5 cannot read it, it
-stops at the string field array StageNames); a small hand-made grid (float points, one
+compared with the same run's .vtu as VTK reads it; that .vtu itself read
+by meshio (every point, tet and array; its text records are UTF-8 bytes, since
+meshio stops at VTK's String arrays, the control); a small hand-made grid (float points, one
 inverted tet) through the writer classes from pvpython; the mesher's output
 through ParaView's File > Save Data (paraview.simple.SaveData picks the
 plugin's writer by extension). Negative controls: corrupted copies of good
@@ -356,6 +357,67 @@ def case_cli(fmt):
     return case
 
 
+def case_cli_vtu():
+    """The CLI's .vtu read by meshio: every point, tet and array as VTK reads
+    them, and the text records (StageNames, CompressionMethod) as UTF-8 bytes
+    that decode to what the run did. Control: the same grid written by a plain
+    vtkXMLUnstructuredGridWriter, with its String arrays, is refused by meshio."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+    ref = bunny_reference()
+    grid = _bunny["grid"]
+    dump = meshio_read(os.path.join(WORK, "bunny.vtu"))
+    require([tuple(p) for p in dump["points"]] == ref.points, "meshio's points differ from VTK's")
+    require(cells_of(dump, "tetra") == ref.tets, "meshio's tets differ from VTK's")
+    for kind, data, found in (("point", grid.GetPointData(), dump["point_data"]),
+                              ("cell", grid.GetCellData(), None)):
+        for k in range(data.GetNumberOfArrays()):
+            name = data.GetArrayName(k)
+            want = vtk_to_numpy(data.GetArray(k)).tolist()
+            got = found.get(name) if found is not None else (dump["cell_data"].get(name) or [None])[0]
+            require(got == want, f"meshio's {kind} array {name} differs from VTK's")
+    fd = grid.GetFieldData()
+    texts = {}
+    for k in range(fd.GetNumberOfArrays()):
+        a = fd.GetAbstractArray(k)
+        name = a.GetName()
+        require(name in dump["field_data"], f"meshio has no field array {name}")
+        got = np.array(dump["field_data"][name]).ravel()
+        want = vtk_to_numpy(a).ravel()
+        require(got.shape == want.shape and np.array_equal(got, want),
+                f"meshio's field array {name} differs from VTK's")
+        if a.GetDataTypeAsString() == "unsigned char":
+            texts[name] = bytes(got.astype(np.uint8).tolist()).decode().split("\0")[:-1]
+    stages = texts.get("StageNames")
+    require(stages is not None and len(stages) == fd.GetArray("StageSeconds").GetNumberOfTuples(),
+            f"StageNames decodes to {stages}, want one name per StageSeconds")
+    require(stages[-1] == "compress" and set(stages) <= {"level set", "lattice", "refine", "select",
+                                                         "compress"},
+            f"StageNames decodes to {stages}")
+    require(texts.get("CompressionMethod") == ["Optimization"],
+            f"CompressionMethod decodes to {texts.get('CompressionMethod')}")
+    # The control: String arrays as VTK writes them stop meshio.
+    plain = os.path.join(WORK, "plain_strings.vtu")
+    from vtkmodules.vtkCommonCore import vtkStringArray
+    s = vtkStringArray()
+    s.SetName("StageNames")
+    s.InsertNextValue("compress")
+    copy = vtkUnstructuredGrid()
+    copy.ShallowCopy(grid)
+    copy.GetFieldData().AddArray(s)
+    w = vtkXMLUnstructuredGridWriter()
+    w.SetFileName(plain)
+    w.SetInputData(copy)
+    w.Write()
+    p = subprocess.run([MESHIO_PYTHON, DUMP, plain, plain + ".json"], capture_output=True, text=True,
+                       timeout=300)
+    require(p.returncode != 0 and "String" in p.stdout + p.stderr,
+            f"control: meshio read String arrays (exit {p.returncode}): {p.stderr.strip()[-300:]}")
+    return (f"{len(ref.points)} points, {len(ref.tets)} tets, every array; StageNames {stages}, "
+            f"CompressionMethod {texts['CompressionMethod']}; control refused")
+
+
 def case_classes(fmt):
     def case():
         grid = small_grid()
@@ -593,6 +655,7 @@ def main():
     print("meshio python:", MESHIO_PYTHON, flush=True)
     for fmt in ("msh", "mesh", "node", "inp"):
         cmtest.run_case(f"cli .{fmt}", case_cli(fmt))
+    cmtest.run_case("cli .vtu", case_cli_vtu)
     for fmt in ("msh", "mesh", "node", "inp"):
         cmtest.run_case(f"class {WRITERS[fmt].__name__}", case_classes(fmt))
     cmtest.run_case("paraview Save Data", case_paraview_save_data)
