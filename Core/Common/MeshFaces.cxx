@@ -12,24 +12,56 @@ namespace crystalmesh
 {
 std::vector<FaceUse> SortedFaceUses(const std::vector<Tet>& tets)
 {
+  // A bucket sort by the smallest corner, then a sort within each bucket:
+  // the same order as one global sort by FaceUse::operator<, in linear time
+  // and without a second copy of the uses (a global sort of 4 uses per tet
+  // was most of the selection's time and its peak memory).
+  auto face = [&](size_t t, int k) {
+    FaceUse u;
+    for (int c = 0; c < 3; ++c)
+    {
+      u.Corners[c] = tets[t][OtherCorners[k][c]];
+    }
+    std::sort(u.Corners.begin(), u.Corners.end());
+    u.Tet = static_cast<vtkIdType>(t);
+    u.Opposite = k;
+    return u;
+  };
+  vtkIdType nodes = 0;
+  for (const Tet& t : tets)
+  {
+    nodes = std::max({ nodes, t[0] + 1, t[1] + 1, t[2] + 1, t[3] + 1 });
+  }
+  std::vector<size_t> start(static_cast<size_t>(nodes) + 1, 0);
+  for (const Tet& t : tets)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      ++start[std::min({ t[OtherCorners[k][0]], t[OtherCorners[k][1]], t[OtherCorners[k][2]] }) + 1];
+    }
+  }
+  for (size_t v = 0; v < static_cast<size_t>(nodes); ++v)
+  {
+    start[v + 1] += start[v];
+  }
   std::vector<FaceUse> uses(4 * tets.size());
-  vtkSMPTools::For(0, static_cast<vtkIdType>(tets.size()), [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType t = b; t < e; ++t)
+  {
+    std::vector<size_t> next(start.begin(), start.end() - 1);
+    for (size_t t = 0; t < tets.size(); ++t)
     {
       for (int k = 0; k < 4; ++k)
       {
-        FaceUse& u = uses[4 * t + k];
-        for (int c = 0; c < 3; ++c)
-        {
-          u.Corners[c] = tets[t][OtherCorners[k][c]];
-        }
-        std::sort(u.Corners.begin(), u.Corners.end());
-        u.Tet = t;
-        u.Opposite = k;
+        const FaceUse u = face(t, k);
+        uses[next[u.Corners[0]]++] = u;
       }
     }
+  }
+  vtkSMPTools::For(0, nodes, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType v = b; v < e; ++v)
+    {
+      std::sort(uses.begin() + start[v], uses.begin() + start[v + 1]);
+    }
   });
-  vtkSMPTools::Sort(uses.begin(), uses.end());
   return uses;
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Lattice/LatticeMesh.h"
 
+#include "Common/Threads.h"
 #include "LevelSet/LevelSetGrid.h"
 
 #include "vtkSMPTools.h"
@@ -28,7 +29,7 @@ LatticeMesh::LatticeMesh(const std::vector<EmittedTet>& tets)
     }
   });
   this->Keys = keys;
-  vtkSMPTools::Sort(this->Keys.begin(), this->Keys.end());
+  ParallelSort(this->Keys.begin(), this->Keys.end());
   this->Keys.erase(std::unique(this->Keys.begin(), this->Keys.end()), this->Keys.end());
   this->Tets.resize(tets.size());
   vtkSMPTools::For(0, numTets, [&](vtkIdType b, vtkIdType e) {

@@ -2,6 +2,7 @@
 #include "Lattice/RedGreen.h"
 
 #include "Common/Geometry.h"
+#include "Common/Threads.h"
 
 #include "vtkSMPTools.h"
 
@@ -508,7 +509,7 @@ void RedGreenHierarchy::Canonicalize()
   {
     order[i] = { sortedKeys(this->Leaves[i]), i };
   }
-  vtkSMPTools::Sort(order.begin(), order.end());
+  ParallelSort(order.begin(), order.end());
   std::vector<RedTet> sorted(this->Leaves.size());
   for (size_t i = 0; i < order.size(); ++i)
   {

@@ -33,9 +33,10 @@ struct Selector
   std::vector<uint64_t> Keys;
   std::vector<float> Phi;
   std::unordered_set<uint64_t> Added;
-  // The kept tets of the last pass and their index in Emitted.
+  // The kept tets of the last pass, their index in Emitted, and their topology.
   std::vector<Tet> Kept;
   std::vector<size_t> KeptFrom;
+  Topology Last;
 
   // The conforming tets of the hierarchy, numbered, with phi at their nodes.
   void Rebuild()
@@ -208,7 +209,8 @@ struct Selector
           "(NumberOfCells) or the refinement levels (MaxLevel)";
         return false;
       }
-      const Topology topo = AnalyzeTopology(static_cast<vtkIdType>(this->Keys.size()), this->Kept);
+      this->Last = AnalyzeTopology(static_cast<vtkIdType>(this->Keys.size()), this->Kept);
+      const Topology& topo = this->Last;
       const bool degreeThree = this->Settings.AddDegreeThreeNodes && !topo.DegreeThree.empty();
       if ((topo.Holds() && !degreeThree) || report.Passes + 1 >= this->Settings.MaxIterations)
       {
@@ -239,22 +241,56 @@ bool SelectEnvelopedTets(RedGreenHierarchy& hierarchy, LatticeFrame& frame,
   std::vector<EmittedTet>& kept, SelectionReport& report, std::string& error)
 {
   report = SelectionReport();
+  Selector s{ hierarchy, frame, levelSet, settings, {}, {}, {}, {}, {}, {}, {}, {}, {} };
+  if (!s.Run(progress, report, error))
   {
-    // The selector's meshes are freed before the kept tets are analysed.
-    Selector s{ hierarchy, frame, levelSet, settings, {}, {}, {}, {}, {}, {}, {}, {} };
-    if (!s.Run(progress, report, error))
+    return false;
+  }
+  kept.clear();
+  kept.reserve(s.KeptFrom.size());
+  for (size_t k : s.KeptFrom)
+  {
+    kept.push_back(s.Emitted[k]);
+  }
+  // The last pass's topology, in the kept tets' own numbering (LatticeMesh
+  // numbers nodes in key order, so the kept nodes keep their order and every
+  // list stays sorted).
+  std::vector<vtkIdType> newId(s.Keys.size(), -1);
+  for (const Tet& t : s.Kept)
+  {
+    for (vtkIdType v : t)
     {
-      return false;
-    }
-    kept.clear();
-    kept.reserve(s.KeptFrom.size());
-    for (size_t k : s.KeptFrom)
-    {
-      kept.push_back(s.Emitted[k]);
+      newId[v] = 0;
     }
   }
-  const LatticeMesh output(kept);
-  report.Final = AnalyzeTopology(output.NumberOfNodes(), output.Tets);
+  vtkIdType used = 0;
+  for (vtkIdType& id : newId)
+  {
+    id = id == 0 ? used++ : -1;
+  }
+  Topology& last = s.Last;
+  Topology& final = report.Final;
+  final.Boundary.assign(used, 0);
+  for (size_t v = 0; v < newId.size(); ++v)
+  {
+    if (newId[v] >= 0)
+    {
+      final.Boundary[newId[v]] = last.Boundary[v];
+    }
+  }
+  for (vtkIdType v : last.NonManifold)
+  {
+    final.NonManifold.push_back(newId[v]);
+  }
+  for (const Edge& e : last.BadEdges)
+  {
+    final.BadEdges.emplace_back(newId[e.first], newId[e.second]);
+  }
+  for (vtkIdType v : last.DegreeThree)
+  {
+    final.DegreeThree.push_back(newId[v]);
+  }
+  final.FourBoundary = last.FourBoundary;
   return true;
 }
 }

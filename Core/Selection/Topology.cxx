@@ -2,6 +2,7 @@
 #include "Selection/Topology.h"
 
 #include "Common/Geometry.h"
+#include "Common/Threads.h"
 
 #include "vtkSMPTools.h"
 
@@ -60,7 +61,7 @@ std::vector<Edge> CheckBoundary(const std::vector<std::array<vtkIdType, 3>>& fac
       links.push_back({ f[k], f[(k + 1) % 3], f[(k + 2) % 3] });
     }
   }
-  vtkSMPTools::Sort(boundaryEdges.begin(), boundaryEdges.end());
+  ParallelSort(boundaryEdges.begin(), boundaryEdges.end());
   for (size_t i = 0; i < boundaryEdges.size();)
   {
     size_t j = i;
@@ -75,7 +76,7 @@ std::vector<Edge> CheckBoundary(const std::vector<std::array<vtkIdType, 3>>& fac
     i = j;
   }
   boundaryEdges.erase(std::unique(boundaryEdges.begin(), boundaryEdges.end()), boundaryEdges.end());
-  vtkSMPTools::Sort(links.begin(), links.end());
+  ParallelSort(links.begin(), links.end());
   for (size_t i = 0; i < links.size();)
   {
     size_t j = i;
@@ -149,7 +150,7 @@ Topology AnalyzeTopology(vtkIdType numberOfNodes, const std::vector<Tet>& tets)
       }
     }
   }
-  vtkSMPTools::Sort(edges.begin(), edges.end());
+  ParallelSort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   for (const Edge& e : edges)
   {
