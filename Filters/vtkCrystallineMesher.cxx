@@ -79,11 +79,13 @@ int vtkCrystallineMesher::AutomaticVoxels(int numberOfCells, int levels)
 // twice), and records each stage's time and mesh.
 struct vtkCrystallineMesher::Run
 {
+  // A stage's figures, taken when it ends, so that its mesh can be released
+  // (NaN for the level set, an image).
   struct Record
   {
     std::string Name;
     double Seconds;
-    vtkSmartPointer<vtkUnstructuredGrid> Mesh; // null for the level set (an image)
+    double Tets, Points, MaxAspectRatio, MinDihedralAngle, MaxDihedralAngle;
   };
 
   vtkCrystallineMesher* Outer;
@@ -168,8 +170,16 @@ struct vtkCrystallineMesher::Run
         self, << name << ": " << (self->GetAbortExecute() ? "aborted" : this->Errors));
       return false;
     }
+    auto mesh = vtkUnstructuredGrid::SafeDownCast(inner->GetOutputDataObject(0));
+    auto stat = [&](const char* array, int component) {
+      vtkDataArray* a = mesh ? mesh->GetFieldData()->GetArray(array) : nullptr;
+      return a ? a->GetComponent(0, component) : std::nan("");
+    };
     this->Records.push_back({ name, timer->GetElapsedTime(),
-      vtkUnstructuredGrid::SafeDownCast(inner->GetOutputDataObject(0)) });
+      mesh ? static_cast<double>(mesh->GetNumberOfCells()) : std::nan(""),
+      mesh ? static_cast<double>(mesh->GetNumberOfPoints()) : std::nan(""),
+      stat("AspectRatioStats", 1), stat("MinDihedralAngleStats", 0),
+      stat("MaxDihedralAngleStats", 1) });
     return true;
   }
 
@@ -237,6 +247,9 @@ vtkSmartPointer<vtkUnstructuredGrid> vtkCrystallineMesher::Run::Mesh(
   {
     return nullptr;
   }
+  // Each stage's input is emptied once the stage has made its output, so a
+  // big mesh is held at most twice (one stage's input and output), not once
+  // per stage. (Arrays a stage passed on by reference stay in its output.)
   vtkSmartPointer<vtkUnstructuredGrid> mesh = lattice->GetOutput();
   if (s.Levels > 0 && s.LastStage >= REFINE)
   {
@@ -254,6 +267,7 @@ vtkSmartPointer<vtkUnstructuredGrid> vtkCrystallineMesher::Run::Mesh(
     {
       return nullptr;
     }
+    mesh->Initialize(); // its input, consumed
     mesh = refiner->GetOutput();
   }
   if (s.LastStage >= SELECT)
@@ -267,6 +281,7 @@ vtkSmartPointer<vtkUnstructuredGrid> vtkCrystallineMesher::Run::Mesh(
     {
       return nullptr;
     }
+    mesh->Initialize(); // its input, consumed
     mesh = selector->GetOutput();
   }
   if (s.LastStage >= COMPRESS)
@@ -284,6 +299,7 @@ vtkSmartPointer<vtkUnstructuredGrid> vtkCrystallineMesher::Run::Mesh(
     {
       return nullptr;
     }
+    mesh->Initialize(); // its input, consumed
     mesh = compressor->GetOutput();
   }
   return mesh;
@@ -310,15 +326,11 @@ void vtkCrystallineMesher::Run::AddRecords(vtkFieldData* fd) const
   {
     names->InsertNextValue(r.Name);
     seconds->InsertNextValue(r.Seconds);
-    auto stat = [&](const char* name, int component) {
-      vtkDataArray* s = r.Mesh ? r.Mesh->GetFieldData()->GetArray(name) : nullptr;
-      return s ? s->GetComponent(0, component) : std::nan("");
-    };
-    tets->InsertNextValue(r.Mesh ? static_cast<double>(r.Mesh->GetNumberOfCells()) : std::nan(""));
-    points->InsertNextValue(r.Mesh ? static_cast<double>(r.Mesh->GetNumberOfPoints()) : std::nan(""));
-    aspect->InsertNextValue(stat("AspectRatioStats", 1));
-    minDihedral->InsertNextValue(stat("MinDihedralAngleStats", 0));
-    maxDihedral->InsertNextValue(stat("MaxDihedralAngleStats", 1));
+    tets->InsertNextValue(r.Tets);
+    points->InsertNextValue(r.Points);
+    aspect->InsertNextValue(r.MaxAspectRatio);
+    minDihedral->InsertNextValue(r.MinDihedralAngle);
+    maxDihedral->InsertNextValue(r.MaxDihedralAngle);
   }
   fd->AddArray(names);
 }
