@@ -109,7 +109,8 @@ bool Sweeps::Compress(CompressionReport& report, std::string& error)
   double optimizedSum = 0;
   for (int s = 0; s < this->Compression; ++s)
   {
-    if (this->Aborted(static_cast<double>(s) / this->Compression))
+    // (The polish's sweeps follow in the same 0..1, see Polish.)
+    if (this->Aborted(static_cast<double>(s) / (this->Compression + this->Settings.PolishSweeps)))
     {
       return false;
     }

@@ -2,7 +2,9 @@
 """The four stages built one by one in pvpython give exactly the mesh
 vtkCrystallineMesher gives in one step (same points, tets and quality), on a
 surface (bunny) and on a level-set image with the surface for the fit
-(elephant); and compression gives the same mesh on 1 and 2 threads."""
+(elephant); compression gives the same mesh on 1 and 2 threads; and the
+mesher's progress (ParaView's bar, the CLI's line) only moves forward, overall
+and within each stage, from 0 to 1."""
 
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
@@ -93,7 +95,34 @@ def case_threads():
     return same_mesh(outs[0], outs[1], "1 against 2 threads")
 
 
+def case_progress():
+    from vtkmodules.vtkCommonCore import vtkCommand
+    surface = read_surface("bunny.ply")
+    mesher = cmtest.configured(vtkCrystallineMesher(), surface, NumberOfCells=CELLS, Levels=LEVELS)
+    seen = []
+    mesher.AddObserver(vtkCommand.ProgressEvent, lambda o, e: seen.append(
+        (o.GetProgressText() or "", o.GetProgress(), o.GetStageProgress())))
+    mesher.Update()
+    require(len(seen) > 20, f"only {len(seen)} progress events")
+    overall = [p for _, p, _ in seen]
+    back = [(seen[i - 1], seen[i]) for i in range(1, len(seen)) if overall[i] < overall[i - 1]]
+    require(not back, f"the progress went back {len(back)} times, first {back[:1]}")
+    require(overall[0] <= 0.01 and overall[-1] == 1.0, f"progress runs {overall[0]} .. {overall[-1]}")
+    stages = []
+    for i, (text, _, f) in enumerate(seen):
+        if text and (not stages or stages[-1][0] != text):
+            stages.append((text, []))
+        if text:
+            stages[-1][1].append(f)
+    for text, fs in stages:
+        bad = [k for k in range(1, len(fs)) if fs[k] < fs[k - 1]]
+        require(not bad, f"stage {text}: its progress went back at event {bad[:1]} "
+                f"({fs[bad[0] - 1]:.3f} -> {fs[bad[0]]:.3f})" if bad else "")
+    return f"{len(seen)} events, forward only through {[t for t, _ in stages]}"
+
+
 run_case("stage by stage = vtkCrystallineMesher (surface)", case_surface)
 run_case("stage by stage = vtkCrystallineMesher (level set + surface)", case_level_set_with_surface)
 run_case("1 thread = 2 threads", case_threads)
+run_case("progress moves forward", case_progress)
 cmtest.finish()
