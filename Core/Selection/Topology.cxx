@@ -109,20 +109,23 @@ Topology AnalyzeTopology(vtkIdType numberOfNodes, const std::vector<Tet>& tets)
   // Boundary faces are used by one tet; a face of three or more is non-manifold.
   std::vector<std::array<vtkIdType, 3>> boundaryFaces;
   std::vector<char> nonManifold(numberOfNodes, 0);
-  const std::vector<FaceUse> uses = SortedFaceUses(tets);
-  ForEachFace(uses, [&](size_t first, size_t count) {
-    if (count == 1)
-    {
-      boundaryFaces.push_back(uses[first].Corners);
-    }
-    else if (count > 2)
-    {
-      for (vtkIdType v : uses[first].Corners)
+  {
+    // (Scoped: four uses per tet are the biggest thing the selection holds.)
+    const std::vector<FaceUse> uses = SortedFaceUses(tets);
+    ForEachFace(uses, [&](size_t first, size_t count) {
+      if (count == 1)
       {
-        nonManifold[v] = 1;
+        boundaryFaces.push_back(uses[first].Corners);
       }
-    }
-  });
+      else if (count > 2)
+      {
+        for (vtkIdType v : uses[first].Corners)
+        {
+          nonManifold[v] = 1;
+        }
+      }
+    });
+  }
   const std::vector<Edge> boundaryEdges = CheckBoundary(boundaryFaces, nonManifold, topo);
   for (vtkIdType v = 0; v < numberOfNodes; ++v)
   {
@@ -132,8 +135,7 @@ Topology AnalyzeTopology(vtkIdType numberOfNodes, const std::vector<Tet>& tets)
     }
   }
   // Interior edges joining two boundary nodes; tets with four boundary nodes.
-  std::vector<Edge> edges;
-  edges.reserve(6 * tets.size());
+  std::vector<Edge> edges; // (only those near the boundary: no reserve for all)
   for (const Tet& t : tets)
   {
     bool all = true;
