@@ -12,7 +12,8 @@ at --cells 8 --levels 2: 20 meshes. Of each it takes a SHA-256 digest of the
 points, the connectivity, the offsets, the cell types and every point, cell
 and field array (its name, type, shape and bytes), one digest per item.
 --record writes them; --against compares them with a recorded file and names
-every item that differs. The field array StageSeconds (wall times) is left
+every recorded item that differs or is missing (arrays added since the
+recording are listed as new, and do not count as a difference). The field array StageSeconds (wall times) is left
 out: it differs from run to run. So do the means of the quality summary
 (the third component of AspectRatioStats, MinDihedralAngleStats,
 MaxDihedralAngleStats, VolumeStats, and MeshMeanAspectRatio): each thread
@@ -58,8 +59,27 @@ def runs():
     return out
 
 
+# Text records: string arrays in memory, UTF-8 bytes in the .vtu files the CLI
+# writes since issue 11 (for meshio; see Documentation/formats.md). They are
+# digested as the strings they hold, so the digests recorded before match.
+TEXTS = {"StageNames", "CompressionMethod", "CompressionStop"}
+
+
+def as_strings(array):
+    """A UInt8 text record of a .vtu as the vtkStringArray it was in memory."""
+    from vtkmodules.vtkCommonCore import vtkStringArray
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    strings = vtkStringArray()
+    strings.SetName(array.GetName())
+    for value in bytes(vtk_to_numpy(array).tolist()).decode().split("\0")[:-1]:
+        strings.InsertNextValue(value)
+    return strings
+
+
 def digest_array(array):
     """Name, type, shape and content of a VTK array, as one hex digest."""
+    if array.GetName() in TEXTS and array.IsA("vtkUnsignedCharArray"):
+        array = as_strings(array)
     h = hashlib.sha256()
     h.update(f"{array.GetName()}|{array.GetClassName()}|{array.GetNumberOfComponents()}|"
              f"{array.GetNumberOfTuples()}".encode())
@@ -131,10 +151,14 @@ def main():
             print(f"{name}: {len(result[name])} items recorded", flush=True)
             continue
         want = reference.get(name, {})
-        bad = sorted(k for k in set(want) | set(result[name]) if not same(want.get(k), result[name].get(k)))
+        # Arrays the recorded meshes did not have yet (new figures, such as
+        # issue 10's Surface* fields) are listed apart: the mesh can still be
+        # bit-identical. Every recorded item must be there and equal.
+        bad = sorted(k for k in want if not same(want[k], result[name].get(k)))
+        new = sorted(k for k in result[name] if k not in want)
         different += bool(bad)
         print(f"{name}: {'identical' if not bad else 'DIFFERS in ' + ', '.join(bad)} "
-              f"({len(result[name])} items)", flush=True)
+              f"({len(want)} items{'; new: ' + ', '.join(new) if new else ''})", flush=True)
     if args.record:
         with open(args.record, "w") as f:
             json.dump(result, f, indent=1, sort_keys=True)
