@@ -11,8 +11,8 @@ Quality: every shipped surface at --cells 32 --levels 0 (uniform) and
 meshcheck's boundary_to_surface_max in units of the finest edge (the
 candidate mesh's shortest edge).
 
-Speed: the bunny, uniform, at --cells 18 and --cells 38 (about 16,000 and
-140,000 tets), each stage's seconds and tets per second, the total, the wall
+Speed: the bunny, uniform, at --cells 18, 38 and 70 (about 16,000, 140,000
+and 850,000 tets), each stage's seconds and tets per second, the total, the wall
 time of the whole command (surface file in, mesh file out) and the peak
 memory, in fresh processes on all cores; each the run of median wall time
 out of three. Measures; asserts nothing.
@@ -33,7 +33,7 @@ from benchmark import show  # noqa: E402  (scripts/benchmark.py: one table print
 BIN = os.path.join(ROOT, "build", "bin", "crystalmesh")
 SHAPES = ["bunny.ply", "dragon.ply", "elephant.off", "fandisk.off", "eight.off"]
 SETTINGS = [("uniform", 32, 0), ("adaptive", 8, 3)]
-SPEED_CELLS = [18, 38]
+SPEED_CELLS = [18, 38, 70]
 
 
 def run(shape, cells, levels, tmp, extra=()):
