@@ -2,6 +2,7 @@
 #include "vtkLevelSetSampler.h"
 
 #include "vtkDataArray.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
 #include "vtkObjectFactory.h"
@@ -139,6 +140,20 @@ bool vtkLevelSetSampler::SetLevelSet(vtkImageData* image, vtkDataArray* values)
     }
   }
   const vtkIdType n = values->GetNumberOfTuples();
+  if (auto floats = vtkFloatArray::SafeDownCast(values))
+  {
+    if (floats->GetNumberOfComponents() == 1)
+    {
+      // Read the image's own floats (the usual level set) rather than a copy:
+      // a stage then holds the level set once, not twice.
+      floats->Register(nullptr);
+      std::shared_ptr<const void> owner(
+        floats, [](const void* a) { static_cast<vtkFloatArray*>(const_cast<void*>(a))->UnRegister(nullptr); });
+      this->Grid.Set(dimensions, origin, spacing, floats->GetPointer(0), std::move(owner));
+      this->Modified();
+      return true;
+    }
+  }
   std::vector<float> phi(n);
   vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType i = b; i < e; ++i)

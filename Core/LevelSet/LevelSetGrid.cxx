@@ -30,11 +30,27 @@ void ForEachCorner(const double t[3], Visit visit)
 void LevelSetGrid::Set(const int dimensions[3], const double origin[3], const double spacing[3],
   std::vector<float> phi)
 {
+  this->Phi = std::move(phi);
+  this->Owner.reset();
+  this->Set(dimensions, origin, spacing, this->Phi.data(), nullptr);
+}
+
+//------------------------------------------------------------------------------
+void LevelSetGrid::Set(const int dimensions[3], const double origin[3], const double spacing[3],
+  const float* phi, std::shared_ptr<const void> owner)
+{
+  if (owner)
+  {
+    this->Phi.clear();
+    this->Phi.shrink_to_fit();
+    this->Owner = std::move(owner);
+  }
+  this->Values = phi;
   std::copy(dimensions, dimensions + 3, this->Dimensions);
   std::copy(origin, origin + 3, this->Origin);
   std::copy(spacing, spacing + 3, this->Spacing);
-  this->Phi = std::move(phi);
-  auto mm = std::minmax_element(this->Phi.begin(), this->Phi.end());
+  const size_t n = static_cast<size_t>(dimensions[0]) * dimensions[1] * dimensions[2];
+  auto mm = std::minmax_element(this->Values, this->Values + n);
   this->MinPhi = *mm.first;
   this->MaxPhi = *mm.second;
 
@@ -71,7 +87,7 @@ double LevelSetGrid::Value(int i, int j, int k) const
   i = std::clamp(i, 0, this->Dimensions[0] - 1);
   j = std::clamp(j, 0, this->Dimensions[1] - 1);
   k = std::clamp(k, 0, this->Dimensions[2] - 1);
-  return this->Phi[i + static_cast<size_t>(this->Dimensions[0]) *
+  return this->Values[i + static_cast<size_t>(this->Dimensions[0]) *
       (j + static_cast<size_t>(this->Dimensions[1]) * k)];
 }
 

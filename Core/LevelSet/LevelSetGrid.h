@@ -6,6 +6,7 @@
 
 #include "CrystalMeshCoreModule.h"
 
+#include <memory>
 #include <vector>
 
 namespace crystalmesh
@@ -22,12 +23,24 @@ namespace crystalmesh
 class CRYSTALMESHCORE_EXPORT LevelSetGrid
 {
 public:
+  LevelSetGrid() = default;
+  // (Not copyable: Values may point into the grid's own Phi.)
+  LevelSetGrid(const LevelSetGrid&) = delete;
+  LevelSetGrid& operator=(const LevelSetGrid&) = delete;
+
   /**
    * Take phi at the nodes of a grid of `dimensions` points (at least 2 per
    * axis, x varying fastest) from `origin` with `spacing` (positive).
    */
   void Set(const int dimensions[3], const double origin[3], const double spacing[3],
     std::vector<float> phi);
+  /**
+   * The same, reading phi where it already is (an image's float array)
+   * instead of a copy: `owner` keeps that memory alive as long as the grid
+   * uses it. A big level set is then held once, not once more per stage.
+   */
+  void Set(const int dimensions[3], const double origin[3], const double spacing[3],
+    const float* phi, std::shared_ptr<const void> owner);
 
   double EvaluatePhi(const double x[3]) const;
   void EvaluateGradient(const double x[3], double gradient[3]) const;
@@ -59,7 +72,9 @@ private:
   // Cell index and local coordinates of a clamped point; returns |x - clamp(x)|.
   double Locate(const double x[3], int ijk[3], double t[3]) const;
 
-  std::vector<float> Phi;
+  std::vector<float> Phi;            // phi when the grid holds its own copy
+  const float* Values = nullptr;     // phi, in Phi or in the owner's memory
+  std::shared_ptr<const void> Owner; // keeps borrowed values alive
   int Dimensions[3] = { 0, 0, 0 };
   double Origin[3] = { 0, 0, 0 };
   double Spacing[3] = { 1, 1, 1 };
