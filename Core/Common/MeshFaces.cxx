@@ -10,23 +10,16 @@
 
 namespace crystalmesh
 {
-std::vector<FaceUse> SortedFaceUses(const std::vector<Tet>& tets)
+namespace
 {
-  // A bucket sort by the smallest corner, then a sort within each bucket:
-  // the same order as one global sort by FaceUse::operator<, in linear time
-  // and without a second copy of the uses (a global sort of 4 uses per tet
-  // was most of the selection's time and its peak memory).
-  auto face = [&](size_t t, int k) {
-    FaceUse u;
-    for (int c = 0; c < 3; ++c)
-    {
-      u.Corners[c] = tets[t][OtherCorners[k][c]];
-    }
-    std::sort(u.Corners.begin(), u.Corners.end());
-    u.Tet = static_cast<vtkIdType>(t);
-    u.Opposite = k;
-    return u;
-  };
+// A bucket sort by the smallest corner, then a sort within each bucket: the
+// same order as one global sort by Use::operator< (whose first key is the
+// smallest corner), in linear time and without a second copy of the uses (a
+// global sort of 4 uses per tet was most of the selection's time).
+// make(t, k) is tet t's use of the face opposite its corner k.
+template <typename Use, typename Make>
+std::vector<Use> BucketSortedFaces(const std::vector<Tet>& tets, Make make)
+{
   vtkIdType nodes = 0;
   for (const Tet& t : tets)
   {
@@ -44,14 +37,14 @@ std::vector<FaceUse> SortedFaceUses(const std::vector<Tet>& tets)
   {
     start[v + 1] += start[v];
   }
-  std::vector<FaceUse> uses(4 * tets.size());
+  std::vector<Use> uses(4 * tets.size());
   {
     std::vector<size_t> next(start.begin(), start.end() - 1);
     for (size_t t = 0; t < tets.size(); ++t)
     {
       for (int k = 0; k < 4; ++k)
       {
-        const FaceUse u = face(t, k);
+        const Use u = make(t, k);
         uses[next[u.Corners[0]]++] = u;
       }
     }
@@ -63,6 +56,35 @@ std::vector<FaceUse> SortedFaceUses(const std::vector<Tet>& tets)
     }
   });
   return uses;
+}
+
+// The sorted corners of tet t's face opposite corner k.
+template <typename Index>
+std::array<Index, 3> FaceOf(const Tet& t, int k)
+{
+  std::array<Index, 3> c;
+  for (int i = 0; i < 3; ++i)
+  {
+    c[i] = static_cast<Index>(t[OtherCorners[k][i]]);
+  }
+  std::sort(c.begin(), c.end());
+  return c;
+}
+}
+
+//------------------------------------------------------------------------------
+std::vector<FaceUse> SortedFaceUses(const std::vector<Tet>& tets)
+{
+  return BucketSortedFaces<FaceUse>(tets, [&](size_t t, int k) {
+    return FaceUse{ FaceOf<uint32_t>(tets[t], k), static_cast<uint32_t>(t), k };
+  });
+}
+
+//------------------------------------------------------------------------------
+std::vector<FaceCorners> SortedFaceCorners(const std::vector<Tet>& tets)
+{
+  return BucketSortedFaces<FaceCorners>(
+    tets, [&](size_t t, int k) { return FaceCorners{ FaceOf<uint32_t>(tets[t], k) }; });
 }
 
 namespace

@@ -12,6 +12,7 @@
 #include "vtkType.h"
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -19,12 +20,16 @@ namespace crystalmesh
 {
 using Tet = std::array<vtkIdType, 4>;
 
-/** One tet's use of a face: the face opposite corner Opposite of tet Tet. */
+/**
+ * One tet's use of a face: the face opposite corner Opposite of tet Tet. In
+ * 32 bits (20 bytes, not 40: a mesh holds four per tet while it matches its
+ * faces), so nodes and tets must number below 2^32.
+ */
 struct FaceUse
 {
-  std::array<vtkIdType, 3> Corners; // sorted
-  vtkIdType Tet;
-  int Opposite;
+  std::array<uint32_t, 3> Corners; // sorted
+  uint32_t Tet;
+  int32_t Opposite;
   bool operator<(const FaceUse& o) const
   {
     return this->Corners != o.Corners ? this->Corners < o.Corners
@@ -41,9 +46,26 @@ struct FaceUse
  */
 CRYSTALMESHCORE_EXPORT std::vector<FaceUse> SortedFaceUses(const std::vector<Tet>& tets);
 
-/** Calls visit(first, count) for each distinct face of sorted `uses`: uses[first .. first + count). */
-template <typename Visit>
-void ForEachFace(const std::vector<FaceUse>& uses, Visit visit)
+/**
+ * A face by its sorted corners alone, in 32 bits: 12 bytes against a
+ * FaceUse's 40, for the analyses that need no tet (the selection's, which
+ * holds four per tet at its peak). Nodes must number below 2^32.
+ */
+struct FaceCorners
+{
+  std::array<uint32_t, 3> Corners; // sorted
+  bool operator<(const FaceCorners& o) const { return this->Corners < o.Corners; }
+};
+
+/** Every face of every tet, sorted, as SortedFaceUses gives them but without their tets. */
+CRYSTALMESHCORE_EXPORT std::vector<FaceCorners> SortedFaceCorners(const std::vector<Tet>& tets);
+
+/**
+ * Calls visit(first, count) for each distinct face of sorted `uses` (FaceUse
+ * or FaceCorners): uses[first .. first + count).
+ */
+template <typename Use, typename Visit>
+void ForEachFace(const std::vector<Use>& uses, Visit visit)
 {
   for (size_t i = 0; i < uses.size();)
   {

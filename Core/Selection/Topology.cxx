@@ -110,16 +110,18 @@ Topology AnalyzeTopology(vtkIdType numberOfNodes, const std::vector<Tet>& tets)
   std::vector<std::array<vtkIdType, 3>> boundaryFaces;
   std::vector<char> nonManifold(numberOfNodes, 0);
   {
-    // (Scoped: four uses per tet are the biggest thing the selection holds.)
-    const std::vector<FaceUse> uses = SortedFaceUses(tets);
-    ForEachFace(uses, [&](size_t first, size_t count) {
+    // (Scoped, and corners only: four faces per tet are the biggest thing
+    // the selection holds.)
+    const std::vector<FaceCorners> faces = SortedFaceCorners(tets);
+    ForEachFace(faces, [&](size_t first, size_t count) {
+      const auto& c = faces[first].Corners;
       if (count == 1)
       {
-        boundaryFaces.push_back(uses[first].Corners);
+        boundaryFaces.push_back({ c[0], c[1], c[2] });
       }
       else if (count > 2)
       {
-        for (vtkIdType v : uses[first].Corners)
+        for (uint32_t v : c)
         {
           nonManifold[v] = 1;
         }
