@@ -189,6 +189,14 @@ void AddOptions(ArgumentParser& cli, Options& o, vtkCrystallineMesher* m, vtkLab
     [&o](const std::string& v) { o.SaveLevelSet = v; });
   cli.Integer("--threads", "N", "worker threads (0: all cores)", "0", [&o](int v) { o.Threads = v; },
     AtLeast(0));
+  cli.Number("--memory-limit", "GIB",
+    "the most memory the run may hold, in GiB: a run that would need more is refused before "
+    "it allocates, naming the --cells or --levels that fits",
+    "80% of physical memory", [m, l](double v) {
+      m->SetMemoryLimit(v * 1073741824.0);
+      l->SetMemoryLimit(v * 1073741824.0);
+    },
+    Positive());
   cli.Text("--stats", "FILE.json", "per-stage wall time, tets, points and quality, as JSON",
     [&o](const std::string& v) { o.Stats = v; });
   cli.Switch("--quiet", "no progress lines", [&o]() { o.Quiet = true; });
@@ -197,7 +205,7 @@ void AddOptions(ArgumentParser& cli, Options& o, vtkCrystallineMesher* m, vtkLab
          { "CellSize", "--cell-size" }, { "Levels", "--levels" }, { "MaxLevel", "--levels" },
          { "CurvatureFactor", "--curvature-factor" }, { "EnvelopeFraction", "--envelope-fraction" },
          { "YoungsModulus", "--youngs-modulus" }, { "PoissonRatio", "--poisson-ratio" },
-         { "Damping", "--damping" }, { "MaxSteps", "--max-steps" }, { "MendAspectRatio", "--mend-aspect" }, { "RelaxDistance", "--relax-distance" },
+         { "Damping", "--damping" }, { "MaxSteps", "--max-steps" }, { "MendAspectRatio", "--mend-aspect" }, { "RelaxDistance", "--relax-distance" }, { "MemoryLimit", "--memory-limit" },
          { "VoxelSize", "--voxel-size" }, { "Dimension", "--voxels" }, { "LabelValue", "--label L" },
          { "Threshold", "--threshold T" }, { "SmoothingSigma", "--smoothing" },
          { "SetInputArrayToProcess", "--array NAME" } })

@@ -190,6 +190,9 @@ struct MesherSettings
   SelectionSettings Selection;
   CompressionSettings Compression;
   int LastStage = COMPRESS;
+  // Bytes the whole run may hold at its peak, the process's own memory
+  // included; 0: 80% of physical memory. Every stage gets it as its own limit.
+  double MemoryLimit = 0;
 };
 
 /**

@@ -9,6 +9,8 @@
 #include "vtkSurfaceToSignedDistance.h"
 #include "vtkTetQuality.h"
 
+#include "Common/Memory.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -27,7 +29,9 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <cmath>
+#include <iomanip>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -183,6 +187,55 @@ struct vtkCrystallineMesher::Run
     return true;
   }
 
+  // After the lattice (and the refinement): would selection and compression
+  // of `mesh` fit in MemoryLimit? If not, say which setting would, before
+  // they allocate.
+  bool FitsInMemory(vtkUnstructuredGrid* mesh, bool refined) const
+  {
+    const crystalmesh::MesherSettings& s = this->Outer->Settings;
+    if (s.LastStage < SELECT)
+    {
+      return true;
+    }
+    const double limit = crystalmesh::EffectiveMemoryLimit(s.MemoryLimit);
+    const double held = crystalmesh::ResidentBytes();
+    const vtkIdType tets = mesh->GetNumberOfCells();
+    const double perTet = crystalmesh::MeshingPeakBytesPerTet;
+    const double need = held + perTet * tets;
+    if (need <= limit)
+    {
+      return true;
+    }
+    const double GiB = 1073741824.0, room = limit - held;
+    std::ostringstream m;
+    m << std::setprecision(3) << "selecting and compressing " << tets << " tets needs about "
+      << need / GiB << " GiB (the process holds " << held / GiB << " GiB of it), more than the "
+      << limit / GiB << " GiB allowed (MemoryLimit); ";
+    // Uniform lattices grow as the cube of the cells; the 0.95 covers the
+    // boundary layer, which grows as the square.
+    const double shrink = room > 0 ? 0.95 * std::cbrt(room / (perTet * static_cast<double>(tets))) : 0;
+    if (room <= 0)
+    {
+      m << "the level set and the lattice already hold more: raise MemoryLimit, or use fewer "
+           "Levels, Voxels or NumberOfCells";
+    }
+    else if (refined)
+    {
+      m << "about " << static_cast<long long>(room / perTet) << " tets fit: use fewer Levels";
+    }
+    else if (s.Lattice.CellSize > 0)
+    {
+      m << "use a CellSize of at least " << s.Lattice.CellSize / shrink;
+    }
+    else
+    {
+      m << "use at most " << std::max(1, static_cast<int>(s.Lattice.NumberOfCells * shrink))
+        << " cells along the longest side (NumberOfCells)";
+    }
+    vtkErrorWithObjectMacro(this->Outer, << m.str());
+    return false;
+  }
+
   // The level set of port 0 (made from a surface, or the image itself) and
   // the name of its signed distance array; null after an error.
   vtkSmartPointer<vtkImageData> LevelSet(
@@ -208,6 +261,7 @@ vtkSmartPointer<vtkImageData> vtkCrystallineMesher::Run::LevelSet(
     sdf->SetInputData(copy);
     sdf->SetDimension(
       s.Voxels > 0 ? s.Voxels : crystalmesh::AutomaticVoxels(s.Lattice.NumberOfCells, s.Levels));
+    sdf->SetMemoryLimit(s.MemoryLimit);
     if (!this->Stage(sdf, "level set", 0))
     {
       return nullptr;
@@ -242,8 +296,10 @@ vtkSmartPointer<vtkUnstructuredGrid> vtkCrystallineMesher::Run::Mesh(
   vtkNew<vtkBCCLatticeSource> lattice;
   lattice->SetInputData(levelSet);
   chooseArray(lattice, 0);
-  lattice->SetSettings(s.Lattice);
-  if (!this->Stage(lattice, "lattice", 1))
+  crystalmesh::LatticeSettings latticeSettings = s.Lattice;
+  latticeSettings.MemoryLimit = s.MemoryLimit;
+  lattice->SetSettings(latticeSettings);
+  if (!this->Stage(lattice, "lattice", 1) || !this->FitsInMemory(lattice->GetOutput(), false))
   {
     return nullptr;
   }
@@ -262,8 +318,9 @@ vtkSmartPointer<vtkUnstructuredGrid> vtkCrystallineMesher::Run::Mesh(
     refinement.RefineInterface = s.RefinementCriterion == INTERFACE;
     refinement.RefineCurvature = s.RefinementCriterion == CURVATURE;
     refinement.CurvatureFactor = s.CurvatureFactor;
+    refinement.MemoryLimit = s.MemoryLimit;
     refiner->SetSettings(refinement);
-    if (!this->Stage(refiner, "refine", 2))
+    if (!this->Stage(refiner, "refine", 2) || !this->FitsInMemory(refiner->GetOutput(), true))
     {
       return nullptr;
     }
@@ -410,5 +467,6 @@ void vtkCrystallineMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PartialSweeps: " << s.Compression.Optimization.PartialSweeps << "\n";
   os << indent << "FullSweeps: " << s.Compression.Optimization.FullSweeps << "\n";
   os << indent << "Voxels: " << s.Voxels << "\n";
+  os << indent << "MemoryLimit: " << s.MemoryLimit << "\n";
   os << indent << "LastStage: " << s.LastStage << "\n";
 }

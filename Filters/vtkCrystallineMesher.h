@@ -119,6 +119,16 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Bytes the whole run may hold at its peak (0, the default: 80% of physical
+   * memory). Every stage gets it as its own limit, and after the lattice (and
+   * the refinement) the mesher refuses a mesh whose selection and compression
+   * would not fit, naming the NumberOfCells or Levels that would.
+   */
+  vtkCrystalMeshClampedSettingMacro(MemoryLimit, double, MemoryLimit, 0.0, 1e18);
+  ///@}
+
+  ///@{
   /** The last stage to run (default COMPRESS). */
   vtkCrystalMeshClampedSettingMacro(LastStage, int, LastStage, LATTICE, COMPRESS);
   ///@}

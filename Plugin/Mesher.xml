@@ -125,6 +125,10 @@
         <Documentation>0 = automatic (the default): 2 voxels per finest cube, 64 to 384. Otherwise the level-set voxels along the longest side of a surface input.</Documentation>
         <Hints><PropertyWidgetDecorator type="InputDataTypeDecorator" name="vtkPolyData" mode="visibility"/></Hints>
       </IntVectorProperty>
+      <DoubleVectorProperty name="MemoryLimit" command="SetMemoryLimit" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Bytes the whole run may hold at its peak; 0 = 80% of physical memory (the default). A run that would need more is refused before its big stages allocate, with the NumberOfCells or Levels that would fit.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="LastStage" command="SetLastStage" number_of_elements="1" default_values="3" panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Lattice"/>
@@ -156,6 +160,7 @@
       <PropertyGroup label="Level set">
         <Property name="SelectInputScalars"/>
         <Property name="Voxels"/>
+        <Property name="MemoryLimit"/>
       </PropertyGroup>
       <PropertyGroup label="Stages">
         <Property name="LastStage"/>

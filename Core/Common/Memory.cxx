@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Common/Memory.h"
 
+#include <cstdio>
 #include <unistd.h>
 
 namespace crystalmesh
@@ -15,5 +16,20 @@ double PhysicalMemoryBytes()
 double EffectiveMemoryLimit(double limit)
 {
   return limit > 0 ? limit : 0.8 * PhysicalMemoryBytes();
+}
+
+double ResidentBytes()
+{
+  long pages = 0, resident = 0;
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (f)
+  {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2)
+    {
+      resident = 0;
+    }
+    std::fclose(f);
+  }
+  return static_cast<double>(resident) * sysconf(_SC_PAGE_SIZE);
 }
 }

@@ -13,6 +13,16 @@ CRYSTALMESHCORE_EXPORT double PhysicalMemoryBytes();
 
 /** `limit` if positive, else 80% of physical memory. */
 CRYSTALMESHCORE_EXPORT double EffectiveMemoryLimit(double limit);
+
+/** The process's resident memory now, in bytes (0 where it cannot be read). */
+CRYSTALMESHCORE_EXPORT double ResidentBytes();
+
+/**
+ * What selection and compression hold at their peak per tet they are given,
+ * beyond what the process holds when they start: measured on the bunny at
+ * about 1,000,000 tets (Documentation/benchmarks.md), rounded up.
+ */
+constexpr double MeshingPeakBytesPerTet = 500;
 }
 
 #endif

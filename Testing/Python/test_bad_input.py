@@ -603,6 +603,36 @@ def case_cli_memory_refusal(tmp):
     return fed, answer
 
 
+def case_cli_memory_limit(tmp):
+    """--memory-limit: a run that would not fit is refused after the lattice,
+    before selection and compression allocate, with a --cells that fits; the
+    retry with that --cells succeeds, and its peak resident memory, measured
+    by the OS (getrusage of a fresh parent), is within the limit."""
+    limit_gib = 0.2
+    out = os.path.join(tmp, "limited.vtu")
+    fed, answer = expect_cli_error(
+        [BUNNY, "--cells", "40", "--levels", "0", "--memory-limit", str(limit_gib), "-o", out],
+        ["needs about", "GiB", "allowed", "--memory-limit", "use at most",
+         "cells along the longest side"], tmp)
+    require(not os.path.exists(out), f"{fed}: wrote {out} although it failed")
+    m = re.search(r"use at most (\d+) cells", answer)
+    require(m and 1 <= int(m.group(1)) < 40, f"{fed}: no coarser --cells suggested: {answer!r}")
+    cells = m.group(1)
+    measure = ("import resource, subprocess, sys; p = subprocess.run(sys.argv[1:]); "
+               "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss); sys.exit(p.returncode)")
+    args = [BUNNY, "--cells", cells, "--levels", "0", "--memory-limit", str(limit_gib), "-o", out,
+            "--quiet"]
+    proc = subprocess.run(["/usr/bin/python3", "-c", measure, BIN] + args, cwd=tmp,
+                          capture_output=True, text=True, timeout=CLI_TIMEOUT_S)
+    require(proc.returncode == 0, f"the suggested --cells {cells} fails too: {one_line(proc.stderr)}")
+    peak = int(proc.stdout.split()[-1]) * 1024
+    require(peak <= limit_gib * 2 ** 30,
+            f"--cells {cells} under --memory-limit {limit_gib} peaked at {peak / 2 ** 30:.3f} GiB")
+    tets = cmtest.read_vtu(out).GetNumberOfCells()
+    return fed, (f"{answer}; retry with --cells {cells}: {tets} tets, peak "
+                 f"{peak / 2 ** 30:.3f} GiB of {limit_gib}")
+
+
 def case_cli_good_run(tmp):
     out = os.path.join(tmp, "good.vtu")
     args = [BUNNY, "--cells", "4", "-o", out]
@@ -667,6 +697,7 @@ def main():
             for name, args, keywords in cli_cases(tmp, files):
                 run(name, lambda a=args, k=keywords: expect_cli_error(a, k, tmp))
         run("i.cli --cells 100000 memory refusal", lambda: case_cli_memory_refusal(tmp))
+        run("i.cli --memory-limit refusal and retry", lambda: case_cli_memory_limit(tmp))
         run("j.cli good run", lambda: case_cli_good_run(tmp))
 
     print(f"test_bad_input: {time.time() - start:.1f} s", flush=True)

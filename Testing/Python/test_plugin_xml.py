@@ -36,7 +36,8 @@ ADVANCED = {
                            "Density", "TimeStepFraction", "ForceStiffness", "ForceSteps",
                            "VelocityRate"},
     "CrystallineMesher": {"SelectInputScalars", "CellSize", "EnvelopeFraction", "PartialSweeps",
-                          "FullSweeps", "Voxels", "LastStage", "MendAspectRatio", "RelaxDistance"},
+                          "FullSweeps", "Voxels", "LastStage", "MendAspectRatio", "RelaxDistance",
+                          "MemoryLimit"},
 }
 
 # Properties that apply to one kind of input or one choice show only then:
