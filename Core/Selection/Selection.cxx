@@ -41,6 +41,11 @@ struct Selector
   // The conforming tets of the hierarchy, numbered, with phi at their nodes.
   void Rebuild()
   {
+    // The last pass's meshes go first: a pass holds one, not two.
+    std::vector<EmittedTet>().swap(this->Emitted);
+    std::vector<Tet>().swap(this->Tets);
+    std::vector<Tet>().swap(this->Kept);
+    std::vector<size_t>().swap(this->KeptFrom);
     this->Hierarchy.Canonicalize();
     this->Hierarchy.Close(this->Masks);
     this->Emitted = this->Hierarchy.Emit(this->Masks);
