@@ -310,6 +310,7 @@ vtkSmartPointer<vtkUnstructuredGrid> vtkCrystallineMesher::Run::Mesh(
   if (s.Levels > 0 && s.LastStage >= REFINE)
   {
     vtkNew<vtkRedGreenRefiner> refiner;
+    refiner->ConsumeInputOn(); // (the record of the lattice stage is taken already)
     refiner->SetInputData(0, mesh);
     refiner->SetInputData(1, levelSet);
     chooseArray(refiner, 1);
@@ -330,6 +331,7 @@ vtkSmartPointer<vtkUnstructuredGrid> vtkCrystallineMesher::Run::Mesh(
   if (s.LastStage >= SELECT)
   {
     vtkNew<vtkEnvelopedNodeSelector> selector;
+    selector->ConsumeInputOn();
     selector->SetInputData(0, mesh);
     selector->SetInputData(1, levelSet);
     chooseArray(selector, 1);

@@ -51,6 +51,10 @@ bool vtkMeshStageAlgorithm::ReadHierarchy(vtkUnstructuredGrid* input, vtkDataArr
     vtkErrorMacro(<< error);
     return false;
   }
+  if (this->ConsumeInput)
+  {
+    input->Initialize();
+  }
   return true;
 }
 

@@ -33,6 +33,19 @@ public:
   /** Connect the level set (port 1). */
   void SetLevelSetConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
+  ///@{
+  /**
+   * Off by default. On, the refinement and the selection empty their input
+   * mesh once they have read its red-green hierarchy, which is all they
+   * need of it, so a big mesh is not held twice while they run. Only for a
+   * pipeline that owns that mesh and has no more use for it, as
+   * vtkCrystallineMesher does.
+   */
+  vtkSetMacro(ConsumeInput, bool);
+  vtkGetMacro(ConsumeInput, bool);
+  vtkBooleanMacro(ConsumeInput, bool);
+  ///@}
+
 protected:
   /** `ports`: 2, or 3 for an optional vtkPolyData on port 2. */
   explicit vtkMeshStageAlgorithm(int ports = 2);
@@ -56,12 +69,14 @@ protected:
    * The red-green hierarchy of a lattice stage's output: its red tets and the
    * red parent of each green family, with `indicator` (a cell array, or null)
    * per leaf; `deepest` is the deepest level found. False after a vtkErrorMacro.
+   * With ConsumeInput on, `input` is emptied once read.
    */
   bool ReadHierarchy(vtkUnstructuredGrid* input, vtkDataArray* indicator,
     crystalmesh::RedGreenHierarchy& hierarchy, int& deepest);
 
   /** The input's lattice frame (set by the default CheckMesh). */
   crystalmesh::LatticeFrame InputFrame;
+  bool ConsumeInput = false;
 
 private:
   vtkMeshStageAlgorithm(const vtkMeshStageAlgorithm&) = delete;
