@@ -433,32 +433,6 @@ private:
   double MaxDeviation;
 };
 
-// The tets above `maxAspect`, worst first (ties by index).
-std::vector<vtkIdType> BadTets(const CompressionMesh& mesh, double maxAspect)
-{
-  const vtkIdType numTets = static_cast<vtkIdType>(mesh.Tets.size());
-  std::vector<double> aspect(numTets);
-  vtkSMPTools::For(0, numTets, [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType c = b; c < e; ++c)
-    {
-      const auto& t = mesh.Tets[c];
-      aspect[c] = ComputeTetQuality(mesh.X[t[0]].data(), mesh.X[t[1]].data(), mesh.X[t[2]].data(),
-        mesh.X[t[3]].data()).AspectRatio;
-    }
-  });
-  std::vector<vtkIdType> bad;
-  for (vtkIdType c = 0; c < numTets; ++c)
-  {
-    if (aspect[c] > maxAspect)
-    {
-      bad.push_back(c);
-    }
-  }
-  std::sort(bad.begin(), bad.end(), [&aspect](vtkIdType x, vtkIdType y) {
-    return aspect[x] != aspect[y] ? aspect[x] > aspect[y] : x < y;
-  });
-  return bad;
-}
 
 // The boundary's worst deviation from the shape now (or `tolerance`): no
 // collapse may make a triangle stray farther.
@@ -563,6 +537,33 @@ void Rebuild(CompressionMesh& mesh, const std::vector<char>& dead, const std::ve
   mesh.InputNode = std::move(inputNode);
   mesh.InputTet = std::move(inputTet);
 }
+}
+
+//------------------------------------------------------------------------------
+std::vector<vtkIdType> BadTets(const CompressionMesh& mesh, double maxAspect)
+{
+  const vtkIdType numTets = static_cast<vtkIdType>(mesh.Tets.size());
+  std::vector<double> aspect(numTets);
+  vtkSMPTools::For(0, numTets, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType c = b; c < e; ++c)
+    {
+      const auto& t = mesh.Tets[c];
+      aspect[c] = ComputeTetQuality(mesh.X[t[0]].data(), mesh.X[t[1]].data(), mesh.X[t[2]].data(),
+        mesh.X[t[3]].data()).AspectRatio;
+    }
+  });
+  std::vector<vtkIdType> bad;
+  for (vtkIdType c = 0; c < numTets; ++c)
+  {
+    if (aspect[c] > maxAspect)
+    {
+      bad.push_back(c);
+    }
+  }
+  std::sort(bad.begin(), bad.end(), [&aspect](vtkIdType x, vtkIdType y) {
+    return aspect[x] != aspect[y] ? aspect[x] > aspect[y] : x < y;
+  });
+  return bad;
 }
 
 //------------------------------------------------------------------------------

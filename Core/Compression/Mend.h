@@ -15,6 +15,7 @@
 #include "Compression/QualityMetric.h"
 
 #include <functional>
+#include <vector>
 
 namespace crystalmesh
 {
@@ -27,6 +28,13 @@ struct MendReport
   vtkIdType Collapses = 0; // edges collapsed
   vtkIdType Flips = 0;     // 2-3 and 3-2 flips
 };
+
+/**
+ * The tets whose aspect ratio (longest edge / smallest altitude,
+ * Common/TetQuality.h) is above `maxAspect`, worst first (ties by index),
+ * measured in parallel.
+ */
+CRYSTALMESHCORE_EXPORT std::vector<vtkIdType> BadTets(const CompressionMesh& mesh, double maxAspect);
 
 /**
  * One round of local changes, worst tet first, on the tets whose aspect

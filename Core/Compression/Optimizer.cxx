@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Compression/Optimizer.h"
 
-#include "Common/TetQuality.h"
 
 #include "Compression/Mend.h"
 #include "Compression/NodeSearch.h"
@@ -274,24 +273,18 @@ bool Sweeps::Relax(double band)
   const auto groups = this->Mesh.SweepGroups();
   for (int p = 0; p < this->Settings.PolishSweeps; ++p)
   {
-    std::vector<char> mark(this->Mesh.NumberOfNodes(), 0);
-    bool any = false;
-    for (const auto& t : this->Mesh.Tets)
-    {
-      const TetQuality q = ComputeTetQuality(this->Mesh.X[t[0]].data(), this->Mesh.X[t[1]].data(),
-        this->Mesh.X[t[2]].data(), this->Mesh.X[t[3]].data());
-      if (q.AspectRatio > this->Settings.MendAspectRatio)
-      {
-        any = true;
-        for (vtkIdType v : t)
-        {
-          mark[v] = 1;
-        }
-      }
-    }
-    if (!any)
+    const std::vector<vtkIdType> bad = BadTets(this->Mesh, this->Settings.MendAspectRatio);
+    if (bad.empty())
     {
       break;
+    }
+    std::vector<char> mark(this->Mesh.NumberOfNodes(), 0);
+    for (vtkIdType c : bad)
+    {
+      for (vtkIdType v : this->Mesh.Tets[c])
+      {
+        mark[v] = 1;
+      }
     }
     this->SearchAround(relax, mark, groups, p, 1000 + p);
   }
