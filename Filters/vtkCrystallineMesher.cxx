@@ -303,14 +303,15 @@ vtkSmartPointer<vtkUnstructuredGrid> vtkCrystallineMesher::Run::Mesh(
   {
     return nullptr;
   }
-  // Each stage's input is emptied once the stage has made its output, so a
-  // big mesh is held at most twice (one stage's input and output), not once
-  // per stage. (Arrays a stage passed on by reference stay in its output.)
+  // A big mesh is held at most twice (one stage's input and output), not once
+  // per stage: refinement and selection empty their input once they have
+  // read its hierarchy (ConsumeInput), and compression's input is emptied
+  // once it has made its output. (Arrays it passed on by reference stay.)
   vtkSmartPointer<vtkUnstructuredGrid> mesh = lattice->GetOutput();
   if (s.Levels > 0 && s.LastStage >= REFINE)
   {
     vtkNew<vtkRedGreenRefiner> refiner;
-    refiner->ConsumeInputOn(); // (the record of the lattice stage is taken already)
+    refiner->ConsumeInputOn();
     refiner->SetInputData(0, mesh);
     refiner->SetInputData(1, levelSet);
     chooseArray(refiner, 1);
@@ -325,7 +326,6 @@ vtkSmartPointer<vtkUnstructuredGrid> vtkCrystallineMesher::Run::Mesh(
     {
       return nullptr;
     }
-    mesh->Initialize(); // its input, consumed
     mesh = refiner->GetOutput();
   }
   if (s.LastStage >= SELECT)
@@ -340,7 +340,6 @@ vtkSmartPointer<vtkUnstructuredGrid> vtkCrystallineMesher::Run::Mesh(
     {
       return nullptr;
     }
-    mesh->Initialize(); // its input, consumed
     mesh = selector->GetOutput();
   }
   if (s.LastStage >= COMPRESS)

@@ -48,7 +48,7 @@ CRYSTALMESHCORE_EXPORT std::vector<FaceUse> SortedFaceUses(const std::vector<Tet
 
 /**
  * A face by its sorted corners alone, in 32 bits: 12 bytes against a
- * FaceUse's 40, for the analyses that need no tet (the selection's, which
+ * FaceUse's 20, for the analyses that need no tet (the selection's, which
  * holds four per tet at its peak). Nodes must number below 2^32.
  */
 struct FaceCorners

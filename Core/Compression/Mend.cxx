@@ -433,7 +433,6 @@ private:
   double MaxDeviation;
 };
 
-
 // The boundary's worst deviation from the shape now (or `tolerance`): no
 // collapse may make a triangle stray farther.
 double WorstDeviation(const CompressionMesh& mesh, const ShapeDistance& distance, double tolerance)

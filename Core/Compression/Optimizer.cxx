@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Compression/Optimizer.h"
 
-
 #include "Compression/Mend.h"
 #include "Compression/NodeSearch.h"
 #include "LevelSet/LevelSetGrid.h"
