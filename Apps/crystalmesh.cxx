@@ -149,11 +149,11 @@ void AddOptions(ArgumentParser& cli, Options& o, vtkCrystallineMesher* m, vtkLab
     Show(m->GetDamping()), [m](double v) { m->SetDamping(v); }, Between(0, 1000));
   cli.Integer("--max-steps", "N", "mass-spring, fem: most time steps", Show(m->GetMaxSteps()),
     [m](int v) { m->SetMaxSteps(v); }, Between(1, 1000000));
-  cli.Number("--mend-aspect", "A",
-    "optimization: collapse an edge or flip a face of each tet still above aspect ratio A after "
-    "the polish (0 turns it off)",
-    Show(m->GetMendAspectRatio()), [m](double v) { m->SetMendAspectRatio(v); },
-    [](double v) { return v == 0 || (v >= 1.5 && v <= 1000) ? "" : "must be 0 (off) or an aspect ratio between 1.5 and 1000"; });
+  cli.Number("--mend-quality", "Q",
+    "optimization: collapse an edge, flip a face or remove an edge of each tet still below shape "
+    "quality Q after the polish (1: the lattice's tet, 0: flat; 0 turns it off)",
+    Show(m->GetMendQuality()), [m](double v) { m->SetMendQuality(v); },
+    [](double v) { return v >= 0 && v <= 1 ? "" : "must be between 0 (off) and 1 (the lattice tet's quality)"; });
   cli.Number("--relax-distance", "D",
     "optimization, for a level set or an open surface (no exact surface to fit): then let the "
     "boundary of tets still above the mend's aspect ratio stand off the shape by up to D finest "
@@ -205,7 +205,7 @@ void AddOptions(ArgumentParser& cli, Options& o, vtkCrystallineMesher* m, vtkLab
          { "CellSize", "--cell-size" }, { "Levels", "--levels" }, { "MaxLevel", "--levels" },
          { "CurvatureFactor", "--curvature-factor" }, { "EnvelopeFraction", "--envelope-fraction" },
          { "YoungsModulus", "--youngs-modulus" }, { "PoissonRatio", "--poisson-ratio" },
-         { "Damping", "--damping" }, { "MaxSteps", "--max-steps" }, { "MendAspectRatio", "--mend-aspect" }, { "RelaxDistance", "--relax-distance" }, { "MemoryLimit", "--memory-limit" },
+         { "Damping", "--damping" }, { "MaxSteps", "--max-steps" }, { "MendQuality", "--mend-quality" }, { "RelaxDistance", "--relax-distance" }, { "MemoryLimit", "--memory-limit" },
          { "VoxelSize", "--voxel-size" }, { "Dimension", "--voxels" }, { "LabelValue", "--label L" },
          { "Threshold", "--threshold T" }, { "SmoothingSigma", "--smoothing" },
          { "SetInputArrayToProcess", "--array NAME" } })

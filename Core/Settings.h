@@ -85,17 +85,19 @@ struct OptimizationSettings
   int PartialSweeps = 5; // boundary moved PartialFraction of phi each
   double PartialFraction = 1.0 / 3.0;
   int FullSweeps = 8;    // boundary moved the full phi each
-  int PolishSweeps = 4;  // then the worst tets' nodes, searched harder
+  int PolishSweeps = 4;  // then the worst tets' nodes, searched harder for shape quality
   double SkipFraction = 0.5; // search only nodes below worst + this x (BCC quality - worst)
   double AngleWeight = 0.25; // the paper's cos(theta_M) term
   double CapWeight = 0.25;   // the term against large dihedral angles (0: the paper's metric)
   double SoftMinSharpness = 20; // p of the soft minimum over a node's tets (0: plain minimum)
-  double PolishDihedralRange[2] = { 20, 133 }; // degrees the polish keeps tets within
-  double MendAspectRatio = 4; // then mend tets above this aspect ratio (0: never)
+  // Then mend the tets below this shape quality (Compression/QualityMetric.h:
+  // 1 for the lattice's tet, 0 for a flat one) by edge collapses, flips and
+  // edge removals (0: never).
+  double MendQuality = 0.4;
   int MendRounds = 4;         // rounds of mending, each followed by polish sweeps
   // Then, when the shape is a level set's zero (no surface to fit: a label
   // image, a .vdb, a surface signed by the winding number), the boundary
-  // nodes of tets still above MendAspectRatio may stand off it by up to this
+  // nodes of tets still below MendQuality may stand off it by up to this
   // many finest edges where that improves them (features finer than the
   // lattice: sharp concave creases, slits). 0: never.
   double RelaxDistance = 0.5;

@@ -9,8 +9,9 @@ topology) -> vtkBoundaryCompressor (the boundary onto the surface). Each
 stage's result is asserted on: the lattice is all congruent BCC tets, the
 refinement reaches level 2 with red tets still BCC-shaped and green ones no
 worse than aspect sqrt(10), the selection has the topology compression needs
-(checked by meshcheck), and compression keeps every tet and ends with a
-good mesh on the surface. Every stage's mesh is written to OUTDIR.
+(checked by meshcheck), and compression keeps the tets (but for the mend's
+few changes) and ends with a good mesh on the surface. Every stage's mesh
+is written to OUTDIR.
 
     pvpython Examples/stage_by_stage.py OUTDIR [--pictures [DIR]]
 """
@@ -92,7 +93,13 @@ compressor.SetLevelSetConnection(sdf.GetOutputPort())
 compressor.SetSurfaceConnection(reader.GetOutputPort())  # optional: fit the true surface
 compressor.Update()
 final = ex.meshcheck(ex.write_vtu(args, compressor, "4_compressed"), surface=ex.data("bunny.ply"))
-ex.require(final["tets"] == selected["tets"], "compression keeps every tet")
+# Compression moves nodes; only the mend's few edge collapses, flips and
+# edge removals change tets, and each collapse removes one node.
+collapses = ex.field(compressor.GetOutput(), "MendCollapses")
+ex.require(final["points"] == selected["points"] - collapses,
+           f"{selected['points']} nodes, {final['points']} after {collapses:.0f} collapses")
+ex.require(abs(final["tets"] - selected["tets"]) <= 0.01 * selected["tets"],
+           f"compression keeps the tets but for the mend's changes ({selected['tets']} -> {final['tets']})")
 ex.require_good_mesh(final, max_aspect=4.5)
 ex.require(ex.field(compressor.GetOutput(), "BoundaryFits") == 1
            and abs(final["volume_ratio"] - 1) < 0.02,

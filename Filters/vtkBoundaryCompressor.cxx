@@ -22,6 +22,8 @@
 #include "vtkSMPTools.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
+
 vtkStandardNewMacro(vtkBoundaryCompressor);
 
 vtkBoundaryCompressor::vtkBoundaryCompressor()
@@ -185,9 +187,11 @@ void vtkBoundaryCompressor::AddFigures(const crystalmesh::CompressionReport& rep
   }
   // BoundaryFits records the strict test. A near miss (within twice the
   // tolerance, as a node or two held back by the quality bounds leave it;
-  // more sweeps do not move them) is not worth a warning on every run: warn
-  // when the boundary clearly stays off the shape.
-  if (method != NONE && report.MaxBoundaryDistance > 2 * tolerance)
+  // more sweeps do not move them) is not worth a warning on every run, nor
+  // is the relax's standing off a level set's zero within RelaxDistance,
+  // which was asked for: warn when the boundary clearly stays off the shape.
+  if (method != NONE &&
+    report.MaxBoundaryDistance > std::max(2 * tolerance, report.RelaxBand + tolerance))
   {
     vtkWarningMacro("the boundary is up to " << report.MaxBoundaryDistance / finestEdge
       << " finest edges from the shape (tolerance " << this->Settings.FitTolerance
@@ -208,9 +212,7 @@ void vtkBoundaryCompressor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SkipFraction: " << o.SkipFraction << "\n";
   os << indent << "CapWeight: " << o.CapWeight << "\n";
   os << indent << "PolishSweeps: " << o.PolishSweeps << "\n";
-  os << indent << "PolishDihedralRange: " << o.PolishDihedralRange[0] << " "
-     << o.PolishDihedralRange[1] << "\n";
-  os << indent << "MendAspectRatio: " << o.MendAspectRatio << "\n";
+  os << indent << "MendQuality: " << o.MendQuality << "\n";
   os << indent << "RelaxDistance: " << o.RelaxDistance << "\n";
   os << indent << "SoftMinSharpness: " << o.SoftMinSharpness << "\n";
   os << indent << "MaxMovesPerNode: " << o.MaxMovesPerNode << "\n";

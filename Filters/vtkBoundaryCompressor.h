@@ -126,35 +126,37 @@ public:
   ///@{
   /**
    * Polish sweeps after the full ones: the nodes of the worst tets and their
-   * neighbours, searched with twice the directions for the largest a/L (the
-   * inverse aspect ratio) while dihedral angles stay within
-   * PolishDihedralRange degrees (default 4 sweeps, 20 to 133).
+   * neighbours, searched with twice the directions for the best shape
+   * quality, which scores short altitudes, uneven edges and both dihedral
+   * extremes (1 for the lattice's tet, 0 for a flat one; see
+   * Core/Compression/QualityMetric.h). Default 4.
    */
   vtkCrystalMeshClampedSettingMacro(PolishSweeps, int, Optimization.PolishSweeps, 0, 100);
-  vtkCrystalMeshSettingVector2Macro(PolishDihedralRange, double, Optimization.PolishDihedralRange);
   ///@}
 
   ///@{
   /**
-   * After the polish, mend each tet whose aspect ratio is still above
-   * MendAspectRatio by the best local change that raises the worst quality
-   * around it: an edge collapse (where a thin or sharp part crowds two nodes
-   * together), or a 2-3 or 3-2 flip (where a node is squeezed under a long
-   * edge). Every change keeps the selection's rules (manifold boundary on
-   * the shape, no tet with four boundary nodes, no interior edge joining two
-   * boundary nodes); polish sweeps follow each of up to 4 rounds. 0 turns it
-   * off (default 4). The output's `MendCollapses` and `MendFlips` fields
-   * count the changes; point and cell arrays of the input follow their
-   * nodes and tets.
+   * After the polish, mend each tet whose shape quality is still below
+   * MendQuality by the best local change that raises the worst shape
+   * quality around it: an edge collapse (where a thin or sharp part crowds
+   * two nodes together), a 2-3 flip, or the removal of an edge with up to 7
+   * tets (3-2 and 4-4 flips and their larger kin; on the boundary, a flip of
+   * the boundary triangles that keeps to the shape). Every change keeps the
+   * selection's rules (manifold boundary on the shape, no tet with four
+   * boundary nodes, no interior edge joining two boundary nodes); polish
+   * sweeps around the new tets follow each of up to 4 rounds. 0 turns it
+   * off (default 0.4). The output's
+   * `MendCollapses` and `MendFlips` fields count the changes; point and cell
+   * arrays of the input follow their nodes and tets.
    */
-  vtkCrystalMeshClampedSettingMacro(MendAspectRatio, double, Optimization.MendAspectRatio, 0.0, 1000.0);
+  vtkCrystalMeshClampedSettingMacro(MendQuality, double, Optimization.MendQuality, 0.0, 1.0);
   ///@}
 
   ///@{
   /**
    * Then, when the shape is the level set's zero (no Surface input, or a
-   * surface the winding number signed), the nodes of tets still above
-   * MendAspectRatio are searched again with the boundary free to stand off
+   * surface the winding number signed), the nodes of tets still below
+   * MendQuality are searched again with the boundary free to stand off
    * the shape by up to this many finest lattice edges, where that improves
    * them: where the shape has features finer than the lattice (a sharp
    * concave crease where parts meet, a slit), a boundary pinned to it can

@@ -94,14 +94,15 @@ public:
 
   ///@{
   /**
-   * vtkBoundaryCompressor's MendAspectRatio for the Optimization method:
-   * tets still above it after the polish get the best edge collapse or flip
-   * (0 turns it off; default 4, as the compressor's).
+   * vtkBoundaryCompressor's MendQuality for the Optimization method: tets
+   * still below this shape quality after the polish get the best edge
+   * collapse, flip or edge removal (0 turns it off; default 0.4, as the
+   * compressor's).
    */
-  vtkCrystalMeshClampedSettingMacro(MendAspectRatio, double, Compression.Optimization.MendAspectRatio, 0.0, 1000.0);
+  vtkCrystalMeshClampedSettingMacro(MendQuality, double, Compression.Optimization.MendQuality, 0.0, 1.0);
   /**
    * vtkBoundaryCompressor's RelaxDistance: how many finest edges the boundary
-   * of tets still above MendAspectRatio may stand off the shape to improve
+   * of tets still below MendQuality may stand off the shape to improve
    * them (0: never; default 0.5).
    */
   vtkCrystalMeshClampedSettingMacro(RelaxDistance, double, Compression.Optimization.RelaxDistance, 0.0, 10.0);

@@ -63,19 +63,15 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="PolishSweeps" command="SetPolishSweeps" number_of_elements="1" default_values="4" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="20"/>
-        <Documentation>Sweeps after the full ones over the worst tets' neighbourhoods, for the best aspect ratio within Polish Dihedral Range.</Documentation>
+        <Documentation>Sweeps after the full ones over the worst tets' neighbourhoods, for the best shape quality (short altitudes, uneven edges and both dihedral extremes score low; 1 is the lattice's tet).</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="PolishDihedralRange" command="SetPolishDihedralRange" number_of_elements="2" default_values="20 133" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="180"/>
-        <Documentation>Dihedral angles (degrees) the polish sweeps keep tets within while they improve the aspect ratio.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="MendAspectRatio" command="SetMendAspectRatio" number_of_elements="1" default_values="4" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="10"/>
-        <Documentation>Tets still above this aspect ratio after the polish get the best edge collapse or 2-3/3-2 flip that improves them and keeps the boundary rules, then more polish (0 = off). The MendCollapses and MendFlips field arrays count them.</Documentation>
+      <DoubleVectorProperty name="MendQuality" command="SetMendQuality" number_of_elements="1" default_values="0.4" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Tets still below this shape quality after the polish (1 is the lattice's tet, 0 a flat one) get the best edge collapse, 2-3 flip or edge removal that improves them and keeps the boundary rules, then more polish (0 = off). The MendCollapses and MendFlips field arrays count them.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RelaxDistance" command="SetRelaxDistance" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="2"/>
-        <Documentation>Optimization, when the shape is the level set's zero (no surface to fit): then the boundary of tets still above Mend Aspect Ratio may stand off the shape by up to this many finest lattice edges where that improves them (sharp concave creases, slits finer than the lattice); 0 keeps the boundary on the shape. The fit figures say how far it ended.</Documentation>
+        <Documentation>Optimization, when the shape is the level set's zero (no surface to fit): then the boundary of tets still below Mend Quality may stand off the shape by up to this many finest lattice edges where that improves them (sharp concave creases, slits finer than the lattice); 0 keeps the boundary on the shape. The fit figures say how far it ended.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MaxMovesPerNode" command="SetMaxMovesPerNode" number_of_elements="1" default_values="30" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="100"/>
@@ -138,8 +134,7 @@
         <Property name="SoftMinSharpness"/>
         <Property name="MaxMovesPerNode"/>
         <Property name="PolishSweeps"/>
-        <Property name="PolishDihedralRange"/>
-        <Property name="MendAspectRatio"/>
+        <Property name="MendQuality"/>
         <Property name="RelaxDistance"/>
       </PropertyGroup>
       <PropertyGroup label="Physics (MassSpring, FiniteElement)">

@@ -93,14 +93,14 @@
         <Documentation>MassSpring, FiniteElement: the most time steps; the run stops earlier when the boundary fits and the mesh has settled.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="2 3"/></Hints>
       </IntVectorProperty>
-      <DoubleVectorProperty name="MendAspectRatio" command="SetMendAspectRatio" number_of_elements="1" default_values="4" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="10"/>
-        <Documentation>Optimization: tets still above this aspect ratio after the polish get the best edge collapse or 2-3/3-2 flip that improves them and keeps the boundary rules (0 = off).</Documentation>
+      <DoubleVectorProperty name="MendQuality" command="SetMendQuality" number_of_elements="1" default_values="0.4" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Optimization: tets still below this shape quality after the polish (1 is the lattice's tet, 0 a flat one) get the best edge collapse, 2-3 flip or edge removal that improves them and keeps the boundary rules (0 = off).</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="0"/></Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RelaxDistance" command="SetRelaxDistance" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="2"/>
-        <Documentation>Optimization, when the shape is the level set's zero (a label image, a .vdb, a surface the winding number signed): then the boundary of tets still above Mend Aspect Ratio may stand off the shape by up to this many finest lattice edges where that improves them (sharp concave creases, slits finer than the lattice); 0 keeps the boundary on the shape. The fit figures say how far it ended.</Documentation>
+        <Documentation>Optimization, when the shape is the level set's zero (a label image, a .vdb, a surface the winding number signed): then the boundary of tets still below Mend Quality may stand off the shape by up to this many finest lattice edges where that improves them (sharp concave creases, slits finer than the lattice); 0 keeps the boundary on the shape. The fit figures say how far it ended.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="0"/></Hints>
       </DoubleVectorProperty>
 
@@ -154,7 +154,7 @@
         <Property name="PoissonRatio"/>
         <Property name="Damping"/>
         <Property name="MaxSteps"/>
-        <Property name="MendAspectRatio"/>
+        <Property name="MendQuality"/>
         <Property name="RelaxDistance"/>
       </PropertyGroup>
       <PropertyGroup label="Level set">

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <limits>
 
 namespace crystalmesh
@@ -244,9 +245,9 @@ public:
   {
     const CompressionMesh& m = this->Mesh;
     const bool boundaryA = m.Boundary[a], boundaryB = m.Boundary[b];
-    if (boundaryA && (!boundaryB || !this->FaceHolds(a, b) || !this->KeepsShape(a, b)))
+    if (boundaryA && (!boundaryB || !this->FaceHolds(a, b)))
     {
-      return -Infinity;
+      return -Infinity; // (KeepsShape, which is costly, is the caller's last test)
     }
     if (!this->LinkCondition(a, b))
     {
@@ -371,54 +372,252 @@ public:
     return change;
   }
 
-  // The 3-2 flip of the edge ab of tet c, if three tets close around it.
-  Change FlipEdge(vtkIdType c, vtkIdType a, vtkIdType b) const
+  // Edge removal (Shewchuk's): the tets around edge ab go, and the best
+  // triangulation of the ring of nodes around it (by the worst metric,
+  // found by dynamic programming), each triangle joined to a and to b,
+  // takes their place. An interior edge has a closed ring (three tets: the
+  // 3-2 flip; four: the 4-4 flip); a boundary edge an open one, whose two
+  // ends' new edge takes ab's place on the boundary: a flip of the boundary
+  // triangulation, allowed only where the new boundary triangles neither
+  // fold nor stray from the shape (as for a collapse).
+  Change RemoveEdge(vtkIdType a, vtkIdType b) const
   {
+    constexpr int MaxRing = 7;
     Change change;
-    std::vector<vtkIdType> ring, others;
-    for (const vtkIdType* n = this->Mesh.NodeTets.Begin(a); n != this->Mesh.NodeTets.End(a); ++n)
+    const CompressionMesh& m = this->Mesh;
+    std::vector<vtkIdType> fan;
+    std::vector<std::array<vtkIdType, 2>> pairs;
+    for (const vtkIdType* n = m.NodeTets.Begin(a); n != m.NodeTets.End(a); ++n)
     {
-      if (Has(this->Mesh.Tets[*n], b))
+      const Tet& u = m.Tets[*n];
+      if (Has(u, b))
       {
-        ring.push_back(*n);
-        for (vtkIdType v : this->Mesh.Tets[*n])
+        fan.push_back(*n);
+        std::array<vtkIdType, 2> pq{ -1, -1 };
+        int k = 0;
+        for (vtkIdType v : u)
         {
           if (v != a && v != b)
           {
-            others.push_back(v);
+            pq[k++] = v;
           }
+        }
+        pairs.push_back(pq);
+        if (fan.size() > MaxRing)
+        {
+          return change;
         }
       }
     }
-    std::sort(others.begin(), others.end());
-    others.erase(std::unique(others.begin(), others.end()), others.end());
-    if (ring.size() != 3 || others.size() != 3 || !Has(this->Mesh.Tets[c], a))
+    // Chain the pairs into the ring; an open ring starts at a node of one pair.
+    vtkIdType start = pairs.empty() ? -1 : pairs[0][0];
+    int ends = 0;
+    for (const auto& pq : pairs)
     {
-      return change; // not a closed ring of three: a boundary edge or more tets
+      for (vtkIdType v : pq)
+      {
+        int uses = 0;
+        for (const auto& other : pairs)
+        {
+          uses += (other[0] == v) + (other[1] == v);
+        }
+        if (uses == 1)
+        {
+          start = v;
+          ++ends;
+        }
+        else if (uses != 2)
+        {
+          return change;
+        }
+      }
     }
-    const vtkIdType p = others[0], q = others[1], r = others[2];
-    // The new face pqr must not exist already.
-    for (const vtkIdType* n = this->Mesh.NodeTets.Begin(p); n != this->Mesh.NodeTets.End(p); ++n)
+    const bool open = ends > 0;
+    if (pairs.size() < (open ? 2u : 3u) || (open && ends != 2))
     {
-      const Tet& u = this->Mesh.Tets[*n];
-      if (Has(u, q) && Has(u, r))
+      return change;
+    }
+    std::vector<vtkIdType> ring{ start };
+    std::vector<char> used(pairs.size(), 0);
+    for (size_t step = 0; step < pairs.size(); ++step)
+    {
+      bool found = false;
+      for (size_t k = 0; k < pairs.size() && !found; ++k)
+      {
+        if (!used[k] && (pairs[k][0] == ring.back() || pairs[k][1] == ring.back()))
+        {
+          used[k] = 1;
+          found = true;
+          ring.push_back(pairs[k][0] == ring.back() ? pairs[k][1] : pairs[k][0]);
+        }
+      }
+      if (!found)
       {
         return change;
       }
     }
-    change.Removed = ring;
-    change.Added = { { p, q, r, a }, { p, q, r, b } };
-    this->Score(change);
+    if (!open)
+    {
+      if (ring.back() != ring.front())
+      {
+        return change;
+      }
+      ring.pop_back();
+    }
+    const int size = static_cast<int>(ring.size());
+    const auto& boundary = m.Boundary;
+    if (open &&
+      (!boundary[a] || !boundary[b] || m.NodeFaces.Size(a) < 5 || m.NodeFaces.Size(b) < 5))
+    {
+      return change; // a and b keep at least four boundary triangles each
+    }
+    // A new edge (not a side of the ring's polygon) must not exist already
+    // nor, inside, join two boundary nodes; an open ring's closing edge is
+    // the new boundary edge.
+    auto edgeAllowed = [&](int i, int j) {
+      const vtkIdType p = ring[i], q = ring[j];
+      if (std::binary_search(m.NodeNodes.Begin(p), m.NodeNodes.End(p), q))
+      {
+        return false;
+      }
+      const bool closing = open && i == 0 && j == size - 1;
+      return closing || !(boundary[p] && boundary[q]);
+    };
+    auto isSide = [&](int i, int j) { return j == i + 1 || (!open && i == 0 && j == size - 1); };
+    double bestQuality = -Infinity;
+    std::vector<Tet> bestTets;
+    for (const int sigma : { 1, -1 })
+    {
+      // The two tets of triangle (i, k, j), positive when sigma is the
+      // ring's orientation about ab; -infinity if either is not, has four
+      // boundary nodes, or adds a forbidden edge.
+      auto pairQuality = [&](int i, int k, int j, Tet* out) {
+        for (const auto& e : { std::array<int, 2>{ i, k }, std::array<int, 2>{ k, j },
+               std::array<int, 2>{ i, j } })
+        {
+          if (!isSide(e[0], e[1]) && !edgeAllowed(e[0], e[1]))
+          {
+            return -Infinity;
+          }
+        }
+        Tet ta{ a, ring[i], ring[k], ring[j] }, tb{ b, ring[i], ring[j], ring[k] };
+        if (sigma < 0)
+        {
+          std::swap(ta[2], ta[3]);
+          std::swap(tb[2], tb[3]);
+        }
+        double q = Infinity;
+        for (const Tet& t : { ta, tb })
+        {
+          if (boundary[t[0]] && boundary[t[1]] && boundary[t[2]] && boundary[t[3]])
+          {
+            return -Infinity;
+          }
+          q = std::min(q, this->Quality(t));
+        }
+        if (out)
+        {
+          out[0] = ta;
+          out[1] = tb;
+        }
+        return q;
+      };
+      double best[MaxRing + 1][MaxRing + 1];
+      int split[MaxRing + 1][MaxRing + 1];
+      for (int gap = 1; gap < size; ++gap)
+      {
+        for (int i = 0; i + gap < size; ++i)
+        {
+          const int j = i + gap;
+          best[i][j] = gap == 1 ? Infinity : -Infinity;
+          for (int k = i + 1; k < j; ++k)
+          {
+            const double q =
+              std::min({ best[i][k], best[k][j], pairQuality(i, k, j, nullptr) });
+            if (q > best[i][j])
+            {
+              best[i][j] = q;
+              split[i][j] = k;
+            }
+          }
+        }
+      }
+      if (best[0][size - 1] <= bestQuality)
+      {
+        continue;
+      }
+      bestQuality = best[0][size - 1];
+      bestTets.clear();
+      std::vector<std::array<int, 2>> todo{ { 0, size - 1 } };
+      while (!todo.empty())
+      {
+        const auto [i, j] = todo.back();
+        todo.pop_back();
+        if (j - i < 2)
+        {
+          continue;
+        }
+        const int k = split[i][j];
+        Tet two[2];
+        pairQuality(i, k, j, two);
+        bestTets.push_back(two[0]);
+        bestTets.push_back(two[1]);
+        todo.push_back({ i, k });
+        todo.push_back({ k, j });
+      }
+    }
+    if (bestQuality == -Infinity)
+    {
+      return change;
+    }
+    change.Removed = fan;
+    change.Added = bestTets;
+    if (!open)
+    {
+      this->Score(change); // equal volume: the new tets fill the old ones exactly
+      return change;
+    }
+    // The boundary flip: the old triangles ab r0 and ab rn become a r0 rn and
+    // b r0 rn, which must face the same way and keep to the shape.
+    double before = Infinity;
+    for (vtkIdType c : fan)
+    {
+      before = std::min(before, this->Quality(m.Tets[c]));
+    }
+    const auto& x = m.X;
+    const vtkIdType r0 = ring.front(), rn = ring.back();
+    double n0[3], n1[3], na[3], nb[3];
+    Normal(x[a].data(), x[b].data(), x[r0].data(), n0);
+    Normal(x[b].data(), x[a].data(), x[rn].data(), n1); // the same way round
+    Normal(x[a].data(), x[rn].data(), x[r0].data(), na);
+    Normal(x[b].data(), x[r0].data(), x[rn].data(), nb);
+    if (Dot(n0, n1) < 0)
+    {
+      return change;
+    }
+    double mean[3] = { n0[0] + n1[0], n0[1] + n1[1], n0[2] + n1[2] };
+    if (bestQuality <= before || Dot(na, mean) <= 0 || Dot(na, nb) <= 0 || Dot(na, n0) <= 0 ||
+      Dot(na, n1) <= 0 || Dot(nb, n0) <= 0 || Dot(nb, n1) <= 0 ||
+      Deviation(this->Distance, x[a].data(), x[r0].data(), x[rn].data()) > this->MaxDeviation ||
+      Deviation(this->Distance, x[b].data(), x[r0].data(), x[rn].data()) > this->MaxDeviation)
+    {
+      return change;
+    }
+    if (bestQuality > before)
+    {
+      change.Quality = bestQuality;
+    }
     return change;
   }
 
-  // Collapse of a onto b as a change.
-  Change Collapse(vtkIdType a, vtkIdType b) const
+  // Collapse of a onto b as a change, if it is better than `floor` too (the
+  // shape test, which is costly, is left out otherwise).
+  Change Collapse(vtkIdType a, vtkIdType b, double floor) const
   {
     Change change;
     const double before = this->WorstAround(a, b);
     const double after = this->Evaluate(a, b, change);
-    if (after > before)
+    if (after > before && after > floor && (!this->Mesh.Boundary[a] || this->KeepsShape(a, b)))
     {
       change.RemovedNode = a;
       change.Quality = after;
@@ -433,8 +632,9 @@ private:
   double MaxDeviation;
 };
 
-// The boundary's worst deviation from the shape now (or `tolerance`): no
-// collapse may make a triangle stray farther.
+}
+
+//------------------------------------------------------------------------------
 double WorstDeviation(const CompressionMesh& mesh, const ShapeDistance& distance, double tolerance)
 {
   vtkSMPThreadLocal<double> deviation(tolerance);
@@ -455,6 +655,9 @@ double WorstDeviation(const CompressionMesh& mesh, const ShapeDistance& distance
   return worstDeviation;
 }
 
+namespace
+{
+
 // The best change for bad tet c: its 12 directed edge collapses, its 4 face
 // 2-3 flips and its 6 edge 3-2 flips.
 Change BestChange(const Mender& mender, const CompressionMesh& mesh, vtkIdType c)
@@ -473,7 +676,7 @@ Change BestChange(const Mender& mender, const CompressionMesh& mesh, vtkIdType c
     {
       if (a != b)
       {
-        consider(mender.Collapse(a, b));
+        consider(mender.Collapse(a, b, best.Quality));
       }
     }
   }
@@ -483,15 +686,16 @@ Change BestChange(const Mender& mender, const CompressionMesh& mesh, vtkIdType c
   }
   for (const auto& e : TetEdges)
   {
-    consider(mender.FlipEdge(c, t[e[0]], t[e[1]]));
+    consider(mender.RemoveEdge(t[e[0]], t[e[1]]));
   }
   return best;
 }
 
 // The mesh without the dead tets and the nodes no tet uses any more, with
 // the added tets; InputNode and InputTet follow.
-void Rebuild(CompressionMesh& mesh, const std::vector<char>& dead, const std::vector<Tet>& added,
-  const std::vector<vtkIdType>& addedInput)
+// Returns each old node's new index (-1: removed).
+std::vector<vtkIdType> Rebuild(CompressionMesh& mesh, const std::vector<char>& dead,
+  const std::vector<Tet>& added, const std::vector<vtkIdType>& addedInput)
 {
   std::vector<Tet> tets;
   std::vector<vtkIdType> inputTet;
@@ -535,53 +739,76 @@ void Rebuild(CompressionMesh& mesh, const std::vector<char>& dead, const std::ve
   mesh.Build(std::move(points), tets, error); // every tet was checked positive
   mesh.InputNode = std::move(inputNode);
   mesh.InputTet = std::move(inputTet);
+  return newId;
 }
 }
 
 //------------------------------------------------------------------------------
-std::vector<vtkIdType> BadTets(const CompressionMesh& mesh, double maxAspect)
+std::vector<vtkIdType> BadTets(
+  const CompressionMesh& mesh, const QualityMetric& metric, double minQuality)
 {
   const vtkIdType numTets = static_cast<vtkIdType>(mesh.Tets.size());
-  std::vector<double> aspect(numTets);
+  std::vector<double> quality(numTets);
   vtkSMPTools::For(0, numTets, [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType c = b; c < e; ++c)
     {
       const auto& t = mesh.Tets[c];
-      aspect[c] = ComputeTetQuality(mesh.X[t[0]].data(), mesh.X[t[1]].data(), mesh.X[t[2]].data(),
-        mesh.X[t[3]].data()).AspectRatio;
+      quality[c] = TetOptimizationQuality(mesh.X[t[0]].data(), mesh.X[t[1]].data(),
+        mesh.X[t[2]].data(), mesh.X[t[3]].data(), metric);
     }
   });
   std::vector<vtkIdType> bad;
   for (vtkIdType c = 0; c < numTets; ++c)
   {
-    if (aspect[c] > maxAspect)
+    if (quality[c] < minQuality)
     {
       bad.push_back(c);
     }
   }
-  std::sort(bad.begin(), bad.end(), [&aspect](vtkIdType x, vtkIdType y) {
-    return aspect[x] != aspect[y] ? aspect[x] > aspect[y] : x < y;
+  std::sort(bad.begin(), bad.end(), [&quality](vtkIdType x, vtkIdType y) {
+    return quality[x] != quality[y] ? quality[x] < quality[y] : x < y;
   });
   return bad;
 }
 
 //------------------------------------------------------------------------------
-MendReport MendBadTets(CompressionMesh& mesh, double maxAspect, const QualityMetric& metric,
-  const ShapeDistance& distance, double tolerance)
+MendReport MendBadTets(CompressionMesh& mesh, double minQuality, const QualityMetric& metric,
+  const ShapeDistance& distance, double maxDeviation, const std::vector<char>* changed)
 {
   MendReport report;
-  const std::vector<vtkIdType> bad = BadTets(mesh, maxAspect);
+  std::vector<vtkIdType> bad = BadTets(mesh, metric, minQuality);
+  if (changed)
+  {
+    // A tet none of whose nodes changed has the same best change as in the
+    // last round, where it had none.
+    bad.erase(std::remove_if(bad.begin(), bad.end(),
+                [&](vtkIdType c) {
+                  const Tet& t = mesh.Tets[c];
+                  return !(*changed)[t[0]] && !(*changed)[t[1]] && !(*changed)[t[2]] &&
+                    !(*changed)[t[3]];
+                }),
+      bad.end());
+  }
   if (bad.empty())
   {
     return report;
   }
-  const Mender mender(mesh, metric, distance, WorstDeviation(mesh, distance, tolerance));
+  const Mender mender(mesh, metric, distance, maxDeviation);
+  // Every bad tet's best change, in parallel: the mesh does not change
+  // during a round, so each is what the serial pass below would find.
+  std::vector<Change> best(bad.size());
+  vtkSMPTools::For(0, static_cast<vtkIdType>(bad.size()), [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType k = b; k < e; ++k)
+    {
+      best[k] = BestChange(mender, mesh, bad[k]);
+    }
+  });
 
   // A change locks every node of the tets around its nodes: their adjacency
-  // is stale for the rest of the round.
+  // is stale for the rest of the round. Worst tet first.
   std::vector<char> locked(mesh.NumberOfNodes(), 0), dead(mesh.Tets.size(), 0);
   std::vector<Tet> added;
-  std::vector<vtkIdType> addedInput;
+  std::vector<vtkIdType> addedInput, waiting;
   auto aroundFree = [&](vtkIdType v) {
     for (const vtkIdType* c = mesh.NodeTets.Begin(v); c != mesh.NodeTets.End(v); ++c)
     {
@@ -595,19 +822,21 @@ MendReport MendBadTets(CompressionMesh& mesh, double maxAspect, const QualityMet
     }
     return true;
   };
-  for (vtkIdType c : bad)
+  for (size_t k = 0; k < bad.size(); ++k)
   {
+    const vtkIdType c = bad[k];
     const Tet t = mesh.Tets[c];
-    if (dead[c] || !aroundFree(t[0]) || !aroundFree(t[1]) || !aroundFree(t[2]) || !aroundFree(t[3]))
+    if (best[k].Quality == -Infinity || dead[c])
     {
       continue;
     }
-    const Change best = BestChange(mender, mesh, c);
-    if (best.Quality == -Infinity)
+    if (!aroundFree(t[0]) || !aroundFree(t[1]) || !aroundFree(t[2]) || !aroundFree(t[3]))
     {
+      waiting.insert(waiting.end(), t.begin(), t.end()); // for the next round
       continue;
     }
-    for (vtkIdType r : best.Removed)
+    const Change& change = best[k];
+    for (vtkIdType r : change.Removed)
     {
       for (vtkIdType w : mesh.Tets[r])
       {
@@ -621,16 +850,39 @@ MendReport MendBadTets(CompressionMesh& mesh, double maxAspect, const QualityMet
       }
       dead[r] = 1;
     }
-    for (const Tet& u : best.Added)
+    for (const Tet& u : change.Added)
     {
       added.push_back(u);
-      addedInput.push_back(mesh.InputTet[best.Removed[0]]);
+      addedInput.push_back(mesh.InputTet[change.Removed[0]]);
     }
-    ++(best.RemovedNode >= 0 ? report.Collapses : report.Flips);
+    ++(change.RemovedNode >= 0 ? report.Collapses : report.Flips);
   }
   if (report.Collapses + report.Flips > 0)
   {
-    Rebuild(mesh, dead, added, addedInput);
+    const std::vector<vtkIdType> newId = Rebuild(mesh, dead, added, addedInput);
+    // The added tets are the last ones: their nodes are where to polish.
+    std::vector<char> touched(mesh.NumberOfNodes(), 0);
+    for (vtkIdType v : waiting)
+    {
+      if (newId[v] >= 0)
+      {
+        report.Waiting.push_back(newId[v]);
+      }
+    }
+    for (size_t c = mesh.Tets.size() - added.size(); c < mesh.Tets.size(); ++c)
+    {
+      for (vtkIdType v : mesh.Tets[c])
+      {
+        touched[v] = 1;
+      }
+    }
+    for (vtkIdType v = 0; v < mesh.NumberOfNodes(); ++v)
+    {
+      if (touched[v])
+      {
+        report.Touched.push_back(v);
+      }
+    }
   }
   return report;
 }

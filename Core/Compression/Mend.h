@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Edge collapses and flips for the few tets that node optimization cannot
-// mend. Where the shape is thinner or more curved than
+// Edge collapses, flips and edge removals for the tets that node
+// optimization cannot mend. Where the shape is thinner or more curved than
 // the lattice, compression can crowd two nodes of one tet together (two
 // boundary nodes a third of an edge apart, or a boundary node left with four
 // tets, pressed flat onto its opposite face); no position of the nodes then
 // makes that tet good, but removing the short edge does. Elsewhere an
-// interior node is squeezed under a long boundary edge, and a 2-3 flip of a
-// face (or 3-2 of an edge) replaces the flat tets by good ones.
+// interior node is squeezed under a long boundary edge, or the boundary
+// triangles meet an interior face at a wide dihedral angle along a boundary
+// edge; a flip of a face or the removal of an edge (and with it a flip of
+// the boundary triangulation) replaces those tets by good ones.
 #ifndef crystalmesh_Mend_h
 #define crystalmesh_Mend_h
 
@@ -26,42 +28,59 @@ using ShapeDistance = std::function<double(const double* x)>;
 struct MendReport
 {
   vtkIdType Collapses = 0; // edges collapsed
-  vtkIdType Flips = 0;     // 2-3 and 3-2 flips
+  vtkIdType Flips = 0;     // 2-3 flips and edge removals (3-2, 4-4, ..., boundary flips)
+  std::vector<vtkIdType> Touched; // the nodes of the new tets, in the rebuilt mesh
+  std::vector<vtkIdType> Waiting; // the nodes of bad tets a nearby change kept from theirs
 };
 
 /**
- * The tets whose aspect ratio (longest edge / smallest altitude,
- * Common/TetQuality.h) is above `maxAspect`, worst first (ties by index),
- * measured in parallel.
+ * The boundary triangles' worst deviation from the shape (by `distance` at
+ * their centroids and edge midpoints, in parallel), or `tolerance` if that
+ * is more: the most a mend may let a boundary triangle stray.
  */
-CRYSTALMESHCORE_EXPORT std::vector<vtkIdType> BadTets(const CompressionMesh& mesh, double maxAspect);
+CRYSTALMESHCORE_EXPORT double WorstDeviation(
+  const CompressionMesh& mesh, const ShapeDistance& distance, double tolerance);
 
 /**
- * One round of local changes, worst tet first, on the tets whose aspect
- * ratio (longest edge / smallest altitude, Common/TetQuality.h) is above
- * `maxAspect`. For each, the best of these that raises the worst `metric`
- * quality of the tets it replaces is taken:
+ * The tets whose `metric` quality is below `minQuality`, worst first (ties
+ * by index), measured in parallel.
+ */
+CRYSTALMESHCORE_EXPORT std::vector<vtkIdType> BadTets(
+  const CompressionMesh& mesh, const QualityMetric& metric, double minQuality);
+
+/**
+ * One round of local changes, worst tet first, on the tets whose `metric`
+ * quality is below `minQuality`. For each, the best of these that raises
+ * the worst `metric` quality of the tets it replaces is taken:
  * - collapse of an edge ab onto b, which keeps its position: a boundary
  *   node only onto a boundary node along a boundary edge (so the boundary
  *   stays on the shape), and only where the link condition holds, with the
  *   boundary closed by a virtual node (so the mesh and its boundary stay
  *   manifold), and only where the boundary triangles around a neither fold
  *   nor stray from the shape (by `distance`, sampled at their centroids
- *   and edge midpoints) farther than the worst boundary triangle already
- *   does (or `tolerance`): the boundary's fit never gets worse, so a
- *   collapse cannot cut a corner or crease the boundary follows;
- * - 2-3 flip of an interior face, 3-2 flip of an interior edge with three
- *   tets (the boundary is untouched).
+ *   and edge midpoints) farther than `maxDeviation` (WorstDeviation before
+ *   the mend): the boundary's fit never gets worse, so a collapse cannot
+ *   cut a corner or crease the boundary follows;
+ * - 2-3 flip of an interior face;
+ * - removal of an edge with up to 7 tets around it (Shewchuk's: the best
+ *   triangulation of the ring around it; 3-2 and 4-4 flips are its
+ *   smallest cases). An interior edge's tets are replaced exactly; a
+ *   boundary edge's removal also flips the boundary triangulation (two
+ *   boundary triangles abx, aby become axy, bxy), under the same fit rule
+ *   as a collapse.
  * None may invert a tet, make a new tet with four boundary nodes or make an
  * interior edge join two boundary nodes (the selection's rules, paper
- * section 7).
- * Changes of one round touch disjoint neighbourhoods, so the order of the
- * tets alone decides the result (deterministic). The mesh is rebuilt
- * without the removed nodes and tets; its InputNode and InputTet still name
- * the input's indices (a new tet names one it replaced).
+ * section 7). With `changed` (per node), only the bad tets with a changed
+ * node are tried: the others were tried in the last round, and had no
+ * change or are among its Waiting. Each bad tet's best change is found in parallel; changes are
+ * then taken worst tet first where their neighbourhoods are still
+ * untouched, so the result does not depend on the thread count. The mesh is
+ * rebuilt without the removed nodes and tets; its InputNode and InputTet
+ * still name the input's indices (a new tet names one it replaced).
  */
-CRYSTALMESHCORE_EXPORT MendReport MendBadTets(CompressionMesh& mesh, double maxAspect,
-  const QualityMetric& metric, const ShapeDistance& distance, double tolerance);
+CRYSTALMESHCORE_EXPORT MendReport MendBadTets(CompressionMesh& mesh, double minQuality,
+  const QualityMetric& metric, const ShapeDistance& distance, double maxDeviation,
+  const std::vector<char>* changed = nullptr);
 }
 
 #endif

@@ -109,8 +109,11 @@ double NodeSearch::SoftTetQuality(vtkIdType i) const
 // The node's objective at its current position.
 double NodeSearch::Objective(vtkIdType i) const
 {
+  // The sweeps add the paper's boundary-triangle term; the shape quality's
+  // searches (polish, mend, relax) leave it out, as it could trade a tet's
+  // shape for its boundary triangle's.
   const double q = this->SoftTetQuality(i);
-  if (q == -Infinity || !this->Mesh.Boundary[i])
+  if (q == -Infinity || !this->Mesh.Boundary[i] || this->Metric.Shape)
   {
     return q;
   }

@@ -49,8 +49,7 @@ struct Sweeps
     , Slack(fitTolerance)
     , Report(progress)
     , Metric(QualityMetric::Weighted(settings.AngleWeight, settings.CapWeight))
-    , PolishMetric(
-        QualityMetric::AspectWithin(settings.PolishDihedralRange[0], settings.PolishDihedralRange[1]))
+    , PolishMetric(QualityMetric::ShapeQuality())
     , Tolerance(1e-3 * shape.LevelSet().GetVoxelSize())
     , Compression(settings.PartialSweeps + settings.FullSweeps)
   {
@@ -61,8 +60,9 @@ struct Sweeps
   bool Compress(CompressionReport& report, std::string& error);
   // PolishSweeps on the nodes of the worst tets and their neighbours,
   // searched with twice the directions and moves, boundary kept on the shape.
-  bool Polish(NodeSearch& polish, const std::vector<std::vector<vtkIdType>>& groups, bool advance);
-  // Rounds of collapses and flips, each followed by the polish.
+  bool Polish(NodeSearch& polish, const std::vector<std::vector<vtkIdType>>& groups);
+  // Rounds of collapses, flips and edge removals, each followed by
+  // PolishSweeps around the new tets.
   bool Mend(CompressionReport& report);
   // Where tets are still bad (features finer than the lattice: sharp
   // concave creases, slits), their boundary nodes may stand off the shape
@@ -70,10 +70,11 @@ struct Sweeps
   // shape is a level set's zero, not a surface.
   bool Relax(double band);
   // One sweep of `search` (with twice the directions and moves) over the
-  // marked nodes and their neighbours, group by group, in the order of
-  // sweep p; settled nodes are searched regardless.
+  // marked nodes and, with `ring`, their neighbours, group by group, in the
+  // order of sweep p; settled nodes are searched regardless.
   void SearchAround(NodeSearch& search, const std::vector<char>& mark,
-    const std::vector<std::vector<vtkIdType>>& groups, int p, int sweep) const;
+    const std::vector<std::vector<vtkIdType>>& groups, int p, int sweep, bool ring = true,
+    double threshold = std::numeric_limits<double>::infinity()) const;
   bool Aborted(double fraction) const { return this->Report && this->Report(fraction); }
 
   CompressionMesh& Mesh;
@@ -88,6 +89,7 @@ struct Sweeps
   std::vector<std::vector<vtkIdType>> Groups;
   std::vector<int64_t> Moved, Settled;
   int64_t Clock = 0;
+  double Band = 0; // the relax's, once it ran
 };
 
 //------------------------------------------------------------------------------
@@ -161,10 +163,11 @@ bool Sweeps::Compress(CompressionReport& report, std::string& error)
 
 //------------------------------------------------------------------------------
 void Sweeps::SearchAround(NodeSearch& search, const std::vector<char>& mark,
-  const std::vector<std::vector<vtkIdType>>& groups, int p, int sweep) const
+  const std::vector<std::vector<vtkIdType>>& groups, int p, int sweep, bool withRing,
+  double threshold) const
 {
     std::vector<char> ring = mark;
-    for (vtkIdType i = 0; i < this->Mesh.NumberOfNodes(); ++i)
+    for (vtkIdType i = 0; withRing && i < this->Mesh.NumberOfNodes(); ++i)
     {
       if (mark[i])
       {
@@ -189,7 +192,7 @@ void Sweeps::SearchAround(NodeSearch& search, const std::vector<char>& mark,
         for (vtkIdType j = b; j < e; ++j)
         {
           search.Settled[members[j]] = -1;
-          search.Search(members[j], sweep, Infinity, true, 2);
+          search.Search(members[j], sweep, threshold, true, 2);
         }
       });
     }
@@ -197,15 +200,14 @@ void Sweeps::SearchAround(NodeSearch& search, const std::vector<char>& mark,
 
 //------------------------------------------------------------------------------
 bool Sweeps::Polish(
-  NodeSearch& polish, const std::vector<std::vector<vtkIdType>>& groups, bool advance)
+  NodeSearch& polish, const std::vector<std::vector<vtkIdType>>& groups)
 {
-  // Progress advances over the first polish; the ones after the mend report
-  // where it ended.
+  // Progress goes on from the sweeps'; the mend's rounds follow near 1.
   const double total = this->Compression + this->Settings.PolishSweeps;
   const double polishReference = ReferenceQuality(this->PolishMetric);
   for (int p = 0; p < this->Settings.PolishSweeps; ++p)
   {
-    if (this->Aborted((this->Compression + (advance ? p : this->Settings.PolishSweeps - 1)) / total))
+    if (this->Aborted((this->Compression + p) / total))
     {
       return false;
     }
@@ -231,24 +233,66 @@ bool Sweeps::Polish(
 //------------------------------------------------------------------------------
 bool Sweeps::Mend(CompressionReport& report)
 {
-  const ShapeDistance distance = [this](const double* x) { return this->Shape.Distance(x); };
-  for (int r = 0; this->Settings.MendAspectRatio > 0 && r < this->Settings.MendRounds; ++r)
+  if (this->Settings.MendQuality <= 0)
   {
-    const MendReport mended =
-      MendBadTets(this->Mesh, this->Settings.MendAspectRatio, this->PolishMetric, distance, this->Slack);
+    return true;
+  }
+  const ShapeDistance distance = [this](const double* x) { return this->Shape.Distance(x); };
+  // How far the boundary strays from the shape now, once: no change of any
+  // round may make it stray farther.
+  const double maxDeviation = WorstDeviation(this->Mesh, distance, this->Slack);
+  std::vector<char> changed; // per node, since the last round (empty: all)
+  for (int r = 0; r < this->Settings.MendRounds; ++r)
+  {
+    if (this->Aborted(1.0 - 1e-3 * (this->Settings.MendRounds - r)))
+    {
+      return false;
+    }
+    const MendReport mended = MendBadTets(this->Mesh, this->Settings.MendQuality,
+      this->PolishMetric, distance, maxDeviation, r == 0 ? nullptr : &changed);
     if (mended.Collapses + mended.Flips == 0)
     {
       break;
     }
     report.CollapsedEdges += mended.Collapses;
     report.Flips += mended.Flips;
+    // The rest of the mesh was polished already: only the new tets' nodes
+    // and those of their neighbours still in a bad tet are searched again.
     NodeSearch again{ this->Mesh, this->Shape, this->Settings, this->PolishMetric, this->Tolerance,
       this->Slack, std::vector<int64_t>(this->Mesh.NumberOfNodes(), 0),
       std::vector<int64_t>(this->Mesh.NumberOfNodes(), -1) };
     again.Clock = 1;
-    if (!this->Polish(again, this->Mesh.SweepGroups(), false))
+    std::vector<char> mark(this->Mesh.NumberOfNodes(), 0);
+    for (vtkIdType v : mended.Touched)
     {
-      return false;
+      mark[v] = 1;
+    }
+    const auto groups = this->Mesh.SweepGroups();
+    for (int p = 0; p < this->Settings.PolishSweeps; ++p)
+    {
+      this->SearchAround(
+        again, mark, groups, p, this->Compression + p, true, this->Settings.MendQuality);
+    }
+    // What the next round tries: the tets near a change or a move (a tet's
+    // best change depends on the tets around its nodes), and those a change
+    // kept from theirs.
+    std::vector<char> moved = mark;
+    for (vtkIdType v = 0; v < this->Mesh.NumberOfNodes(); ++v)
+    {
+      moved[v] |= again.Moved[v] > 0;
+    }
+    changed = moved;
+    for (vtkIdType v = 0; v < this->Mesh.NumberOfNodes(); ++v)
+    {
+      for (const vtkIdType* j = this->Mesh.NodeNodes.Begin(v);
+           moved[v] && j != this->Mesh.NodeNodes.End(v); ++j)
+      {
+        changed[*j] = 1;
+      }
+    }
+    for (vtkIdType v : mended.Waiting)
+    {
+      changed[v] = 1;
     }
   }
   return true;
@@ -260,7 +304,7 @@ bool Sweeps::Relax(double band)
 {
   // A true surface is fitted exactly; a level set's zero is itself only as
   // exact as its voxels (about half a finest edge at the default resolution).
-  if (band <= 0 || this->Settings.MendAspectRatio <= 0 || this->Shape.Surface())
+  if (band <= 0 || this->Settings.MendQuality <= 0 || this->Shape.Surface())
   {
     return true;
   }
@@ -269,10 +313,12 @@ bool Sweeps::Relax(double band)
     std::vector<int64_t>(this->Mesh.NumberOfNodes(), -1) };
   relax.Band = band;
   relax.Clock = 1;
+  this->Band = band;
   const auto groups = this->Mesh.SweepGroups();
   for (int p = 0; p < this->Settings.PolishSweeps; ++p)
   {
-    const std::vector<vtkIdType> bad = BadTets(this->Mesh, this->Settings.MendAspectRatio);
+    const std::vector<vtkIdType> bad =
+      BadTets(this->Mesh, this->PolishMetric, this->Settings.MendQuality);
     if (bad.empty())
     {
       break;
@@ -305,13 +351,14 @@ bool OptimizeCompression(CompressionMesh& mesh, const TargetShape& shape,
   NodeSearch polish{ mesh, shape, settings, run.PolishMetric, run.Tolerance, fitTolerance,
     std::move(run.Moved), std::move(run.Settled) };
   polish.Clock = run.Clock;
-  if (!run.Polish(polish, run.Groups, true) || !run.Mend(report) ||
+  if (!run.Polish(polish, run.Groups) || !run.Mend(report) ||
     !run.Relax(settings.RelaxDistance * finestEdge))
   {
     error = "compression aborted";
     return false;
   }
   shape.MeasureFit(mesh, fitTolerance, report);
+  report.RelaxBand = run.Band;
   report.WorstQuality = Worst(TetQualities(mesh, run.Metric));
   if (progress)
   {

@@ -21,12 +21,14 @@ namespace crystalmesh
  * sweeps of PartialFraction, then FullSweeps landing on the shape, within
  * `fitTolerance` world units), each move followed by a pattern-search sweep
  * of the nodes below the SkipFraction threshold; then PolishSweeps on the
- * worst tets' neighbourhoods, then MendRounds of edge collapses and flips on
- * the tets still above MendAspectRatio, each followed by polish; then, when
- * the shape has no surface (a level set's zero), the relax: the nodes of the
- * tets still above it searched again with the boundary free to stand off the
- * shape by up to RelaxDistance x `finestEdge`. Never inverts a tet. Deterministic for any thread count
- * (groups are independent sets). False with `error` on abort.
+ * worst tets' neighbourhoods for shape quality (QualityMetric::ShapeQuality),
+ * then MendRounds of edge collapses, flips and edge removals on the tets
+ * still below MendQuality, each followed by PolishSweeps around the new tets;
+ * then, when the shape has no surface (a level set's zero), the relax: the
+ * nodes of the tets still below it searched again with the boundary free to
+ * stand off the shape by up to RelaxDistance x `finestEdge`. Never inverts a
+ * tet. Deterministic for any thread count (groups are independent sets).
+ * False with `error` on abort.
  */
 CRYSTALMESHCORE_EXPORT bool OptimizeCompression(CompressionMesh& mesh, const TargetShape& shape,
   const OptimizationSettings& settings, double fitTolerance, double finestEdge,

@@ -12,6 +12,29 @@ namespace crystalmesh
 namespace
 {
 constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+// The shape quality's constants (see the header): the regular tet's
+// dihedral angle, the largest deviation from it, and the lattice tet's
+// deviation (its dihedral angles are 60 and 90 degrees) and a/L.
+const double RegularDihedral = std::acos(1.0 / 3.0);
+const double LargestDeviation = M_PI - RegularDihedral;
+const double LatticeDeviation = M_PI / 2 - RegularDihedral;
+const double LatticeAOverL = std::sqrt(0.5);
+
+// acos to within 2e-8 radians (Abramowitz and Stegun 4.4.46), several times
+// faster than std::acos: the shape quality runs in every trial of the
+// polish and the mend.
+double FastAcos(double x)
+{
+  const double a = std::min(std::abs(x), 1.0);
+  const double p = 1.5707963050 +
+    a * (-0.2145988016 +
+      a * (0.0889789874 +
+        a * (-0.0501743046 +
+          a * (0.0308918810 + a * (-0.0170881256 + a * (0.0066700901 + a * -0.0012624911))))));
+  const double r = std::sqrt(1 - a) * p;
+  return x < 0 ? M_PI - r : r;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -58,11 +81,15 @@ double TetOptimizationQuality(const double* p0, const double* p1, const double* 
     }
   }
   const double aOverL = vol6 / (largestArea2 * std::sqrt(longest2));
-  if (metric.AspectWithBounds)
+  if (metric.Shape)
   {
-    // a/L, with a steep penalty past the dihedral bounds.
-    return aOverL - 4 * std::max(0.0, cosMin - metric.NormalCosHigh) -
-      4 * std::max(0.0, metric.NormalCosLow - cosMax);
+    // The dihedral angles are 180 degrees minus the normals' angles.
+    const double smallest = FastAcos(-cosMax);
+    const double largest = FastAcos(-cosMin);
+    const double deviation =
+      std::max(RegularDihedral - smallest, largest - RegularDihedral);
+    return (aOverL / LatticeAOverL) * (LargestDeviation - deviation) /
+      (LargestDeviation - LatticeDeviation);
   }
   return aOverL + metric.AngleWeight * cosMax - metric.CapWeight * cosMin;
 }

@@ -15,18 +15,21 @@ namespace crystalmesh
  * L longest edge, theta_M largest angle between face normals, so small
  * dihedral angles score low), minus CapWeight x the cosine of the smallest
  * angle between face normals (large dihedral angles score low; the paper's
- * metric has CapWeight 0). With AspectWithBounds: a/L alone, steeply
- * penalized beyond MinDihedral..MaxDihedral degrees (the polish sweeps' metric).
+ * metric has CapWeight 0): what the sweeps maximize.
+ *
+ * With Shape, the shape quality that the polish and the mend maximize, 1
+ * for the lattice's own tet and 0 for a flat one: (a/L) / (a/L of the
+ * lattice tet) x (D - d) / (D - d of the lattice tet), where d is the largest
+ * deviation of a dihedral angle from the regular tet's (70.53 degrees) and D
+ * its largest possible value (109.47, a dihedral angle of 180). The first
+ * factor scores short altitudes and uneven edges, the second both dihedral
+ * extremes at once, with no bound set by hand.
  */
 struct QualityMetric
 {
   double AngleWeight = 0.25;
   double CapWeight = 0.25;
-  bool AspectWithBounds = false;
-  // The dihedral bounds (degrees) as cosines between outward normals, whose
-  // angles are 180 degrees minus the dihedral ones.
-  double NormalCosLow = -std::cos(20 * M_PI / 180);
-  double NormalCosHigh = -std::cos(133 * M_PI / 180);
+  bool Shape = false;
 
   /** The sweeps' metric with these weights. */
   static QualityMetric Weighted(double angleWeight, double capWeight)
@@ -36,13 +39,11 @@ struct QualityMetric
     m.CapWeight = capWeight;
     return m;
   }
-  /** The polish metric: a/L within minDihedral..maxDihedral degrees. */
-  static QualityMetric AspectWithin(double minDihedral, double maxDihedral)
+  /** The shape quality (the polish's and the mend's). */
+  static QualityMetric ShapeQuality()
   {
     QualityMetric m;
-    m.AspectWithBounds = true;
-    m.NormalCosLow = -std::cos(minDihedral * M_PI / 180);
-    m.NormalCosHigh = -std::cos(maxDihedral * M_PI / 180);
+    m.Shape = true;
     return m;
   }
 };

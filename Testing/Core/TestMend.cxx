@@ -16,9 +16,11 @@ namespace
 {
 using crystalmesh::CompressionMesh;
 
+const crystalmesh::QualityMetric Shape = crystalmesh::QualityMetric::ShapeQuality();
+
 struct Figures
 {
-  double WorstAspect = 0, Volume = 0;
+  double WorstAspect = 0, WorstShape = 1e300, Volume = 0;
   int Inverted = 0, FourBoundary = 0, InteriorBoundaryEdges = 0;
   size_t BoundaryFaces = 0;
 };
@@ -33,6 +35,8 @@ Figures Measure(const CompressionMesh& mesh)
       mesh.X[t[0]].data(), mesh.X[t[1]].data(), mesh.X[t[2]].data(), mesh.X[t[3]].data());
     const double aspect = q.AspectRatio, volume = q.Volume;
     f.WorstAspect = std::max(f.WorstAspect, aspect);
+    f.WorstShape = std::min(f.WorstShape, crystalmesh::TetOptimizationQuality(mesh.X[t[0]].data(),
+      mesh.X[t[1]].data(), mesh.X[t[2]].data(), mesh.X[t[3]].data(), Shape));
     f.Volume += volume;
     f.Inverted += volume <= 0 ? 1 : 0;
     int boundary = 0;
@@ -63,7 +67,8 @@ Figures Measure(const CompressionMesh& mesh)
   return f;
 }
 
-// Push node `node` of a 3x3x3 Kuhn box by `shift` and mend what is above `limit`.
+// Push node `node` of a 3x3x3 Kuhn box by `shift` and mend what is below
+// shape quality `limit`.
 void PushAndMend(const char* what, vtkIdType node, const std::array<double, 3>& shift, double limit)
 {
   CompressionMesh mesh = crystalmesh_test::KuhnBox(3, 3, 3);
@@ -73,10 +78,10 @@ void PushAndMend(const char* what, vtkIdType node, const std::array<double, 3>& 
   }
   const CompressionMesh input = mesh;
   const Figures before = Measure(mesh);
-  CHECK(before.Inverted == 0 && before.WorstAspect > limit,
-    what << ": the pushed box has no inverted tet and a tet above " << limit << " (worst "
-         << before.WorstAspect << ")");
-  const auto metric = crystalmesh::QualityMetric::AspectWithin(20, 133);
+  CHECK(before.Inverted == 0 && before.WorstShape < limit,
+    what << ": the pushed box has no inverted tet and a tet below " << limit << " (worst "
+         << before.WorstShape << ")");
+  const auto metric = Shape;
   // The shape is the box [0, 3]^3: distance to its surface.
   const crystalmesh::ShapeDistance box = [](const double* x) {
     double inside = 3, outside = 0;
@@ -88,18 +93,20 @@ void PushAndMend(const char* what, vtkIdType node, const std::array<double, 3>& 
     }
     return outside > 0 ? std::sqrt(outside) : std::abs(inside);
   };
+  const double maxDeviation = crystalmesh::WorstDeviation(mesh, box, 1e-9);
   crystalmesh::MendReport total;
   for (int round = 0; round < 4; ++round)
   {
-    const auto r = crystalmesh::MendBadTets(mesh, limit, metric, box, 1e-9);
+    const auto r = crystalmesh::MendBadTets(mesh, limit, metric, box, maxDeviation);
     total.Collapses += r.Collapses;
     total.Flips += r.Flips;
   }
   const Figures after = Measure(mesh);
   std::cout << what << ": worst aspect " << before.WorstAspect << " -> " << after.WorstAspect
-            << " by " << total.Collapses << " collapses and " << total.Flips << " flips\n";
+            << ", shape quality " << before.WorstShape << " -> " << after.WorstShape << " by " << total.Collapses << " collapses and " << total.Flips << " flips\n";
   CHECK(total.Collapses + total.Flips > 0, what << ": nothing was mended");
   CHECK(after.WorstAspect < before.WorstAspect, what << ": the worst aspect ratio did not fall");
+  CHECK(after.WorstShape > before.WorstShape, what << ": the worst shape quality did not rise");
   CHECK(after.Inverted == 0, what << ": " << after.Inverted << " inverted tets");
   CHECK(std::abs(after.Volume - 27) < 1e-9, what << ": the box's volume is " << after.Volume);
   CHECK(after.FourBoundary <= before.FourBoundary,
@@ -121,9 +128,9 @@ void PushAndMend(const char* what, vtkIdType node, const std::array<double, 3>& 
   {
     CHECK(t >= 0 && t < static_cast<vtkIdType>(input.Tets.size()), what << ": InputTet out of range");
   }
-  // A limit above the worst tet changes nothing.
-  const auto none = crystalmesh::MendBadTets(mesh, after.WorstAspect + 1, metric, box, 1e-9);
-  CHECK(none.Collapses + none.Flips == 0, what << ": changes with no tet above the limit");
+  // A limit below the worst tet changes nothing.
+  const auto none = crystalmesh::MendBadTets(mesh, after.WorstShape, metric, box, maxDeviation);
+  CHECK(none.Collapses + none.Flips == 0, what << ": changes with no tet below the limit");
 }
 }
 
@@ -131,11 +138,11 @@ int main()
 {
   // Node (1,1,1) is interior; (2,1,1) is its neighbour along x: crowd them.
   const vtkIdType interior = 1 + 4 * (1 + 4 * 1);
-  PushAndMend("interior node crowding its neighbour", interior, { 0.8, 0, 0 }, 4.0);
+  PushAndMend("interior node crowding its neighbour", interior, { 0.8, 0, 0 }, 0.5);
   // Node (1,1,0) is on the bottom face: crowd it towards (2,1,0) within the face.
   const vtkIdType onFace = 1 + 4 * 1;
-  PushAndMend("boundary node crowding its neighbour", onFace, { 0.8, 0, 0 }, 4.0);
+  PushAndMend("boundary node crowding its neighbour", onFace, { 0.8, 0, 0 }, 0.5);
   // Node (1,1,1) pressed towards the bottom face: flat tets under it.
-  PushAndMend("interior node pressed flat", interior, { 0.1, 0.25, -0.7 }, 4.0);
+  PushAndMend("interior node pressed flat", interior, { 0.1, 0.25, -0.7 }, 0.5);
   return TEST_RESULT();
 }

@@ -106,17 +106,20 @@ def case(name, part, volume, expect, winding=True):
 
 def teapot():
     """The teapot of open shells; and without the relax (--relax-distance 0)
-    its spout's and handle's creases squash tets, which the relax mends."""
+    its spout's and handle's creases squash tets (max aspect 3.65 against
+    3.29), which the relax mends."""
     part = soups.teapot_like()
     run = case("teapot_open_shells", part, soups.winding_volume(part, 40),
                {"SurfaceParts": lambda v: v == 4, "SurfaceHoles": lambda v: v >= 4})
 
     def both():
         figures = run()
+        relaxed = cmtest.meshcheck(os.path.abspath("teapot_open_shells.vtu"))
         pinned, _, _, _ = mesh(os.path.abspath("teapot_open_shells.vtp"), "teapot_pinned", 32,
                                "--relax-distance", 0)
-        require(pinned["max_aspect"] > 4.0, f"without the relax max aspect {pinned['max_aspect']:.2f}, "
-                "so this input tests it")
+        require(pinned["max_aspect"] > relaxed["max_aspect"] + 0.2,
+                f"max aspect {pinned['max_aspect']:.2f} without the relax, {relaxed['max_aspect']:.2f} "
+                "with it: this input no longer shows the relax at work")
         return figures + f"; without the relax {pinned['min_dihedral']:.1f}-{pinned['max_dihedral']:.1f}, " \
             f"aspect {pinned['max_aspect']:.2f}"
     return both

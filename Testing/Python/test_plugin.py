@@ -61,7 +61,9 @@ compressed = pv.BoundaryCompressor(Input=selected, LevelSet=sdf, Surface=bunny)
 compressed.UpdatePipeline()
 n_compressed = compressed.GetDataInformation().GetNumberOfCells()
 print(f"plugin compressor: {n_compressed} tets")
-check(n_compressed == n_selected, "Boundary Compressor keeps every tet")
+# Only the mend's few collapses, flips and edge removals change tets.
+check(abs(n_compressed - n_selected) <= 0.01 * n_selected,
+      f"Boundary Compressor keeps the tets but for the mend's ({n_selected} -> {n_compressed})")
 check(compressed.CellData["Volume"].GetRange()[0] > 0, "no compressed tet is inverted")
 # The one-step mesher with its defaults, straight on the loaded surface.
 mesher = pv.CrystallineMesher(Input=bunny)

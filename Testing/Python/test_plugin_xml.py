@@ -30,13 +30,13 @@ ADVANCED = {
     "RedGreenRefiner": {"IndicatorArrayName", "IndicatorThreshold"},
     "EnvelopedNodeSelector": {"AddProblemNodes", "BisectionPasses", "MaxIterations"},
     "BoundaryCompressor": {"PartialFraction", "SkipFraction", "CapWeight", "SoftMinSharpness",
-                           "PolishSweeps", "PolishDihedralRange", "MendAspectRatio", "RelaxDistance",
+                           "PolishSweeps", "MendQuality", "RelaxDistance",
                            "MaxMovesPerNode",
                            "FitTolerance",
                            "Density", "TimeStepFraction", "ForceStiffness", "ForceSteps",
                            "VelocityRate"},
     "CrystallineMesher": {"SelectInputScalars", "CellSize", "EnvelopeFraction", "PartialSweeps",
-                          "FullSweeps", "Voxels", "LastStage", "MendAspectRatio", "RelaxDistance",
+                          "FullSweeps", "Voxels", "LastStage", "MendQuality", "RelaxDistance",
                           "MemoryLimit"},
 }
 

@@ -97,7 +97,7 @@ check_cli(cmtest.BIN, {
     "--cells": M.GetNumberOfCells(), "--levels": M.GetLevels(),
     "--curvature-factor": M.GetCurvatureFactor(), "--youngs-modulus": M.GetYoungsModulus(),
     "--poisson-ratio": M.GetPoissonRatio(), "--damping": M.GetDamping(),
-    "--max-steps": M.GetMaxSteps(), "--mend-aspect": M.GetMendAspectRatio(),
+    "--max-steps": M.GetMaxSteps(), "--mend-quality": M.GetMendQuality(),
     "--relax-distance": M.GetRelaxDistance(),
     "--envelope-fraction": M.GetEnvelopeFraction(), "--smoothing": L.GetSmoothingSigma(),
     "--refine": ["interface", "curvature"][M.GetRefinementCriterion()],
@@ -117,7 +117,7 @@ stages = {"lattice": crystalmesh.vtkBCCLatticeSource(), "select": crystalmesh.vt
           "compress": crystalmesh.vtkBoundaryCompressor(), "refine": crystalmesh.vtkRedGreenRefiner()}
 for name, stage in (("NumberOfCells", "lattice"), ("CellSize", "lattice"),
                     ("EnvelopeFraction", "select"), ("PartialSweeps", "compress"),
-                    ("FullSweeps", "compress"), ("MendAspectRatio", "compress"), ("RelaxDistance", "compress"),
+                    ("FullSweeps", "compress"), ("MendQuality", "compress"), ("RelaxDistance", "compress"),
                     ("YoungsModulus", "compress"), ("PoissonRatio", "compress"),
                     ("Damping", "compress"), ("MaxSteps", "compress"),
                     ("CurvatureFactor", "refine")):
