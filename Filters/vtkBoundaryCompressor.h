@@ -125,11 +125,11 @@ public:
 
   ///@{
   /**
-   * Polish sweeps after the full ones: the nodes of the worst tets and their
-   * neighbours, searched with twice the directions for the best shape
-   * quality, which scores short altitudes, uneven edges and both dihedral
-   * extremes (1 for the lattice's tet, 0 for a flat one; see
-   * Core/Compression/QualityMetric.h). Default 4.
+   * Polish sweeps after the full ones: the nodes of the tets below
+   * MendQuality and their neighbours, searched with twice the directions
+   * for the best shape quality, which scores short altitudes, uneven edges
+   * and both dihedral extremes (1 for the lattice's tet, 0 for a flat one;
+   * see Core/Compression/QualityMetric.h). Default 4.
    */
   vtkCrystalMeshClampedSettingMacro(PolishSweeps, int, Optimization.PolishSweeps, 0, 100);
   ///@}

@@ -63,7 +63,7 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="PolishSweeps" command="SetPolishSweeps" number_of_elements="1" default_values="4" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="20"/>
-        <Documentation>Sweeps after the full ones over the worst tets' neighbourhoods, for the best shape quality (short altitudes, uneven edges and both dihedral extremes score low; 1 is the lattice's tet).</Documentation>
+        <Documentation>Sweeps after the full ones over the neighbourhoods of the tets below Mend Quality, for the best shape quality (short altitudes, uneven edges and both dihedral extremes score low; 1 is the lattice's tet).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MendQuality" command="SetMendQuality" number_of_elements="1" default_values="0.4" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>

@@ -58,8 +58,9 @@ struct Sweeps
   // Partial then full sweeps: the boundary groups move, then every group is
   // searched, from the boundary inward and back. False when aborted.
   bool Compress(CompressionReport& report, std::string& error);
-  // PolishSweeps on the nodes of the worst tets and their neighbours,
-  // searched with twice the directions and moves, boundary kept on the shape.
+  // PolishSweeps on the nodes of the tets below MendQuality and their
+  // neighbours, searched with twice the directions and moves, boundary
+  // kept on the shape.
   bool Polish(NodeSearch& polish, const std::vector<std::vector<vtkIdType>>& groups);
   // Rounds of collapses, flips and edge removals, each followed by
   // PolishSweeps around the new tets.
@@ -211,9 +212,13 @@ bool Sweeps::Polish(
     {
       return false;
     }
+    // The tets the mend would take, or without the mend the worst quarter
+    // of the range up to the lattice tet's quality.
     const std::vector<double> qualities = TetQualities(this->Mesh, this->PolishMetric);
     const double worst = Worst(qualities);
-    const double threshold = worst + 0.25 * (polishReference - worst);
+    const double threshold = this->Settings.MendQuality > 0
+      ? this->Settings.MendQuality
+      : worst + 0.25 * (polishReference - worst);
     std::vector<char> mark(this->Mesh.NumberOfNodes(), 0);
     for (size_t c = 0; c < this->Mesh.Tets.size(); ++c)
     {

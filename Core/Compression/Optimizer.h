@@ -21,7 +21,8 @@ namespace crystalmesh
  * sweeps of PartialFraction, then FullSweeps landing on the shape, within
  * `fitTolerance` world units), each move followed by a pattern-search sweep
  * of the nodes below the SkipFraction threshold; then PolishSweeps on the
- * worst tets' neighbourhoods for shape quality (QualityMetric::ShapeQuality),
+ * neighbourhoods of the tets below MendQuality, for shape quality
+ * (QualityMetric::ShapeQuality),
  * then MendRounds of edge collapses, flips and edge removals on the tets
  * still below MendQuality, each followed by PolishSweeps around the new tets;
  * then, when the shape has no surface (a level set's zero), the relax: the
