@@ -2,10 +2,11 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Compression benchmark: quality beside the paper's Table 1, and speed.
 
-    pvpython scripts/benchmark_compress.py [--markdown] [--quality-only | --speed-only]
+    pvpython scripts/benchmark_compress.py [--markdown] [--quality-only | --speed-only] [SHAPE ...]
 
-Quality: every shipped surface at --cells 32 --levels 0 (uniform) and
---cells 8 --levels 3 (adaptive), surface in, compressed mesh out with
+Quality: every shipped surface (and each closed SHAPE file given) at
+--cells 32 --levels 0 (uniform), --cells 8 --levels 3 (adaptive) and the
+defaults (--cells 16 --levels 1), surface in, compressed mesh out with
 `build/bin/crystalmesh ... --stats`, each checked by the independent meshcheck
 (Testing/Python/lib/meshcheck.py) against the true surface. "fit" is
 meshcheck's boundary_to_surface_max in units of the finest edge (the
@@ -32,14 +33,19 @@ from benchmark import show  # noqa: E402  (scripts/benchmark.py: one table print
 
 BIN = os.path.join(ROOT, "build", "bin", "crystalmesh")
 SHAPES = ["bunny.ply", "dragon.ply", "elephant.off", "fandisk.off", "eight.off"]
-SETTINGS = [("uniform", 32, 0), ("adaptive", 8, 3)]
+SETTINGS = [("uniform", 32, 0), ("adaptive", 8, 3), ("default", 16, 1)]
 SPEED_CELLS = [18, 38, 70]
+
+
+def path(shape):
+    """A shipped shape's name, or a file's path."""
+    return shape if os.path.isfile(shape) else os.path.join(ROOT, "Data", shape)
 
 
 def run(shape, cells, levels, tmp, extra=()):
     out, stats = os.path.join(tmp, "out.vtu"), os.path.join(tmp, "stats.json")
     start = time.time()
-    subprocess.run([BIN, os.path.join(ROOT, "Data", shape), "-o", out, "--cells", str(cells),
+    subprocess.run([BIN, path(shape), "-o", out, "--cells", str(cells),
                     "--levels", str(levels), "--stats", stats, "--quiet", *extra], check=True)
     wall = time.time() - start
     with open(stats) as f:
@@ -47,22 +53,22 @@ def run(shape, cells, levels, tmp, extra=()):
 
 
 def check(out, shape):
-    return meshcheck(out, os.path.join(ROOT, "Data", shape))
+    return meshcheck(out, path(shape))
 
 
-def quality(markdown):
+def quality(markdown, shapes):
     header = ["shape", "setting", "tets", "min dihedral", "max dihedral", "max aspect",
               "mean aspect", "max/min edge", "volume ratio", "fit (finest edges)", "inverted",
               "manifold", "4-bnd tets", "bad int. edges", "seconds"]
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
-        for shape in SHAPES:
+        for shape in shapes:
             for name, cells, levels in SETTINGS:
                 out, s, wall = run(shape, cells, levels, tmp)
                 c = {x["name"]: x for x in s["stages"]}["compress"]
                 r = check(out, shape)
                 fit = r["boundary_to_surface_max"] * r["surface_bbox_diagonal"] / c["FinestEdge"]
-                rows.append([shape, f"{name} {cells}/{levels}", r["tets"],
+                rows.append([os.path.basename(shape), f"{name} {cells}/{levels}", r["tets"],
                              f"{r['min_dihedral']:.1f}", f"{r['max_dihedral']:.1f}",
                              f"{r['max_aspect']:.2f}", f"{r['mean_aspect']:.2f}",
                              f"{r['max_over_min_edge']:.1f}", f"{r['volume_ratio']:.3f}",
@@ -102,9 +108,10 @@ def main():
     ap.add_argument("--markdown", action="store_true")
     ap.add_argument("--quality-only", action="store_true")
     ap.add_argument("--speed-only", action="store_true")
+    ap.add_argument("shapes", nargs="*", help="more closed surfaces for the quality table")
     args = ap.parse_args()
     if not args.speed_only:
-        quality(args.markdown)
+        quality(args.markdown, SHAPES + [os.path.abspath(s) for s in args.shapes])
         print()
     if not args.quality_only:
         speed(args.markdown)

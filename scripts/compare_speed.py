@@ -5,12 +5,14 @@ alternating old and new (old-new, then new-old, ...) so a machine that slows
 down or speeds up during the runs weighs on both alike, and print the median
 of each figure.
 
-    python3 scripts/compare_speed.py OLD_BIN NEW_BIN [--runs 3] [-- crystalmesh args]
+    python3 scripts/compare_speed.py OLD_BIN NEW_BIN [--runs 3] [--different-meshes] [-- crystalmesh args]
 
 The default job is the bunny at --cells 32 --levels 0 (every stage). Each run
 is a fresh process with --stats: wall time (this script's clock), each
 stage's seconds, tets and the process's peak memory. The two builds must make
-the same number of tets, or the comparison is of different work. Not a test:
+the same number of tets, or the comparison is of different work, unless
+--different-meshes says that is the point (a change of the meshing, timed
+against the build before it). Not a test:
 it measures. Uses only the standard library.
 """
 import argparse
@@ -46,6 +48,8 @@ def main():
     ap.add_argument("old", help="the crystalmesh binary to compare against")
     ap.add_argument("new", help="the crystalmesh binary under test")
     ap.add_argument("--runs", type=int, default=3, help="runs of each (default 3)")
+    ap.add_argument("--different-meshes", action="store_true",
+                    help="compare even when the builds make different meshes (a change of the meshing)")
     argv = sys.argv[1:]
     split = argv.index("--") if "--" in argv else len(argv)
     args = ap.parse_args(argv[:split])
@@ -58,7 +62,7 @@ def main():
                 results[which].append(r)
                 print(f"run {i + 1} {which}: wall {r['wall s']:.2f} s, {r['tets']:.0f} tets", flush=True)
     tets = {which: {r["tets"] for r in rs} for which, rs in results.items()}
-    if tets["old"] != tets["new"]:
+    if tets["old"] != tets["new"] and not args.different_meshes:
         sys.exit(f"compare_speed: the builds made different meshes ({tets}); not the same work")
     keys = list(results["old"][0])
     print(f"\njob: crystalmesh {' '.join(job)}; median of {args.runs} alternated runs each\n")
