@@ -107,7 +107,7 @@ def case(name, part, volume, expect, winding=True):
 def teapot():
     """The teapot of open shells; and without the relax (--relax-distance 0)
     its spout's and handle's creases squash tets (max aspect 3.65 against
-    3.29), which the relax mends."""
+    3.35), which the relax mends."""
     part = soups.teapot_like()
     run = case("teapot_open_shells", part, soups.winding_volume(part, 40),
                {"SurfaceParts": lambda v: v == 4, "SurfaceHoles": lambda v: v >= 4})
