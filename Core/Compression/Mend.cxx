@@ -7,8 +7,8 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <limits>
 
 namespace crystalmesh
@@ -603,10 +603,7 @@ public:
     {
       return change;
     }
-    if (bestQuality > before)
-    {
-      change.Quality = bestQuality;
-    }
+    change.Quality = bestQuality;
     return change;
   }
 
@@ -659,7 +656,7 @@ namespace
 {
 
 // The best change for bad tet c: its 12 directed edge collapses, its 4 face
-// 2-3 flips and its 6 edge 3-2 flips.
+// 2-3 flips and the removals of its 6 edges.
 Change BestChange(const Mender& mender, const CompressionMesh& mesh, vtkIdType c)
 {
   const Tet t = mesh.Tets[c];
@@ -748,15 +745,7 @@ std::vector<vtkIdType> BadTets(
   const CompressionMesh& mesh, const QualityMetric& metric, double minQuality)
 {
   const vtkIdType numTets = static_cast<vtkIdType>(mesh.Tets.size());
-  std::vector<double> quality(numTets);
-  vtkSMPTools::For(0, numTets, [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType c = b; c < e; ++c)
-    {
-      const auto& t = mesh.Tets[c];
-      quality[c] = TetOptimizationQuality(mesh.X[t[0]].data(), mesh.X[t[1]].data(),
-        mesh.X[t[2]].data(), mesh.X[t[3]].data(), metric);
-    }
-  });
+  const std::vector<double> quality = TetQualities(mesh, metric);
   std::vector<vtkIdType> bad;
   for (vtkIdType c = 0; c < numTets; ++c)
   {

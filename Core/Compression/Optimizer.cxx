@@ -18,21 +18,6 @@ namespace
 {
 constexpr double Infinity = std::numeric_limits<double>::infinity();
 
-// Every tet's metric, in parallel.
-std::vector<double> TetQualities(const CompressionMesh& mesh, const QualityMetric& metric)
-{
-  std::vector<double> q(mesh.Tets.size());
-  vtkSMPTools::For(0, static_cast<vtkIdType>(mesh.Tets.size()), [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType c = b; c < e; ++c)
-    {
-      const auto& t = mesh.Tets[c];
-      q[c] = TetOptimizationQuality(
-        mesh.X[t[0]].data(), mesh.X[t[1]].data(), mesh.X[t[2]].data(), mesh.X[t[3]].data(), metric);
-    }
-  });
-  return q;
-}
-
 double Worst(const std::vector<double>& qualities)
 {
   return qualities.empty() ? Infinity : *std::min_element(qualities.begin(), qualities.end());
@@ -71,11 +56,15 @@ struct Sweeps
   // shape is a level set's zero, not a surface.
   bool Relax(double band);
   // One sweep of `search` (with twice the directions and moves) over the
-  // marked nodes and, with `ring`, their neighbours, group by group, in the
-  // order of sweep p; settled nodes are searched regardless.
+  // marked nodes and their neighbours whose worst tet is below `threshold`,
+  // group by group, in the order of sweep p; settled nodes are searched
+  // regardless.
   void SearchAround(NodeSearch& search, const std::vector<char>& mark,
-    const std::vector<std::vector<vtkIdType>>& groups, int p, int sweep, bool ring = true,
+    const std::vector<std::vector<vtkIdType>>& groups, int p, int sweep,
     double threshold = std::numeric_limits<double>::infinity()) const;
+  // A search for the shape quality that has seen no sweep yet (every node
+  // unsettled), as the mend's and the relax's polish start.
+  NodeSearch FreshSearch() const;
   bool Aborted(double fraction) const { return this->Report && this->Report(fraction); }
 
   CompressionMesh& Mesh;
@@ -164,11 +153,10 @@ bool Sweeps::Compress(CompressionReport& report, std::string& error)
 
 //------------------------------------------------------------------------------
 void Sweeps::SearchAround(NodeSearch& search, const std::vector<char>& mark,
-  const std::vector<std::vector<vtkIdType>>& groups, int p, int sweep, bool withRing,
-  double threshold) const
+  const std::vector<std::vector<vtkIdType>>& groups, int p, int sweep, double threshold) const
 {
     std::vector<char> ring = mark;
-    for (vtkIdType i = 0; withRing && i < this->Mesh.NumberOfNodes(); ++i)
+    for (vtkIdType i = 0; i < this->Mesh.NumberOfNodes(); ++i)
     {
       if (mark[i])
       {
@@ -197,6 +185,16 @@ void Sweeps::SearchAround(NodeSearch& search, const std::vector<char>& mark,
         }
       });
     }
+}
+
+//------------------------------------------------------------------------------
+NodeSearch Sweeps::FreshSearch() const
+{
+  NodeSearch search{ this->Mesh, this->Shape, this->Settings, this->PolishMetric, this->Tolerance,
+    this->Slack, std::vector<int64_t>(this->Mesh.NumberOfNodes(), 0),
+    std::vector<int64_t>(this->Mesh.NumberOfNodes(), -1) };
+  search.Clock = 1;
+  return search;
 }
 
 //------------------------------------------------------------------------------
@@ -263,10 +261,7 @@ bool Sweeps::Mend(CompressionReport& report)
     report.Flips += mended.Flips;
     // The rest of the mesh was polished already: only the new tets' nodes
     // and those of their neighbours still in a bad tet are searched again.
-    NodeSearch again{ this->Mesh, this->Shape, this->Settings, this->PolishMetric, this->Tolerance,
-      this->Slack, std::vector<int64_t>(this->Mesh.NumberOfNodes(), 0),
-      std::vector<int64_t>(this->Mesh.NumberOfNodes(), -1) };
-    again.Clock = 1;
+    NodeSearch again = this->FreshSearch();
     std::vector<char> mark(this->Mesh.NumberOfNodes(), 0);
     for (vtkIdType v : mended.Touched)
     {
@@ -275,8 +270,7 @@ bool Sweeps::Mend(CompressionReport& report)
     const auto groups = this->Mesh.SweepGroups();
     for (int p = 0; p < this->Settings.PolishSweeps; ++p)
     {
-      this->SearchAround(
-        again, mark, groups, p, this->Compression + p, true, this->Settings.MendQuality);
+      this->SearchAround(again, mark, groups, p, this->Compression + p, this->Settings.MendQuality);
     }
     // What the next round tries: the tets near a change or a move (a tet's
     // best change depends on the tets around its nodes), and those a change
@@ -313,11 +307,8 @@ bool Sweeps::Relax(double band)
   {
     return true;
   }
-  NodeSearch relax{ this->Mesh, this->Shape, this->Settings, this->PolishMetric, this->Tolerance,
-    this->Slack, std::vector<int64_t>(this->Mesh.NumberOfNodes(), 0),
-    std::vector<int64_t>(this->Mesh.NumberOfNodes(), -1) };
+  NodeSearch relax = this->FreshSearch();
   relax.Band = band;
-  relax.Clock = 1;
   this->Band = band;
   const auto groups = this->Mesh.SweepGroups();
   for (int p = 0; p < this->Settings.PolishSweeps; ++p)

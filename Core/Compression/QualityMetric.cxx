@@ -2,6 +2,9 @@
 #include "Compression/QualityMetric.h"
 
 #include "Common/Geometry.h"
+#include "Compression/CompressionMesh.h"
+
+#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <cmath>
@@ -92,6 +95,21 @@ double TetOptimizationQuality(const double* p0, const double* p1, const double* 
       (LargestDeviation - LatticeDeviation);
   }
   return aOverL + metric.AngleWeight * cosMax - metric.CapWeight * cosMin;
+}
+
+//------------------------------------------------------------------------------
+std::vector<double> TetQualities(const CompressionMesh& mesh, const QualityMetric& metric)
+{
+  std::vector<double> q(mesh.Tets.size());
+  vtkSMPTools::For(0, static_cast<vtkIdType>(mesh.Tets.size()), [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType c = b; c < e; ++c)
+    {
+      const auto& t = mesh.Tets[c];
+      q[c] = TetOptimizationQuality(
+        mesh.X[t[0]].data(), mesh.X[t[1]].data(), mesh.X[t[2]].data(), mesh.X[t[3]].data(), metric);
+    }
+  });
+  return q;
 }
 
 //------------------------------------------------------------------------------

@@ -7,9 +7,12 @@
 #include "CrystalMeshCoreModule.h"
 
 #include <cmath>
+#include <vector>
 
 namespace crystalmesh
 {
+struct CompressionMesh;
+
 /**
  * By default the paper's a/L + AngleWeight cos(theta_M) (a smallest altitude,
  * L longest edge, theta_M largest angle between face normals, so small
@@ -51,6 +54,10 @@ struct QualityMetric
 /** The metric of tet p0 p1 p2 p3; -infinity if it is not positive. */
 CRYSTALMESHCORE_EXPORT double TetOptimizationQuality(const double* p0, const double* p1,
   const double* p2, const double* p3, const QualityMetric& metric = QualityMetric());
+
+/** Every tet's metric, in parallel. */
+CRYSTALMESHCORE_EXPORT std::vector<double> TetQualities(
+  const CompressionMesh& mesh, const QualityMetric& metric);
 
 /** The metric of the regular BCC tet: the reference "good" quality. */
 CRYSTALMESHCORE_EXPORT double ReferenceQuality(const QualityMetric& metric);
