@@ -149,6 +149,10 @@ void AddOptions(ArgumentParser& cli, Options& o, vtkCrystallineMesher* m, vtkLab
     Show(m->GetDamping()), [m](double v) { m->SetDamping(v); }, Between(0, 1000));
   cli.Integer("--max-steps", "N", "mass-spring, fem: most time steps", Show(m->GetMaxSteps()),
     [m](int v) { m->SetMaxSteps(v); }, Between(1, 1000000));
+  cli.Switch("--pure-physics",
+    "mass-spring, fem: keep the physics result as it is, without the optimization's final polish "
+    "and mend of the tets still below --mend-quality",
+    [m]() { m->FinalPolishOff(); });
   cli.Number("--mend-quality", "Q",
     "optimization: collapse an edge, flip a face or remove an edge of each tet still below shape "
     "quality Q after the polish (1: the lattice's tet, 0: flat; 0 turns it off)",

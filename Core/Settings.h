@@ -144,6 +144,9 @@ struct PhysicsSettings
   double CGTolerance = 1e-4;
   int CGMaxIterations = 200;
   double SettleDistance = 0.01; // settled: nodes moved less than this x finest edge (rms) in 10 steps
+  // Then the optimization's polish, mend and relax on the tets still below
+  // its MendQuality (false: the pure physics result).
+  bool FinalPolish = true;
 };
 
 /** Stage 4: compression (vtkBoundaryCompressor). */

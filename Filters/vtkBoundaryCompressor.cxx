@@ -223,6 +223,7 @@ void vtkBoundaryCompressor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Damping: " << p.Material.Damping << "\n";
   os << indent << "TimeStepFraction: " << p.TimeStepFraction << "\n";
   os << indent << "ForceStiffness: " << p.ForceStiffness << "\n";
+  os << indent << "FinalPolish: " << p.FinalPolish << "\n";
   os << indent << "ForceSteps: " << p.ForceSteps << "\n";
   os << indent << "VelocityRate: " << p.VelocityRate << "\n";
   os << indent << "MaxSteps: " << p.MaxSteps << "\n";

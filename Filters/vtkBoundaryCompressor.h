@@ -222,6 +222,17 @@ public:
   vtkCrystalMeshClampedSettingMacro(MaxSteps, int, Physics.MaxSteps, 1, 1000000);
   ///@}
 
+  ///@{
+  /**
+   * After MassSpring or FiniteElement, the Optimization method's polish,
+   * mend and relax on the tets still below MendQuality (default on): the
+   * physics stops where its forces balance, which can leave a few tets
+   * worse than the optimizer's. Off keeps the pure physics result.
+   */
+  vtkCrystalMeshSettingMacro(FinalPolish, bool, Physics.FinalPolish);
+  vtkBooleanMacro(FinalPolish, bool);
+  ///@}
+
   /** Connect the surface the level set was made from (port 2, optional). */
   void SetSurfaceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
 

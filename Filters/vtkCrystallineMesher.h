@@ -90,6 +90,9 @@ public:
   vtkCrystalMeshClampedSettingMacro(PoissonRatio, double, Compression.Physics.Material.PoissonRatio, 0.0, 0.49);
   vtkCrystalMeshClampedSettingMacro(Damping, double, Compression.Physics.Material.Damping, 0.0, 1000.0);
   vtkCrystalMeshClampedSettingMacro(MaxSteps, int, Compression.Physics.MaxSteps, 1, 1000000);
+  /** vtkBoundaryCompressor's FinalPolish after the physics-based methods (default on). */
+  vtkCrystalMeshSettingMacro(FinalPolish, bool, Compression.Physics.FinalPolish);
+  vtkBooleanMacro(FinalPolish, bool);
   ///@}
 
   ///@{

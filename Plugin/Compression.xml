@@ -101,6 +101,11 @@
         <Documentation>MassSpring, FiniteElement: the most time steps; the run stops earlier when the boundary fits and the mesh has settled.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="2 3"/></Hints>
       </IntVectorProperty>
+      <IntVectorProperty name="FinalPolish" command="SetFinalPolish" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>MassSpring, FiniteElement: then the Optimization method's polish, mend and relax on the tets still below Mend Quality (the physics stops where its forces balance, which can leave a few bad tets). Off keeps the pure physics result.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="2 3"/></Hints>
+      </IntVectorProperty>
       <DoubleVectorProperty name="Density" command="SetDensity" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1e-12"/>
         <Documentation>MassSpring, FiniteElement: the material's density.</Documentation>
@@ -142,6 +147,7 @@
         <Property name="PoissonRatio"/>
         <Property name="Damping"/>
         <Property name="MaxSteps"/>
+        <Property name="FinalPolish"/>
         <Property name="Density"/>
         <Property name="TimeStepFraction"/>
         <Property name="ForceStiffness"/>

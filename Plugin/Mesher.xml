@@ -93,6 +93,11 @@
         <Documentation>MassSpring, FiniteElement: the most time steps; the run stops earlier when the boundary fits and the mesh has settled.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="2 3"/></Hints>
       </IntVectorProperty>
+      <IntVectorProperty name="FinalPolish" command="SetFinalPolish" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>MassSpring, FiniteElement: then the Optimization method's polish, mend and relax on the tets still below Mend Quality (the physics stops where its forces balance, which can leave a few bad tets). Off keeps the pure physics result.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="2 3"/></Hints>
+      </IntVectorProperty>
       <DoubleVectorProperty name="MendQuality" command="SetMendQuality" number_of_elements="1" default_values="0.4" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Optimization: tets still below this shape quality after the polish (1 is the lattice's tet, 0 a flat one) get the best edge collapse, 2-3 flip or edge removal that improves them and keeps the boundary rules (0 = off).</Documentation>
@@ -154,6 +159,7 @@
         <Property name="PoissonRatio"/>
         <Property name="Damping"/>
         <Property name="MaxSteps"/>
+        <Property name="FinalPolish"/>
         <Property name="MendQuality"/>
         <Property name="RelaxDistance"/>
       </PropertyGroup>

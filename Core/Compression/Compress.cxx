@@ -53,10 +53,18 @@ bool Compress(CompressionMesh& mesh, const TargetShape& shape, const Compression
       break;
     case CompressionSettings::MASS_SPRING:
     case CompressionSettings::FINITE_ELEMENT:
+    {
+      // The physics ends where forces balance, not where every tet is good:
+      // the final polish takes the few bad tets it leaves (issue 12).
+      const bool polish = settings.Physics.FinalPolish;
       done = PhysicsCompression(mesh, shape, settings.Physics,
-        settings.Method == CompressionSettings::FINITE_ELEMENT, fitTolerance, finestEdge, progress,
-        report, physics, error);
+               settings.Method == CompressionSettings::FINITE_ELEMENT, fitTolerance, finestEdge,
+               polish ? SubProgress(progress, 0, 0.9) : progress, report, physics, error) &&
+        (!polish ||
+          PolishCompressedMesh(mesh, shape, settings.Optimization, fitTolerance, finestEdge,
+            SubProgress(progress, 0.9, 1), report, error));
       break;
+    }
     default:
       shape.MeasureFit(mesh, fitTolerance, report);
       return true;

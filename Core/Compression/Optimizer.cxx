@@ -26,8 +26,10 @@ double Worst(const std::vector<double>& qualities)
 // One run's sweeps, in the order the paper gives them.
 struct Sweeps
 {
+  // `compressionSweeps`: how many sweeps come before the polish (0 when
+  // another method compressed the mesh), for the progress fractions.
   Sweeps(CompressionMesh& mesh, const TargetShape& shape, const OptimizationSettings& settings,
-    double fitTolerance, const Progress& progress)
+    double fitTolerance, const Progress& progress, int compressionSweeps)
     : Mesh(mesh)
     , Shape(shape)
     , Settings(settings)
@@ -36,7 +38,7 @@ struct Sweeps
     , Metric(QualityMetric::Weighted(settings.AngleWeight, settings.CapWeight))
     , PolishMetric(QualityMetric::ShapeQuality())
     , Tolerance(1e-3 * shape.LevelSet().GetVoxelSize())
-    , Compression(settings.PartialSweeps + settings.FullSweeps)
+    , Compression(compressionSweeps)
   {
   }
 
@@ -55,6 +57,9 @@ struct Sweeps
   // by up to `band` if that is what it takes to improve them; only when the
   // shape is a level set's zero, not a surface.
   bool Relax(double band);
+  // Polish, mend and relax, then the fit and the worst quality reported.
+  bool Finish(NodeSearch& polish, const std::vector<std::vector<vtkIdType>>& groups,
+    double finestEdge, CompressionReport& report, std::string& error);
   // One sweep of `search` (with twice the directions and moves) over the
   // marked nodes and their neighbours whose worst tet is below `threshold`,
   // group by group, in the order of sweep p; settled nodes are searched
@@ -333,12 +338,33 @@ bool Sweeps::Relax(double band)
 }
 
 //------------------------------------------------------------------------------
+bool Sweeps::Finish(NodeSearch& polish, const std::vector<std::vector<vtkIdType>>& groups,
+  double finestEdge, CompressionReport& report, std::string& error)
+{
+  if (!this->Polish(polish, groups) || !this->Mend(report) ||
+    !this->Relax(this->Settings.RelaxDistance * finestEdge))
+  {
+    error = "compression aborted";
+    return false;
+  }
+  this->Shape.MeasureFit(this->Mesh, this->Slack, report);
+  report.RelaxBand = this->Band;
+  report.WorstQuality = Worst(TetQualities(this->Mesh, this->Metric));
+  if (this->Report)
+  {
+    this->Report(1.0);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 bool OptimizeCompression(CompressionMesh& mesh, const TargetShape& shape,
   const OptimizationSettings& settings, double fitTolerance, double finestEdge,
   const Progress& progress, CompressionReport& report, std::string& error)
 {
   report = CompressionReport();
-  Sweeps run(mesh, shape, settings, fitTolerance, progress);
+  Sweeps run(
+    mesh, shape, settings, fitTolerance, progress, settings.PartialSweeps + settings.FullSweeps);
   if (!run.Compress(report, error))
   {
     error = error.empty() ? "compression aborted" : error;
@@ -347,19 +373,16 @@ bool OptimizeCompression(CompressionMesh& mesh, const TargetShape& shape,
   NodeSearch polish{ mesh, shape, settings, run.PolishMetric, run.Tolerance, fitTolerance,
     std::move(run.Moved), std::move(run.Settled) };
   polish.Clock = run.Clock;
-  if (!run.Polish(polish, run.Groups) || !run.Mend(report) ||
-    !run.Relax(settings.RelaxDistance * finestEdge))
-  {
-    error = "compression aborted";
-    return false;
-  }
-  shape.MeasureFit(mesh, fitTolerance, report);
-  report.RelaxBand = run.Band;
-  report.WorstQuality = Worst(TetQualities(mesh, run.Metric));
-  if (progress)
-  {
-    progress(1.0);
-  }
-  return true;
+  return run.Finish(polish, run.Groups, finestEdge, report, error);
+}
+
+//------------------------------------------------------------------------------
+bool PolishCompressedMesh(CompressionMesh& mesh, const TargetShape& shape,
+  const OptimizationSettings& settings, double fitTolerance, double finestEdge,
+  const Progress& progress, CompressionReport& report, std::string& error)
+{
+  Sweeps run(mesh, shape, settings, fitTolerance, progress, 0);
+  NodeSearch polish = run.FreshSearch();
+  return run.Finish(polish, mesh.SweepGroups(), finestEdge, report, error);
 }
 }

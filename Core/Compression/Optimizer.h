@@ -34,6 +34,16 @@ namespace crystalmesh
 CRYSTALMESHCORE_EXPORT bool OptimizeCompression(CompressionMesh& mesh, const TargetShape& shape,
   const OptimizationSettings& settings, double fitTolerance, double finestEdge,
   const Progress& progress, CompressionReport& report, std::string& error);
+
+/**
+ * OptimizeCompression's last steps, the polish, the mend and the relax, on a
+ * mesh another method (the physics) has compressed onto the shape already:
+ * only its bad tets change. `report` keeps what it holds and gains the mend's
+ * counts, the fit and the worst quality afterwards.
+ */
+CRYSTALMESHCORE_EXPORT bool PolishCompressedMesh(CompressionMesh& mesh, const TargetShape& shape,
+  const OptimizationSettings& settings, double fitTolerance, double finestEdge,
+  const Progress& progress, CompressionReport& report, std::string& error);
 }
 
 #endif

@@ -119,7 +119,7 @@ for name, stage in (("NumberOfCells", "lattice"), ("CellSize", "lattice"),
                     ("EnvelopeFraction", "select"), ("PartialSweeps", "compress"),
                     ("FullSweeps", "compress"), ("MendQuality", "compress"), ("RelaxDistance", "compress"),
                     ("YoungsModulus", "compress"), ("PoissonRatio", "compress"),
-                    ("Damping", "compress"), ("MaxSteps", "compress"),
+                    ("Damping", "compress"), ("MaxSteps", "compress"), ("FinalPolish", "compress"),
                     ("CurvatureFactor", "refine")):
     got, want = getattr(M, "Get" + name)(), getattr(stages[stage], "Get" + name)()
     check(same(want, got), f"the mesher's {name} {got} is not the {stage} stage's {want}")
