@@ -153,6 +153,11 @@ void AddOptions(ArgumentParser& cli, Options& o, vtkCrystallineMesher* m, vtkLab
     "mass-spring, fem: keep the physics result as it is, without the optimization's final polish "
     "and mend of the tets still below --mend-quality",
     [m]() { m->FinalPolishOff(); });
+  cli.Number("--polish-quality", "Q",
+    "optimization: polish around the tets below shape quality Q (1: the lattice's tet, 0: flat; "
+    "0 takes the worst quarter of the range)",
+    Show(m->GetPolishQuality()), [m](double v) { m->SetPolishQuality(v); },
+    [](double v) { return v >= 0 && v <= 1 ? "" : "must be between 0 and 1 (the lattice tet's quality)"; });
   cli.Number("--mend-quality", "Q",
     "optimization: collapse an edge, flip a face or remove an edge of each tet still below shape "
     "quality Q after the polish (1: the lattice's tet, 0: flat; 0 turns it off)",
@@ -209,7 +214,7 @@ void AddOptions(ArgumentParser& cli, Options& o, vtkCrystallineMesher* m, vtkLab
          { "CellSize", "--cell-size" }, { "Levels", "--levels" }, { "MaxLevel", "--levels" },
          { "CurvatureFactor", "--curvature-factor" }, { "EnvelopeFraction", "--envelope-fraction" },
          { "YoungsModulus", "--youngs-modulus" }, { "PoissonRatio", "--poisson-ratio" },
-         { "Damping", "--damping" }, { "MaxSteps", "--max-steps" }, { "MendQuality", "--mend-quality" }, { "RelaxDistance", "--relax-distance" }, { "MemoryLimit", "--memory-limit" },
+         { "Damping", "--damping" }, { "MaxSteps", "--max-steps" }, { "MendQuality", "--mend-quality" }, { "PolishQuality", "--polish-quality" }, { "RelaxDistance", "--relax-distance" }, { "MemoryLimit", "--memory-limit" },
          { "VoxelSize", "--voxel-size" }, { "Dimension", "--voxels" }, { "LabelValue", "--label L" },
          { "Threshold", "--threshold T" }, { "SmoothingSigma", "--smoothing" },
          { "SetInputArrayToProcess", "--array NAME" } })

@@ -90,12 +90,13 @@ struct OptimizationSettings
   double AngleWeight = 0.25; // the paper's cos(theta_M) term
   double CapWeight = 0.25;   // the term against large dihedral angles (0: the paper's metric)
   double SoftMinSharpness = 20; // p of the soft minimum over a node's tets (0: plain minimum)
-  // The polish searches around the tets below this shape quality
-  // (Compression/QualityMetric.h: 1 for the lattice's tet, 0 for a flat
-  // one), then the mend changes those still below it by edge collapses,
-  // flips and edge removals (0: no mend, and the polish takes the worst
-  // quarter of the quality range).
-  double MendQuality = 0.4;
+  // The polish searches around the tets below PolishQuality (shape quality,
+  // Compression/QualityMetric.h: 1 for the lattice's tet, 0 for a flat one;
+  // 0: the worst quarter of the quality range), then the mend changes those
+  // below MendQuality by edge collapses, flips and edge removals (0: no
+  // mend). Both leave alone the tets still as good as in the candidate mesh.
+  double PolishQuality = 0.45;
+  double MendQuality = 0.5;
   int MendRounds = 4;         // rounds of mending, each followed by polish sweeps
   // Then, when the shape is a level set's zero (no surface to fit: a label
   // image, a .vdb, a surface signed by the winding number), the boundary

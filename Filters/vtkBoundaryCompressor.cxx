@@ -212,6 +212,7 @@ void vtkBoundaryCompressor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SkipFraction: " << o.SkipFraction << "\n";
   os << indent << "CapWeight: " << o.CapWeight << "\n";
   os << indent << "PolishSweeps: " << o.PolishSweeps << "\n";
+  os << indent << "PolishQuality: " << o.PolishQuality << "\n";
   os << indent << "MendQuality: " << o.MendQuality << "\n";
   os << indent << "RelaxDistance: " << o.RelaxDistance << "\n";
   os << indent << "SoftMinSharpness: " << o.SoftMinSharpness << "\n";

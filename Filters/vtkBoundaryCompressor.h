@@ -126,12 +126,15 @@ public:
   ///@{
   /**
    * Polish sweeps after the full ones: the nodes of the tets below
-   * MendQuality and their neighbours, searched with twice the directions
+   * PolishQuality and their neighbours, searched with twice the directions
    * for the best shape quality, which scores short altitudes, uneven edges
    * and both dihedral extremes (1 for the lattice's tet, 0 for a flat one;
-   * see Core/Compression/QualityMetric.h). Default 4.
+   * see Core/Compression/QualityMetric.h). Default 4 sweeps, below 0.45
+   * (0: the worst quarter of the quality range). The polish and the mend
+   * leave alone the tets still as good as in the candidate mesh.
    */
   vtkCrystalMeshClampedSettingMacro(PolishSweeps, int, Optimization.PolishSweeps, 0, 100);
+  vtkCrystalMeshClampedSettingMacro(PolishQuality, double, Optimization.PolishQuality, 0.0, 1.0);
   ///@}
 
   ///@{
@@ -145,7 +148,7 @@ public:
    * selection's rules (manifold boundary on the shape, no tet with four
    * boundary nodes, no interior edge joining two boundary nodes); polish
    * sweeps around the new tets follow each of up to 4 rounds. 0 turns it
-   * off (default 0.4). The output's
+   * off (default 0.5). The output's
    * `MendCollapses` and `MendFlips` fields count the changes; point and cell
    * arrays of the input follow their nodes and tets.
    */

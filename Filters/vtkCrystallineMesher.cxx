@@ -464,6 +464,7 @@ void vtkCrystallineMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Damping: " << s.Compression.Physics.Material.Damping << "\n";
   os << indent << "MaxSteps: " << s.Compression.Physics.MaxSteps << "\n";
   os << indent << "FinalPolish: " << s.Compression.Physics.FinalPolish << "\n";
+  os << indent << "PolishQuality: " << s.Compression.Optimization.PolishQuality << "\n";
   os << indent << "MendQuality: " << s.Compression.Optimization.MendQuality << "\n";
   os << indent << "RelaxDistance: " << s.Compression.Optimization.RelaxDistance << "\n";
   os << indent << "PartialSweeps: " << s.Compression.Optimization.PartialSweeps << "\n";

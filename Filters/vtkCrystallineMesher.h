@@ -99,10 +99,12 @@ public:
   /**
    * vtkBoundaryCompressor's MendQuality for the Optimization method: tets
    * still below this shape quality after the polish get the best edge
-   * collapse, flip or edge removal (0 turns it off; default 0.4, as the
-   * compressor's).
+   * collapse, flip or edge removal (0 turns it off; default 0.5, as the
+   * compressor's); its PolishQuality: the polish searches around the tets
+   * below it (default 0.45).
    */
   vtkCrystalMeshClampedSettingMacro(MendQuality, double, Compression.Optimization.MendQuality, 0.0, 1.0);
+  vtkCrystalMeshClampedSettingMacro(PolishQuality, double, Compression.Optimization.PolishQuality, 0.0, 1.0);
   /**
    * vtkBoundaryCompressor's RelaxDistance: how many finest edges the boundary
    * of tets still below MendQuality may stand off the shape to improve

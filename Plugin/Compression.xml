@@ -63,9 +63,13 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="PolishSweeps" command="SetPolishSweeps" number_of_elements="1" default_values="4" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="20"/>
-        <Documentation>Sweeps after the full ones over the neighbourhoods of the tets below Mend Quality, for the best shape quality (short altitudes, uneven edges and both dihedral extremes score low; 1 is the lattice's tet).</Documentation>
+        <Documentation>Sweeps after the full ones over the neighbourhoods of the tets below Polish Quality, for the best shape quality (short altitudes, uneven edges and both dihedral extremes score low; 1 is the lattice's tet).</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="MendQuality" command="SetMendQuality" number_of_elements="1" default_values="0.4" panel_visibility="advanced">
+      <DoubleVectorProperty name="PolishQuality" command="SetPolishQuality" number_of_elements="1" default_values="0.45" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>The polish searches around the tets below this shape quality (1 is the lattice's tet, 0 a flat one; 0 = the worst quarter of the quality range). The polish and the mend leave alone the tets still as good as in the candidate mesh.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MendQuality" command="SetMendQuality" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Tets still below this shape quality after the polish (1 is the lattice's tet, 0 a flat one) get the best edge collapse, 2-3 flip or edge removal that improves them and keeps the boundary rules, then more polish (0 = off). The MendCollapses and MendFlips field arrays count them.</Documentation>
       </DoubleVectorProperty>
@@ -139,6 +143,7 @@
         <Property name="SoftMinSharpness"/>
         <Property name="MaxMovesPerNode"/>
         <Property name="PolishSweeps"/>
+        <Property name="PolishQuality"/>
         <Property name="MendQuality"/>
         <Property name="RelaxDistance"/>
       </PropertyGroup>

@@ -98,7 +98,12 @@
         <Documentation>MassSpring, FiniteElement: then the Optimization method's polish, mend and relax on the tets still below Mend Quality (the physics stops where its forces balance, which can leave a few bad tets). Off keeps the pure physics result.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="2 3"/></Hints>
       </IntVectorProperty>
-      <DoubleVectorProperty name="MendQuality" command="SetMendQuality" number_of_elements="1" default_values="0.4" panel_visibility="advanced">
+      <DoubleVectorProperty name="PolishQuality" command="SetPolishQuality" number_of_elements="1" default_values="0.45" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Optimization: the polish searches around the tets below this shape quality (1 is the lattice's tet, 0 a flat one; 0 = the worst quarter of the quality range).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="0"/></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MendQuality" command="SetMendQuality" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Optimization: tets still below this shape quality after the polish (1 is the lattice's tet, 0 a flat one) get the best edge collapse, 2-3 flip or edge removal that improves them and keeps the boundary rules (0 = off).</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="0"/></Hints>
@@ -160,6 +165,7 @@
         <Property name="Damping"/>
         <Property name="MaxSteps"/>
         <Property name="FinalPolish"/>
+        <Property name="PolishQuality"/>
         <Property name="MendQuality"/>
         <Property name="RelaxDistance"/>
       </PropertyGroup>

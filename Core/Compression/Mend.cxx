@@ -741,15 +741,15 @@ std::vector<vtkIdType> Rebuild(CompressionMesh& mesh, const std::vector<char>& d
 }
 
 //------------------------------------------------------------------------------
-std::vector<vtkIdType> BadTets(
-  const CompressionMesh& mesh, const QualityMetric& metric, double minQuality)
+std::vector<vtkIdType> BadTets(const CompressionMesh& mesh, const QualityMetric& metric,
+  double minQuality, const std::vector<char>* leave)
 {
   const vtkIdType numTets = static_cast<vtkIdType>(mesh.Tets.size());
   const std::vector<double> quality = TetQualities(mesh, metric);
   std::vector<vtkIdType> bad;
   for (vtkIdType c = 0; c < numTets; ++c)
   {
-    if (quality[c] < minQuality)
+    if (quality[c] < minQuality && !(leave && (*leave)[c]))
     {
       bad.push_back(c);
     }
@@ -762,10 +762,11 @@ std::vector<vtkIdType> BadTets(
 
 //------------------------------------------------------------------------------
 MendReport MendBadTets(CompressionMesh& mesh, double minQuality, const QualityMetric& metric,
-  const ShapeDistance& distance, double maxDeviation, const std::vector<char>* changed)
+  const ShapeDistance& distance, double maxDeviation, const std::vector<char>* changed,
+  const std::vector<char>* leave)
 {
   MendReport report;
-  std::vector<vtkIdType> bad = BadTets(mesh, metric, minQuality);
+  std::vector<vtkIdType> bad = BadTets(mesh, metric, minQuality, leave);
   if (changed)
   {
     // A tet none of whose nodes changed has the same best change as in the

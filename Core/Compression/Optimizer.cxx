@@ -45,7 +45,7 @@ struct Sweeps
   // Partial then full sweeps: the boundary groups move, then every group is
   // searched, from the boundary inward and back. False when aborted.
   bool Compress(CompressionReport& report, std::string& error);
-  // PolishSweeps on the nodes of the tets below MendQuality and their
+  // PolishSweeps on the nodes of the tets below PolishQuality and their
   // neighbours, searched with twice the directions and moves, boundary
   // kept on the shape.
   bool Polish(NodeSearch& polish, const std::vector<std::vector<vtkIdType>>& groups);
@@ -62,8 +62,9 @@ struct Sweeps
     double finestEdge, CompressionReport& report, std::string& error);
   // One sweep of `search` (with twice the directions and moves) over the
   // marked nodes and their neighbours whose worst tet is below `threshold`,
-  // group by group, in the order of sweep p; settled nodes are searched
-  // regardless.
+  // group by group, in the order of sweep p. The first sweep (p = 0) searches
+  // them regardless, as they settled for another metric; later sweeps skip
+  // those that settled since and whose neighbourhood has not moved.
   void SearchAround(NodeSearch& search, const std::vector<char>& mark,
     const std::vector<std::vector<vtkIdType>>& groups, int p, int sweep,
     double threshold = std::numeric_limits<double>::infinity()) const;
@@ -71,6 +72,12 @@ struct Sweeps
   // unsettled), as the mend's and the relax's polish start.
   NodeSearch FreshSearch() const;
   bool Aborted(double fraction) const { return this->Report && this->Report(fraction); }
+  // Per tet, 1 where it is at least as good as in the candidate mesh and no
+  // mend change touched it (all 0 when StartQuality is empty: another method
+  // compressed the mesh). Such a tet has its red-green lattice shape or
+  // better, which no local change improves on: an adaptive lattice's green
+  // tets are below 0.5, and searching them costs many times the rest.
+  std::vector<char> AsGoodAsStart() const;
 
   CompressionMesh& Mesh;
   const TargetShape& Shape;
@@ -85,7 +92,30 @@ struct Sweeps
   std::vector<int64_t> Moved, Settled;
   int64_t Clock = 0;
   double Band = 0; // the relax's, once it ran
+  // The candidate mesh's tet qualities, by input tet (InputTet), and the
+  // nodes a mend change touched, by input node (InputNode).
+  std::vector<double> StartQuality;
+  std::vector<char> Mended;
 };
+
+//------------------------------------------------------------------------------
+std::vector<char> Sweeps::AsGoodAsStart() const
+{
+  std::vector<char> good(this->Mesh.Tets.size(), 0);
+  if (this->StartQuality.empty())
+  {
+    return good;
+  }
+  const std::vector<double> q = TetQualities(this->Mesh, this->PolishMetric);
+  for (size_t c = 0; c < good.size(); ++c)
+  {
+    const Tet& t = this->Mesh.Tets[c];
+    good[c] = q[c] >= this->StartQuality[this->Mesh.InputTet[c]] &&
+      !this->Mended[this->Mesh.InputNode[t[0]]] && !this->Mended[this->Mesh.InputNode[t[1]]] &&
+      !this->Mended[this->Mesh.InputNode[t[2]]] && !this->Mended[this->Mesh.InputNode[t[3]]];
+  }
+  return good;
+}
 
 //------------------------------------------------------------------------------
 bool Sweeps::Compress(CompressionReport& report, std::string& error)
@@ -185,7 +215,10 @@ void Sweeps::SearchAround(NodeSearch& search, const std::vector<char>& mark,
       vtkSMPTools::For(0, static_cast<vtkIdType>(members.size()), [&](vtkIdType b, vtkIdType e) {
         for (vtkIdType j = b; j < e; ++j)
         {
-          search.Settled[members[j]] = -1;
+          if (p == 0)
+          {
+            search.Settled[members[j]] = -1;
+          }
           search.Search(members[j], sweep, threshold, true, 2);
         }
       });
@@ -215,22 +248,21 @@ bool Sweeps::Polish(
     {
       return false;
     }
-    // The tets the mend would take, or without the mend the worst quarter
-    // of the range up to the lattice tet's quality.
-    const std::vector<double> qualities = TetQualities(this->Mesh, this->PolishMetric);
-    const double worst = Worst(qualities);
-    const double threshold = this->Settings.MendQuality > 0
-      ? this->Settings.MendQuality
-      : worst + 0.25 * (polishReference - worst);
-    std::vector<char> mark(this->Mesh.NumberOfNodes(), 0);
-    for (size_t c = 0; c < this->Mesh.Tets.size(); ++c)
+    // The tets below PolishQuality, or the worst quarter of the range up to
+    // the lattice tet's quality.
+    double threshold = this->Settings.PolishQuality;
+    if (threshold <= 0)
     {
-      if (qualities[c] < threshold)
+      const double worst = Worst(TetQualities(this->Mesh, this->PolishMetric));
+      threshold = worst + 0.25 * (polishReference - worst);
+    }
+    const std::vector<char> leave = this->AsGoodAsStart();
+    std::vector<char> mark(this->Mesh.NumberOfNodes(), 0);
+    for (vtkIdType c : BadTets(this->Mesh, this->PolishMetric, threshold, &leave))
+    {
+      for (vtkIdType v : this->Mesh.Tets[c])
       {
-        for (vtkIdType v : this->Mesh.Tets[c])
-        {
-          mark[v] = 1;
-        }
+        mark[v] = 1;
       }
     }
     this->SearchAround(polish, mark, groups, p, this->Compression + p);
@@ -256,11 +288,19 @@ bool Sweeps::Mend(CompressionReport& report)
     {
       return false;
     }
+    const std::vector<char> leave = this->AsGoodAsStart();
     const MendReport mended = MendBadTets(this->Mesh, this->Settings.MendQuality,
-      this->PolishMetric, distance, maxDeviation, r == 0 ? nullptr : &changed);
+      this->PolishMetric, distance, maxDeviation, r == 0 ? nullptr : &changed, &leave);
     if (mended.Collapses + mended.Flips == 0)
     {
       break;
+    }
+    if (!this->Mended.empty())
+    {
+      for (vtkIdType v : mended.Touched)
+      {
+        this->Mended[this->Mesh.InputNode[v]] = 1;
+      }
     }
     report.CollapsedEdges += mended.Collapses;
     report.Flips += mended.Flips;
@@ -318,8 +358,9 @@ bool Sweeps::Relax(double band)
   const auto groups = this->Mesh.SweepGroups();
   for (int p = 0; p < this->Settings.PolishSweeps; ++p)
   {
+    const std::vector<char> leave = this->AsGoodAsStart();
     const std::vector<vtkIdType> bad =
-      BadTets(this->Mesh, this->PolishMetric, this->Settings.MendQuality);
+      BadTets(this->Mesh, this->PolishMetric, this->Settings.MendQuality, &leave);
     if (bad.empty())
     {
       break;
@@ -365,6 +406,8 @@ bool OptimizeCompression(CompressionMesh& mesh, const TargetShape& shape,
   report = CompressionReport();
   Sweeps run(
     mesh, shape, settings, fitTolerance, progress, settings.PartialSweeps + settings.FullSweeps);
+  run.StartQuality = TetQualities(mesh, run.PolishMetric);
+  run.Mended.assign(mesh.X.size(), 0);
   if (!run.Compress(report, error))
   {
     error = error.empty() ? "compression aborted" : error;

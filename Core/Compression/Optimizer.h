@@ -21,13 +21,15 @@ namespace crystalmesh
  * sweeps of PartialFraction, then FullSweeps landing on the shape, within
  * `fitTolerance` world units), each move followed by a pattern-search sweep
  * of the nodes below the SkipFraction threshold; then PolishSweeps on the
- * neighbourhoods of the tets below MendQuality, for shape quality
+ * neighbourhoods of the tets below PolishQuality, for shape quality
  * (QualityMetric::ShapeQuality),
  * then MendRounds of edge collapses, flips and edge removals on the tets
  * still below MendQuality, each followed by PolishSweeps around the new tets;
  * then, when the shape has no surface (a level set's zero), the relax: the
  * nodes of the tets still below it searched again with the boundary free to
- * stand off the shape by up to RelaxDistance x `finestEdge`. Never inverts a
+ * stand off the shape by up to RelaxDistance x `finestEdge`. The polish, the
+ * mend and the relax leave alone the tets at least as good as in the
+ * candidate mesh (the red-green lattice's own shapes). Never inverts a
  * tet. Deterministic for any thread count (groups are independent sets).
  * False with `error` on abort.
  */

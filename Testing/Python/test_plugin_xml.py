@@ -30,13 +30,14 @@ ADVANCED = {
     "RedGreenRefiner": {"IndicatorArrayName", "IndicatorThreshold"},
     "EnvelopedNodeSelector": {"AddProblemNodes", "BisectionPasses", "MaxIterations"},
     "BoundaryCompressor": {"PartialFraction", "SkipFraction", "CapWeight", "SoftMinSharpness",
-                           "PolishSweeps", "MendQuality", "RelaxDistance",
+                           "PolishSweeps", "PolishQuality", "MendQuality", "RelaxDistance",
                            "MaxMovesPerNode",
                            "FitTolerance",
                            "Density", "TimeStepFraction", "ForceStiffness", "ForceSteps",
                            "VelocityRate"},
     "CrystallineMesher": {"SelectInputScalars", "CellSize", "EnvelopeFraction", "PartialSweeps",
-                          "FullSweeps", "Voxels", "LastStage", "MendQuality", "RelaxDistance",
+                          "FullSweeps", "Voxels", "LastStage", "PolishQuality", "MendQuality",
+                          "RelaxDistance",
                           "MemoryLimit"},
 }
 

@@ -98,6 +98,7 @@ check_cli(cmtest.BIN, {
     "--curvature-factor": M.GetCurvatureFactor(), "--youngs-modulus": M.GetYoungsModulus(),
     "--poisson-ratio": M.GetPoissonRatio(), "--damping": M.GetDamping(),
     "--max-steps": M.GetMaxSteps(), "--mend-quality": M.GetMendQuality(),
+    "--polish-quality": M.GetPolishQuality(),
     "--relax-distance": M.GetRelaxDistance(),
     "--envelope-fraction": M.GetEnvelopeFraction(), "--smoothing": L.GetSmoothingSigma(),
     "--refine": ["interface", "curvature"][M.GetRefinementCriterion()],
@@ -117,7 +118,7 @@ stages = {"lattice": crystalmesh.vtkBCCLatticeSource(), "select": crystalmesh.vt
           "compress": crystalmesh.vtkBoundaryCompressor(), "refine": crystalmesh.vtkRedGreenRefiner()}
 for name, stage in (("NumberOfCells", "lattice"), ("CellSize", "lattice"),
                     ("EnvelopeFraction", "select"), ("PartialSweeps", "compress"),
-                    ("FullSweeps", "compress"), ("MendQuality", "compress"), ("RelaxDistance", "compress"),
+                    ("FullSweeps", "compress"), ("MendQuality", "compress"), ("PolishQuality", "compress"), ("RelaxDistance", "compress"),
                     ("YoungsModulus", "compress"), ("PoissonRatio", "compress"),
                     ("Damping", "compress"), ("MaxSteps", "compress"), ("FinalPolish", "compress"),
                     ("CurvatureFactor", "refine")):
