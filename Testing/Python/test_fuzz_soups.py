@@ -90,11 +90,7 @@ def run_seed(seed):
 
 
 def main(argv):
-    if argv and argv[0] == "--seeds":
-        seeds = [int(s) for s in argv[1:]]
-    else:
-        first, count = int(argv[0]), int(argv[1])
-        seeds = list(range(first, first + count))
+    seeds = cmtest.seeds(argv)
     for seed in seeds:
         cmtest.run_case(f"seed {seed}", lambda: run_seed(seed), watchdog_s=120)
     failed = [int(name.split()[1]) for name in cmtest._failures]

@@ -76,11 +76,7 @@ def main(argv):
     allowed = 0
     if argv[:1] == ["--misses-allowed"]:
         allowed, argv = int(argv[1]), argv[2:]
-    if argv and argv[0] == "--seeds":
-        seeds = [int(s) for s in argv[1:]]
-    else:
-        first, count = int(argv[0]), int(argv[1])
-        seeds = list(range(first, first + count))
+    seeds = cmtest.seeds(argv)
     for seed in seeds:
         cmtest.run_case(f"seed {seed}", lambda: run_seed(seed), watchdog_s=120)
     cmtest.run_case(f"at most {allowed} of {len(seeds)} outside the quality limits",

@@ -134,6 +134,14 @@ def run_case(name, case, describe=str, watchdog_s=300):
         faulthandler.cancel_dump_traceback_later()
 
 
+def seeds(argv):
+    """The seeds a seeded test runs: `FIRST COUNT`, or `--seeds S [S ...]`."""
+    if argv and argv[0] == "--seeds":
+        return [int(s) for s in argv[1:]]
+    first, count = int(argv[0]), int(argv[1])
+    return list(range(first, first + count))
+
+
 def finish():
     if _failures:
         print(f"{len(_failures)} checks failed")
