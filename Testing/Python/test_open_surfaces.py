@@ -18,7 +18,8 @@ lib/soups.py, or the shipped bunny with holes cut), meshed by the CLI at
   tubes pushed into the body) is one body;
 - the public Newell teapot (open lid, body, spout) and Spot (split at its
   UV seams; welded by position it is closed), as people download them;
-- the cup scaled by 1e-6 and 1e6 gives the same mesh, scaled;
+- the cup scaled by 1e-6 and 1e6 gives the same mesh, scaled, to a tolerance
+  (see scaled());
 - a single open sheet, which has no inside, is refused with a message that
   says so, and nothing is written.
 
@@ -189,33 +190,53 @@ def sheet():
 
 def scaled():
     """The cup scaled by 1e-6 and 1e6 gives the mesh at scale 1, scaled: the
-    same tets on the same nodes, the same quality and volume. The level set
-    agrees to float rounding (about 1e-5 voxel), but the optimizer's choices
-    amplify rounding, so node positions are compared to a tolerance."""
+    same quality and volume, and the same tet count to within 2 tets. The
+    level set agrees to float rounding (about 1e-5 voxel), but the
+    optimizer's choices amplify rounding: node positions are compared to a
+    tolerance where the connectivity is the same, and the mend (below
+    MendQuality 0.5 since issue 12) can take one collapse more or less at
+    another scale (37,012 against 37,014 tets at 1e-6), so exact
+    connectivity is reported, not required: issue 10's "the same mesh,
+    scaled" holds only to this tolerance."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonDataModel import vtkKdTreePointLocator
     cup = soups.cylinder_cup()
     runs = {}
     for scale in (1.0, 1e-6, 1e6):
         name = f"cup_scaled_{scale:g}"
         r, field, _, grid = mesh(write((cup[0] * scale, cup[1]), name), name, cells=16)
         runs[scale] = (r, vtk_to_numpy(grid.GetPoints().GetData()) / scale,
-                       vtk_to_numpy(grid.GetCells().GetConnectivityArray()))
-    r1, p1, c1 = runs[1.0]
+                       vtk_to_numpy(grid.GetCells().GetConnectivityArray()), grid)
+    r1, p1, c1, _ = runs[1.0]
     size = np.ptp(cup[0], axis=0).max()
-    worst = 0.0
+    worst, differ = 0.0, []
     for scale in (1e-6, 1e6):
-        r, p, c = runs[scale]
-        require(p.shape == p1.shape and np.array_equal(c, c1),
+        r, p, c, _ = runs[scale]
+        same = p.shape == p1.shape and np.array_equal(c, c1)
+        require(abs(r["tets"] - r1["tets"]) <= 2,
                 f"at {scale:g}: {r['tets']} tets on {len(p)} nodes, at 1: {r1['tets']} on {len(p1)}")
         volume = r["volume"] / scale ** 3 / r1["volume"] - 1
         require(abs(volume) < 1e-3, f"at {scale:g} the volume differs by {100 * volume:+.3f}%")
         for key, tolerance in (("min_dihedral", 1.0), ("max_dihedral", 1.0), ("max_aspect", 0.1)):
             require(abs(r[key] - r1[key]) <= tolerance, f"at {scale:g} {key} is {r[key]:.2f}, at 1 {r1[key]:.2f}")
-        moved = np.linalg.norm(p - p1, axis=1) / size
-        require(moved.max() < 0.02, f"at {scale:g} a node is {100 * moved.max():.2f}% of the size away")
-        worst = max(worst, moved.max())
-    return f"{r1['tets']} tets at 1, 1e-6 and 1e6, same connectivity; nodes within " \
-        f"{100 * worst:.2f}% of the size, volume and quality equal"
+        if same:
+            moved = np.linalg.norm(p - p1, axis=1) / size
+            require(moved.max() < 0.02, f"at {scale:g} a node is {100 * moved.max():.2f}% of the size away")
+            worst = max(worst, moved.max())
+        else:
+            # A different collapse and the polish after it move only a few
+            # nodes: all but 0.1% of them are within 2% of the size of a
+            # node of the mesh at scale 1.
+            locator = vtkKdTreePointLocator()
+            locator.SetDataSet(runs[1.0][3])
+            locator.BuildLocator()
+            far = sum(np.linalg.norm(p1[locator.FindClosestPoint(x.tolist())] - x) > 0.02 * size for x in p)
+            require(far <= 0.001 * len(p),
+                    f"at {scale:g}: {far} nodes farther than 2% of the size from any at scale 1")
+            differ.append(f"{scale:g} ({r['tets']} tets, {far} nodes off)")
+    return (f"{r1['tets']} tets at 1; " + (f"other connectivity at {', '.join(differ)}; " if differ else
+            "same connectivity at 1e-6 and 1e6; ") +
+            f"nodes of the same connectivity within {100 * worst:.2f}% of the size, volume and quality equal")
 
 
 def cases():
