@@ -742,14 +742,14 @@ std::vector<vtkIdType> Rebuild(CompressionMesh& mesh, const std::vector<char>& d
 
 //------------------------------------------------------------------------------
 std::vector<vtkIdType> BadTets(const CompressionMesh& mesh, const QualityMetric& metric,
-  double minQuality, const std::vector<char>* leave)
+  double minQuality, const std::vector<double>* floors)
 {
   const vtkIdType numTets = static_cast<vtkIdType>(mesh.Tets.size());
   const std::vector<double> quality = TetQualities(mesh, metric);
   std::vector<vtkIdType> bad;
   for (vtkIdType c = 0; c < numTets; ++c)
   {
-    if (quality[c] < minQuality && !(leave && (*leave)[c]))
+    if (quality[c] < minQuality && !(floors && !floors->empty() && quality[c] >= (*floors)[c]))
     {
       bad.push_back(c);
     }
@@ -763,10 +763,10 @@ std::vector<vtkIdType> BadTets(const CompressionMesh& mesh, const QualityMetric&
 //------------------------------------------------------------------------------
 MendReport MendBadTets(CompressionMesh& mesh, double minQuality, const QualityMetric& metric,
   const ShapeDistance& distance, double maxDeviation, const std::vector<char>* changed,
-  const std::vector<char>* leave)
+  const std::vector<double>* floors)
 {
   MendReport report;
-  std::vector<vtkIdType> bad = BadTets(mesh, metric, minQuality, leave);
+  std::vector<vtkIdType> bad = BadTets(mesh, metric, minQuality, floors);
   if (changed)
   {
     // A tet none of whose nodes changed has the same best change as in the

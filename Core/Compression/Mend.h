@@ -43,11 +43,11 @@ CRYSTALMESHCORE_EXPORT double WorstDeviation(
 
 /**
  * The tets whose `metric` quality is below `minQuality`, worst first (ties
- * by index), measured in parallel, leaving out the tets `leave` flags (per
- * tet; may be null).
+ * by index), measured in parallel. With `floors` (per tet; null or empty:
+ * none), a tet whose quality is at or above its floor is left out.
  */
 CRYSTALMESHCORE_EXPORT std::vector<vtkIdType> BadTets(const CompressionMesh& mesh,
-  const QualityMetric& metric, double minQuality, const std::vector<char>* leave = nullptr);
+  const QualityMetric& metric, double minQuality, const std::vector<double>* floors = nullptr);
 
 /**
  * One round of local changes, worst tet first, on the tets whose `metric`
@@ -76,13 +76,13 @@ CRYSTALMESHCORE_EXPORT std::vector<vtkIdType> BadTets(const CompressionMesh& mes
  * change or are among its Waiting. Each bad tet's best change is found in parallel; changes are
  * then taken worst tet first where their neighbourhoods are still
  * untouched, so the result does not depend on the thread count. With
- * `leave` (per tet), the tets it flags are left alone. The mesh is
+ * `floors`, the tets BadTets leaves out are left alone. The mesh is
  * rebuilt without the removed nodes and tets; its InputNode and InputTet
  * still name the input's indices (a new tet names one it replaced).
  */
 CRYSTALMESHCORE_EXPORT MendReport MendBadTets(CompressionMesh& mesh, double minQuality,
   const QualityMetric& metric, const ShapeDistance& distance, double maxDeviation,
-  const std::vector<char>* changed = nullptr, const std::vector<char>* leave = nullptr);
+  const std::vector<char>* changed = nullptr, const std::vector<double>* floors = nullptr);
 }
 
 #endif

@@ -72,12 +72,14 @@ struct Sweeps
   // unsettled), as the mend's and the relax's polish start.
   NodeSearch FreshSearch() const;
   bool Aborted(double fraction) const { return this->Report && this->Report(fraction); }
-  // Per tet, 1 where it is at least as good as in the candidate mesh and no
-  // mend change touched it (all 0 when StartQuality is empty: another method
-  // compressed the mesh). Such a tet has its red-green lattice shape or
-  // better, which no local change improves on: an adaptive lattice's green
-  // tets are below 0.5, and searching them costs many times the rest.
-  std::vector<char> AsGoodAsStart() const;
+  // Per tet, the quality at or above which the polish, the mend and the
+  // relax leave it alone (BadTets' floors): its quality in the candidate
+  // mesh, or infinity once a mend change touched it (empty when StartQuality
+  // is: another method compressed the mesh). Such a tet has its red-green
+  // lattice shape or better, which no local change improves on: an adaptive
+  // lattice's green tets are below 0.5, and searching them costs many times
+  // the rest.
+  std::vector<double> StartFloors() const;
 
   CompressionMesh& Mesh;
   const TargetShape& Shape;
@@ -99,22 +101,23 @@ struct Sweeps
 };
 
 //------------------------------------------------------------------------------
-std::vector<char> Sweeps::AsGoodAsStart() const
+std::vector<double> Sweeps::StartFloors() const
 {
-  std::vector<char> good(this->Mesh.Tets.size(), 0);
+  std::vector<double> floors;
   if (this->StartQuality.empty())
   {
-    return good;
+    return floors;
   }
-  const std::vector<double> q = TetQualities(this->Mesh, this->PolishMetric);
-  for (size_t c = 0; c < good.size(); ++c)
+  floors.resize(this->Mesh.Tets.size());
+  for (size_t c = 0; c < floors.size(); ++c)
   {
     const Tet& t = this->Mesh.Tets[c];
-    good[c] = q[c] >= this->StartQuality[this->Mesh.InputTet[c]] &&
-      !this->Mended[this->Mesh.InputNode[t[0]]] && !this->Mended[this->Mesh.InputNode[t[1]]] &&
-      !this->Mended[this->Mesh.InputNode[t[2]]] && !this->Mended[this->Mesh.InputNode[t[3]]];
+    const bool mended = this->Mended[this->Mesh.InputNode[t[0]]] ||
+      this->Mended[this->Mesh.InputNode[t[1]]] || this->Mended[this->Mesh.InputNode[t[2]]] ||
+      this->Mended[this->Mesh.InputNode[t[3]]];
+    floors[c] = mended ? Infinity : this->StartQuality[this->Mesh.InputTet[c]];
   }
-  return good;
+  return floors;
 }
 
 //------------------------------------------------------------------------------
@@ -256,9 +259,9 @@ bool Sweeps::Polish(
       const double worst = Worst(TetQualities(this->Mesh, this->PolishMetric));
       threshold = worst + 0.25 * (polishReference - worst);
     }
-    const std::vector<char> leave = this->AsGoodAsStart();
+    const std::vector<double> floors = this->StartFloors();
     std::vector<char> mark(this->Mesh.NumberOfNodes(), 0);
-    for (vtkIdType c : BadTets(this->Mesh, this->PolishMetric, threshold, &leave))
+    for (vtkIdType c : BadTets(this->Mesh, this->PolishMetric, threshold, &floors))
     {
       for (vtkIdType v : this->Mesh.Tets[c])
       {
@@ -288,9 +291,9 @@ bool Sweeps::Mend(CompressionReport& report)
     {
       return false;
     }
-    const std::vector<char> leave = this->AsGoodAsStart();
+    const std::vector<double> floors = this->StartFloors();
     const MendReport mended = MendBadTets(this->Mesh, this->Settings.MendQuality,
-      this->PolishMetric, distance, maxDeviation, r == 0 ? nullptr : &changed, &leave);
+      this->PolishMetric, distance, maxDeviation, r == 0 ? nullptr : &changed, &floors);
     if (mended.Collapses + mended.Flips == 0)
     {
       break;
@@ -358,9 +361,9 @@ bool Sweeps::Relax(double band)
   const auto groups = this->Mesh.SweepGroups();
   for (int p = 0; p < this->Settings.PolishSweeps; ++p)
   {
-    const std::vector<char> leave = this->AsGoodAsStart();
+    const std::vector<double> floors = this->StartFloors();
     const std::vector<vtkIdType> bad =
-      BadTets(this->Mesh, this->PolishMetric, this->Settings.MendQuality, &leave);
+      BadTets(this->Mesh, this->PolishMetric, this->Settings.MendQuality, &floors);
     if (bad.empty())
     {
       break;
