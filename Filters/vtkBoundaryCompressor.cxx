@@ -149,6 +149,7 @@ bool vtkBoundaryCompressor::Execute(vtkUnstructuredGrid* input, const vtkLevelSe
     vtkErrorMacro(<< error);
     return false;
   }
+  mesh.ReleaseAdjacency(); // room for the output
   WriteMesh(input, mesh, report.CollapsedEdges + report.Flips > 0, levelSet->GetGrid(), output);
   this->AddFigures(report, physics, finestEdge, output);
   this->UpdateProgress(1.0);

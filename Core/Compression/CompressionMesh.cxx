@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Compression/CompressionMesh.h"
 
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,10 +12,10 @@
 namespace crystalmesh
 {
 //------------------------------------------------------------------------------
-bool CompressionMesh::Build(std::vector<Point> points, const std::vector<Tet>& tets, std::string& error)
+bool CompressionMesh::Build(std::vector<Point> points, std::vector<Tet> tets, std::string& error)
 {
   this->X = std::move(points);
-  this->Tets = tets;
+  this->Tets = std::move(tets);
   const vtkIdType n = this->NumberOfNodes();
   this->InputNode.resize(n);
   std::iota(this->InputNode.begin(), this->InputNode.end(), 0);
@@ -42,25 +45,6 @@ bool CompressionMesh::Build(std::vector<Point> points, const std::vector<Tet>& t
     }
   }
 
-  // Boundary faces: those of one tet only, kept with that tet's outward order.
-  const std::vector<FaceUse> uses = SortedFaceUses(this->Tets);
-  this->Faces.clear();
-  ForEachFace(uses, [&](size_t first, size_t count) {
-    if (count == 1)
-    {
-      const Tet& t = this->Tets[uses[first].Tet];
-      const int* f = TetFaces[uses[first].Opposite];
-      this->Faces.push_back({ t[f[0]], t[f[1]], t[f[2]] });
-    }
-  });
-  this->Boundary.assign(n, 0);
-  for (const auto& f : this->Faces)
-  {
-    for (vtkIdType v : f)
-    {
-      this->Boundary[v] = 1;
-    }
-  }
   this->BuildAdjacency();
   return true;
 }
@@ -82,31 +66,114 @@ void CompressionMesh::BuildAdjacency()
       for (vtkIdType v : this->Tets[c])
         emit(v, static_cast<vtkIdType>(c));
   });
+
+  // Boundary faces: those of one tet only, kept with that tet's outward
+  // order, in the order of their sorted corners (as a sort of every face
+  // use would give them, without holding four uses a tet). A face is shared
+  // when another tet around one of its corners holds the other two.
+  vtkSMPThreadLocal<std::vector<FaceUse>> found;
+  vtkSMPTools::For(0, static_cast<vtkIdType>(this->Tets.size()), [&](vtkIdType b, vtkIdType e) {
+    std::vector<FaceUse>& local = found.Local();
+    for (vtkIdType c = b; c < e; ++c)
+    {
+      const Tet& t = this->Tets[c];
+      for (int k = 0; k < 4; ++k)
+      {
+        const vtkIdType p = t[OtherCorners[k][0]], q = t[OtherCorners[k][1]],
+                        r = t[OtherCorners[k][2]];
+        bool shared = false;
+        for (const vtkIdType* o = this->NodeTets.Begin(p); o != this->NodeTets.End(p) && !shared; ++o)
+        {
+          const Tet& u = this->Tets[*o];
+          shared = *o != c && (u[0] == q || u[1] == q || u[2] == q || u[3] == q) &&
+            (u[0] == r || u[1] == r || u[2] == r || u[3] == r);
+        }
+        if (!shared)
+        {
+          std::array<uint32_t, 3> corners = { static_cast<uint32_t>(p), static_cast<uint32_t>(q),
+            static_cast<uint32_t>(r) };
+          std::sort(corners.begin(), corners.end());
+          local.push_back({ corners, static_cast<uint32_t>(c), k });
+        }
+      }
+    }
+  });
+  std::vector<FaceUse> boundary;
+  for (const std::vector<FaceUse>& local : found)
+  {
+    boundary.insert(boundary.end(), local.begin(), local.end());
+  }
+  std::sort(boundary.begin(), boundary.end());
+  this->Faces.clear();
+  for (const FaceUse& use : boundary)
+  {
+    const Tet& t = this->Tets[use.Tet];
+    const int* f = TetFaces[use.Opposite];
+    this->Faces.push_back({ t[f[0]], t[f[1]], t[f[2]] });
+  }
+  this->Boundary.assign(n, 0);
+  for (const auto& f : this->Faces)
+  {
+    for (vtkIdType v : f)
+    {
+      this->Boundary[v] = 1;
+    }
+  }
+
   fill(this->NodeFaces, [this](auto emit) {
     for (size_t f = 0; f < this->Faces.size(); ++f)
       for (vtkIdType v : this->Faces[f])
         emit(v, static_cast<vtkIdType>(f));
   });
-  fill(this->NodeNodes, [this](auto emit) {
-    for (const auto& t : this->Tets)
-      for (const auto& e : TetEdges)
+  // Node-to-node: each node's neighbours are the other corners of its tets,
+  // sorted, each once. Counted, then written, in parallel, row by row (no
+  // list of every tet's twelve half-edges, which was the compression's
+  // memory peak).
+  auto neighbours = [this](vtkIdType i, std::vector<vtkIdType>& row) {
+    row.clear();
+    for (const vtkIdType* c = this->NodeTets.Begin(i); c != this->NodeTets.End(i); ++c)
+    {
+      for (vtkIdType v : this->Tets[*c])
       {
-        emit(t[e[0]], t[e[1]]);
-        emit(t[e[1]], t[e[0]]);
+        if (v != i)
+        {
+          row.push_back(v);
+        }
       }
-  });
-  // Each edge was listed once per tet around it: keep it once.
-  Adjacency unique;
-  unique.Start.assign(n + 1, 0);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    std::vector<vtkIdType> row(this->NodeNodes.Begin(i), this->NodeNodes.End(i));
+    }
     std::sort(row.begin(), row.end());
     row.erase(std::unique(row.begin(), row.end()), row.end());
-    unique.Items.insert(unique.Items.end(), row.begin(), row.end());
-    unique.Start[i + 1] = static_cast<vtkIdType>(unique.Items.size());
+  };
+  Adjacency& nodes = this->NodeNodes;
+  nodes.Start.assign(n + 1, 0);
+  vtkSMPThreadLocal<std::vector<vtkIdType>> rows;
+  vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+    std::vector<vtkIdType>& row = rows.Local();
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      neighbours(i, row);
+      nodes.Start[i + 1] = static_cast<vtkIdType>(row.size());
+    }
+  });
+  std::partial_sum(nodes.Start.begin(), nodes.Start.end(), nodes.Start.begin());
+  nodes.Items.resize(nodes.Start[n]);
+  vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+    std::vector<vtkIdType>& row = rows.Local();
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      neighbours(i, row);
+      std::copy(row.begin(), row.end(), nodes.Items.begin() + nodes.Start[i]);
+    }
+  });
+}
+
+//------------------------------------------------------------------------------
+void CompressionMesh::ReleaseAdjacency()
+{
+  for (Adjacency* adj : { &this->NodeTets, &this->NodeFaces, &this->NodeNodes })
+  {
+    *adj = Adjacency();
   }
-  this->NodeNodes = std::move(unique);
 }
 
 //------------------------------------------------------------------------------

@@ -41,7 +41,7 @@ struct CRYSTALMESHCORE_EXPORT CompressionMesh
    * InputNode and InputTet. False with a message when a tet is degenerate or
    * the orientations disagree.
    */
-  bool Build(std::vector<Point> points, const std::vector<Tet>& tets, std::string& error);
+  bool Build(std::vector<Point> points, std::vector<Tet> tets, std::string& error);
 
   vtkIdType NumberOfNodes() const { return static_cast<vtkIdType>(this->X.size()); }
 
@@ -57,6 +57,12 @@ struct CRYSTALMESHCORE_EXPORT CompressionMesh
    * ring, greedy colours, so no two nodes of a group share a tet.
    */
   std::vector<std::vector<vtkIdType>> SweepGroups() const;
+
+  /**
+   * Free the adjacency, once only the positions, the tets and InputNode and
+   * InputTet are read (as when the output is written): about 50 bytes a tet.
+   */
+  void ReleaseAdjacency();
 
 private:
   void BuildAdjacency();

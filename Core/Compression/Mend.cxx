@@ -732,8 +732,11 @@ std::vector<vtkIdType> Rebuild(CompressionMesh& mesh, const std::vector<char>& d
       v = newId[v];
     }
   }
+  // The old mesh's adjacency and tets go before the new ones are built.
+  mesh.ReleaseAdjacency();
+  std::vector<Tet>().swap(mesh.Tets);
   std::string error;
-  mesh.Build(std::move(points), tets, error); // every tet was checked positive
+  mesh.Build(std::move(points), std::move(tets), error); // every tet was checked positive
   mesh.InputNode = std::move(inputNode);
   mesh.InputTet = std::move(inputTet);
   return newId;
