@@ -251,12 +251,16 @@ bool SelectEnvelopedTets(RedGreenHierarchy& hierarchy, LatticeFrame& frame,
   {
     return false;
   }
-  kept.clear();
-  kept.reserve(s.KeptFrom.size());
-  for (size_t k : s.KeptFrom)
+  // The kept tets, compacted in place (KeptFrom increases), not copied: this
+  // was the selection's memory peak. The pass's own mesh goes first.
+  std::vector<Tet>().swap(s.Tets);
+  std::vector<float>().swap(s.Phi);
+  for (size_t k = 0; k < s.KeptFrom.size(); ++k)
   {
-    kept.push_back(s.Emitted[k]);
+    s.Emitted[k] = s.Emitted[s.KeptFrom[k]];
   }
+  s.Emitted.resize(s.KeptFrom.size());
+  kept.swap(s.Emitted);
   // The last pass's topology, in the kept tets' own numbering (LatticeMesh
   // numbers nodes in key order, so the kept nodes keep their order and every
   // list stays sorted).
