@@ -13,6 +13,7 @@
 
 #include "vtkDeformationSimulation.h"
 
+#include "Common/Memory.h"
 #include "Common/Threads.h"
 
 #include "vtkCommand.h"
@@ -244,6 +245,7 @@ void Summary(vtkDeformationSimulation* test, vtkTable* table, vtkIdType tets, co
 
 int main(int argc, char* argv[])
 {
+  crystalmesh::ReturnFreedMemory();
   vtkNew<vtkDeformationSimulation> test;
   ArgumentParser cli("crystalmesh-deform", Synopsis);
   Options opt;

@@ -20,6 +20,7 @@
 #include "vtkTetMeshWriterFactory.h"
 #include "vtkVDBLevelSetReader.h"
 
+#include "Common/Memory.h"
 #include "Common/Threads.h"
 #include "Lattice/Lattice.h"
 
@@ -498,6 +499,7 @@ void WriteStats(const std::string& file, const std::string& input, const std::ve
 
 int main(int argc, char* argv[])
 {
+  crystalmesh::ReturnFreedMemory();
   vtkNew<vtkCrystallineMesher> mesher;
   vtkNew<vtkLabelsToSignedDistance> labels;
   ArgumentParser cli("crystalmesh", Synopsis);

@@ -14,6 +14,20 @@ CRYSTALMESHCORE_EXPORT double PhysicalMemoryBytes();
 /** `limit` if positive, else 80% of physical memory. */
 CRYSTALMESHCORE_EXPORT double EffectiveMemoryLimit(double limit);
 
+/**
+ * Make the allocator return large freed blocks to the system at once, so the
+ * process's peak is what its stages hold at one time (on the bunny at a
+ * million tets, 395 MiB instead of 418 MiB). Process-wide: the command-line
+ * programs call it first.
+ */
+CRYSTALMESHCORE_EXPORT void ReturnFreedMemory();
+
+/**
+ * Give the memory the allocator holds free back to the system, at the end of
+ * a stage, so the next stage's peak does not sit on top of it.
+ */
+CRYSTALMESHCORE_EXPORT void ReleaseFreedMemory();
+
 /** The process's resident memory now, in bytes (0 where it cannot be read). */
 CRYSTALMESHCORE_EXPORT double ResidentBytes();
 

@@ -17,27 +17,31 @@ namespace crystalmesh
 //------------------------------------------------------------------------------
 LatticeMesh::LatticeMesh(const std::vector<EmittedTet>& tets)
 {
+  // Every corner's key, sorted and made unique in place, then looked up
+  // again from the tets' corners: one list of four keys a tet, not two, and
+  // none kept beyond the nodes' own (the selection's memory peak).
   const vtkIdType numTets = static_cast<vtkIdType>(tets.size());
-  std::vector<uint64_t> keys(4 * tets.size());
+  this->Keys.resize(4 * tets.size());
   vtkSMPTools::For(0, numTets, [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType t = b; t < e; ++t)
     {
       for (int k = 0; k < 4; ++k)
       {
-        keys[4 * t + k] = RedGreenHierarchy::Key(tets[t].V[k]);
+        this->Keys[4 * t + k] = RedGreenHierarchy::Key(tets[t].V[k]);
       }
     }
   });
-  this->Keys = keys;
   ParallelSort(this->Keys.begin(), this->Keys.end());
   this->Keys.erase(std::unique(this->Keys.begin(), this->Keys.end()), this->Keys.end());
+  this->Keys.shrink_to_fit();
   this->Tets.resize(tets.size());
   vtkSMPTools::For(0, numTets, [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType t = b; t < e; ++t)
     {
       for (int k = 0; k < 4; ++k)
       {
-        const auto it = std::lower_bound(this->Keys.begin(), this->Keys.end(), keys[4 * t + k]);
+        const auto it = std::lower_bound(
+          this->Keys.begin(), this->Keys.end(), RedGreenHierarchy::Key(tets[t].V[k]));
         this->Tets[t][k] = static_cast<vtkIdType>(it - this->Keys.begin());
       }
     }

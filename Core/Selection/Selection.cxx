@@ -39,13 +39,19 @@ struct Selector
   Topology Last;
 
   // The conforming tets of the hierarchy, numbered, with phi at their nodes.
-  void Rebuild()
+  // The pass's meshes go before the hierarchy changes: a pass holds one, not two.
+  void ReleasePass()
   {
-    // The last pass's meshes go first: a pass holds one, not two.
     std::vector<EmittedTet>().swap(this->Emitted);
     std::vector<Tet>().swap(this->Tets);
     std::vector<Tet>().swap(this->Kept);
     std::vector<size_t>().swap(this->KeptFrom);
+    std::vector<float>().swap(this->Phi);
+  }
+
+  void Rebuild()
+  {
+    this->ReleasePass();
     this->Hierarchy.Canonicalize();
     this->Hierarchy.Close(this->Masks);
     this->Emitted = this->Hierarchy.Emit(this->Masks);
@@ -160,9 +166,12 @@ struct Selector
         split[leaf] = 1; // an edge inside a green family: refine its red parent
       }
     }
+    const size_t bisected = toBisect.size();
+    toBisect.clear();
+    this->ReleasePass();
     this->Hierarchy.SplitLeaves(split);
     this->Rebuild();
-    return toBisect.size();
+    return bisected;
   }
 
   // Envelop the remaining problem nodes (and, if asked, the degree-three
