@@ -6,6 +6,7 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <atomic>
 #include <sstream>
 
 namespace crystalmesh
@@ -20,35 +21,45 @@ namespace
 template <typename Use, typename Make>
 std::vector<Use> BucketSortedFaces(const std::vector<Tet>& tets, Make make)
 {
+  const vtkIdType numTets = static_cast<vtkIdType>(tets.size());
   vtkIdType nodes = 0;
   for (const Tet& t : tets)
   {
     nodes = std::max({ nodes, t[0] + 1, t[1] + 1, t[2] + 1, t[3] + 1 });
   }
-  std::vector<size_t> start(static_cast<size_t>(nodes) + 1, 0);
-  for (const Tet& t : tets)
-  {
-    for (int k = 0; k < 4; ++k)
-    {
-      ++start[std::min({ t[OtherCorners[k][0]], t[OtherCorners[k][1]], t[OtherCorners[k][2]] }) + 1];
-    }
-  }
-  for (size_t v = 0; v < static_cast<size_t>(nodes); ++v)
-  {
-    start[v + 1] += start[v];
-  }
-  std::vector<Use> uses(4 * tets.size());
-  {
-    std::vector<size_t> next(start.begin(), start.end() - 1);
-    for (size_t t = 0; t < tets.size(); ++t)
+  // Counted and filled by every thread at once: a bucket's fill order is
+  // its threads' race, but its sort below makes it one order (equal uses
+  // are equal values).
+  std::vector<std::atomic<size_t>> next(static_cast<size_t>(nodes));
+  auto bucket = [&](const Tet& t, int k) {
+    return std::min({ t[OtherCorners[k][0]], t[OtherCorners[k][1]], t[OtherCorners[k][2]] });
+  };
+  vtkSMPTools::For(0, numTets, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType t = b; t < e; ++t)
     {
       for (int k = 0; k < 4; ++k)
       {
-        const Use u = make(t, k);
-        uses[next[u.Corners[0]]++] = u;
+        next[bucket(tets[t], k)].fetch_add(1, std::memory_order_relaxed);
       }
     }
+  });
+  std::vector<size_t> start(static_cast<size_t>(nodes) + 1, 0);
+  for (size_t v = 0; v < static_cast<size_t>(nodes); ++v)
+  {
+    start[v + 1] = start[v] + next[v].load(std::memory_order_relaxed);
+    next[v].store(start[v], std::memory_order_relaxed);
   }
+  std::vector<Use> uses(4 * tets.size());
+  vtkSMPTools::For(0, numTets, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType t = b; t < e; ++t)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        const Use u = make(static_cast<size_t>(t), k);
+        uses[next[u.Corners[0]].fetch_add(1, std::memory_order_relaxed)] = u;
+      }
+    }
+  });
   vtkSMPTools::For(0, nodes, [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType v = b; v < e; ++v)
     {

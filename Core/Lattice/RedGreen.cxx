@@ -504,17 +504,22 @@ void RedGreenHierarchy::Canonicalize()
     std::sort(k.begin(), k.end());
     return k;
   };
-  std::vector<std::pair<std::array<uint64_t, 4>, size_t>> order(this->Leaves.size());
-  for (size_t i = 0; i < order.size(); ++i)
-  {
-    order[i] = { sortedKeys(this->Leaves[i]), i };
-  }
+  const vtkIdType n = static_cast<vtkIdType>(this->Leaves.size());
+  std::vector<std::pair<std::array<uint64_t, 4>, size_t>> order(n);
+  vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      order[i] = { sortedKeys(this->Leaves[i]), static_cast<size_t>(i) };
+    }
+  });
   ParallelSort(order.begin(), order.end());
-  std::vector<RedTet> sorted(this->Leaves.size());
-  for (size_t i = 0; i < order.size(); ++i)
-  {
-    sorted[i] = this->Leaves[order[i].second];
-  }
+  std::vector<RedTet> sorted(n);
+  vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      sorted[i] = this->Leaves[order[i].second];
+    }
+  });
   this->Leaves.swap(sorted);
 }
 

@@ -4,6 +4,7 @@
 #include "Common/Geometry.h"
 #include "Common/Threads.h"
 
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 
 #include <algorithm>
@@ -137,22 +138,36 @@ Topology AnalyzeTopology(vtkIdType numberOfNodes, const std::vector<Tet>& tets)
     }
   }
   // Interior edges joining two boundary nodes; tets with four boundary nodes.
-  std::vector<Edge> edges; // (only those near the boundary: no reserve for all)
-  for (const Tet& t : tets)
+  // (Each thread lists its share; sorted, the list is the same however the
+  // tets were shared out.)
+  struct Near
   {
-    bool all = true;
-    for (vtkIdType v : t)
+    std::vector<Edge> Edges; // only those near the boundary: no reserve for all
+    vtkIdType FourBoundary = 0;
+  };
+  vtkSMPThreadLocal<Near> near;
+  vtkSMPTools::For(0, static_cast<vtkIdType>(tets.size()), [&](vtkIdType b, vtkIdType e) {
+    Near& local = near.Local();
+    for (vtkIdType c = b; c < e; ++c)
     {
-      all = all && topo.Boundary[v];
-    }
-    topo.FourBoundary += all ? 1 : 0;
-    for (const auto& e : TetEdges)
-    {
-      if (topo.Boundary[t[e[0]]] && topo.Boundary[t[e[1]]])
+      const Tet& t = tets[c];
+      const bool all = topo.Boundary[t[0]] && topo.Boundary[t[1]] && topo.Boundary[t[2]] &&
+        topo.Boundary[t[3]];
+      local.FourBoundary += all ? 1 : 0;
+      for (const auto& edge : TetEdges)
       {
-        edges.push_back(MakeEdge(t[e[0]], t[e[1]]));
+        if (topo.Boundary[t[edge[0]]] && topo.Boundary[t[edge[1]]])
+        {
+          local.Edges.push_back(MakeEdge(t[edge[0]], t[edge[1]]));
+        }
       }
     }
+  });
+  std::vector<Edge> edges;
+  for (const Near& local : near)
+  {
+    edges.insert(edges.end(), local.Edges.begin(), local.Edges.end());
+    topo.FourBoundary += local.FourBoundary;
   }
   ParallelSort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
