@@ -34,7 +34,9 @@ CRYSTALMESHCORE_EXPORT double ResidentBytes();
 /**
  * What selection and compression hold at their peak per tet they are given,
  * beyond what the process holds when they start: measured on the bunny at
- * about 1,000,000 tets (Documentation/benchmarks.md), rounded up.
+ * about 1,000,000 tets (Documentation/benchmarks.md), rounded up. Since
+ * stop 27 the whole run peaks at about 340 bytes per tet above the process's
+ * start on the same mesh, so this errs towards refusing a run that might fit.
  */
 constexpr double MeshingPeakBytesPerTet = 500;
 }
