@@ -162,11 +162,9 @@ struct vtkCrystallineMesher::Run
     timer->StartTimer();
     this->Outer->UpdateProgress(this->From);
     // What the last stage (or the level set, made outside) freed goes back
-    // first, and what this one freed after it, so no stage's peak sits on
-    // another's leftovers.
+    // first, so no stage's peak sits on another's leftovers.
     crystalmesh::ReleaseFreedMemory();
     inner->Update();
-    crystalmesh::ReleaseFreedMemory();
     timer->StopTimer();
     vtkCrystallineMesher* self = this->Outer; // for the macros
     if (!this->Warnings.empty())

@@ -23,8 +23,8 @@ CRYSTALMESHCORE_EXPORT double EffectiveMemoryLimit(double limit);
 CRYSTALMESHCORE_EXPORT void ReturnFreedMemory();
 
 /**
- * Give the memory the allocator holds free back to the system, at the end of
- * a stage, so the next stage's peak does not sit on top of it.
+ * Give the memory the allocator holds free back to the system, before a
+ * stage, so its peak does not sit on top of what the last one freed.
  */
 CRYSTALMESHCORE_EXPORT void ReleaseFreedMemory();
 
