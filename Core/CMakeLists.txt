@@ -10,6 +10,7 @@ set(sources
   Common/Threads.cxx
   LevelSet/DistanceField.cxx
   LevelSet/LevelSetGrid.cxx
+  LevelSet/MaterialLevelSets.cxx
   LevelSet/SurfaceAnalysis.cxx
   LevelSet/VDBFile.cxx
   LevelSet/WindingNumber.cxx
@@ -18,6 +19,7 @@ set(sources
   Lattice/RedGreen.cxx
   Lattice/Refinement.cxx
   Selection/Selection.cxx
+  Selection/Materials.cxx
   Selection/Topology.cxx
   Compression/Compress.cxx
   Compression/CompressionMesh.cxx
@@ -44,6 +46,7 @@ set(headers
   Common/Threads.h
   LevelSet/DistanceField.h
   LevelSet/LevelSetGrid.h
+  LevelSet/MaterialLevelSets.h
   LevelSet/SurfaceAnalysis.h
   LevelSet/VDBFile.h
   LevelSet/WindingNumber.h
@@ -52,6 +55,7 @@ set(headers
   Lattice/RedGreen.h
   Lattice/Refinement.h
   Selection/Selection.h
+  Selection/Materials.h
   Selection/Topology.h
   Compression/Compress.h
   Compression/CompressionMesh.h

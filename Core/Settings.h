@@ -31,11 +31,13 @@ struct LabelLevelSetSettings
 {
   enum Modes
   {
-    LABEL = 0,    // inside: the voxels equal to LabelValue
-    THRESHOLD = 1 // inside: the voxels at least Threshold
+    LABEL = 0,     // inside: the voxels equal to LabelValue
+    THRESHOLD = 1, // inside: the voxels at least Threshold
+    MATERIALS = 2  // each label but Background its own material (Documentation/materials.md)
   };
   int Mode = LABEL;
   double LabelValue = 1;
+  double Background = 0; // Materials: the label that is outside
   double Threshold = 0.5;
   double SmoothingSigma = 1; // Gaussian standard deviation in input voxels (0: none)
   double VoxelSize = 0;      // 0: the input's smallest spacing

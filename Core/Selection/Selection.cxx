@@ -4,6 +4,9 @@
 #include "Common/Geometry.h"
 #include "Lattice/LatticeMesh.h"
 #include "LevelSet/LevelSetGrid.h"
+#include "LevelSet/MaterialLevelSets.h"
+
+#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <map>
@@ -27,6 +30,7 @@ struct Selector
   LatticeFrame& Frame;
   const LevelSetGrid& LevelSet;
   const SelectionSettings& Settings;
+  const MaterialLevelSets* Materials;
   std::vector<uint8_t> Masks;
   std::vector<EmittedTet> Emitted;
   std::vector<Tet> Tets;
@@ -37,6 +41,9 @@ struct Selector
   std::vector<Tet> Kept;
   std::vector<size_t> KeptFrom;
   Topology Last;
+  // With several materials, each kept tet's (KeptMaterial) and the partition's report.
+  std::vector<int> KeptMaterial;
+  MaterialPartitionReport MaterialReport;
 
   // The conforming tets of the hierarchy, numbered, with phi at their nodes.
   // The pass's meshes go before the hierarchy changes: a pass holds one, not two.
@@ -201,11 +208,57 @@ struct Selector
     return this->Added.size() - before;
   }
 
+  // Share the kept tets out among the materials; `rounds` of node repairs.
+  void Partition(int rounds)
+  {
+    std::vector<Point> points(this->Keys.size());
+    vtkSMPTools::For(0, static_cast<vtkIdType>(points.size()), [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType v = b; v < e; ++v)
+      {
+        this->Frame.Position(RedGreenHierarchy::Unkey(this->Keys[v]), points[v].data());
+      }
+    });
+    this->KeptMaterial = PartitionMaterials(points, this->Kept, *this->Materials,
+      this->Settings.EnvelopeFraction, rounds, this->MaterialReport);
+  }
+
   // Select, bisect and add nodes until the topology holds or nothing is left
-  // to try; counts the passes, bisected edges and added nodes in `report`.
+  // to try; then, with several materials, share the tets out, bisecting
+  // where they straddle an interface. Counts the passes, bisected edges and
+  // added nodes in `report`.
   bool Run(const Progress& progress, SelectionReport& report, std::string& error)
   {
     this->Rebuild();
+    if (!this->SelectBody(progress, report, error))
+    {
+      return false;
+    }
+    // The first pass bisects where the lattice straddles an interface, the
+    // next ones what the repair could not mend; the last one's repair stays.
+    const int passes = 2 * std::max(1, this->Settings.BisectionPasses);
+    for (int pass = 0; this->Materials; ++pass)
+    {
+      this->Partition(pass == 0 ? 0 : this->Settings.MaxIterations);
+      const Topology problems = this->MaterialReport.Problems(pass == 0);
+      if (pass > 0 && (pass >= passes || (problems.BadEdges.empty() && problems.NonManifold.empty())))
+      {
+        break;
+      }
+      if (!problems.BadEdges.empty() || !problems.NonManifold.empty())
+      {
+        report.EdgesBisected += this->Bisect(problems);
+        if (!this->SelectBody(progress, report, error))
+        {
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  // The body's selection: select, bisect and add nodes until its topology holds.
+  bool SelectBody(const Progress& progress, SelectionReport& report, std::string& error)
+  {
     int bisections = 0;
     for (;; ++report.Passes)
     {
@@ -252,10 +305,12 @@ struct Selector
 //------------------------------------------------------------------------------
 bool SelectEnvelopedTets(RedGreenHierarchy& hierarchy, LatticeFrame& frame,
   const LevelSetGrid& levelSet, const SelectionSettings& settings, const Progress& progress,
-  std::vector<EmittedTet>& kept, SelectionReport& report, std::string& error)
+  std::vector<EmittedTet>& kept, SelectionReport& report, std::string& error,
+  const MaterialLevelSets* materials)
 {
   report = SelectionReport();
-  Selector s{ hierarchy, frame, levelSet, settings, {}, {}, {}, {}, {}, {}, {}, {}, {} };
+  Selector s{ hierarchy, frame, levelSet, settings, materials && !materials->Empty() ? materials : nullptr,
+    {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {} };
   if (!s.Run(progress, report, error))
   {
     return false;
@@ -309,6 +364,8 @@ bool SelectEnvelopedTets(RedGreenHierarchy& hierarchy, LatticeFrame& frame,
     final.DegreeThree.push_back(newId[v]);
   }
   final.FourBoundary = last.FourBoundary;
+  report.Material = std::move(s.KeptMaterial);
+  report.Materials = std::move(s.MaterialReport);
   return true;
 }
 }

@@ -8,6 +8,7 @@
 #include "Common/Progress.h"
 #include "Lattice/Lattice.h"
 #include "Lattice/RedGreen.h"
+#include "Selection/Materials.h"
 #include "Selection/Topology.h"
 #include "Settings.h"
 
@@ -17,6 +18,7 @@
 namespace crystalmesh
 {
 class LevelSetGrid;
+struct MaterialLevelSets;
 
 struct SelectionReport
 {
@@ -25,6 +27,9 @@ struct SelectionReport
   size_t NodesAdded = 0;
   /** The kept tets' topology, nodes numbered as LatticeMesh numbers them. */
   Topology Final;
+  /** With several materials: each kept tet's material, and how the partition went. */
+  std::vector<int> Material;
+  MaterialPartitionReport Materials;
 };
 
 /**
@@ -41,10 +46,17 @@ struct SelectionReport
  * MaxIterations passes have run. `frame` follows the hierarchy's refinement.
  * False with `error` only when no node is enveloped or on abort; whether the
  * topology holds is in `report.Final`.
+ *
+ * With `materials` (several, `levelSet` their union), the kept tets are then
+ * shared out among them (PartitionMaterials, Selection/Materials.h); for
+ * BisectionPasses passes the edges that straddle an interface and each
+ * material's bad edges and non-manifold nodes are bisected the same way and
+ * the selection made again. Each kept tet's material is in `report.Material`.
  */
 CRYSTALMESHCORE_EXPORT bool SelectEnvelopedTets(RedGreenHierarchy& hierarchy, LatticeFrame& frame,
   const LevelSetGrid& levelSet, const SelectionSettings& settings, const Progress& progress,
-  std::vector<EmittedTet>& kept, SelectionReport& report, std::string& error);
+  std::vector<EmittedTet>& kept, SelectionReport& report, std::string& error,
+  const MaterialLevelSets* materials = nullptr);
 }
 
 #endif

@@ -1,0 +1,788 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Selection/Materials.h"
+
+#include "Common/Threads.h"
+#include "LevelSet/MaterialLevelSets.h"
+
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace crystalmesh
+{
+namespace
+{
+constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+// The partition's state: phi of every material at every node, the node
+// graph, and which material (if any) envelopes each node.
+struct Partition
+{
+  vtkIdType N = 0;
+  int M = 0;
+  const std::vector<Tet>& Tets;
+  std::vector<float> Phi;             // Phi[m * N + v]
+  std::vector<int> Label;             // the winner at each node
+  std::vector<vtkIdType> Start, Next; // node neighbours, compressed rows
+  std::vector<int> Owner;             // enveloping material, or -1
+  std::vector<char> OnBody;           // on the body's (the union's) boundary
+  MaterialPartitionReport& Report;
+
+  Partition(const std::vector<Tet>& tets, MaterialPartitionReport& report)
+    : Tets(tets)
+    , Report(report)
+  {
+  }
+
+  double PhiOf(int m, vtkIdType v) const { return this->Phi[m * this->N + v]; }
+
+  // How deep v is in material m: how much smaller its phi is than the best
+  // other material's (positive inside m).
+  double Depth(vtkIdType v, int m) const
+  {
+    double other = Infinity;
+    for (int k = 0; k < this->M; ++k)
+    {
+      if (k != m)
+      {
+        other = std::min(other, this->PhiOf(k, v));
+      }
+    }
+    return this->M > 1 ? other - this->PhiOf(m, v) : -this->PhiOf(m, v);
+  }
+
+  void BuildGraph()
+  {
+    std::vector<Edge> edges;
+    edges.reserve(6 * this->Tets.size());
+    for (const Tet& t : this->Tets)
+    {
+      for (const auto& e : TetEdges)
+      {
+        const vtkIdType a = t[e[0]], b = t[e[1]];
+        edges.emplace_back(std::min(a, b), std::max(a, b));
+      }
+    }
+    ParallelSort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    this->Start.assign(this->N + 1, 0);
+    for (const Edge& e : edges)
+    {
+      ++this->Start[e.first + 1];
+      ++this->Start[e.second + 1];
+    }
+    for (vtkIdType v = 0; v < this->N; ++v)
+    {
+      this->Start[v + 1] += this->Start[v];
+    }
+    this->Next.resize(this->Start[this->N]);
+    std::vector<vtkIdType> fill(this->Start.begin(), this->Start.end() - 1);
+    for (const Edge& e : edges)
+    {
+      this->Next[fill[e.first]++] = e.second;
+      this->Next[fill[e.second]++] = e.first;
+    }
+  }
+
+  // The paper's rule with phi_a - phi_b on each edge to another material's node.
+  bool Enveloped(vtkIdType v, double fraction) const
+  {
+    if (this->OnBody[v])
+    {
+      return false;
+    }
+    const int a = this->Label[v];
+    for (vtkIdType k = this->Start[v]; k < this->Start[v + 1]; ++k)
+    {
+      const vtkIdType w = this->Next[k];
+      const int b = this->Label[w];
+      if (b == a)
+      {
+        continue;
+      }
+      const double pv = this->PhiOf(a, v) - this->PhiOf(b, v); // <= 0: a wins at v
+      const double pw = this->PhiOf(a, w) - this->PhiOf(b, w); // >= 0: b wins at w
+      const double t = pw > pv ? -pv / (pw - pv) : 0.0;
+      if (t < fraction)
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // Whether v can be enveloped by m without two materials in one tet.
+  bool Compatible(vtkIdType v, int m) const
+  {
+    for (vtkIdType k = this->Start[v]; k < this->Start[v + 1]; ++k)
+    {
+      const int o = this->Owner[this->Next[k]];
+      if (o >= 0 && o != m)
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // Each tet's material: that of its enveloped nodes; a tet with none
+  // envelopes its deepest node no other material holds first, and failing
+  // that takes the winner at its centroid.
+  std::vector<int> Assign()
+  {
+    std::vector<int> material(this->Tets.size(), -1);
+    for (size_t c = 0; c < this->Tets.size(); ++c)
+    {
+      const Tet& t = this->Tets[c];
+      for (vtkIdType v : t)
+      {
+        if (this->Owner[v] >= 0)
+        {
+          material[c] = this->Owner[v];
+          break;
+        }
+      }
+      if (material[c] >= 0)
+      {
+        continue;
+      }
+      vtkIdType best = -1;
+      double deepest = -Infinity;
+      for (vtkIdType v : t)
+      {
+        const double d = this->Depth(v, this->Label[v]);
+        if (!this->OnBody[v] && d > deepest && this->Compatible(v, this->Label[v]))
+        {
+          best = v;
+          deepest = d;
+        }
+      }
+      if (best >= 0)
+      {
+        this->Owner[best] = this->Label[best];
+        ++this->Report.NodesEnveloped;
+        material[c] = this->Label[best];
+        continue;
+      }
+      // The winner at the centroid (the mean of the nodes' phi).
+      double lowest = Infinity;
+      for (int m = 0; m < this->M; ++m)
+      {
+        double sum = 0;
+        for (vtkIdType v : t)
+        {
+          sum += this->PhiOf(m, v);
+        }
+        if (sum < lowest)
+        {
+          lowest = sum;
+          material[c] = m;
+        }
+      }
+    }
+    // A tet given a material before a later tet's node was enveloped keeps
+    // the rule: each takes its enveloped nodes' material.
+    for (size_t c = 0; c < this->Tets.size(); ++c)
+    {
+      for (vtkIdType v : this->Tets[c])
+      {
+        if (this->Owner[v] >= 0)
+        {
+          material[c] = this->Owner[v];
+          break;
+        }
+      }
+    }
+    return material;
+  }
+};
+
+// The repair: a local search on the tets' materials. A fault, by the patch
+// rule, is a tet with four nodes on one patch of its material's boundary, an
+// interior edge of a material joining two nodes of one patch, a node where a
+// material's boundary is not manifold, or a tet with a face on one junction
+// curve or an edge on one junction point (see Junctions). A move gives a few tets another material (one tet, the
+// tets around a node, or those around an edge); it is kept only when it
+// lowers the number of faults near it, so the search ends.
+struct Repair
+{
+  const std::vector<Tet>& Tets;
+  std::vector<int>& Material;
+  const std::vector<char>& OnBody;
+  vtkIdType N;
+  std::vector<vtkIdType> Start, Items; // node -> tets
+  int M;
+  std::vector<uint64_t> Present;       // node -> its materials, as bits
+  std::vector<uint64_t> Patches;       // node, material -> the patches there, as bits
+  std::vector<uint64_t> Broken;        // node -> the materials not manifold there
+  std::vector<std::pair<vtkIdType, vtkIdType>> Link; // (Scan's)
+
+  Repair(const std::vector<Tet>& tets, std::vector<int>& material, const std::vector<char>& onBody,
+    int materials)
+    : Tets(tets)
+    , Material(material)
+    , OnBody(onBody)
+    , N(static_cast<vtkIdType>(onBody.size()))
+    , M(materials)
+  {
+    this->Start.assign(this->N + 1, 0);
+    for (const Tet& t : tets)
+    {
+      for (vtkIdType v : t)
+      {
+        ++this->Start[v + 1];
+      }
+    }
+    for (vtkIdType v = 0; v < this->N; ++v)
+    {
+      this->Start[v + 1] += this->Start[v];
+    }
+    this->Items.resize(this->Start[this->N]);
+    std::vector<vtkIdType> fill(this->Start.begin(), this->Start.end() - 1);
+    for (size_t c = 0; c < tets.size(); ++c)
+    {
+      for (vtkIdType v : tets[c])
+      {
+        this->Items[fill[v]++] = static_cast<vtkIdType>(c);
+      }
+    }
+    this->Present.assign(this->N, 0);
+    this->Patches.assign(static_cast<size_t>(this->N) * this->M, 0);
+    this->Broken.assign(this->N, 0);
+    for (vtkIdType v = 0; v < this->N; ++v)
+    {
+      this->Update(v);
+    }
+  }
+
+  static uint64_t Bit(int m) { return uint64_t(1) << m; }
+  static constexpr int Outside = 63; // the patch bit of the body's boundary
+
+  // Node v's materials; for each, the patches of its boundary at v (the
+  // material, or Outside, across each boundary triangle) and whether those
+  // triangles' link around v is one cycle.
+  void Update(vtkIdType v)
+  {
+    uint64_t bits = 0;
+    for (vtkIdType k = this->Start[v]; k < this->Start[v + 1]; ++k)
+    {
+      bits |= Bit(this->Material[this->Items[k]]);
+    }
+    this->Present[v] = bits;
+    this->Broken[v] = 0;
+    for (int m = 0; m < this->M; ++m)
+    {
+      this->Patches[v * this->M + m] = (bits & Bit(m)) ? this->Scan(v, m) : 0;
+    }
+  }
+
+  uint64_t Scan(vtkIdType v, int m)
+  {
+    uint64_t patches = 0;
+    std::vector<std::pair<vtkIdType, vtkIdType>>& link = this->Link;
+    link.clear();
+    for (vtkIdType k = this->Start[v]; k < this->Start[v + 1]; ++k)
+    {
+      const vtkIdType c = this->Items[k];
+      if (this->Material[c] != m)
+      {
+        continue;
+      }
+      const Tet& t = this->Tets[c];
+      vtkIdType others[3];
+      int n = 0;
+      for (vtkIdType u : t)
+      {
+        if (u != v)
+        {
+          others[n++] = u;
+        }
+      }
+      for (int f = 0; f < 3; ++f)
+      {
+        // The face (v, a, b); across it, the other tet at v holding a and b.
+        const vtkIdType a = others[f], b = others[(f + 1) % 3], opposite = others[(f + 2) % 3];
+        int across = Outside;
+        for (vtkIdType j = this->Start[v]; j < this->Start[v + 1]; ++j)
+        {
+          const Tet& s = this->Tets[this->Items[j]];
+          if (this->Items[j] != c && std::count(s.begin(), s.end(), a) &&
+            std::count(s.begin(), s.end(), b) && !std::count(s.begin(), s.end(), opposite))
+          {
+            across = this->Material[this->Items[j]];
+            break;
+          }
+        }
+        if (across != m)
+        {
+          patches |= Bit(across);
+          link.emplace_back(std::min(a, b), std::max(a, b));
+        }
+      }
+    }
+    if (!link.empty() && !OneCycle(link))
+    {
+      this->Broken[v] |= Bit(m);
+    }
+    return patches;
+  }
+
+  // Whether the edges `link` form one cycle.
+  static bool OneCycle(const std::vector<std::pair<vtkIdType, vtkIdType>>& link)
+  {
+    std::vector<vtkIdType> ends;
+    for (const auto& e : link)
+    {
+      ends.push_back(e.first);
+      ends.push_back(e.second);
+    }
+    std::sort(ends.begin(), ends.end());
+    for (size_t i = 0; i < ends.size(); i += 2)
+    {
+      if (ends[i] != ends[i + 1] || (i + 2 < ends.size() && ends[i + 2] == ends[i]))
+      {
+        return false;
+      }
+    }
+    std::vector<char> used(link.size(), 0);
+    vtkIdType current = link[0].second;
+    used[0] = 1;
+    size_t walked = 1;
+    for (bool moved = true; moved;)
+    {
+      moved = false;
+      for (size_t e = 0; e < link.size(); ++e)
+      {
+        if (!used[e] && (link[e].first == current || link[e].second == current))
+        {
+          current = link[e].first == current ? link[e].second : link[e].first;
+          used[e] = 1;
+          ++walked;
+          moved = true;
+          break;
+        }
+      }
+    }
+    return walked == link.size();
+  }
+
+  bool NonManifold(vtkIdType v, int m) const { return (this->Broken[v] >> m) & 1; }
+  uint64_t PatchesOf(vtkIdType v, int m) const { return this->Patches[v * this->M + m]; }
+
+  // A tet all of whose nodes lie on one patch of its material's boundary
+  // (compression would flatten it onto that surface).
+  bool FourBoundary(vtkIdType c) const
+  {
+    const Tet& t = this->Tets[c];
+    const int m = this->Material[c];
+    return (this->PatchesOf(t[0], m) & this->PatchesOf(t[1], m) & this->PatchesOf(t[2], m) &
+             this->PatchesOf(t[3], m)) != 0;
+  }
+
+  // The material of edge (u, w) when it is a bad edge of it (inside one
+  // material, both ends on one patch of its boundary), else -1.
+  int BadEdge(vtkIdType u, vtkIdType w) const
+  {
+    if (this->OnBody[u] && this->OnBody[w])
+    {
+      return -1; // (the body's own selection has no interior edge joining its boundary nodes)
+    }
+    int m = -1;
+    for (vtkIdType k = this->Start[u]; k < this->Start[u + 1]; ++k)
+    {
+      const Tet& t = this->Tets[this->Items[k]];
+      if (std::count(t.begin(), t.end(), w))
+      {
+        const int tm = this->Material[this->Items[k]];
+        if (m >= 0 && tm != m)
+        {
+          return -1;
+        }
+        m = tm;
+      }
+    }
+    return m >= 0 && (this->PatchesOf(u, m) & this->PatchesOf(w, m)) ? m : -1;
+  }
+
+  // Node v's regions: its materials, and Outside on the body's boundary.
+  uint64_t Regions(vtkIdType v) const
+  {
+    return this->Present[v] | (this->OnBody[v] ? Bit(Outside) : 0);
+  }
+
+  static int Count(uint64_t bits)
+  {
+    int n = 0;
+    for (; bits; bits &= bits - 1)
+    {
+      ++n;
+    }
+    return n;
+  }
+
+  // The faces of tet c whose three nodes lie on one junction curve (three
+  // regions or more in common: compression would put them on one line), and
+  // its edges whose two ends lie on one junction point (four or more), as a
+  // count.
+  int Junctions(vtkIdType c) const
+  {
+    const Tet& t = this->Tets[c];
+    const uint64_t r[4] = { this->Regions(t[0]), this->Regions(t[1]), this->Regions(t[2]),
+      this->Regions(t[3]) };
+    int n = 0;
+    for (int f = 0; f < 4; ++f)
+    {
+      const int a = (f + 1) % 4, b = (f + 2) % 4, d = (f + 3) % 4;
+      n += Count(r[a] & r[b] & r[d]) >= 3 ? 1 : 0;
+    }
+    for (const auto& e : TetEdges)
+    {
+      n += Count(r[e[0]] & r[e[1]]) >= 4 ? 1 : 0;
+    }
+    return n;
+  }
+
+  // The faults that the materials of the tets at `nodes` decide.
+  int Faults(const std::vector<vtkIdType>& nodes) const
+  {
+    std::vector<vtkIdType> tets;
+    for (vtkIdType v : nodes)
+    {
+      tets.insert(tets.end(), this->Items.begin() + this->Start[v], this->Items.begin() + this->Start[v + 1]);
+    }
+    std::sort(tets.begin(), tets.end());
+    tets.erase(std::unique(tets.begin(), tets.end()), tets.end());
+    int faults = 0;
+    std::vector<Edge> edges;
+    for (vtkIdType c : tets)
+    {
+      faults += (this->FourBoundary(c) ? 1 : 0) + this->Junctions(c);
+      const Tet& t = this->Tets[c];
+      for (const auto& e : TetEdges)
+      {
+        const vtkIdType a = std::min(t[e[0]], t[e[1]]), b = std::max(t[e[0]], t[e[1]]);
+        if (std::binary_search(nodes.begin(), nodes.end(), a) || std::binary_search(nodes.begin(), nodes.end(), b))
+        {
+          edges.emplace_back(a, b);
+        }
+      }
+    }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    for (const Edge& e : edges)
+    {
+      faults += this->BadEdge(e.first, e.second) >= 0 ? 1 : 0;
+    }
+    for (vtkIdType v : nodes)
+    {
+      for (uint64_t bits = this->Present[v]; bits; bits &= bits - 1)
+      {
+        int m = 0;
+        while (!((bits >> m) & 1))
+        {
+          ++m;
+        }
+        faults += this->NonManifold(v, m) ? 1 : 0;
+      }
+    }
+    return faults;
+  }
+
+  // How much giving `tets` material m lowers the faults (negative: raises
+  // them); the change is kept only when `keep` and it lowers them.
+  int TryMove(const std::vector<vtkIdType>& tets, int m, bool keep)
+  {
+    std::vector<vtkIdType> nodes;
+    std::vector<int> before;
+    bool change = false;
+    for (vtkIdType c : tets)
+    {
+      nodes.insert(nodes.end(), this->Tets[c].begin(), this->Tets[c].end());
+      before.push_back(this->Material[c]);
+      change |= this->Material[c] != m;
+    }
+    if (!change)
+    {
+      return 0;
+    }
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    const int old = this->Faults(nodes);
+    auto set = [&](bool back) {
+      for (size_t k = 0; k < tets.size(); ++k)
+      {
+        this->Material[tets[k]] = back ? before[k] : m;
+      }
+      for (vtkIdType v : nodes)
+      {
+        this->Update(v);
+      }
+    };
+    set(false);
+    const int gain = old - this->Faults(nodes);
+    if (!keep || gain <= 0)
+    {
+      set(true);
+    }
+    return gain;
+  }
+
+  std::vector<vtkIdType> TetsAt(vtkIdType v) const
+  {
+    return std::vector<vtkIdType>(this->Items.begin() + this->Start[v], this->Items.begin() + this->Start[v + 1]);
+  }
+
+  // The best move among: each of `groups`, and each union of two of them,
+  // to each material present at `nodes`; false when none lowers the faults.
+  bool Fix(std::vector<std::vector<vtkIdType>> groups, const std::vector<vtkIdType>& nodes)
+  {
+    uint64_t bits = 0;
+    for (vtkIdType v : nodes)
+    {
+      bits |= this->Present[v];
+    }
+    const size_t singles = groups.size();
+    for (size_t a = 1; a < singles; ++a)
+    {
+      for (size_t b = a + 1; b < singles; ++b)
+      {
+        std::vector<vtkIdType> both = groups[a];
+        both.insert(both.end(), groups[b].begin(), groups[b].end());
+        std::sort(both.begin(), both.end());
+        both.erase(std::unique(both.begin(), both.end()), both.end());
+        groups.push_back(std::move(both));
+      }
+    }
+    int bestGain = 0, bestMaterial = -1;
+    size_t bestGroup = 0;
+    for (size_t g = 0; g < groups.size(); ++g)
+    {
+      for (int m = 0; m < this->M; ++m)
+      {
+        if ((bits >> m) & 1)
+        {
+          const int gain = this->TryMove(groups[g], m, false);
+          if (gain > bestGain)
+          {
+            bestGain = gain;
+            bestGroup = g;
+            bestMaterial = m;
+          }
+        }
+      }
+    }
+    return bestMaterial >= 0 && this->TryMove(groups[bestGroup], bestMaterial, true) > 0;
+  }
+
+  // Passes over the faults until one changes nothing; returns the moves made.
+  size_t Run(int passes)
+  {
+    size_t moves = 0;
+    for (int pass = 0; pass < passes; ++pass)
+    {
+      size_t made = 0;
+      for (size_t c = 0; c < this->Tets.size(); ++c)
+      {
+        if (this->FourBoundary(static_cast<vtkIdType>(c)) || this->Junctions(static_cast<vtkIdType>(c)))
+        {
+          const Tet& t = this->Tets[c];
+          std::vector<std::vector<vtkIdType>> groups{ { static_cast<vtkIdType>(c) } };
+          for (vtkIdType v : t)
+          {
+            groups.push_back(this->TetsAt(v));
+          }
+          made += this->Fix(groups, std::vector<vtkIdType>(t.begin(), t.end())) ? 1 : 0;
+        }
+        const Tet& t = this->Tets[c];
+        for (const auto& e : TetEdges)
+        {
+          const vtkIdType u = std::min(t[e[0]], t[e[1]]), w = std::max(t[e[0]], t[e[1]]);
+          if (this->BadEdge(u, w) >= 0)
+          {
+            std::vector<vtkIdType> around;
+            for (vtkIdType k = this->Start[u]; k < this->Start[u + 1]; ++k)
+            {
+              const Tet& s = this->Tets[this->Items[k]];
+              if (std::count(s.begin(), s.end(), w))
+              {
+                around.push_back(this->Items[k]);
+              }
+            }
+            made += this->Fix({ this->TetsAt(u), this->TetsAt(w), around }, { u, w }) ? 1 : 0;
+          }
+        }
+      }
+      for (vtkIdType v = 0; v < this->N; ++v)
+      {
+        for (int m = 0; m < 64; ++m)
+        {
+          if (((this->Present[v] >> m) & 1) && this->NonManifold(v, m))
+          {
+            made += this->Fix({ this->TetsAt(v) }, { v }) ? 1 : 0;
+            break;
+          }
+        }
+      }
+      moves += made;
+      if (made == 0)
+      {
+        break;
+      }
+    }
+    return moves;
+  }
+};
+}
+
+//------------------------------------------------------------------------------
+Topology MaterialPartitionReport::Problems(bool conflicts) const
+{
+  Topology problems;
+  if (conflicts)
+  {
+    problems.BadEdges = this->Conflicts;
+  }
+  else
+  {
+    problems.BadEdges = this->FaultEdges;
+  }
+  for (const Topology& t : this->PerMaterial)
+  {
+    if (conflicts)
+    {
+      problems.BadEdges.insert(problems.BadEdges.end(), t.BadEdges.begin(), t.BadEdges.end());
+    }
+    problems.NonManifold.insert(problems.NonManifold.end(), t.NonManifold.begin(), t.NonManifold.end());
+  }
+  std::sort(problems.BadEdges.begin(), problems.BadEdges.end());
+  problems.BadEdges.erase(std::unique(problems.BadEdges.begin(), problems.BadEdges.end()), problems.BadEdges.end());
+  std::sort(problems.NonManifold.begin(), problems.NonManifold.end());
+  problems.NonManifold.erase(
+    std::unique(problems.NonManifold.begin(), problems.NonManifold.end()), problems.NonManifold.end());
+  return problems;
+}
+
+//------------------------------------------------------------------------------
+std::vector<Tet> MaterialTets(const std::vector<Tet>& tets, const std::vector<int>& material, int m)
+{
+  std::vector<Tet> mine;
+  for (size_t c = 0; c < tets.size(); ++c)
+  {
+    if (material[c] == m)
+    {
+      mine.push_back(tets[c]);
+    }
+  }
+  return mine;
+}
+
+//------------------------------------------------------------------------------
+std::vector<int> PartitionMaterials(const std::vector<Point>& points, const std::vector<Tet>& tets,
+  const MaterialLevelSets& materials, double envelopeFraction, int maxRounds,
+  MaterialPartitionReport& report)
+{
+  report = MaterialPartitionReport();
+  Partition p(tets, report);
+  p.N = static_cast<vtkIdType>(points.size());
+  p.M = static_cast<int>(materials.Size());
+  p.Phi.resize(static_cast<size_t>(p.M) * p.N);
+  vtkSMPTools::For(0, p.N, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType v = b; v < e; ++v)
+    {
+      for (int m = 0; m < p.M; ++m)
+      {
+        p.Phi[m * p.N + v] = static_cast<float>(materials.Phi[m]->EvaluatePhi(points[v].data()));
+      }
+    }
+  });
+  p.Label.resize(p.N);
+  for (vtkIdType v = 0; v < p.N; ++v)
+  {
+    int best = 0;
+    for (int m = 1; m < p.M; ++m)
+    {
+      best = p.PhiOf(m, v) < p.PhiOf(best, v) ? m : best;
+    }
+    p.Label[v] = best;
+  }
+  p.OnBody = AnalyzeTopology(p.N, tets).Boundary;
+  p.BuildGraph();
+
+  // The enveloped nodes; of two neighbours in different materials the one
+  // nearer their interface is released (node order breaks ties).
+  p.Owner.assign(p.N, -1);
+  for (vtkIdType v = 0; v < p.N; ++v)
+  {
+    p.Owner[v] = p.Enveloped(v, envelopeFraction) ? p.Label[v] : -1;
+  }
+  for (vtkIdType v = 0; v < p.N; ++v)
+  {
+    for (vtkIdType k = p.Start[v]; k < p.Start[v + 1] && p.Owner[v] >= 0; ++k)
+    {
+      const vtkIdType w = p.Next[k];
+      if (p.Owner[w] >= 0 && p.Owner[w] != p.Owner[v])
+      {
+        report.Conflicts.emplace_back(std::min(v, w), std::max(v, w));
+        const double dv = p.Depth(v, p.Owner[v]), dw = p.Depth(w, p.Owner[w]);
+        (dv < dw || (dv == dw && v > w) ? p.Owner[v] : p.Owner[w]) = -1;
+      }
+    }
+  }
+
+  std::vector<int> material = p.Assign();
+  Repair repair(tets, material, p.OnBody, p.M);
+  report.Moves = maxRounds > 0 ? repair.Run(maxRounds) : 0;
+  report.Rounds = maxRounds;
+  report.PerMaterial.assign(p.M, Topology());
+  for (int m = 0; m < p.M; ++m)
+  {
+    report.PerMaterial[m] = AnalyzeTopology(p.N, MaterialTets(tets, material, m));
+  }
+  // The faults left, by the patch rule.
+  for (size_t c = 0; c < tets.size(); ++c)
+  {
+    const Tet& t = tets[c];
+    const bool four = repair.FourBoundary(static_cast<vtkIdType>(c));
+    const int junctions = repair.Junctions(static_cast<vtkIdType>(c));
+    report.FourOnOnePatch += four ? 1 : 0;
+    report.JunctionFaults += junctions;
+    if (four || junctions)
+    {
+      // A tet on one patch or one junction may have no bad edge: bisect its
+      // longest.
+      size_t longest = 0;
+      double best = -1;
+      for (size_t k = 0; k < 6; ++k)
+      {
+        const double l = Distance2(points[t[TetEdges[k][0]]].data(), points[t[TetEdges[k][1]]].data());
+        if (l > best)
+        {
+          best = l;
+          longest = k;
+        }
+      }
+      const vtkIdType u = t[TetEdges[longest][0]], w = t[TetEdges[longest][1]];
+      report.FaultEdges.emplace_back(std::min(u, w), std::max(u, w));
+    }
+    for (const auto& e : TetEdges)
+    {
+      const vtkIdType u = std::min(t[e[0]], t[e[1]]), w = std::max(t[e[0]], t[e[1]]);
+      if (repair.BadEdge(u, w) >= 0)
+      {
+        report.FaultEdges.emplace_back(u, w);
+      }
+    }
+  }
+  std::sort(report.FaultEdges.begin(), report.FaultEdges.end());
+  report.FaultEdges.erase(std::unique(report.FaultEdges.begin(), report.FaultEdges.end()), report.FaultEdges.end());
+  for (vtkIdType v = 0; v < p.N; ++v)
+  {
+    for (int m = 0; m < p.M; ++m)
+    {
+      report.NonManifoldNodes += repair.NonManifold(v, m) ? 1 : 0;
+    }
+  }
+  return material;
+}
+}
