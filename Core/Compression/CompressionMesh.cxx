@@ -12,10 +12,17 @@
 namespace crystalmesh
 {
 //------------------------------------------------------------------------------
-bool CompressionMesh::Build(std::vector<Point> points, std::vector<Tet> tets, std::string& error)
+bool CompressionMesh::Build(
+  std::vector<Point> points, std::vector<Tet> tets, std::string& error, std::vector<int> material)
 {
   this->X = std::move(points);
   this->Tets = std::move(tets);
+  this->Material = std::move(material);
+  if (!this->Material.empty() && this->Material.size() != this->Tets.size())
+  {
+    error = "the materials do not match the tets (a bug: please report it)";
+    return false;
+  }
   const vtkIdType n = this->NumberOfNodes();
   this->InputNode.resize(n);
   std::iota(this->InputNode.begin(), this->InputNode.end(), 0);
@@ -82,13 +89,19 @@ void CompressionMesh::BuildAdjacency()
         const vtkIdType p = t[OtherCorners[k][0]], q = t[OtherCorners[k][1]],
                         r = t[OtherCorners[k][2]];
         bool shared = false;
+        vtkIdType across = -1;
         for (const vtkIdType* o = this->NodeTets.Begin(p); o != this->NodeTets.End(p) && !shared; ++o)
         {
           const Tet& u = this->Tets[*o];
           shared = *o != c && (u[0] == q || u[1] == q || u[2] == q || u[3] == q) &&
             (u[0] == r || u[1] == r || u[2] == r || u[3] == r);
+          across = shared ? *o : across;
         }
-        if (!shared)
+        // Between two materials the face is an interface, kept once, from
+        // the lower material's side.
+        const bool interface = shared && !this->Material.empty() &&
+          this->Material[c] < this->Material[across];
+        if (!shared || interface)
         {
           std::array<uint32_t, 3> corners = { static_cast<uint32_t>(p), static_cast<uint32_t>(q),
             static_cast<uint32_t>(r) };
@@ -117,6 +130,30 @@ void CompressionMesh::BuildAdjacency()
     for (vtkIdType v : f)
     {
       this->Boundary[v] = 1;
+    }
+  }
+  this->Regions.clear();
+  if (!this->Material.empty())
+  {
+    this->Regions.assign(n, 0);
+    for (size_t c = 0; c < this->Tets.size(); ++c)
+    {
+      for (vtkIdType v : this->Tets[c])
+      {
+        this->Regions[v] |= uint64_t(1) << this->Material[c];
+      }
+    }
+    for (const FaceUse& use : boundary)
+    {
+      const Tet& t = this->Tets[use.Tet];
+      const int* f = TetFaces[use.Opposite];
+      if (IsOuterFace(t[f[0]], t[f[1]], t[f[2]], use.Tet))
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          this->Regions[t[f[k]]] |= uint64_t(1) << 63; // TargetShape::Outside
+        }
+      }
     }
   }
 
@@ -165,6 +202,20 @@ void CompressionMesh::BuildAdjacency()
       std::copy(row.begin(), row.end(), nodes.Items.begin() + nodes.Start[i]);
     }
   });
+}
+
+//------------------------------------------------------------------------------
+bool CompressionMesh::IsOuterFace(vtkIdType p, vtkIdType q, vtkIdType r, vtkIdType tet) const
+{
+  for (const vtkIdType* o = this->NodeTets.Begin(p); o != this->NodeTets.End(p); ++o)
+  {
+    const Tet& u = this->Tets[*o];
+    if (*o != tet && std::count(u.begin(), u.end(), q) && std::count(u.begin(), u.end(), r))
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------

@@ -10,6 +10,7 @@
 #include "Common/MeshFaces.h"
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,13 @@ struct CRYSTALMESHCORE_EXPORT CompressionMesh
   std::vector<Tet> Tets;
   std::vector<std::array<vtkIdType, 3>> Faces; // boundary triangles, wound outward
   std::vector<char> Boundary;                  // per node
+  // Several materials (Documentation/materials.md): each tet's (an index),
+  // and per node the regions that meet there (bit m for material m,
+  // TargetShape::Outside for the outside). Faces then holds the interfaces
+  // too, each once, wound outward from its lower material, and Boundary
+  // marks their nodes. Empty with one material.
+  std::vector<int> Material;
+  std::vector<uint64_t> Regions;
   Adjacency NodeTets, NodeFaces, NodeNodes;
   // The input's index of each node and tet: the identity, until edge
   // collapses (Compression/Mend.h) remove some.
@@ -41,7 +49,8 @@ struct CRYSTALMESHCORE_EXPORT CompressionMesh
    * InputNode and InputTet. False with a message when a tet is degenerate or
    * the orientations disagree.
    */
-  bool Build(std::vector<Point> points, std::vector<Tet> tets, std::string& error);
+  bool Build(std::vector<Point> points, std::vector<Tet> tets, std::string& error,
+    std::vector<int> material = std::vector<int>());
 
   vtkIdType NumberOfNodes() const { return static_cast<vtkIdType>(this->X.size()); }
 
@@ -66,6 +75,8 @@ struct CRYSTALMESHCORE_EXPORT CompressionMesh
 
 private:
   void BuildAdjacency();
+  // Whether no tet but `tet` has the face (p, q, r) (NodeTets must be built).
+  bool IsOuterFace(vtkIdType p, vtkIdType q, vtkIdType r, vtkIdType tet) const;
 };
 }
 

@@ -179,7 +179,7 @@ void NodeSearch::MoveBoundaryNode(vtkIdType i, double fraction) const
     // All the way if that inverts nothing, else as far towards it as the
     // quality floor allows (a later sweep goes on from there).
     Point landed = start;
-    this->Shape.Land(landed.data(), this->Slack, this->Tolerance);
+    this->Shape.Land(i, landed.data(), this->Slack, this->Tolerance);
     const double floor = std::min(this->MinTetQuality(i), 0.0);
     for (const double t : { 1.0, 0.5, 0.25 })
     {
@@ -195,7 +195,7 @@ void NodeSearch::MoveBoundaryNode(vtkIdType i, double fraction) const
     }
     x = start;
   }
-  const double phi = this->Shape.LevelSet().EvaluatePhi(start.data());
+  const double phi = this->Shape.Level(i, start.data());
   if (std::abs(phi) <= this->Tolerance)
   {
     return;
@@ -230,20 +230,20 @@ void NodeSearch::Constrain(vtkIdType i, double x[3], bool onShape, double level)
   }
   if (this->Band > 0)
   {
-    const double phi = this->Shape.LevelSet().EvaluatePhi(x);
+    const double phi = this->Shape.Level(i, x);
     if (std::abs(phi) > this->Band)
     {
-      this->Shape.LevelSet().ProjectToLevel(x, std::copysign(this->Band, phi), this->Tolerance, 2);
+      this->Shape.ProjectToLevel(i, x, std::copysign(this->Band, phi), this->Tolerance, 2);
     }
     return;
   }
   if (onShape)
   {
-    this->Shape.Land(x, this->Slack, this->Tolerance);
+    this->Shape.Land(i, x, this->Slack, this->Tolerance);
   }
   else
   {
-    this->Shape.LevelSet().ProjectToLevel(x, level, this->Tolerance, 2);
+    this->Shape.ProjectToLevel(i, x, level, this->Tolerance, 2);
   }
 }
 
@@ -365,7 +365,7 @@ bool NodeSearch::Search(vtkIdType i, int sweep, double threshold, bool onShape, 
   uint64_t seed = Mix(static_cast<uint64_t>(i) * 0x100000001b3ULL + static_cast<uint64_t>(sweep));
   double dirs[32][3];
   const int count = this->Directions(i, seed, scale, dirs);
-  const double level = this->Mesh.Boundary[i] ? this->Shape.LevelSet().EvaluatePhi(x.data()) : 0;
+  const double level = this->Mesh.Boundary[i] ? this->Shape.Level(i, x.data()) : 0;
 
   double best = this->Objective(i);
   const bool movedByLaplacian = this->Settings.Laplacian && this->TryLaplacian(i, onShape, level, best);

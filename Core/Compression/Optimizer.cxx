@@ -276,7 +276,8 @@ bool Sweeps::Polish(
 //------------------------------------------------------------------------------
 bool Sweeps::Mend(CompressionReport& report)
 {
-  if (this->Settings.MendQuality <= 0)
+  // (The mend's collapses and flips do not keep materials yet.)
+  if (this->Settings.MendQuality <= 0 || !this->Mesh.Material.empty())
   {
     return true;
   }
@@ -351,7 +352,8 @@ bool Sweeps::Relax(double band)
 {
   // A true surface is fitted exactly; a level set's zero is itself only as
   // exact as its voxels (about half a finest edge at the default resolution).
-  if (band <= 0 || this->Settings.MendQuality <= 0 || this->Shape.Surface())
+  if (band <= 0 || this->Settings.MendQuality <= 0 || this->Shape.Surface() ||
+    !this->Mesh.Material.empty())
   {
     return true;
   }

@@ -9,10 +9,16 @@
 #include "CrystalMeshCoreModule.h"
 #include "Compression/CompressionReport.h"
 
+#include "vtkType.h"
+
+#include <cstdint>
+#include <vector>
+
 namespace crystalmesh
 {
 class LevelSetGrid;
 class SurfaceProjector;
+struct MaterialLevelSets;
 struct CompressionMesh;
 
 class CRYSTALMESHCORE_EXPORT TargetShape
@@ -23,6 +29,31 @@ public:
 
   const LevelSetGrid& LevelSet() const { return this->Phi; }
   const SurfaceProjector* Surface() const { return this->Projector; }
+
+  /**
+   * Several materials (Documentation/materials.md): `levelSet` is their
+   * union, and a boundary node's shape is set by the regions that meet at
+   * it (`regions`, per node: bit m for material m, bit Outside for the
+   * outside), as CompressionMesh::Regions holds them. A node between the
+   * outside and one material lands on the union's zero as with one
+   * material; between materials a and b on phi_a = phi_b; where three or
+   * more regions meet, on their junction curve or point.
+   */
+  void SetMaterials(const MaterialLevelSets* materials, const std::vector<uint64_t>* regions);
+  bool HasMaterials() const { return this->Materials != nullptr; }
+  static constexpr int Outside = 63;
+
+  /**
+   * Node i's level: phi with one material, the union's phi or
+   * (phi_a - phi_b) / 2 on a surface between two regions, 0 at a junction.
+   */
+  double Level(vtkIdType i, const double x[3]) const;
+  /** Move node i's x to its level `target` (Newton steps, as LevelSetGrid::ProjectToLevel). */
+  void ProjectToLevel(vtkIdType i, double x[3], double target, double tolerance, int iterations) const;
+  /** Land (below) for node i; at a junction onto the junction, with no slack. */
+  void Land(vtkIdType i, double x[3], double slack, double tolerance) const;
+  /** Distance (below) from node i's x to its shape. */
+  double Distance(vtkIdType i, const double x[3]) const;
 
   /** The distance from x to the shape (to the surface, else |phi|). */
   double Distance(const double x[3]) const;
@@ -42,8 +73,17 @@ public:
   void MeasureFit(const CompressionMesh& mesh, double tolerance, CompressionReport& report) const;
 
 private:
+  // Node i's regions as the materials of a surface between two (a < b), or
+  // -1 and -1 when the node is on the union's surface alone, or at a junction
+  // (returns the number of regions).
+  int Pair(vtkIdType i, int& a, int& b) const;
+  double PairPhi(int a, int b, const double x[3], double gradient[3]) const;
+  void ProjectJunction(vtkIdType i, double x[3], double tolerance) const;
+
   const LevelSetGrid& Phi;
   const SurfaceProjector* Projector;
+  const MaterialLevelSets* Materials = nullptr;
+  const std::vector<uint64_t>* Regions = nullptr;
 };
 }
 
