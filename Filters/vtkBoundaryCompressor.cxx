@@ -11,6 +11,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkInformationVector.h"
@@ -125,7 +126,12 @@ bool vtkBoundaryCompressor::Execute(vtkUnstructuredGrid* input, const vtkLevelSe
 {
   crystalmesh::CompressionMesh mesh;
   std::string error;
-  if (!mesh.Build(crystalmesh::PointsOf(input), crystalmesh::TetsOf(input), error))
+  std::vector<int> material;
+  if (!this->Materials.Empty() && !this->ReadMaterials(input, material))
+  {
+    return false;
+  }
+  if (!mesh.Build(crystalmesh::PointsOf(input), crystalmesh::TetsOf(input), error, material))
   {
     vtkErrorMacro(<< error);
     return false;
@@ -140,7 +146,8 @@ bool vtkBoundaryCompressor::Execute(vtkUnstructuredGrid* input, const vtkLevelSe
                   "set was made from, or leave port 2 empty to fit the level set");
     return false;
   }
-  const crystalmesh::TargetShape shape(levelSet->GetGrid(), surface ? &projector : nullptr);
+  crystalmesh::TargetShape shape(levelSet->GetGrid(), surface ? &projector : nullptr);
+  shape.SetMaterials(&this->Materials, &mesh.Regions);
   crystalmesh::CompressionReport report;
   crystalmesh::PhysicsReport physics;
   if (!crystalmesh::Compress(mesh, shape, this->Settings, finestEdge,
@@ -151,8 +158,40 @@ bool vtkBoundaryCompressor::Execute(vtkUnstructuredGrid* input, const vtkLevelSe
   }
   mesh.ReleaseAdjacency(); // room for the output
   WriteMesh(input, mesh, report.CollapsedEdges + report.Flips > 0, levelSet->GetGrid(), output);
+  if (!mesh.Material.empty())
+  {
+    crystalmesh::AddMaterialRecords(output, this->Materials.Labels, mesh.Material);
+  }
   this->AddFigures(report, physics, finestEdge, output);
   this->UpdateProgress(1.0);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// Each tet's material index, from the input's Material labels.
+bool vtkBoundaryCompressor::ReadMaterials(vtkUnstructuredGrid* input, std::vector<int>& material)
+{
+  vtkDataArray* labels = input->GetCellData()->GetArray("Material");
+  if (!labels)
+  {
+    vtkErrorMacro("the level set has several materials but the mesh has no Material cell array: "
+                  "compress the output of vtkEnvelopedNodeSelector made with this level set");
+    return false;
+  }
+  material.resize(input->GetNumberOfCells());
+  const std::vector<int>& known = this->Materials.Labels;
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    const int label = static_cast<int>(labels->GetComponent(c, 0));
+    const auto it = std::find(known.begin(), known.end(), label);
+    if (it == known.end())
+    {
+      vtkErrorMacro("tet " << c << " has Material " << label
+                           << ", which the level set does not have (its MaterialLabels)");
+      return false;
+    }
+    material[c] = static_cast<int>(it - known.begin());
+  }
   return true;
 }
 

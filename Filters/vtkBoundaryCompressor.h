@@ -250,6 +250,8 @@ protected:
   crystalmesh::CompressionSettings Settings;
 
 private:
+  // Several materials: each tet's index in Materials; false after a vtkErrorMacro.
+  bool ReadMaterials(vtkUnstructuredGrid* input, std::vector<int>& material);
   // The output's field data: the method, its figures, and warnings.
   void AddFigures(const crystalmesh::CompressionReport& report,
     const crystalmesh::PhysicsReport& physics, double finestEdge, vtkUnstructuredGrid* output);

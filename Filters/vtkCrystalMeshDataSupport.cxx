@@ -2,6 +2,7 @@
 #include "vtkCrystalMeshDataSupport.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkCellData.h"
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -10,13 +11,73 @@
 #include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkSMPTools.h"
 #include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <cmath>
 
 namespace crystalmesh
 {
+//------------------------------------------------------------------------------
+void AddMaterialRecords(
+  vtkUnstructuredGrid* mesh, const std::vector<int>& labels, const std::vector<int>& material)
+{
+  const std::vector<Tet> tets = TetsOf(mesh);
+  const std::vector<Point> x = PointsOf(mesh);
+  const size_t count = labels.size();
+  auto cells = NewArray<vtkIntArray>("Material", mesh->GetNumberOfCells());
+  std::vector<vtkIdType> tetsOf(count, 0);
+  std::vector<double> volumes(count, 0.0);
+  // Each node's materials as a bit set (at most 64 tell apart; more count as one).
+  std::vector<uint64_t> seen(x.size(), 0);
+  for (size_t c = 0; c < tets.size(); ++c)
+  {
+    const int m = material[c];
+    cells->SetValue(static_cast<vtkIdType>(c), labels[m]);
+    ++tetsOf[m];
+    const Tet& t = tets[c];
+    volumes[m] += std::abs(Volume6(x[t[0]].data(), x[t[1]].data(), x[t[2]].data(), x[t[3]].data())) / 6;
+    for (vtkIdType v : t)
+    {
+      seen[v] |= uint64_t(1) << std::min(m, 63);
+    }
+  }
+  mesh->GetCellData()->AddArray(cells);
+  auto meeting = NewArray<vtkUnsignedCharArray>("InterfaceNode", mesh->GetNumberOfPoints());
+  for (size_t v = 0; v < seen.size(); ++v)
+  {
+    int n = 0;
+    for (uint64_t b = seen[v]; b; b &= b - 1)
+    {
+      ++n;
+    }
+    meeting->SetValue(static_cast<vtkIdType>(v), static_cast<unsigned char>(n));
+  }
+  mesh->GetPointData()->AddArray(meeting);
+  vtkFieldData* fd = mesh->GetFieldData();
+  auto labelArray = NewArray<vtkIntArray>("MaterialLabels", static_cast<vtkIdType>(count));
+  auto tetArray = NewArray<vtkIdTypeArray>("MaterialTets", static_cast<vtkIdType>(count));
+  auto volumeArray = NewArray<vtkDoubleArray>("MaterialVolumes", static_cast<vtkIdType>(count));
+  for (size_t m = 0; m < count; ++m)
+  {
+    labelArray->SetValue(static_cast<vtkIdType>(m), labels[m]);
+    tetArray->SetValue(static_cast<vtkIdType>(m), tetsOf[m]);
+    volumeArray->SetValue(static_cast<vtkIdType>(m), volumes[m]);
+  }
+  for (const char* name : { "MaterialLabels", "MaterialTets", "MaterialVolumes" })
+  {
+    fd->RemoveArray(name);
+  }
+  fd->AddArray(labelArray);
+  fd->AddArray(tetArray);
+  fd->AddArray(volumeArray);
+}
+
 //------------------------------------------------------------------------------
 vtkIdType FirstNonTet(vtkUnstructuredGrid* grid)
 {

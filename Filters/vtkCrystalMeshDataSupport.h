@@ -22,6 +22,16 @@ class vtkUnstructuredGrid;
 
 namespace crystalmesh
 {
+/**
+ * The records of a mesh of several materials (Documentation/materials.md):
+ * the cell array `Material` (each tet's label value, from `labels` indexed by
+ * `material`), the point array `InterfaceNode` (how many materials meet at
+ * each node: 1 inside a material) and the field arrays `MaterialLabels`,
+ * `MaterialTets` and `MaterialVolumes` (one value per material).
+ */
+CRYSTALMESHFILTERS_EXPORT void AddMaterialRecords(
+  vtkUnstructuredGrid* mesh, const std::vector<int>& labels, const std::vector<int>& material);
+
 /** The first cell of `grid` that is not a VTK_TETRA, or -1 when all are. */
 CRYSTALMESHFILTERS_EXPORT vtkIdType FirstNonTet(vtkUnstructuredGrid* grid);
 

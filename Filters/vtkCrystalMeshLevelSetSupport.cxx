@@ -7,8 +7,10 @@
 #include "vtkCellArrayIterator.h"
 #include "vtkCrystalMeshDataSupport.h"
 #include "vtkDataObject.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkLevelSetSampler.h"
 #include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -239,4 +241,48 @@ bool PolyDataToDistanceMesh(vtkPolyData* input, DistanceMesh& mesh, SurfaceRepor
   return true;
 }
 
+//------------------------------------------------------------------------------
+std::string MaterialArrayName(int label)
+{
+  return "MaterialPhi_" + std::to_string(label);
+}
+
+//------------------------------------------------------------------------------
+bool ReadMaterialLevelSets(vtkImageData* image,
+  std::vector<vtkSmartPointer<vtkLevelSetSampler>>& samplers, MaterialLevelSets& materials,
+  std::string& error)
+{
+  samplers.clear();
+  materials = MaterialLevelSets();
+  vtkDataArray* labels =
+    image ? vtkArrayDownCast<vtkDataArray>(image->GetFieldData()->GetAbstractArray(MaterialLabelsArray))
+          : nullptr;
+  if (!labels)
+  {
+    return true;
+  }
+  for (vtkIdType m = 0; m < labels->GetNumberOfTuples(); ++m)
+  {
+    const int label = static_cast<int>(labels->GetComponent(m, 0));
+    const std::string name = MaterialArrayName(label);
+    vtkDataArray* phi = image->GetPointData()->GetArray(name.c_str());
+    auto sampler = vtkSmartPointer<vtkLevelSetSampler>::New();
+    if (!phi || !sampler->SetLevelSet(image, phi))
+    {
+      error = "the level set lists material " + std::to_string(label) + " in " +
+        MaterialLabelsArray + " but " +
+        (phi ? "its array " + name + " is not a level set: " + sampler->GetLastError()
+             : "has no point array " + name) +
+        ". Make the level set with Labels To Signed Distance (all labels) or give one array per "
+        "material";
+      samplers.clear();
+      materials = MaterialLevelSets();
+      return false;
+    }
+    samplers.push_back(sampler);
+    materials.Labels.push_back(label);
+    materials.Phi.push_back(&sampler->GetGrid());
+  }
+  return true;
+}
 }

@@ -10,9 +10,14 @@
 #include "LevelSet/DistanceField.h"
 #include "LevelSet/SurfaceAnalysis.h"
 
+#include "LevelSet/MaterialLevelSets.h"
+#include "vtkSmartPointer.h"
+
 #include <string>
+#include <vector>
 
 class vtkAlgorithm;
+class vtkLevelSetSampler;
 class vtkFieldData;
 class vtkImageData;
 class vtkInformation;
@@ -63,6 +68,25 @@ CRYSTALMESHFILTERS_EXPORT bool PolyDataToDistanceMesh(vtkPolyData* surface, Dist
  * SurfaceDroppedTriangles, SurfaceWeldTolerance).
  */
 CRYSTALMESHFILTERS_EXPORT void AddSurfaceReport(vtkFieldData* fd, const SurfaceReport& report, bool winding);
+
+/**
+ * A level set of several materials (Documentation/materials.md) carries the
+ * integer field array `MaterialLabels` (each material's label value) and,
+ * beside the body's signed distance, one float point array per material
+ * named MaterialArrayName(label).
+ */
+inline constexpr const char* MaterialLabelsArray = "MaterialLabels";
+CRYSTALMESHFILTERS_EXPORT std::string MaterialArrayName(int label);
+
+/**
+ * The materials of level-set image `image`: a sampler each in `samplers`
+ * (which own the grids), the grids and labels in `materials`. True with no
+ * materials when the image has no MaterialLabels; false with `error` when a
+ * material's array is missing or not a level set.
+ */
+CRYSTALMESHFILTERS_EXPORT bool ReadMaterialLevelSets(vtkImageData* image,
+  std::vector<vtkSmartPointer<vtkLevelSetSampler>>& samplers, MaterialLevelSets& materials,
+  std::string& error);
 }
 
 #endif

@@ -8,7 +8,9 @@
 
 #include "Selection/Selection.h"
 
+#include "vtkCellData.h"
 #include "vtkFieldData.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -35,7 +37,7 @@ bool vtkEnvelopedNodeSelector::Execute(vtkUnstructuredGrid* input,
   std::vector<crystalmesh::EmittedTet> kept;
   crystalmesh::SelectionReport report;
   if (!crystalmesh::SelectEnvelopedTets(hierarchy, frame, levelSet->GetGrid(), this->Settings,
-        crystalmesh::AlgorithmProgress(this, 0, 1), kept, report, error))
+        crystalmesh::AlgorithmProgress(this, 0, 1), kept, report, error, &this->Materials))
   {
     vtkErrorMacro(<< error);
     return false;
@@ -58,6 +60,10 @@ bool vtkEnvelopedNodeSelector::Execute(vtkUnstructuredGrid* input,
   crystalmesh::AddFieldInt(fd, "Manifold", final.NonManifold.empty());
   crystalmesh::AddFieldInt(fd, "NoTetWithFourBoundaryNodes", final.FourBoundary == 0);
   crystalmesh::AddFieldInt(fd, "NoInteriorEdgeJoiningBoundaryNodes", final.BadEdges.empty());
+  if (!this->Materials.Empty())
+  {
+    this->AddMaterials(output, report);
+  }
   this->UpdateProgress(1.0);
   if (!final.Holds())
   {
@@ -69,6 +75,30 @@ bool vtkEnvelopedNodeSelector::Execute(vtkUnstructuredGrid* input,
          "levels (MaxLevel), or MaxIterations");
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+// Several materials: each kept tet's, and whether each material's sub-mesh
+// has the section 6 topology (Core/Selection/Materials.h).
+void vtkEnvelopedNodeSelector::AddMaterials(
+  vtkUnstructuredGrid* output, const crystalmesh::SelectionReport& report)
+{
+  crystalmesh::AddMaterialRecords(output, this->Materials.Labels, report.Material);
+  vtkFieldData* fd = output->GetFieldData();
+  const crystalmesh::MaterialPartitionReport& m = report.Materials;
+  crystalmesh::AddFieldInt(fd, "MaterialRepairMoves", static_cast<int>(m.Moves));
+  crystalmesh::AddFieldInt(fd, "MaterialsManifold", m.NonManifoldNodes == 0);
+  crystalmesh::AddFieldInt(fd, "MaterialsNoTetOnOnePatch", m.FourOnOnePatch == 0);
+  crystalmesh::AddFieldInt(fd, "MaterialsNoInteriorEdgeOnOnePatch", m.FaultEdges.empty());
+  if (!m.Holds())
+  {
+    vtkWarningMacro("the materials' sub-meshes still break the topology after "
+      << m.Moves << " repairs: " << m.NonManifoldNodes << " non-manifold nodes, "
+      << m.FaultEdges.size() << " interior edges and " << m.FourOnOnePatch
+      << " tets with all their nodes on one surface of their material's boundary. Raise the "
+         "lattice's NumberOfCells or the refinement levels (MaxLevel) so the lattice resolves "
+         "every material");
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -38,6 +38,11 @@
 
 #include "Settings.h" // for SelectionSettings
 
+namespace crystalmesh
+{
+struct SelectionReport;
+}
+
 class CRYSTALMESHFILTERS_EXPORT vtkEnvelopedNodeSelector : public vtkMeshStageAlgorithm
 {
 public:
@@ -77,6 +82,8 @@ protected:
   crystalmesh::SelectionSettings Settings;
 
 private:
+  void AddMaterials(vtkUnstructuredGrid* output, const crystalmesh::SelectionReport& report);
+
   vtkEnvelopedNodeSelector(const vtkEnvelopedNodeSelector&) = delete;
   void operator=(const vtkEnvelopedNodeSelector&) = delete;
 };

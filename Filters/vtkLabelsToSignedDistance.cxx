@@ -13,6 +13,8 @@
 #include "vtkImageGaussianSmooth.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -25,6 +27,7 @@
 #include <atomic>
 #include <cmath>
 #include <set>
+#include <cstdlib>
 #include <sstream>
 
 vtkStandardNewMacro(vtkLabelsToSignedDistance);
@@ -39,6 +42,7 @@ vtkLabelsToSignedDistance::vtkLabelsToSignedDistance()
 vtkLabelsToSignedDistance::~vtkLabelsToSignedDistance()
 {
   this->SetOutputArrayName(nullptr);
+  this->SetMaterialLabels(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -51,7 +55,108 @@ int vtkLabelsToSignedDistance::FillInputPortInformation(int, vtkInformation* inf
 //------------------------------------------------------------------------------
 bool vtkLabelsToSignedDistance::IsInside(double value) const
 {
-  return this->Settings.Mode == LABEL ? value == this->Settings.LabelValue : value >= this->Settings.Threshold;
+  switch (this->Settings.Mode)
+  {
+    case LABEL:
+      return value == this->Settings.LabelValue;
+    case THRESHOLD:
+      return value >= this->Settings.Threshold;
+    default:
+      return std::binary_search(this->Materials.begin(), this->Materials.end(), value);
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkLabelsToSignedDistance::ChooseMaterials(vtkDataArray* labels, std::string& error)
+{
+  this->Materials.clear();
+  std::set<double> present;
+  {
+    vtkSMPThreadLocal<std::set<double>> local;
+    vtkSMPTools::For(0, labels->GetNumberOfTuples(), [&](vtkIdType b, vtkIdType e) {
+      std::set<double>& mine = local.Local();
+      for (vtkIdType p = b; p < e; ++p)
+      {
+        mine.insert(labels->GetComponent(p, 0));
+      }
+    });
+    for (const auto& mine : local)
+    {
+      present.insert(mine.begin(), mine.end());
+    }
+  }
+  std::ostringstream held;
+  int shown = 0;
+  for (double v : present)
+  {
+    if (shown++ < 32)
+    {
+      held << " " << v;
+    }
+  }
+  held << (present.size() > 32 ? " ..." : "");
+  const std::string list = this->MaterialLabels ? this->MaterialLabels : "";
+  if (list.find_first_not_of(" ,") == std::string::npos)
+  {
+    for (double v : present)
+    {
+      if (v != this->Settings.Background)
+      {
+        this->Materials.push_back(v);
+      }
+    }
+  }
+  else
+  {
+    std::istringstream in(list);
+    std::string item;
+    while (std::getline(in, item, ','))
+    {
+      if (item.find_first_not_of(' ') == std::string::npos)
+      {
+        continue;
+      }
+      char* end = nullptr;
+      const double v = std::strtod(item.c_str(), &end);
+      if (end == item.c_str() || std::string(end).find_first_not_of(' ') != std::string::npos)
+      {
+        error = "MaterialLabels must be label values separated by commas (\"84,85,255\"), got \"" +
+          list + "\"";
+        return false;
+      }
+      if (!present.count(v) || v == this->Settings.Background)
+      {
+        std::ostringstream msg;
+        msg << "MaterialLabels lists " << v
+            << (v == this->Settings.Background ? ", the Background label" : ", which no voxel has")
+            << "; the image holds the values" << held.str() << ". List only materials";
+        error = msg.str();
+        return false;
+      }
+      this->Materials.push_back(v);
+    }
+    std::sort(this->Materials.begin(), this->Materials.end());
+    this->Materials.erase(std::unique(this->Materials.begin(), this->Materials.end()), this->Materials.end());
+  }
+  if (this->Materials.empty())
+  {
+    std::ostringstream msg;
+    msg << "every voxel has the Background label " << this->Settings.Background
+        << "; the image holds the values" << held.str()
+        << ". Set Background to the label of the outside";
+    error = msg.str();
+    return false;
+  }
+  if (this->Materials.size() > 63)
+  {
+    std::ostringstream msg;
+    msg << "the image has " << this->Materials.size()
+        << " labels besides the Background; at most 63 materials are meshed together. List the "
+           "ones to mesh in MaterialLabels";
+    error = msg.str();
+    return false;
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -172,6 +277,11 @@ bool vtkLabelsToSignedDistance::ComputeRegion(vtkInformationVector** inputVector
     return false;
   }
 
+  if (this->Settings.Mode == MATERIALS && !this->ChooseMaterials(labels, error))
+  {
+    return false;
+  }
+
   // Index box of the selected voxels.
   int dims[3];
   input->GetDimensions(dims);
@@ -256,7 +366,81 @@ int vtkLabelsToSignedDistance::RequestData(
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkDataArray* labels = this->GetInputArrayToProcess(0, inputVector);
   this->UpdateProgress(0.05);
+  const bool materials = this->Settings.Mode == MATERIALS;
+  // The body (in Materials mode the union of the materials), then each material.
+  const double share = materials ? 0.95 / (1 + this->Materials.size()) : 0.95;
+  if (!this->SignedDistance(input, labels, lo, hi, box,
+        [this](double v) { return this->IsInside(v); }, this->OutputArrayName, output, 0.05,
+        0.05 + share, error))
+  {
+    vtkErrorMacro(<< error);
+    output->Initialize();
+    return 0;
+  }
+  if (!materials)
+  {
+    return 1;
+  }
+  // Each material's own level set. A label that smoothing erases (a few
+  // stray voxels) is left out with a warning when every label was asked
+  // for, and refused when the user listed it.
+  const bool listed = this->MaterialLabels && std::string(this->MaterialLabels).find_first_not_of(" ,") != std::string::npos;
+  std::vector<int> kept;
+  std::vector<vtkSmartPointer<vtkDataArray>> phis;
+  for (size_t m = 0; m < this->Materials.size(); ++m)
+  {
+    const double label = this->Materials[m];
+    const int value = static_cast<int>(label);
+    if (value != label)
+    {
+      vtkErrorMacro("the material label " << label << " is not an integer; Materials mode meshes "
+                    "integer labels (round the image, or use Label mode one label at a time)");
+      output->Initialize();
+      return 0;
+    }
+    vtkNew<vtkImageData> one;
+    const double from = 0.05 + share * (1 + m);
+    bool vanished = false;
+    if (!this->SignedDistance(input, labels, lo, hi, box,
+          [label](double v) { return v == label; }, crystalmesh::MaterialArrayName(value).c_str(),
+          one, from, from + share, error, &vanished))
+    {
+      if (vanished && !listed)
+      {
+        vtkWarningMacro(<< "material " << value << " is left out: " << error
+                        << " to keep it (or list the labels to mesh in MaterialLabels)");
+        continue;
+      }
+      vtkErrorMacro(<< "material " << value << ": " << error);
+      output->Initialize();
+      return 0;
+    }
+    kept.push_back(value);
+    phis.push_back(one->GetPointData()->GetScalars());
+  }
+  if (kept.size() < 2)
+  {
+    // One material is the plain single-material level set (the body's).
+    return 1;
+  }
+  auto labelArray = crystalmesh::NewArray<vtkIntArray>(
+    crystalmesh::MaterialLabelsArray, static_cast<vtkIdType>(kept.size()));
+  for (size_t m = 0; m < kept.size(); ++m)
+  {
+    labelArray->SetValue(static_cast<vtkIdType>(m), kept[m]);
+    output->GetPointData()->AddArray(phis[m]);
+  }
+  output->GetFieldData()->AddArray(labelArray);
+  output->GetPointData()->SetActiveScalars(this->OutputArrayName);
+  return 1;
+}
 
+//------------------------------------------------------------------------------
+template <typename Inside>
+bool vtkLabelsToSignedDistance::SignedDistance(vtkImageData* input, vtkDataArray* labels,
+  const int lo[3], const int hi[3], const crystalmesh::DistanceBox& box, Inside inside,
+  const char* name, vtkImageData* target, double from, double to, std::string& error, bool* vanished)
+{
   // The mask over the selected voxels' box, grown so that smoothing has room
   // and the isosurface closes (the margin is empty).
   const int margin = 2 + static_cast<int>(std::ceil(3 * this->Settings.SmoothingSigma));
@@ -288,7 +472,7 @@ int vtkLabelsToSignedDistance::RequestData(
           m[0] * ((j - lo[1] + margin) + static_cast<vtkIdType>(m[1]) * (k - lo[2] + margin));
         for (int i = lo[0]; i <= hi[0]; ++i)
         {
-          if (this->IsInside(labels->GetComponent(row + i, 0)))
+          if (inside(labels->GetComponent(row + i, 0)))
           {
             maskValues->SetValue(maskRow + i - lo[0] + margin, 1.0f);
           }
@@ -297,7 +481,7 @@ int vtkLabelsToSignedDistance::RequestData(
     }
   });
   mask->GetPointData()->SetScalars(maskValues);
-  this->UpdateProgress(0.1);
+  this->UpdateProgress(from + 0.05 * (to - from));
 
   vtkNew<vtkImageGaussianSmooth> smooth;
   smooth->SetInputData(mask);
@@ -320,34 +504,34 @@ int vtkLabelsToSignedDistance::RequestData(
   contour->Update();
   if (contour->GetOutput()->GetNumberOfPolys() == 0)
   {
-    vtkErrorMacro("the selected region is too thin to survive smoothing; lower SmoothingSigma");
-    return 0;
+    error = "the selected region is too thin to survive smoothing; lower SmoothingSigma";
+    if (vanished)
+    {
+      *vanished = true;
+    }
+    return false;
   }
-  this->UpdateProgress(0.3);
+  this->UpdateProgress(from + 0.25 * (to - from));
 
   crystalmesh::DistanceMesh mesh;
   crystalmesh::SurfaceReport report;
   std::string warning;
   if (!crystalmesh::PolyDataToDistanceMesh(contour->GetOutput(), mesh, report, error, warning))
   {
-    vtkErrorMacro(<< error);
-    return 0;
+    return false;
   }
-  if (!crystalmesh::DistanceImage(mesh, box, this->OutputArrayName, output,
-        crystalmesh::AlgorithmProgress(this, 0.3, 1), error))
-  {
-    vtkErrorMacro(<< error);
-    output->Initialize();
-    return 0;
-  }
-  return 1;
+  return crystalmesh::DistanceImage(mesh, box, name, target,
+    crystalmesh::AlgorithmProgress(this, from + 0.25 * (to - from), to), error);
 }
 
 //------------------------------------------------------------------------------
 void vtkLabelsToSignedDistance::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Mode: " << (this->Settings.Mode == LABEL ? "Label" : "Threshold") << "\n";
+  const char* modes[] = { "Label", "Threshold", "Materials" };
+  os << indent << "Mode: " << modes[this->Settings.Mode] << "\n";
+  os << indent << "Background: " << this->Settings.Background << "\n";
+  os << indent << "MaterialLabels: " << (this->MaterialLabels ? this->MaterialLabels : "(all)") << "\n";
   os << indent << "LabelValue: " << this->Settings.LabelValue << "\n";
   os << indent << "Threshold: " << this->Settings.Threshold << "\n";
   os << indent << "SmoothingSigma: " << this->Settings.SmoothingSigma << "\n";

@@ -26,6 +26,7 @@
 #include "Settings.h" // for LabelLevelSetSettings
 
 #include <string>
+#include <vector>
 
 class vtkDataArray;
 namespace crystalmesh
@@ -43,12 +44,32 @@ public:
   enum SelectionModes
   {
     LABEL = crystalmesh::LabelLevelSetSettings::LABEL,
-    THRESHOLD = crystalmesh::LabelLevelSetSettings::THRESHOLD
+    THRESHOLD = crystalmesh::LabelLevelSetSettings::THRESHOLD,
+    MATERIALS = crystalmesh::LabelLevelSetSettings::MATERIALS
   };
 
   ///@{
-  /** Label (default): inside == LabelValue. Threshold: inside >= Threshold. */
-  vtkCrystalMeshClampedSettingMacro(Mode, int, Mode, LABEL, THRESHOLD);
+  /**
+   * Label (default): inside == LabelValue. Threshold: inside >= Threshold.
+   * Materials: every label but Background (or those in MaterialLabels) is a
+   * material; the output's OutputArrayName is the signed distance of their
+   * union, and each material adds its own (Documentation/materials.md).
+   */
+  vtkCrystalMeshClampedSettingMacro(Mode, int, Mode, LABEL, MATERIALS);
+  ///@}
+
+  ///@{
+  /** Materials mode: the label that is outside (default 0). */
+  vtkCrystalMeshSettingMacro(Background, double, Background);
+  ///@}
+
+  ///@{
+  /**
+   * Materials mode: the labels to mesh, comma-separated ("84,85,255"); the
+   * others are background. Empty (default): every label but Background.
+   */
+  vtkSetStringMacro(MaterialLabels);
+  vtkGetStringMacro(MaterialLabels);
   ///@}
 
   vtkCrystalMeshSettingMacro(LabelValue, double, LabelValue);
@@ -91,8 +112,21 @@ protected:
 
   crystalmesh::LabelLevelSetSettings Settings;
   char* OutputArrayName = nullptr;
+  char* MaterialLabels = nullptr;
 
 private:
+  // Materials mode: the label values that are materials, sorted; false with
+  // `error` when a listed label is absent or none is left.
+  bool ChooseMaterials(vtkDataArray* labels, std::string& error);
+  // The signed distance to the 0.5 isosurface of the smoothed mask of the
+  // voxels for which `inside(value)` holds, over the selected voxels' box
+  // (lo..hi) and the output `box`, as the float point array `name` of `target`.
+  // `vanished` (if given) is set when it fails because smoothing erased the region.
+  template <typename Inside>
+  bool SignedDistance(vtkImageData* input, vtkDataArray* labels, const int lo[3], const int hi[3],
+    const crystalmesh::DistanceBox& box, Inside inside, const char* name, vtkImageData* target,
+    double from, double to, std::string& error, bool* vanished = nullptr);
+  std::vector<double> Materials; // the chosen labels (Materials mode)
   bool IsInside(double value) const;
   // Index box of the selected voxels of `labels` (an image of `dims`); returns how many.
   vtkIdType SelectedBox(vtkDataArray* labels, const int dims[3], int lo[3], int hi[3]) const;

@@ -2,6 +2,7 @@
 #include "vtkMeshStageAlgorithm.h"
 
 #include "vtkCrystalMeshDataSupport.h"
+#include "vtkCrystalMeshLevelSetSupport.h"
 #include "vtkCrystalMeshLatticeGrid.h"
 #include "vtkLevelSetSampler.h"
 
@@ -85,5 +86,13 @@ int vtkMeshStageAlgorithm::RequestData(
     vtkErrorMacro(<< sampler->GetLastError());
     return 0;
   }
-  return this->Execute(input, sampler, inputVector, output) ? 1 : 0;
+  if (!crystalmesh::ReadMaterialLevelSets(image, this->MaterialSamplers, this->Materials, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  const bool done = this->Execute(input, sampler, inputVector, output);
+  this->Materials = crystalmesh::MaterialLevelSets(); // (the grids go with the samplers)
+  this->MaterialSamplers.clear();
+  return done ? 1 : 0;
 }

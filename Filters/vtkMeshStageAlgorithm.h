@@ -20,8 +20,11 @@
 
 #include "Lattice/Lattice.h"  // for LatticeFrame
 #include "Lattice/RedGreen.h" // for RedGreenHierarchy
+#include "LevelSet/MaterialLevelSets.h" // for MaterialLevelSets
+#include "vtkSmartPointer.h"            // for MaterialSamplers
 
 #include <string>
+#include <vector>
 
 class vtkLevelSetSampler;
 
@@ -74,6 +77,12 @@ protected:
   bool ReadHierarchy(vtkUnstructuredGrid* input, vtkDataArray* indicator,
     crystalmesh::RedGreenHierarchy& hierarchy, int& deepest);
 
+  /**
+   * The level set's materials, when it has several (Documentation/materials.md),
+   * for Execute; empty otherwise. The samplers own the grids.
+   */
+  crystalmesh::MaterialLevelSets Materials;
+  std::vector<vtkSmartPointer<vtkLevelSetSampler>> MaterialSamplers;
   /** The input's lattice frame (set by the default CheckMesh). */
   crystalmesh::LatticeFrame InputFrame;
   bool ConsumeInput = false;
