@@ -257,9 +257,9 @@ bool ReadMaterialLevelSets(vtkImageData* image,
   vtkDataArray* labels =
     image ? vtkArrayDownCast<vtkDataArray>(image->GetFieldData()->GetAbstractArray(MaterialLabelsArray))
           : nullptr;
-  if (!labels)
+  if (!labels || labels->GetNumberOfTuples() < 2)
   {
-    return true;
+    return true; // one material is the body itself: the single-material pipeline
   }
   for (vtkIdType m = 0; m < labels->GetNumberOfTuples(); ++m)
   {
