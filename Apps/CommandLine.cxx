@@ -353,11 +353,11 @@ void Watch::Attach(vtkAlgorithm* algorithm)
     }
     else if (event == vtkCommand::ErrorEvent)
     {
-      self->Errors += (self->Errors.empty() ? "" : "\n") + MessageText(data);
+      self->Errors += (self->Errors.empty() ? "" : "\n") + self->Named(MessageText(data));
     }
     else
     {
-      std::cerr << Program() << ": warning: " << MessageText(data) << std::endl;
+      std::cerr << Program() << ": warning: " << self->Named(MessageText(data)) << std::endl;
     }
   });
   if (this->Line)
@@ -372,6 +372,11 @@ void Watch::Attach(vtkAlgorithm* algorithm)
   // The executive repeats every failure as a dump of its request; the
   // algorithm's own message says it all.
   algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, vtkNew<vtkCallbackCommand>());
+}
+
+std::string Watch::Named(const std::string& message) const
+{
+  return this->Flags ? this->Flags->InFlags(message) : message;
 }
 
 void Watch::Run(vtkAlgorithm* algorithm, const std::string& what)

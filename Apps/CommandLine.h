@@ -139,10 +139,13 @@ struct Watch
   std::string Errors;
   // Warnings go to stderr as "PROGRAM: warning: ..." when set (else VTK prints them).
   bool CatchWarnings = false;
+  // When set, errors and caught warnings name the flags of the properties they name.
+  const ArgumentParser* Flags = nullptr;
 
   void Attach(vtkAlgorithm* algorithm);
   /** Update `algorithm`; Fail(what + ": " + its errors) if it reported any. */
   void Run(vtkAlgorithm* algorithm, const std::string& what);
+  std::string Named(const std::string& message) const;
 };
 
 /** The high-water mark of this process's resident memory, in KiB. */

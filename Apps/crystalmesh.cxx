@@ -68,7 +68,8 @@ Meshes the inside of a shape with tetrahedra on the body-centred cubic lattice
 const char* Formats = R"(INPUT
   surface            .stl .obj .ply .off .vtp    (closed triangle surface)
   distance image     .vti .mha .mhd .nrrd .nii .nii.gz  (negative inside; --array NAME)
-  label image        same formats, with --label L or --threshold T
+  label image        same formats, with --label L or --threshold T (one shape), or
+                     --labels all | L1,L2,... (several materials, one mesh)
   OpenVDB level set  .vdb                         (--grid NAME)
 
 OUTPUT, by extension (each solver format also carries the boundary faces,
@@ -103,7 +104,7 @@ struct Options
 {
   std::string Input, Output, Array, Grid, SaveLevelSet, Stats;
   double VoxelSize = 0;
-  bool Labels = false, Threshold = false, Quiet = false;
+  bool Labels = false, Threshold = false, Materials = false, Quiet = false;
   int Threads = 0;
 };
 
@@ -191,6 +192,16 @@ void AddOptions(ArgumentParser& cli, Options& o, vtkCrystallineMesher* m, vtkLab
     l->SetMode(vtkLabelsToSignedDistance::THRESHOLD);
     l->SetThreshold(v);
   });
+  cli.Text("--labels", "all|L1,L2,...",
+    "label image: mesh several labels as materials of one conforming mesh (cell array "
+    "Material); all: every label but --background",
+    [&o, l](const std::string& v) {
+      o.Materials = true;
+      l->SetMode(vtkLabelsToSignedDistance::MATERIALS);
+      l->SetMaterialLabels(Lower(v) == "all" ? "" : v.c_str());
+    });
+  cli.Number("--background", "B", "--labels: the label that is outside",
+    Show(l->GetBackground()), [l](double v) { l->SetBackground(v); });
   cli.Number("--smoothing", "S", "label images: Gaussian sigma in voxels",
     Show(l->GetSmoothingSigma()), [l](double v) { l->SetSmoothingSigma(v); });
   cli.Text("--grid", "NAME", "a .vdb input's grid to read (default: the first float grid)",
@@ -218,6 +229,7 @@ void AddOptions(ArgumentParser& cli, Options& o, vtkCrystallineMesher* m, vtkLab
          { "Damping", "--damping" }, { "MaxSteps", "--max-steps" }, { "MendQuality", "--mend-quality" }, { "PolishQuality", "--polish-quality" }, { "RelaxDistance", "--relax-distance" }, { "MemoryLimit", "--memory-limit" },
          { "VoxelSize", "--voxel-size" }, { "Dimension", "--voxels" }, { "LabelValue", "--label L" },
          { "Threshold", "--threshold T" }, { "SmoothingSigma", "--smoothing" },
+         { "MaterialLabels", "--labels" }, { "Background", "--background" },
          { "SetInputArrayToProcess", "--array NAME" } })
   {
     cli.Names(p.first, p.second);
@@ -239,8 +251,8 @@ void Parse(int argc, char* argv[], ArgumentParser& cli, Options& o)
     Fail("unknown output format '" + o.Output + "': use " + vtkTetMeshWriterFactory::GetFormatList());
   if (access(o.Input.c_str(), R_OK) != 0)
     Fail("cannot read '" + o.Input + "'");
-  if (o.Labels && o.Threshold)
-    Fail("give --label or --threshold, not both");
+  if (int(o.Labels) + int(o.Threshold) + int(o.Materials) > 1)
+    Fail("give one of --label, --threshold and --labels");
 }
 
 template <typename Reader>
@@ -297,7 +309,8 @@ std::string DistanceArray(vtkImageData* image, const Options& o, const ArgumentP
     std::string message = cli.InFlags(why);
     const std::string hint = vtkLevelSetSampler::LabelImageHint();
     if (const size_t at = message.find(hint); at != std::string::npos)
-      message.replace(at, hint.size(), "If this is a label image, add --label L or --threshold T");
+      message.replace(at, hint.size(), "If this is a label image, add --label L or --threshold T for one shape, or --labels all "
+        "for every label as a material");
     Fail("'" + o.Input + "': " + message);
   }
   return name;
@@ -310,6 +323,8 @@ vtkSmartPointer<vtkImageData> LevelSet(const Options& o, const ArgumentParser& c
 {
   Watch watch;
   watch.Line = &line;
+  watch.Flags = &cli;
+  watch.CatchWarnings = true;
   arrayName = "SignedDistance";
   if (HasExtension(o.Input, SurfaceExtensions))
   {
@@ -342,7 +357,7 @@ vtkSmartPointer<vtkImageData> LevelSet(const Options& o, const ArgumentParser& c
     return reader->GetOutput();
   }
   auto image = ReadImage(o.Input);
-  if (!o.Labels && !o.Threshold)
+  if (!o.Labels && !o.Threshold && !o.Materials)
   {
     arrayName = DistanceArray(image, o, cli);
     return image;
@@ -511,8 +526,8 @@ int main(int argc, char* argv[])
   if (!isSurface && !isImage && !EndsWith(Lower(opt.Input), ".vdb"))
     Fail("unknown input format '" + opt.Input +
       "': use a surface (.stl .obj .ply .off .vtp), an image (.vti .mha .mhd .nrrd .nii) or .vdb");
-  if ((opt.Labels || opt.Threshold) && !isImage)
-    Fail("--label and --threshold apply to image inputs only");
+  if ((opt.Labels || opt.Threshold || opt.Materials) && !isImage)
+    Fail("--label, --threshold and --labels apply to image inputs only");
   crystalmesh::SetThreadCount(opt.Threads);
   vtkOutputWindow::GetInstance()->SetDisplayModeToAlwaysStdErr();
 

@@ -72,8 +72,9 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Label"/>
           <Entry value="1" text="Threshold"/>
+          <Entry value="2" text="Materials"/>
         </EnumerationDomain>
-        <Documentation>Label: inside is Label Value. Threshold: inside is at least Threshold.</Documentation>
+        <Documentation>Label: inside is Label Value. Threshold: inside is at least Threshold. Materials: every label but Background (or those in Material Labels) is a material; the output holds one level set per material (MaterialPhi_L) and the Crystalline Mesher meshes them as one conforming mesh with a cell array Material.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="LabelValue" command="SetLabelValue" number_of_elements="1" default_values="1">
         <ArrayRangeDomain name="range" default_mode="max">
@@ -95,6 +96,14 @@
         <Documentation>Voxels at least this value are inside (Mode = Threshold). Defaults to the middle of the image's range (0.5 in a 0/1 mask).</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Mode" value="1"/></Hints>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="Background" command="SetBackground" number_of_elements="1" default_values="0">
+        <Documentation>The label that is outside (Mode = Materials).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Mode" value="2"/></Hints>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="MaterialLabels" command="SetMaterialLabels" number_of_elements="1" default_values="">
+        <Documentation>The labels to mesh, comma-separated ("84,85,255"); the others are background (Mode = Materials). Empty: every label but Background.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Mode" value="2"/></Hints>
+      </StringVectorProperty>
       <DoubleVectorProperty name="SmoothingSigma" command="SetSmoothingSigma" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0" max="5"/>
         <Documentation>Gaussian standard deviation, in input voxels, applied to the mask before its surface is taken.</Documentation>
@@ -112,6 +121,8 @@
         <Property name="Mode"/>
         <Property name="LabelValue"/>
         <Property name="Threshold"/>
+        <Property name="Background"/>
+        <Property name="MaterialLabels"/>
       </PropertyGroup>
       <PropertyGroup label="Smoothing and resolution">
         <Property name="SmoothingSigma"/>

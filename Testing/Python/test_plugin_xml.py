@@ -18,8 +18,9 @@ from cmtest import check
 NUMBER_DOMAINS = {"IntRangeDomain", "DoubleRangeDomain", "BooleanDomain", "EnumerationDomain",
                   "ArrayRangeDomain"}
 # Numbers with no meaningful range: the threshold is in the indicator array's
-# own units (the array is named by a free string, so no array range applies).
-UNBOUNDED = {("RedGreenRefiner", "IndicatorThreshold")}
+# own units (the array is named by a free string, so no array range applies);
+# the background is any label value (its usual 0 is the end of the image's range).
+UNBOUNDED = {("RedGreenRefiner", "IndicatorThreshold"), ("LabelsToSignedDistance", "Background")}
 MESH_FILTERS = {"BCCLattice", "RedGreenRefiner", "EnvelopedNodeSelector", "BoundaryCompressor",
                 "CrystallineMesher"}
 # Expert settings: advanced in the XML (README's table lists them after "advanced:").
@@ -46,6 +47,8 @@ ADVANCED = {
 SHOWN_WHEN = {
     ("CrystallineMesher", "SelectInputScalars"): ("InputDataTypeDecorator", "vtkImageData"),
     ("CrystallineMesher", "Voxels"): ("InputDataTypeDecorator", "vtkPolyData"),
+    ("LabelsToSignedDistance", "Background"): ("GenericDecorator", "2"),
+    ("LabelsToSignedDistance", "MaterialLabels"): ("GenericDecorator", "2"),
     ("DeformationSimulation", "MaxActiveStress"): ("GenericDecorator", "0"),
     ("DeformationSimulation", "CompressionStrain"): ("GenericDecorator", "1"),
     ("DeformationSimulation", "TwistAngle"): ("GenericDecorator", "2"),
