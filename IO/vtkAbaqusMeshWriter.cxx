@@ -4,6 +4,7 @@
 #include "vtkCrystalMeshWriterSupport.h"
 #include "vtkObjectFactory.h"
 
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkAbaqusMeshWriter);
@@ -20,6 +21,45 @@ void WriteIdList(crystalmesh::TextFile& out, const std::vector<long long>& ids)
   for (std::size_t i = 0; i < ids.size(); ++i)
   {
     out << ids[i] << (i + 1 == ids.size() || i % 16 == 15 ? "\n" : ", ");
+  }
+}
+
+// A label in a set name (names take no minus sign).
+std::string Name(int label)
+{
+  return label < 0 ? "m" + std::to_string(-static_cast<long long>(label)) : std::to_string(label);
+}
+
+// The faces `faces[f]` for which keep(f) as *SURFACE NAME: one element set
+// NAME_S1..S4 per C3D4 face number (faces are sorted by tet, so each set is
+// sorted too); empty ones are left out.
+template <typename Keep>
+void WriteSurface(crystalmesh::TextFile& out, const std::string& name,
+  const std::vector<crystalmesh::BoundaryFace>& faces, Keep keep)
+{
+  std::vector<long long> byFace[5];
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    if (keep(f))
+    {
+      byFace[FaceNumber[faces[f].Opposite]].push_back(static_cast<long long>(faces[f].Tet) + 1);
+    }
+  }
+  for (int s = 1; s <= 4; ++s)
+  {
+    if (!byFace[s].empty())
+    {
+      out << "*ELSET, ELSET=" << name << "_S" << s << '\n';
+      WriteIdList(out, byFace[s]);
+    }
+  }
+  out << "*SURFACE, TYPE=ELEMENT, NAME=" << name << '\n';
+  for (int s = 1; s <= 4; ++s)
+  {
+    if (!byFace[s].empty())
+    {
+      out << name << "_S" << s << ", S" << s << '\n';
+    }
   }
 }
 }
@@ -39,6 +79,11 @@ bool vtkAbaqusMeshWriter::WriteMesh(const vtkTetMeshWriterMesh& mesh, std::strin
       << static_cast<long long>(mesh.Boundary.size()) << " boundary faces\n";
   out << "** Element set Volume holds every tet; node set BoundaryNodes the boundary's nodes;\n";
   out << "** surface Boundary the boundary faces (outward), by C3D4 face number.\n";
+  if (mesh.HasMaterials())
+  {
+    out << "** Element sets Material_L hold the tets of each Material label L; surfaces\n";
+    out << "** Interface_A_B the faces of material A's tets that touch material B.\n";
+  }
   out << "** No material or section: *INCLUDE this file in a model, or add them.\n";
   out << "*NODE, NSET=AllNodes\n";
   for (long long i = 0; i < numPoints; ++i)
@@ -66,28 +111,24 @@ bool vtkAbaqusMeshWriter::WriteMesh(const vtkTetMeshWriterMesh& mesh, std::strin
   out << "*NSET, NSET=BoundaryNodes\n";
   WriteIdList(out, nodes);
 
-  // One element set per face number (Boundary is sorted by tet, so each set
-  // is sorted too); empty ones are left out.
-  std::vector<long long> byFace[5];
-  for (const auto& f : mesh.Boundary)
+  for (int label : mesh.Labels)
   {
-    byFace[FaceNumber[f.Opposite]].push_back(static_cast<long long>(f.Tet) + 1);
-  }
-  for (int s = 1; s <= 4; ++s)
-  {
-    if (!byFace[s].empty())
+    std::vector<long long> ids;
+    for (long long t = 0; t < numTets; ++t)
     {
-      out << "*ELSET, ELSET=Boundary_S" << s << '\n';
-      WriteIdList(out, byFace[s]);
+      if (mesh.Materials[t] == label)
+      {
+        ids.push_back(t + 1);
+      }
     }
+    out << "*ELSET, ELSET=Material_" << Name(label) << '\n';
+    WriteIdList(out, ids);
   }
-  out << "*SURFACE, TYPE=ELEMENT, NAME=Boundary\n";
-  for (int s = 1; s <= 4; ++s)
+  WriteSurface(out, "Boundary", mesh.Boundary, [](std::size_t) { return true; });
+  for (std::size_t k = 0; k < mesh.Pairs.size(); ++k)
   {
-    if (!byFace[s].empty())
-    {
-      out << "Boundary_S" << s << ", S" << s << '\n';
-    }
+    WriteSurface(out, "Interface_" + Name(mesh.Pairs[k].first) + "_" + Name(mesh.Pairs[k].second),
+      mesh.Interfaces, [&mesh, k](std::size_t f) { return mesh.PairOf(f) == static_cast<int>(k); });
   }
   return out.Close(error);
 }

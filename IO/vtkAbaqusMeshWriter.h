@@ -10,6 +10,12 @@
  * (S1 = nodes 1-2-3, S2 = 1-4-2, S3 = 2-4-3, S4 = 3-4-1) listing the tets
  * whose face of that number lies on the boundary. No material or section
  * is written: *INCLUDE the file in a model, or add them.
+ *
+ * With several materials, an element set Material_L per Material label L,
+ * and a surface Interface_A_B per pair of labels that share faces: the
+ * faces of the tets of A (the lower label) that touch B, in element sets
+ * Interface_A_B_S1..S4 as for the boundary. Labels below 0 are written
+ * as mL (Material_m3).
  */
 #ifndef vtkAbaqusMeshWriter_h
 #define vtkAbaqusMeshWriter_h

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCrystalMeshWriterSupport.h"
 
+#include <algorithm>
+
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -118,4 +120,16 @@ bool TextFile::Close(std::string& error)
   }
   return true;
 }
+}
+
+//------------------------------------------------------------------------------
+int vtkTetMeshWriterMesh::PairOf(std::size_t f) const
+{
+  const std::pair<int, int> pair(this->Materials[this->Interfaces[f].Tet], this->Across[f]);
+  return static_cast<int>(std::lower_bound(this->Pairs.begin(), this->Pairs.end(), pair) - this->Pairs.begin());
+}
+
+int vtkTetMeshWriterMesh::RankOf(int label) const
+{
+  return static_cast<int>(std::lower_bound(this->Labels.begin(), this->Labels.end(), label) - this->Labels.begin());
 }

@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 /** A tet mesh as the writers see it: checked, with its boundary. */
@@ -23,6 +24,24 @@ struct vtkTetMeshWriterMesh
   /** 1 for the corners of boundary faces. */
   std::vector<char> OnBoundary;
   vtkIdType NumberOfBoundaryNodes = 0;
+
+  // Several materials (the input's integer cell array Material): empty for one.
+  /** Each tet's material label. */
+  std::vector<int> Materials;
+  /** The labels, ascending. */
+  std::vector<int> Labels;
+  /** Faces between two materials, as faces of the tet of the lower label, wound out of it. */
+  std::vector<crystalmesh::BoundaryFace> Interfaces;
+  /** The label across each of Interfaces (the higher). */
+  std::vector<int> Across;
+  /** The pairs of labels (lower, higher) that share faces, ascending: an interface's rank. */
+  std::vector<std::pair<int, int>> Pairs;
+
+  bool HasMaterials() const { return !this->Materials.empty(); }
+  /** The rank in Pairs of interface face f. */
+  int PairOf(std::size_t f) const;
+  /** The rank in Labels of a label. */
+  int RankOf(int label) const;
 };
 
 namespace crystalmesh

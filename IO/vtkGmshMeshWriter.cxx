@@ -5,22 +5,34 @@
 #include "vtkObjectFactory.h"
 
 #include <algorithm>
+#include <string>
+#include <utility>
+#include <vector>
 
 vtkStandardNewMacro(vtkGmshMeshWriter);
 
 namespace
 {
-constexpr int VolumeTag = 1;   // physical group "volume", dimension 3
-constexpr int BoundaryTag = 2; // physical group "boundary", dimension 2
+constexpr int VolumeTag = 1;   // physical group "volume", dimension 3 (one material)
+constexpr int BoundaryTag = 2; // physical group "boundary", dimension 2 (one material)
 
-// minX minY minZ maxX maxY maxZ, as $Entities lists them.
-void Bounds(const vtkTetMeshWriterMesh& mesh, bool boundaryOnly, double b[6])
+// An entity of the file and its physical group.
+struct Entity
+{
+  std::string Name;
+  int Physical = 0;
+  std::vector<vtkIdType> Elements; // tets (volumes) or faces (surfaces: indices into Faces)
+  std::vector<int> Bounding;       // a volume's surfaces (entity tags)
+};
+
+// minX minY minZ maxX maxY maxZ of the flagged points, as $Entities lists them.
+void Bounds(const vtkTetMeshWriterMesh& mesh, const std::vector<char>& use, double b[6])
 {
   b[0] = b[1] = b[2] = VTK_DOUBLE_MAX;
   b[3] = b[4] = b[5] = VTK_DOUBLE_MIN;
   for (std::size_t i = 0; i < mesh.Points.size(); ++i)
   {
-    if (boundaryOnly && !mesh.OnBoundary[i])
+    if (!use[i])
     {
       continue;
     }
@@ -43,51 +55,214 @@ bool vtkGmshMeshWriter::WriteMesh(const vtkTetMeshWriterMesh& mesh, std::string&
   }
   const long long numPoints = static_cast<long long>(mesh.Points.size());
   const long long numTets = static_cast<long long>(mesh.Tets.size());
-  const long long numFaces = static_cast<long long>(mesh.Boundary.size());
-  const long long numBoundaryNodes = mesh.NumberOfBoundaryNodes;
+
+  // The faces: the boundary, then the interfaces.
+  std::vector<const crystalmesh::BoundaryFace*> faces;
+  for (const auto& f : mesh.Boundary)
+  {
+    faces.push_back(&f);
+  }
+  for (const auto& f : mesh.Interfaces)
+  {
+    faces.push_back(&f);
+  }
+  const long long numFaces = static_cast<long long>(faces.size());
+
+  // The entities: one volume and one surface, or a volume per material and
+  // a surface per material's boundary and per interface.
+  std::vector<Entity> volumes, surfaces;
+  if (!mesh.HasMaterials())
+  {
+    volumes.push_back({ "volume", VolumeTag, {}, { 1 } });
+    surfaces.push_back({ "boundary", BoundaryTag, {}, {} });
+    for (vtkIdType t = 0; t < numTets; ++t)
+    {
+      volumes[0].Elements.push_back(t);
+    }
+    for (vtkIdType f = 0; f < numFaces; ++f)
+    {
+      surfaces[0].Elements.push_back(f);
+    }
+  }
+  else
+  {
+    const int m = static_cast<int>(mesh.Labels.size());
+    for (int k = 0; k < m; ++k)
+    {
+      volumes.push_back({ "material_" + std::to_string(mesh.Labels[k]), k + 1, {}, {} });
+    }
+    for (vtkIdType t = 0; t < numTets; ++t)
+    {
+      volumes[mesh.RankOf(mesh.Materials[t])].Elements.push_back(t);
+    }
+    std::vector<int> boundaryOf(m, -1); // material rank -> its boundary surface
+    for (std::size_t f = 0; f < mesh.Boundary.size(); ++f)
+    {
+      const int k = mesh.RankOf(mesh.Materials[mesh.Boundary[f].Tet]);
+      if (boundaryOf[k] < 0)
+      {
+        boundaryOf[k] = -2; // seen; numbered below in label order
+      }
+    }
+    for (int k = 0; k < m; ++k)
+    {
+      if (boundaryOf[k] == -2)
+      {
+        boundaryOf[k] = static_cast<int>(surfaces.size());
+        surfaces.push_back({ "boundary_" + std::to_string(mesh.Labels[k]), 0, {}, {} });
+        volumes[k].Bounding.push_back(static_cast<int>(surfaces.size()));
+      }
+    }
+    for (std::size_t f = 0; f < mesh.Boundary.size(); ++f)
+    {
+      surfaces[boundaryOf[mesh.RankOf(mesh.Materials[mesh.Boundary[f].Tet])]].Elements.push_back(
+        static_cast<vtkIdType>(f));
+    }
+    const int firstInterface = static_cast<int>(surfaces.size());
+    for (const auto& pair : mesh.Pairs)
+    {
+      surfaces.push_back(
+        { "interface_" + std::to_string(pair.first) + "_" + std::to_string(pair.second), 0, {}, {} });
+      volumes[mesh.RankOf(pair.first)].Bounding.push_back(static_cast<int>(surfaces.size()));
+      volumes[mesh.RankOf(pair.second)].Bounding.push_back(static_cast<int>(surfaces.size()));
+    }
+    for (std::size_t f = 0; f < mesh.Interfaces.size(); ++f)
+    {
+      surfaces[firstInterface + mesh.PairOf(f)].Elements.push_back(
+        static_cast<vtkIdType>(mesh.Boundary.size() + f));
+    }
+    for (std::size_t k = 0; k < surfaces.size(); ++k)
+    {
+      surfaces[k].Physical = m + 1 + static_cast<int>(k);
+    }
+  }
 
   out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
-  out << "$PhysicalNames\n2\n";
-  out << 2 << ' ' << BoundaryTag << " \"boundary\"\n";
-  out << 3 << ' ' << VolumeTag << " \"volume\"\n";
+  out << "$PhysicalNames\n" << static_cast<long long>(surfaces.size() + volumes.size()) << '\n';
+  for (const auto& e : surfaces)
+  {
+    out << 2 << ' ' << e.Physical << " \"" << e.Name << "\"\n";
+  }
+  for (const auto& e : volumes)
+  {
+    out << 3 << ' ' << e.Physical << " \"" << e.Name << "\"\n";
+  }
   out << "$EndPhysicalNames\n";
 
-  // One surface (tag 1, the boundary) bounding one volume (tag 1).
-  double surface[6], volume[6];
-  Bounds(mesh, true, surface);
-  Bounds(mesh, false, volume);
-  out << "$Entities\n0 0 1 1\n";
-  out << 1;
-  for (double v : surface)
+  // Where each node is classified: (dimension, entity tag).
+  std::vector<std::pair<int, int>> home(mesh.Points.size(), { 3, 1 });
+  std::vector<char> placed(mesh.Points.size(), 0);
+  for (std::size_t k = 0; k < surfaces.size(); ++k)
   {
-    out << ' ' << v;
+    for (vtkIdType f : surfaces[k].Elements)
+    {
+      if (static_cast<std::size_t>(f) >= mesh.Boundary.size())
+      {
+        continue; // interface nodes stay on a volume
+      }
+      for (vtkIdType v : faces[f]->Nodes)
+      {
+        if (!placed[v])
+        {
+          placed[v] = 1;
+          home[v] = { 2, static_cast<int>(k + 1) };
+        }
+      }
+    }
   }
-  out << " 1 " << BoundaryTag << " 0\n";
-  out << 1;
-  for (double v : volume)
+  for (std::size_t k = 0; k < volumes.size(); ++k)
   {
-    out << ' ' << v;
+    for (vtkIdType t : volumes[k].Elements)
+    {
+      for (vtkIdType v : mesh.Tets[t])
+      {
+        if (!placed[v])
+        {
+          placed[v] = 1;
+          home[v] = { 3, static_cast<int>(k + 1) };
+        }
+      }
+    }
   }
-  out << " 1 " << VolumeTag << " 1 1\n";
+
+  out << "$Entities\n0 0 " << static_cast<long long>(surfaces.size()) << ' '
+      << static_cast<long long>(volumes.size()) << '\n';
+  for (std::size_t k = 0; k < surfaces.size(); ++k)
+  {
+    std::vector<char> use(mesh.Points.size(), 0);
+    for (vtkIdType f : surfaces[k].Elements)
+    {
+      for (vtkIdType v : faces[f]->Nodes)
+      {
+        use[v] = 1;
+      }
+    }
+    double b[6];
+    Bounds(mesh, use, b);
+    out << static_cast<long long>(k + 1);
+    for (double v : b)
+    {
+      out << ' ' << v;
+    }
+    out << " 1 " << surfaces[k].Physical << " 0\n";
+  }
+  for (std::size_t k = 0; k < volumes.size(); ++k)
+  {
+    // One material's volume spans every point (unused ones too).
+    std::vector<char> use(mesh.Points.size(), mesh.HasMaterials() ? 0 : 1);
+    for (vtkIdType t : volumes[k].Elements)
+    {
+      for (vtkIdType v : mesh.Tets[t])
+      {
+        use[v] = 1;
+      }
+    }
+    double b[6];
+    Bounds(mesh, use, b);
+    out << static_cast<long long>(k + 1);
+    for (double v : b)
+    {
+      out << ' ' << v;
+    }
+    out << " 1 " << volumes[k].Physical << ' ' << static_cast<long long>(volumes[k].Bounding.size());
+    for (int tag : volumes[k].Bounding)
+    {
+      out << ' ' << tag;
+    }
+    out << '\n';
+  }
   out << "$EndEntities\n";
 
-  // Boundary nodes on the surface entity, the others on the volume; tags are
-  // point ids + 1 in both blocks.
-  out << "$Nodes\n" << 2 << ' ' << numPoints << ' ' << 1 << ' ' << numPoints << '\n';
-  for (const bool onBoundary : { true, false })
+  // One node block per entity, surfaces first; tags are point ids + 1.
+  std::vector<std::pair<int, int>> blocks;
+  for (std::size_t k = 0; k < surfaces.size(); ++k)
   {
-    out << (onBoundary ? 2 : 3) << " 1 0 "
-        << (onBoundary ? numBoundaryNodes : numPoints - numBoundaryNodes) << '\n';
+    blocks.emplace_back(2, static_cast<int>(k + 1));
+  }
+  for (std::size_t k = 0; k < volumes.size(); ++k)
+  {
+    blocks.emplace_back(3, static_cast<int>(k + 1));
+  }
+  out << "$Nodes\n" << static_cast<long long>(blocks.size()) << ' ' << numPoints << ' ' << 1 << ' '
+      << numPoints << '\n';
+  for (const auto& block : blocks)
+  {
+    long long count = 0;
     for (long long i = 0; i < numPoints; ++i)
     {
-      if (static_cast<bool>(mesh.OnBoundary[i]) == onBoundary)
+      count += home[i] == block ? 1 : 0;
+    }
+    out << block.first << ' ' << block.second << " 0 " << count << '\n';
+    for (long long i = 0; i < numPoints; ++i)
+    {
+      if (home[i] == block)
       {
         out << i + 1 << '\n';
       }
     }
     for (long long i = 0; i < numPoints; ++i)
     {
-      if (static_cast<bool>(mesh.OnBoundary[i]) == onBoundary)
+      if (home[i] == block)
       {
         const auto& p = mesh.Points[i];
         out << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
@@ -97,22 +272,31 @@ bool vtkGmshMeshWriter::WriteMesh(const vtkTetMeshWriterMesh& mesh, std::string&
   out << "$EndNodes\n";
   this->UpdateProgress(0.6);
 
-  // Tets (type 4) tagged 1..T on the volume, boundary triangles (type 2)
-  // tagged T+1..T+F on the surface.
-  out << "$Elements\n"
-      << 2 << ' ' << numTets + numFaces << ' ' << 1 << ' ' << numTets + numFaces << '\n';
-  out << "3 1 4 " << numTets << '\n';
-  for (long long t = 0; t < numTets; ++t)
+  // Tets (type 4) tagged with their cell id + 1, block by volume; then the
+  // triangles (type 2), block by surface, tagged T+1.. in file order.
+  out << "$Elements\n" << static_cast<long long>(blocks.size()) << ' ' << numTets + numFaces << ' '
+      << 1 << ' ' << numTets + numFaces << '\n';
+  for (std::size_t k = 0; k < volumes.size(); ++k)
   {
-    const auto& tet = mesh.Tets[t];
-    out << t + 1 << ' ' << tet[0] + 1 << ' ' << tet[1] + 1 << ' ' << tet[2] + 1 << ' '
-        << tet[3] + 1 << '\n';
+    out << "3 " << static_cast<long long>(k + 1) << " 4 "
+        << static_cast<long long>(volumes[k].Elements.size()) << '\n';
+    for (vtkIdType t : volumes[k].Elements)
+    {
+      const auto& tet = mesh.Tets[t];
+      out << static_cast<long long>(t) + 1 << ' ' << tet[0] + 1 << ' ' << tet[1] + 1 << ' '
+          << tet[2] + 1 << ' ' << tet[3] + 1 << '\n';
+    }
   }
-  out << "2 1 2 " << numFaces << '\n';
-  for (long long f = 0; f < numFaces; ++f)
+  long long tag = numTets;
+  for (std::size_t k = 0; k < surfaces.size(); ++k)
   {
-    const auto& n = mesh.Boundary[f].Nodes;
-    out << numTets + f + 1 << ' ' << n[0] + 1 << ' ' << n[1] + 1 << ' ' << n[2] + 1 << '\n';
+    out << "2 " << static_cast<long long>(k + 1) << " 2 "
+        << static_cast<long long>(surfaces[k].Elements.size()) << '\n';
+    for (vtkIdType f : surfaces[k].Elements)
+    {
+      const auto& n = faces[f]->Nodes;
+      out << ++tag << ' ' << n[0] + 1 << ' ' << n[1] + 1 << ' ' << n[2] + 1 << '\n';
+    }
   }
   out << "$EndElements\n";
   return out.Close(error);

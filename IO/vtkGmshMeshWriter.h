@@ -13,6 +13,15 @@
  * the VTK point ids plus one, tet tags the cell ids plus one, triangle tags
  * follow the tets.
  *
+ * With several materials (the Material cell array), each material is a
+ * volume entity and a 3D physical group "material_L" (L its label), and the
+ * triangles are grouped by what they separate: "boundary_L" (material L
+ * and the outside) and "interface_A_B" (materials A < B, wound out of A),
+ * each a surface entity and a 2D physical group. Volume entities and
+ * physical groups are numbered 1..M in label order, surfaces 1..S and their
+ * groups M+1..M+S. A boundary node is classified on the first boundary
+ * surface that holds it, another node on the volume of its first tet.
+ *
  * (Not vtkGmshWriter: ParaView's GmshIO plugin has a class of that name.)
  */
 #ifndef vtkGmshMeshWriter_h

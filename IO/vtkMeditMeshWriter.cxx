@@ -4,12 +4,15 @@
 #include "vtkCrystalMeshWriterSupport.h"
 #include "vtkObjectFactory.h"
 
+#include <string>
+
 vtkStandardNewMacro(vtkMeditMeshWriter);
 
 namespace
 {
 constexpr int DomainRef = 1;   // every tetrahedron
 constexpr int BoundaryRef = 1; // every boundary triangle and boundary vertex
+constexpr int FirstInterfaceRef = 2; // the triangles of the first interface (several materials)
 }
 
 //------------------------------------------------------------------------------
@@ -21,9 +24,15 @@ bool vtkMeditMeshWriter::WriteMesh(const vtkTetMeshWriterMesh& mesh, std::string
     return false;
   }
   out << "MeshVersionFormatted 2\nDimension 3\n";
-  out << "# CrystalMesh: tetrahedra ref " << DomainRef << ", boundary triangles ref "
-      << BoundaryRef << " (outward), vertices ref " << BoundaryRef
+  out << "# CrystalMesh: tetrahedra ref " << (mesh.HasMaterials() ? "their Material label" : std::to_string(DomainRef))
+      << ", boundary triangles ref " << BoundaryRef << " (outward), vertices ref " << BoundaryRef
       << " on the boundary and 0 inside\n";
+  for (std::size_t k = 0; k < mesh.Pairs.size(); ++k)
+  {
+    out << "# CrystalMesh: triangles ref " << static_cast<int>(FirstInterfaceRef + k)
+        << " between materials " << mesh.Pairs[k].first << " and " << mesh.Pairs[k].second
+        << " (wound out of " << mesh.Pairs[k].first << ")\n";
+  }
   out << "Vertices\n" << static_cast<long long>(mesh.Points.size()) << '\n';
   for (std::size_t i = 0; i < mesh.Points.size(); ++i)
   {
@@ -32,17 +41,24 @@ bool vtkMeditMeshWriter::WriteMesh(const vtkTetMeshWriterMesh& mesh, std::string
         << '\n';
   }
   this->UpdateProgress(0.6);
-  out << "Triangles\n" << static_cast<long long>(mesh.Boundary.size()) << '\n';
+  out << "Triangles\n" << static_cast<long long>(mesh.Boundary.size() + mesh.Interfaces.size()) << '\n';
   for (const auto& f : mesh.Boundary)
   {
     out << f.Nodes[0] + 1 << ' ' << f.Nodes[1] + 1 << ' ' << f.Nodes[2] + 1 << ' ' << BoundaryRef
         << '\n';
   }
-  out << "Tetrahedra\n" << static_cast<long long>(mesh.Tets.size()) << '\n';
-  for (const auto& t : mesh.Tets)
+  for (std::size_t k = 0; k < mesh.Interfaces.size(); ++k)
   {
-    out << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << ' ' << t[3] + 1 << ' ' << DomainRef
+    const auto& n = mesh.Interfaces[k].Nodes;
+    out << n[0] + 1 << ' ' << n[1] + 1 << ' ' << n[2] + 1 << ' ' << FirstInterfaceRef + mesh.PairOf(k)
         << '\n';
+  }
+  out << "Tetrahedra\n" << static_cast<long long>(mesh.Tets.size()) << '\n';
+  for (std::size_t c = 0; c < mesh.Tets.size(); ++c)
+  {
+    const auto& t = mesh.Tets[c];
+    out << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << ' ' << t[3] + 1 << ' '
+        << (mesh.HasMaterials() ? mesh.Materials[c] : DomainRef) << '\n';
   }
   out << "End\n";
   return out.Close(error);

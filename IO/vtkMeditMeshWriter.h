@@ -8,6 +8,11 @@
  * tetrahedra 1 (the domain), triangles 1 (the boundary: the triangles that
  * belong to exactly one tet, wound outward), vertices 1 on the boundary and
  * 0 inside. Indices are the VTK ids plus one.
+ *
+ * With several materials, each tetrahedron's reference is its Material
+ * label, and the triangles between two materials follow the boundary's,
+ * with reference 2 + the interface's rank (the pairs of labels in
+ * ascending order; a comment line lists them).
  */
 #ifndef vtkMeditMeshWriter_h
 #define vtkMeditMeshWriter_h

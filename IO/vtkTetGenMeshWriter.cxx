@@ -12,6 +12,7 @@ vtkStandardNewMacro(vtkTetGenMeshWriter);
 namespace
 {
 constexpr int BoundaryMarker = 1;
+constexpr int FirstInterfaceMarker = 2; // the first interface's triangles (several materials)
 
 // The stem the three files share: FileName without a .node/.ele/.face.
 std::string Stem(const std::string& name)
@@ -62,13 +63,19 @@ bool vtkTetGenMeshWriter::WriteMesh(const vtkTetMeshWriterMesh& mesh, std::strin
     {
       return false;
     }
-    ele << "# CrystalMesh: tetrahedra, corners in VTK order\n";
-    ele << static_cast<long long>(mesh.Tets.size()) << " 4 0\n";
+    ele << "# CrystalMesh: tetrahedra, corners in VTK order"
+        << (mesh.HasMaterials() ? ", region attribute: the Material label" : "") << "\n";
+    ele << static_cast<long long>(mesh.Tets.size()) << " 4 " << (mesh.HasMaterials() ? 1 : 0) << "\n";
     for (std::size_t t = 0; t < mesh.Tets.size(); ++t)
     {
       const auto& c = mesh.Tets[t];
       ele << static_cast<long long>(t + 1) << ' ' << c[0] + 1 << ' ' << c[1] + 1 << ' '
-          << c[2] + 1 << ' ' << c[3] + 1 << '\n';
+          << c[2] + 1 << ' ' << c[3] + 1;
+      if (mesh.HasMaterials())
+      {
+        ele << ' ' << mesh.Materials[t];
+      }
+      ele << '\n';
     }
     if (!ele.Close(error))
     {
@@ -81,14 +88,23 @@ bool vtkTetGenMeshWriter::WriteMesh(const vtkTetMeshWriterMesh& mesh, std::strin
   {
     return false;
   }
-  face << "# CrystalMesh: boundary triangles, wound outward, boundary marker " << BoundaryMarker
-       << "\n";
-  face << static_cast<long long>(mesh.Boundary.size()) << " 1\n";
-  for (std::size_t f = 0; f < mesh.Boundary.size(); ++f)
+  face << "# CrystalMesh: boundary triangles, wound outward, boundary marker " << BoundaryMarker;
+  for (std::size_t k = 0; k < mesh.Pairs.size(); ++k)
   {
-    const auto& n = mesh.Boundary[f].Nodes;
+    face << "; marker " << static_cast<int>(FirstInterfaceMarker + k) << ": between materials "
+         << mesh.Pairs[k].first << " and " << mesh.Pairs[k].second;
+  }
+  face << "\n";
+  const std::size_t faces = mesh.Boundary.size() + mesh.Interfaces.size();
+  face << static_cast<long long>(faces) << " 1\n";
+  for (std::size_t f = 0; f < faces; ++f)
+  {
+    const bool outer = f < mesh.Boundary.size();
+    const auto& n = outer ? mesh.Boundary[f].Nodes : mesh.Interfaces[f - mesh.Boundary.size()].Nodes;
     face << static_cast<long long>(f + 1) << ' ' << n[0] + 1 << ' ' << n[1] + 1 << ' '
-         << n[2] + 1 << ' ' << BoundaryMarker << '\n';
+         << n[2] + 1 << ' '
+         << (outer ? BoundaryMarker : FirstInterfaceMarker + mesh.PairOf(f - mesh.Boundary.size()))
+         << '\n';
   }
   return face.Close(error);
 }

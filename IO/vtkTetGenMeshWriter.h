@@ -9,6 +9,11 @@
  * 1 on the boundary and 0 inside; .ele the tets (4 nodes, no attribute), in
  * VTK's corner order; .face the boundary triangles (the faces that belong to
  * exactly one tet, wound outward) with boundary marker 1.
+ *
+ * With several materials, .ele gives each tet one attribute, its Material
+ * label (TetGen's region attribute), and .face follows the boundary with the
+ * triangles between two materials, marker 2 + the interface's rank (the
+ * pairs of labels in ascending order; the comment line lists them).
  */
 #ifndef vtkTetGenMeshWriter_h
 #define vtkTetGenMeshWriter_h

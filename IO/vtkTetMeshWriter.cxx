@@ -4,13 +4,16 @@
 #include "vtkCrystalMeshDataSupport.h"
 #include "vtkCrystalMeshWriterSupport.h"
 
+#include "vtkCellData.h"
 #include "vtkCellTypes.h"
+#include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkErrorCode.h"
 #include "vtkInformation.h"
 #include "vtkPoints.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -147,6 +150,11 @@ void vtkTetMeshWriter::WriteData()
   {
     mesh.NumberOfBoundaryNodes += b;
   }
+  if (!this->ReadMaterials(grid, mesh, error))
+  {
+    this->Fail(error, vtkErrorCode::FileFormatError);
+    return;
+  }
   this->UpdateProgress(0.4);
   if (!this->WriteMesh(mesh, error))
   {
@@ -157,6 +165,49 @@ void vtkTetMeshWriter::WriteData()
   this->NumberOfBoundaryNodes = mesh.NumberOfBoundaryNodes;
   this->UpdateProgress(1.0);
   this->Succeeded = true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkTetMeshWriter::ReadMaterials(vtkUnstructuredGrid* grid, vtkTetMeshWriterMesh& mesh, std::string& error)
+{
+  vtkDataArray* array = grid->GetCellData()->GetArray("Material");
+  if (!array)
+  {
+    return true;
+  }
+  if (array->GetNumberOfComponents() != 1)
+  {
+    error = "the cell array Material has " + std::to_string(array->GetNumberOfComponents()) +
+      " components; it must hold one integer label per tet (as vtkCrystallineMesher writes it)";
+    return false;
+  }
+  const vtkIdType n = array->GetNumberOfTuples();
+  mesh.Materials.resize(n);
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    const double v = array->GetComponent(c, 0);
+    if (v != std::floor(v) || std::abs(v) > 2147483647.0)
+    {
+      std::ostringstream m;
+      m << "tet " << c << " has Material " << v
+        << ": the cell array Material must hold integer labels (as vtkCrystallineMesher writes it)";
+      error = m.str();
+      mesh.Materials.clear();
+      return false;
+    }
+    mesh.Materials[c] = static_cast<int>(v);
+  }
+  mesh.Labels = mesh.Materials;
+  std::sort(mesh.Labels.begin(), mesh.Labels.end());
+  mesh.Labels.erase(std::unique(mesh.Labels.begin(), mesh.Labels.end()), mesh.Labels.end());
+  mesh.Interfaces = crystalmesh::FindInterfaceFaces(mesh.Tets, mesh.Points, mesh.Materials, mesh.Across);
+  for (std::size_t f = 0; f < mesh.Interfaces.size(); ++f)
+  {
+    mesh.Pairs.emplace_back(mesh.Materials[mesh.Interfaces[f].Tet], mesh.Across[f]);
+  }
+  std::sort(mesh.Pairs.begin(), mesh.Pairs.end());
+  mesh.Pairs.erase(std::unique(mesh.Pairs.begin(), mesh.Pairs.end()), mesh.Pairs.end());
+  return true;
 }
 
 //------------------------------------------------------------------------------

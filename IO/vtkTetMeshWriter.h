@@ -11,6 +11,11 @@
  * tet, wound so their normal points out of the mesh, and their nodes, as a
  * set or a tagged surface a solver can apply boundary conditions to.
  *
+ * A mesh of several materials (an integer cell array Material, as
+ * vtkCrystallineMesher writes it) is written with its regions: each format
+ * tags every tet with its material and the triangles between two materials
+ * with their interface (see each subclass for how).
+ *
  * Subclasses: vtkGmshMeshWriter (.msh 4.1), vtkMeditMeshWriter (.mesh),
  * vtkTetGenMeshWriter (.node/.ele/.face), vtkAbaqusMeshWriter (.inp).
  *
@@ -25,6 +30,7 @@
 #include <string> // for the subclasses' WriteMesh
 
 struct vtkTetMeshWriterMesh;
+class vtkUnstructuredGrid;
 
 class CRYSTALMESHIO_EXPORT vtkTetMeshWriter : public vtkWriter
 {
@@ -71,6 +77,8 @@ private:
   vtkTetMeshWriter(const vtkTetMeshWriter&) = delete;
   void operator=(const vtkTetMeshWriter&) = delete;
   void Fail(const std::string& message, unsigned long errorCode);
+  // The Material array's labels and the interface faces into `mesh`.
+  bool ReadMaterials(vtkUnstructuredGrid* grid, vtkTetMeshWriterMesh& mesh, std::string& error);
   bool Succeeded = false;
 };
 

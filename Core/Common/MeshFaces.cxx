@@ -132,6 +132,27 @@ std::string BadTet(const std::vector<Tet>& tets, vtkIdType numPoints)
 }
 
 //------------------------------------------------------------------------------
+void WindOutward(const std::vector<Tet>& tets, const std::vector<Point>& points, BoundaryFace& face)
+{
+  const auto& tet = tets[face.Tet];
+  for (int k = 0; k < 3; ++k)
+  {
+    face.Nodes[k] = tet[TetFaces[face.Opposite][k]];
+  }
+  // Outward from the geometry, so an inverted tet still gets an outward
+  // face; a flat tet keeps the table's winding.
+  double u[3], v[3], w[3], n[3];
+  Sub(points[face.Nodes[1]].data(), points[face.Nodes[0]].data(), u);
+  Sub(points[face.Nodes[2]].data(), points[face.Nodes[0]].data(), v);
+  Sub(points[tet[face.Opposite]].data(), points[face.Nodes[0]].data(), w);
+  Cross(u, v, n);
+  if (Dot(n, w) > 0)
+  {
+    std::swap(face.Nodes[1], face.Nodes[2]);
+  }
+}
+
+//------------------------------------------------------------------------------
 bool FindBoundaryFaces(const std::vector<Tet>& tets, const std::vector<Point>& points,
   std::vector<BoundaryFace>& faces, std::string& error)
 {
@@ -169,24 +190,42 @@ bool FindBoundaryFaces(const std::vector<Tet>& tets, const std::vector<Point>& p
   });
   for (BoundaryFace& face : faces)
   {
-    const auto& tet = tets[face.Tet];
-    for (int k = 0; k < 3; ++k)
-    {
-      face.Nodes[k] = tet[TetFaces[face.Opposite][k]];
-    }
-    // Outward from the geometry, so an inverted tet still gets an outward
-    // face; a flat tet keeps the table's winding.
-    double u[3], v[3], w[3], n[3];
-    Sub(points[face.Nodes[1]].data(), points[face.Nodes[0]].data(), u);
-    Sub(points[face.Nodes[2]].data(), points[face.Nodes[0]].data(), v);
-    Sub(points[tet[face.Opposite]].data(), points[face.Nodes[0]].data(), w);
-    Cross(u, v, n);
-    if (Dot(n, w) > 0)
-    {
-      std::swap(face.Nodes[1], face.Nodes[2]);
-    }
+    WindOutward(tets, points, face);
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+std::vector<BoundaryFace> FindInterfaceFaces(const std::vector<Tet>& tets,
+  const std::vector<Point>& points, const std::vector<int>& material, std::vector<int>& across)
+{
+  std::vector<std::pair<BoundaryFace, int>> found;
+  const std::vector<FaceUse> uses = SortedFaceUses(tets);
+  ForEachFace(uses, [&](size_t first, size_t count) {
+    if (count == 2)
+    {
+      const FaceUse& a = uses[first];
+      const FaceUse& b = uses[first + 1];
+      if (material[a.Tet] != material[b.Tet])
+      {
+        const bool aLow = material[a.Tet] < material[b.Tet];
+        const FaceUse& low = aLow ? a : b;
+        found.push_back({ { {}, low.Tet, low.Opposite }, material[(aLow ? b : a).Tet] });
+      }
+    }
+  });
+  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) {
+    return a.first.Tet != b.first.Tet ? a.first.Tet < b.first.Tet : a.first.Opposite < b.first.Opposite;
+  });
+  std::vector<BoundaryFace> faces;
+  across.clear();
+  for (auto& f : found)
+  {
+    WindOutward(tets, points, f.first);
+    faces.push_back(f.first);
+    across.push_back(f.second);
+  }
+  return faces;
 }
 
 //------------------------------------------------------------------------------

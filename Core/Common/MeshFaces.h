@@ -99,6 +99,19 @@ struct BoundaryFace
 CRYSTALMESHCORE_EXPORT bool FindBoundaryFaces(const std::vector<Tet>& tets,
   const std::vector<Point>& points, std::vector<BoundaryFace>& faces, std::string& error);
 
+/** Fill face.Nodes from its Tet and Opposite, wound away from the fourth node. */
+CRYSTALMESHCORE_EXPORT void WindOutward(
+  const std::vector<Tet>& tets, const std::vector<Point>& points, BoundaryFace& face);
+
+/**
+ * The faces between tets of different materials (`material`: one value per
+ * tet) of a conforming mesh, each as a face of the tet of the lower value,
+ * wound out of it; sorted by tet, then Opposite. `across` gets the
+ * material of the other tet of each.
+ */
+CRYSTALMESHCORE_EXPORT std::vector<BoundaryFace> FindInterfaceFaces(const std::vector<Tet>& tets,
+  const std::vector<Point>& points, const std::vector<int>& material, std::vector<int>& across);
+
 /** 1 for every point that is a corner of a boundary face, 0 for the others. */
 CRYSTALMESHCORE_EXPORT std::vector<char> BoundaryNodeFlags(
   vtkIdType numberOfPoints, const std::vector<BoundaryFace>& faces);

@@ -42,6 +42,8 @@ import subprocess
 
 import cmtest
 from cmtest import require
+from solver_files import (ABAQUS_FACES, DUMP, MESHIO_PYTHON, abaqus_surfaces, blocks_of, cells_of,
+                          meshio_read, tetgen_faces)
 
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.vtkConstants import VTK_STRING
@@ -52,12 +54,8 @@ from vtkmodules.vtkCommonDataModel import (VTK_HEXAHEDRON, VTK_TETRA, vtkPolyDat
 from crystalmesh import (vtkAbaqusMeshWriter, vtkGmshMeshWriter, vtkMeditMeshWriter,
                          vtkTetGenMeshWriter)
 
-MESHIO_PYTHON = os.environ.get("CRYSTALMESH_MESHIO_PYTHON", "")
-DUMP = os.path.join(os.path.dirname(os.path.abspath(__file__)), "lib", "meshio_dump.py")
 WRITERS = {"msh": vtkGmshMeshWriter, "mesh": vtkMeditMeshWriter, "node": vtkTetGenMeshWriter,
            "inp": vtkAbaqusMeshWriter}
-# Abaqus C3D4 faces S1..S4 as 0-based corners: 1-2-3, 1-4-2, 2-4-3, 3-4-1.
-ABAQUS_FACES = {1: (0, 1, 2), 2: (0, 3, 1), 3: (1, 3, 2), 4: (2, 3, 0)}
 WORK = os.getcwd()
 
 
@@ -96,65 +94,6 @@ def side(a, b, c, d):
 # ---------------------------------------------------------------------------
 # Reading back
 # ---------------------------------------------------------------------------
-def meshio_read(path):
-    """What meshio finds in `path` (run in the venv), as a dict."""
-    require(MESHIO_PYTHON and os.access(MESHIO_PYTHON, os.X_OK),
-            f"no meshio python at CRYSTALMESH_MESHIO_PYTHON={MESHIO_PYTHON!r}: run "
-            "scripts/setup-venv.sh (scripts/build.sh and scripts/test.sh call it)")
-    out = path + ".meshio.json"
-    p = subprocess.run([MESHIO_PYTHON, DUMP, path, out], capture_output=True, text=True,
-                       timeout=300)
-    require(p.returncode == 0, f"meshio could not read {path}: {p.stderr.strip()[-1500:]}")
-    with open(out) as f:
-        return json.load(f)
-
-
-def blocks_of(dump, cell_type):
-    return [i for i, b in enumerate(dump["blocks"]) if b["type"] == cell_type]
-
-
-def cells_of(dump, cell_type):
-    return [tuple(c) for i in blocks_of(dump, cell_type) for c in dump["blocks"][i]["data"]]
-
-
-def tetgen_faces(node_path):
-    """The .face beside a .node, parsed here (meshio reads no .face): 0-based
-    triangles and their markers, with the index base of the .node file."""
-    stem = node_path[:-len(".node")]
-    def data_lines(path):
-        with open(path) as f:
-            return [l.split() for l in f if l.strip() and not l.lstrip().startswith("#")]
-    base = int(data_lines(stem + ".node")[1][0])
-    lines = data_lines(stem + ".face")
-    count, has_marker = int(lines[0][0]), int(lines[0][1])
-    require(len(lines) - 1 == count, f"{stem}.face announces {count} faces, holds {len(lines) - 1}")
-    faces = [tuple(int(v) - base for v in l[1:4]) for l in lines[1:]]
-    markers = [int(l[4]) for l in lines[1:]] if has_marker else []
-    return faces, markers
-
-
-def abaqus_surfaces(path):
-    """{surface name: [(element set name, face number)]} from the *SURFACE
-    keyword lines of an .inp (meshio skips *SURFACE)."""
-    surfaces, current = {}, None
-    with open(path) as f:
-        for line in f:
-            s = line.strip()
-            if s.startswith("**") or not s:
-                continue
-            if s.startswith("*"):
-                current = None
-                params = {p.split("=")[0].strip().upper(): p.split("=")[1].strip()
-                          for p in s.split(",")[1:] if "=" in p}
-                if s.upper().startswith("*SURFACE") and params.get("TYPE", "ELEMENT") == "ELEMENT":
-                    current = surfaces.setdefault(params["NAME"], [])
-                continue
-            if current is not None:
-                name, face = [v.strip() for v in s.split(",")[:2]]
-                current.append((name, int(face.upper().lstrip("S"))))
-    return surfaces
-
-
 def boundary_in_file(fmt, path, dump):
     """The boundary triangles a file carries, in its node numbering, and the
     problems found with its tags. Orientation is the file's (Abaqus: None,
