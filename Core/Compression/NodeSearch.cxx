@@ -12,6 +12,10 @@ namespace crystalmesh
 namespace
 {
 constexpr double Infinity = std::numeric_limits<double>::infinity();
+// Several materials: the least quality a full landing may leave, as a share
+// of the lattice tet's. Chosen from 0.3, 0.4 and 0.5 on the phantoms and the
+// liver (0.3 and 0.4 alike; 0.5 leaves more nodes part way, and worse tets).
+constexpr double MaterialLandingFloor = 0.4;
 
 // splitmix64: a per-(node, sweep) seed, so pattern directions do not depend
 // on which thread runs a node.
@@ -164,11 +168,21 @@ double NodeSearch::SmallestAltitude(vtkIdType i) const
 }
 
 //------------------------------------------------------------------------------
+double NodeSearch::LatticeQuality() const
+{
+  // The BCC lattice's tet: two edges of 2, four of sqrt(3).
+  const double a[3] = { 0, 0, 0 }, b[3] = { 2, 0, 0 }, c[3] = { 1, 1, 1 }, d[3] = { 1, 1, -1 };
+  return std::max(TetOptimizationQuality(a, b, c, d, this->Metric), TetOptimizationQuality(a, b, d, c, this->Metric));
+}
+
+//------------------------------------------------------------------------------
 // Move boundary node i by `fraction` of phi along the mesh normal, halving
 // the move while it would invert a tet or push one below the quality floor.
 // The full move lands on the shape itself (closest surface point, or along
 // grad phi onto phi = 0) and is taken whenever it inverts nothing: the
-// pattern search then repairs the quality.
+// pattern search then repairs the quality, and the mend what is left. With
+// several materials (no mend yet) it is taken only above
+// MaterialLandingFloor; below, the node goes part way, and a later sweep on.
 void NodeSearch::MoveBoundaryNode(vtkIdType i, double fraction) const
 {
   auto& x = this->Mesh.X[i];
@@ -180,7 +194,13 @@ void NodeSearch::MoveBoundaryNode(vtkIdType i, double fraction) const
     // quality floor allows (a later sweep goes on from there).
     Point landed = start;
     this->Shape.Land(i, landed.data(), this->Slack, this->Tolerance);
-    const double floor = std::min(this->MinTetQuality(i), 0.0);
+    const double now = this->MinTetQuality(i);
+    const double floor = std::min(now, 0.0);
+    // With several materials there is no mend to repair what a landing
+    // crushes: a landing keeps every tet above a share of the lattice tet's
+    // quality (or above its worst tet now, if that is lower already).
+    const double full =
+      this->Shape.HasMaterials() ? std::min(now, MaterialLandingFloor * this->LatticeQuality()) : -Infinity;
     for (const double t : { 1.0, 0.5, 0.25 })
     {
       for (int c = 0; c < 3; ++c)
@@ -188,7 +208,7 @@ void NodeSearch::MoveBoundaryNode(vtkIdType i, double fraction) const
         x[c] = start[c] + t * (landed[c] - start[c]);
       }
       const double q = this->MinTetQuality(i);
-      if (q > -Infinity && (t == 1.0 || q >= floor))
+      if (q > -Infinity && ((t == 1.0 && q >= full) || q >= std::max(floor, full)))
       {
         return;
       }

@@ -49,6 +49,8 @@ struct NodeSearch
   bool Search(vtkIdType i, int sweep, double threshold, bool onShape, int scale = 1) const;
 
   double MinTetQuality(vtkIdType i) const;
+  /** The quality of the BCC lattice's tet under Metric. */
+  double LatticeQuality() const;
 
 private:
   bool Unsettled(vtkIdType i) const;
