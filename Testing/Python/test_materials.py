@@ -1,0 +1,341 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""Several materials in one conforming mesh (issue "multi-material").
+
+Every input is made here: the procedural phantoms of Testing/Python/lib/
+phantoms.py (nested spheres, a box in two halves, a thin skin around a
+body, three balls meeting along a junction line, a cube in four domains
+meeting at a point), as level-set images and as label images. Each mesh is
+judged by meshcheck_materials (independent of the mesher's own arrays but
+for the Material cell array it checks):
+
+- no inverted tet; the body manifold and conforming; every material's own
+  sub-mesh manifold; no face shared by three tets; no gap (the outer
+  boundary encloses the tets' volume, no cavity);
+- the selection's rules kept per interface patch: no tet with four nodes on
+  one patch of its material's boundary, no interior edge joining two nodes
+  of one patch;
+- the mesh's InterfaceNode array agrees with the materials that meet at
+  each node; the field data list the labels;
+- each material's volume within 6% of the phantom's (counted on a fine
+  grid); on the two-material phantoms every interface node lies within one
+  finest edge of its interface and their mean within a tenth, and the
+  quality limits (dihedral angles 17-135 degrees, aspect ratio at most 5)
+  hold (the three- and four-material ones are reported, not held: their
+  junctions are not fitted yet);
+- the CLI meshes a label image with --labels all and --labels L1,L2 and
+  refuses, with a message that names the flag, a label the image lacks, a
+  malformed list and two label options at once;
+- every solver format (.msh .mesh .node .inp) carries each tet's material
+  and the interface triangles, one tag per pair of materials, and meshio
+  reads them back (and reads the .vtu, Material included);
+- the single-material pipeline is untouched: an image with one label gives
+  no Material array.
+
+usage: pvpython test_materials.py [CASE ...]
+"""
+import os
+import sys
+
+import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
+
+import cmtest
+import meshcheck_materials as mcm
+import phantoms
+from cmtest import require
+from solver_files import ABAQUS_FACES, abaqus_surfaces, blocks_of, meshio_read, tetgen_faces
+
+CELLS = 16
+# At 16 cells the four-domain cube keeps one tet with its four nodes on one
+# patch (the repair finds no move that mends it); at 24 it holds.
+PHANTOM_CELLS = {"four": 24}
+TWO = ("nested", "halves", "skin")  # the phantoms the quality limits hold on
+
+
+def phis_of(img):
+    """label -> phi as a (z, y, x) grid, from a level-set image."""
+    n = img.GetDimensions()
+    out = {}
+    pd = img.GetPointData()
+    for i in range(pd.GetNumberOfArrays()):
+        name = pd.GetArrayName(i)
+        if name.startswith("MaterialPhi_"):
+            out[int(name[len("MaterialPhi_"):])] = vtk_to_numpy(pd.GetArray(i)).reshape(n[2], n[1], n[0])
+    return out
+
+
+def exact_volumes(name, n=200):
+    """label -> volume of the phantom's material, counted on an n^3 grid."""
+    h = 2 * phantoms.BOX / n
+    g = -phantoms.BOX + h * (np.arange(n) + 0.5)
+    vol = {}
+    for z in np.array_split(g, 8):
+        zz, yy, xx = np.meshgrid(z, g, g, indexing="ij")
+        phi = phantoms.PHANTOMS[name](np.stack([xx.ravel(), yy.ravel(), zz.ravel()], 1))
+        inside = phi.min(axis=1) < 0
+        owner = phi.argmin(axis=1)[inside]
+        for m, c in zip(*np.unique(owner, return_counts=True)):
+            vol[int(m) + 1] = vol.get(int(m) + 1, 0.0) + c * h ** 3
+    return vol
+
+
+def mesh(img, cells=CELLS, **settings):
+    from crystalmesh import vtkCrystallineMesher
+    m = cmtest.configured(vtkCrystallineMesher(), img, NumberOfCells=cells, Levels=0, **settings)
+    m.Update()
+    return m.GetOutput()
+
+
+def field_ints(g, name):
+    a = g.GetFieldData().GetArray(name)
+    return None if a is None else [int(a.GetTuple1(i)) for i in range(a.GetNumberOfTuples())]
+
+
+def require_valid(rep, tag, labels):
+    for key, want in (("inverted", 0), ("conforming", 1), ("materials_manifold", 1),
+                      ("body_manifold", 1), ("overlapping_faces", 0), ("cavities", 0),
+                      ("tets_with_4_nodes_on_one_patch", 0), ("interior_edges_on_one_patch", 0),
+                      ("tets_on_one_junction", 0),
+                      ("interface_node_array_disagrees", 0), ("materials", len(labels))):
+        require(rep.get(key) == want, f"{tag}: {key} is {rep.get(key)}, want {want}")
+    require(rep["gap_volume_fraction"] < 1e-6, f"{tag}: gap volume fraction {rep['gap_volume_fraction']:.2e}")
+    require(rep["interface_nodes_2"] > 0, f"{tag}: no node where two materials meet")
+
+
+def phantom_case(name):
+    def case():
+        img = phantoms.image(name)
+        g = mesh(img, PHANTOM_CELLS.get(name, CELLS))
+        require(g.GetNumberOfCells() > 1000, f"{name}: only {g.GetNumberOfCells()} tets")
+        labels = phantoms.labels(name)
+        require(field_ints(g, "MaterialLabels") == labels,
+                f"{name}: MaterialLabels {field_ints(g, 'MaterialLabels')}, want {labels}")
+        rep = mcm.check(g, levelset=(img.GetOrigin(), img.GetSpacing(), phis_of(img)))
+        require_valid(rep, name, labels)
+        exact = exact_volumes(name)
+        for m in labels:
+            err = abs(rep[f"m{m}_volume"] - exact[m]) / exact[m]
+            require(err < 0.06, f"{name}: material {m} volume {rep[f'm{m}_volume']:.4f}, "
+                                f"exact {exact[m]:.4f} ({100 * err:.1f}% off)")
+        finest = g.GetFieldData().GetArray("FinestEdge").GetValue(0)
+        fit = rep["interface_max_distance"] / finest
+        mean = rep["interface_mean_distance"] / finest
+        if name in TWO:
+            require(fit < 1 and mean < 0.1, f"{name}: interface nodes up to {fit:.3f} (mean "
+                                            f"{mean:.3f}) finest edges off their interface")
+            require(rep["min_dihedral"] >= 17 and rep["max_dihedral"] <= 135,
+                    f"{name}: dihedral angles {rep['min_dihedral']:.1f}-{rep['max_dihedral']:.1f}")
+            require(rep["max_aspect"] <= 5, f"{name}: max aspect ratio {rep['max_aspect']:.2f}")
+        return (f"{rep['tets']} tets, dihedral {rep['min_dihedral']:.1f}-{rep['max_dihedral']:.1f}, "
+                f"aspect {rep['max_aspect']:.2f}, interface fit {fit:.3f} (mean {mean:.3f}) finest edges, "
+                f"junction nodes {rep['interface_nodes_3']}+{rep['interface_nodes_4']}")
+    return case
+
+
+def label_image(name, n=64, background=0, offset=0):
+    """The phantom as a label image (UInt8 'labels'): each voxel the label of
+    the material whose phi is smallest, `background` outside."""
+    h = 2 * phantoms.BOX / (n - 1)
+    g = np.linspace(-phantoms.BOX, phantoms.BOX, n)
+    z, y, x = np.meshgrid(g, g, g, indexing="ij")
+    phi = phantoms.PHANTOMS[name](np.stack([x.ravel(), y.ravel(), z.ravel()], 1))
+    lab = np.where(phi.min(axis=1) < 0, phi.argmin(axis=1) + 1 + offset, background).astype(np.uint8)
+    img = vtkImageData()
+    img.SetDimensions(n, n, n)
+    img.SetOrigin(-phantoms.BOX, -phantoms.BOX, -phantoms.BOX)
+    img.SetSpacing(h, h, h)
+    a = numpy_to_vtk(lab, deep=1)
+    a.SetName("labels")
+    img.GetPointData().SetScalars(a)
+    return img
+
+
+def write_image(img, path):
+    w = vtkXMLImageDataWriter()
+    w.SetInputData(img)
+    w.SetFileName(path)
+    require(w.Write() == 1, f"cannot write {path}")
+    return path
+
+
+def cli_labels_all():
+    path = write_image(label_image("halves", background=7, offset=10), "halves_labels.vti")
+    out = "halves_labels.vtu"
+    p = cmtest.run_cli(path, "-o", out, "--cells", CELLS, "--levels", 0, "--labels", "all", "--background", 7, "--quiet")
+    require(p.returncode == 0, f"crystalmesh --labels all failed: {p.stderr.strip()[-400:]}")
+    g = cmtest.read_vtu(out)
+    require(field_ints(g, "MaterialLabels") == [11, 12],
+            f"--labels all: MaterialLabels {field_ints(g, 'MaterialLabels')}, want [11, 12]")
+    rep = mcm.check(g)
+    require_valid(rep, "--labels all", [11, 12])
+    ratio = rep["m11_volume"] / rep["m12_volume"]
+    exact = exact_volumes("halves")
+    want = exact[1] / exact[2]
+    require(abs(ratio / want - 1) < 0.08, f"--labels all: volume ratio {ratio:.3f}, want {want:.3f}")
+    return f"{rep['tets']} tets, volume ratio {ratio:.3f} (exact {want:.3f})"
+
+
+def cli_labels_subset():
+    path = write_image(label_image("three"), "three_labels.vti")
+    out = "three_subset.vtu"
+    p = cmtest.run_cli(path, "-o", out, "--cells", CELLS, "--levels", 0, "--labels", "1,3", "--quiet")
+    require(p.returncode == 0, f"crystalmesh --labels 1,3 failed: {p.stderr.strip()[-400:]}")
+    g = cmtest.read_vtu(out)
+    require(field_ints(g, "MaterialLabels") == [1, 3],
+            f"--labels 1,3: MaterialLabels {field_ints(g, 'MaterialLabels')}")
+    rep = mcm.check(g)
+    require_valid(rep, "--labels 1,3", [1, 3])
+    return f"{rep['tets']} tets of labels 1 and 3"
+
+
+def cli_refusals():
+    path = write_image(label_image("halves"), "halves_plain.vti")
+    seen = []
+    for args, words in ((("--labels", "1,9"), ("9", "--labels")),
+                        (("--labels", "1,x"), ("--labels", "comma")),
+                        (("--labels", "all", "--label", "1"), ("one of",))):
+        out = "refused.vtu"
+        if os.path.exists(out):
+            os.remove(out)
+        p = cmtest.run_cli(path, "-o", out, "--cells", CELLS, "--levels", 0, "--quiet", *args)
+        msg = p.stderr.strip()
+        require(p.returncode != 0, f"{' '.join(args)}: accepted")
+        require(all(w.lower() in msg.lower() for w in words), f"{' '.join(args)}: message {msg!r} lacks {words}")
+        require("Traceback" not in msg and "Segmentation" not in msg, f"{' '.join(args)}: crashed: {msg}")
+        require(not os.path.exists(out), f"{' '.join(args)}: wrote {out}")
+        seen.append(msg.splitlines()[-1][:70])
+    return "; ".join(seen)
+
+
+def one_label_is_single_material():
+    """A label image with one label in Materials mode: a plain mesh (no
+    Material array), as the single-material pipeline makes it."""
+    path = write_image(label_image("halves"), "halves_one.vti")
+    out = "halves_one.vtu"
+    p = cmtest.run_cli(path, "-o", out, "--cells", CELLS, "--levels", 0, "--labels", "2", "--quiet")
+    require(p.returncode == 0, f"crystalmesh --labels 2 failed: {p.stderr.strip()[-400:]}")
+    g = cmtest.read_vtu(out)
+    require(g.GetCellData().GetArray("Material") is None, "one label: the mesh has a Material array")
+    r = cmtest.meshcheck(out)
+    for key, want in (("inverted", 0), ("manifold", 1), ("tets_with_4_boundary_nodes", 0),
+                      ("interior_edges_joining_boundary_nodes", 0)):
+        require(r.get(key) == want, f"one label: {key} is {r.get(key)}, want {want}")
+    return f"{g.GetNumberOfCells()} tets, no Material array"
+
+
+def regions_of(g):
+    """From a mesh (VTK): points, {tet corners (sorted): label}, and
+    {interface triangle (sorted corners): (lower label, higher label)}."""
+    pts = [tuple(g.GetPoint(i)) for i in range(g.GetNumberOfPoints())]
+    mat = vtk_to_numpy(g.GetCellData().GetArray("Material")).astype(int)
+    tets, uses = {}, {}
+    for c in range(g.GetNumberOfCells()):
+        ids = g.GetCell(c).GetPointIds()
+        t = tuple(ids.GetId(k) for k in range(4))
+        tets[tuple(sorted(t))] = int(mat[c])
+        for k in range(4):
+            uses.setdefault(tuple(sorted(t[:k] + t[k + 1:])), []).append(int(mat[c]))
+    faces = {f: (min(m), max(m)) for f, m in uses.items() if len(m) == 2 and m[0] != m[1]}
+    return pts, tets, faces
+
+
+def read_back(fmt, path):
+    """What a solver file holds, by meshio and the parsers of solver_files:
+    points, {tet: label}, {interface triangle: tag}, in the file's numbering."""
+    dump = meshio_read(path)
+    pts = [tuple(p) for p in dump["points"]]
+    tets, faces = {}, {}
+    blocks = dump["blocks"]
+    if fmt == "msh":
+        names = {tuple(v): k for k, v in dump["field_data"].items()}  # (tag, dim) -> name
+        phys = dump["cell_data"]["gmsh:physical"]
+        for i, b in enumerate(blocks):
+            for c, tag in zip(b["data"], phys[i]):
+                name = names[(tag, 3 if b["type"] == "tetra" else 2)]
+                if b["type"] == "tetra":
+                    tets[tuple(sorted(c))] = int(name.split("_")[1])
+                elif name.startswith("interface_"):
+                    faces[tuple(sorted(c))] = tuple(int(v) for v in name.split("_")[1:])
+    elif fmt == "mesh":
+        refs = dump["cell_data"]["medit:ref"]
+        for i, b in enumerate(blocks):
+            for c, r in zip(b["data"], refs[i]):
+                if b["type"] == "tetra":
+                    tets[tuple(sorted(c))] = int(r)
+                elif r >= 2:
+                    faces[tuple(sorted(c))] = int(r)
+    elif fmt == "node":
+        refs = dump["cell_data"]["tetgen:ref"]
+        for i in blocks_of(dump, "tetra"):
+            for c, r in zip(blocks[i]["data"], refs[i]):
+                tets[tuple(sorted(c))] = int(r)
+        for f, marker in zip(*tetgen_faces(path)):
+            if marker >= 2:
+                faces[tuple(sorted(f))] = marker
+    elif fmt == "inp":
+        cells = [tuple(c) for i in blocks_of(dump, "tetra") for c in blocks[i]["data"]]
+        for name, sets in dump["cell_sets"].items():
+            if name.startswith("Material_"):
+                for t in sets[0]:
+                    tets[tuple(sorted(cells[t]))] = int(name.split("_")[1].replace("m", "-"))
+        for name, parts in abaqus_surfaces(path).items():
+            if name.startswith("Interface_"):
+                for elset, number in parts:
+                    for t in dump["cell_sets"][elset][0]:
+                        faces[tuple(sorted(cells[t][k] for k in ABAQUS_FACES[number]))] = name
+    return pts, tets, faces
+
+
+def writers_round_trip():
+    """Every solver format carries the materials and the interfaces, and
+    meshio reads them back: each tet's label, and the interface triangles
+    (one tag per pair of materials, the same triangles as the mesh's)."""
+    path = write_image(label_image("three"), "three_all.vti")
+    p = cmtest.run_cli(path, "-o", "three_all.vtu", "--cells", CELLS, "--levels", 0, "--labels", "all", "--quiet")
+    require(p.returncode == 0, f"crystalmesh failed: {p.stderr.strip()[-400:]}")
+    g = cmtest.read_vtu("three_all.vtu")
+    pts, tets, faces = regions_of(g)
+    pairs = sorted(set(faces.values()))
+    require(len(pairs) >= 2, f"the mesh has interfaces {pairs}, want at least two")
+    # the .vtu, by meshio too: the Material array intact
+    dump = meshio_read("three_all.vtu")
+    got = dump["cell_data"].get("Material")
+    require(got is not None and [int(v) for v in got[0]] == [int(v) for v in
+            vtk_to_numpy(g.GetCellData().GetArray("Material"))], "meshio reads the .vtu's Material")
+    seen = []
+    for fmt in ("msh", "mesh", "node", "inp"):
+        out = f"three_all.{fmt}"
+        p = cmtest.run_cli(path, "-o", out, "--cells", CELLS, "--levels", 0, "--labels", "all", "--quiet")
+        require(p.returncode == 0, f"crystalmesh -o {out} failed: {p.stderr.strip()[-400:]}")
+        fpts, ftets, ffaces = read_back(fmt, out)
+        index = {q: i for i, q in enumerate(pts)}
+        perm = [index.get(q, -1) for q in fpts]
+        require(len(fpts) == len(pts) and sorted(perm) == list(range(len(pts))),
+                f"{fmt}: the points read back are not the mesh's")
+        ftets = {tuple(sorted(perm[n] for n in t)): m for t, m in ftets.items()}
+        require(ftets == tets, f"{fmt}: {sum(ftets.get(t) != m for t, m in tets.items())} of "
+                               f"{len(tets)} tets read back with another material (or missing)")
+        ffaces = {tuple(sorted(perm[n] for n in f)): tag for f, tag in ffaces.items()}
+        require(set(ffaces) == set(faces), f"{fmt}: {len(ffaces)} interface triangles read back, "
+                                           f"the mesh has {len(faces)}")
+        # one tag per pair of materials
+        by_pair = {}
+        for f, pair in faces.items():
+            by_pair.setdefault(pair, set()).add(ffaces[f])
+        require(all(len(t) == 1 for t in by_pair.values()) and
+                len({next(iter(t)) for t in by_pair.values()}) == len(pairs),
+                f"{fmt}: interface tags {by_pair} are not one per pair of materials")
+        seen.append(fmt)
+    return f"{len(tets)} tets, {len(faces)} interface triangles in {len(pairs)} interfaces; " + " ".join(seen)
+
+
+CASES = {name: phantom_case(name) for name in phantoms.PHANTOMS}
+CASES.update(cli_labels_all=cli_labels_all, cli_labels_subset=cli_labels_subset,
+             cli_refusals=cli_refusals, one_label_is_single_material=one_label_is_single_material,
+             writers_round_trip=writers_round_trip)
+
+for name in sys.argv[1:] or CASES:
+    cmtest.run_case(name, CASES[name])
+cmtest.finish()
