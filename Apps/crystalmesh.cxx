@@ -46,6 +46,7 @@
 #include "vtkXMLImageDataWriter.h"
 #include "vtkXMLPolyDataReader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -58,7 +59,7 @@ using namespace crystalmesh::cli;
 
 namespace
 {
-const char* Synopsis = R"(usage: crystalmesh INPUT -o OUTPUT.EXT [options]
+const char* Synopsis = R"(usage: crystalmesh INPUT [INPUT ...] -o OUTPUT.EXT [options]
 
 Meshes the inside of a shape with tetrahedra on the body-centred cubic lattice
 (Molino, Bridson, Teran, Fedkiw 2003).
@@ -66,7 +67,9 @@ Meshes the inside of a shape with tetrahedra on the body-centred cubic lattice
 )";
 
 const char* Formats = R"(INPUT
-  surface            .stl .obj .ply .off .vtp    (closed triangle surface)
+  surface            .stl .obj .ply .off .vtp    (closed triangle surface; several
+                     surfaces are several materials of one mesh, labels 1, 2, ...
+                     in order, the later winning where they overlap)
   distance image     .vti .mha .mhd .nrrd .nii .nii.gz  (negative inside; --array NAME)
   label image        same formats, with --label L or --threshold T (one shape), or
                      --labels all | L1,L2,... (several materials, one mesh)
@@ -103,6 +106,7 @@ bool HasExtension(const std::string& file, const std::vector<std::string>& exten
 struct Options
 {
   std::string Input, Output, Array, Grid, SaveLevelSet, Stats;
+  std::vector<std::string> Inputs; // several surfaces: several materials (Input is the first)
   double VoxelSize = 0;
   bool Labels = false, Threshold = false, Materials = false, Quiet = false;
   int Threads = 0;
@@ -242,15 +246,20 @@ void Parse(int argc, char* argv[], ArgumentParser& cli, Options& o)
   const std::vector<std::string> inputs = cli.Parse(argc, argv);
   if (inputs.empty())
     Fail("no INPUT given (see --help)");
-  if (inputs.size() > 1)
-    Fail("more than one input: '" + inputs[0] + "' and '" + inputs[1] + "'");
+  for (const std::string& input : inputs)
+  {
+    if (inputs.size() > 1 && !HasExtension(input, SurfaceExtensions))
+      Fail("more than one input, and '" + input + "' is no surface: several inputs are several "
+        "surfaces (.stl .obj .ply .off .vtp), one material each");
+    if (access(input.c_str(), R_OK) != 0)
+      Fail("cannot read '" + input + "'");
+  }
   o.Input = inputs[0];
+  o.Inputs = inputs;
   if (o.Output.empty())
     Fail("no output given: add -o OUTPUT.vtu");
   if (!*vtkTetMeshWriterFactory::GetFormat(o.Output.c_str()))
     Fail("unknown output format '" + o.Output + "': use " + vtkTetMeshWriterFactory::GetFormatList());
-  if (access(o.Input.c_str(), R_OK) != 0)
-    Fail("cannot read '" + o.Input + "'");
   if (int(o.Labels) + int(o.Threshold) + int(o.Materials) > 1)
     Fail("give one of --label, --threshold and --labels");
 }
@@ -328,23 +337,37 @@ vtkSmartPointer<vtkImageData> LevelSet(const Options& o, const ArgumentParser& c
   arrayName = "SignedDistance";
   if (HasExtension(o.Input, SurfaceExtensions))
   {
-    surface = ReadSurface(o.Input);
+    // Several surfaces are several materials (the later wins where they
+    // overlap); the boundary then fits the level set, not one surface.
+    vtkNew<vtkSurfaceToSignedDistance> sdf;
+    double bounds[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MIN };
+    for (const std::string& input : o.Inputs)
+    {
+      surface = ReadSurface(input);
+      sdf->AddInputData(surface);
+      double b[6];
+      surface->GetBounds(b);
+      for (int k = 0; k < 3; ++k)
+      {
+        bounds[2 * k] = std::min(bounds[2 * k], b[2 * k]);
+        bounds[2 * k + 1] = std::max(bounds[2 * k + 1], b[2 * k + 1]);
+      }
+    }
+    if (o.Inputs.size() > 1)
+      surface = nullptr;
     // Refuse an oversized lattice before spending time on the level set.
-    double bounds[6];
-    surface->GetBounds(bounds);
     int cubes[3];
     double H;
     const std::string refusal = crystalmesh::PlanLattice(bounds, mesher->GetSettings().Lattice, cubes, H);
     if (!refusal.empty())
       Fail("lattice: " + cli.InFlags(refusal));
-    vtkNew<vtkSurfaceToSignedDistance> sdf;
-    sdf->SetInputData(surface);
     const int voxels = mesher->GetVoxels() > 0
       ? mesher->GetVoxels()
       : vtkCrystallineMesher::AutomaticVoxels(mesher->GetNumberOfCells(), mesher->GetLevels());
     sdf->SetDimension(voxels);
     sdf->SetVoxelSize(o.VoxelSize);
-    watch.Run(sdf, "signed distance of '" + o.Input + "'");
+    watch.Run(sdf, "signed distance of '" + o.Input + "'" + (o.Inputs.size() > 1 ? " and the others" : ""));
     return sdf->GetOutput();
   }
   if (EndsWith(Lower(o.Input), ".vdb"))

@@ -31,9 +31,12 @@ namespace crystalmesh
 //------------------------------------------------------------------------------
 void UpdateInputData(vtkAlgorithm* algorithm)
 {
-  if (vtkAlgorithm* upstream = algorithm->GetInputAlgorithm(0, 0))
+  for (int c = 0; c < algorithm->GetNumberOfInputConnections(0); ++c)
   {
-    upstream->Update(algorithm->GetInputConnection(0, 0)->GetIndex());
+    if (vtkAlgorithm* upstream = algorithm->GetInputAlgorithm(0, c))
+    {
+      upstream->Update(algorithm->GetInputConnection(0, c)->GetIndex());
+    }
   }
 }
 

@@ -12,10 +12,18 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkAlgorithmOutput.h"
+#include "vtkFloatArray.h"
+#include "vtkIntArray.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
 
 vtkStandardNewMacro(vtkSurfaceToSignedDistance);
 
@@ -33,23 +41,44 @@ vtkSurfaceToSignedDistance::~vtkSurfaceToSignedDistance()
 int vtkSurfaceToSignedDistance::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Set(vtkAlgorithm::INPUT_IS_REPEATABLE(), 1); // several surfaces: several materials
   return 1;
 }
 
 //------------------------------------------------------------------------------
-bool vtkSurfaceToSignedDistance::ComputeBox(vtkPolyData* input, crystalmesh::DistanceBox& box)
+bool vtkSurfaceToSignedDistance::ComputeBox(vtkInformationVector* inputs, crystalmesh::DistanceBox& box)
 {
   if (!this->OutputArrayName || !*this->OutputArrayName)
   {
     vtkErrorMacro("OutputArrayName is empty; name the signed distance array (e.g. SignedDistance)");
     return false;
   }
-  double bounds[6];
-  if (!crystalmesh::PolygonBounds(input, bounds))
+  // The box covers every surface.
+  double bounds[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MIN };
+  const int n = inputs->GetNumberOfInformationObjects();
+  for (int i = 0; i < n; ++i)
   {
-    vtkErrorMacro("the input surface has no polygons: connect a closed triangle surface "
-                  "(.stl, .obj, .ply, .off, .vtp)");
-    return false;
+    double b[6];
+    if (!crystalmesh::PolygonBounds(vtkPolyData::GetData(inputs, i), b))
+    {
+      if (n == 1)
+      {
+        vtkErrorMacro("the input surface has no polygons: connect a closed triangle surface "
+                      "(.stl, .obj, .ply, .off, .vtp)");
+      }
+      else
+      {
+        vtkErrorMacro("surface " << i + 1 << " of " << n << " has no polygons: connect only "
+                      "triangle surfaces (.stl, .obj, .ply, .off, .vtp)");
+      }
+      return false;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      bounds[2 * k] = std::min(bounds[2 * k], b[2 * k]);
+      bounds[2 * k + 1] = std::max(bounds[2 * k + 1], b[2 * k + 1]);
+    }
   }
   std::string error;
   const crystalmesh::SurfaceLevelSetSettings& s = this->Settings;
@@ -68,7 +97,7 @@ int vtkSurfaceToSignedDistance::RequestInformation(
 {
   crystalmesh::UpdateInputData(this); // the box follows the input's data
   crystalmesh::DistanceBox box;
-  if (!this->ComputeBox(vtkPolyData::GetData(inputVector[0]), box))
+  if (!this->ComputeBox(inputVector[0], box))
   {
     vtkImageData::GetData(outputVector)->Initialize(); // no stale image after an error
     return 0;
@@ -82,38 +111,110 @@ int vtkSurfaceToSignedDistance::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   crystalmesh::UseAllCores();
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
   output->Initialize();
 
   crystalmesh::DistanceBox box;
-  if (!this->ComputeBox(input, box))
+  if (!this->ComputeBox(inputVector[0], box))
   {
     return 0;
   }
+  const int n = inputVector[0]->GetNumberOfInformationObjects();
+  if (n == 1)
+  {
+    return this->Distance(vtkPolyData::GetData(inputVector[0], 0), box, this->OutputArrayName, output,
+             0, 1, "")
+      ? 1
+      : 0;
+  }
+  // Several surfaces: one material each, labels 1..n in input order. Where
+  // they overlap the later one wins: material i is inside surface i and
+  // outside every later one, phi_i' = max(phi_i, -min over k > i of phi_k);
+  // the body is their union, min phi_i.
+  std::vector<vtkSmartPointer<vtkFloatArray>> phis(n);
+  for (int i = 0; i < n; ++i)
+  {
+    vtkNew<vtkImageData> one;
+    const std::string name = crystalmesh::MaterialArrayName(i + 1);
+    if (!this->Distance(vtkPolyData::GetData(inputVector[0], i), box, name.c_str(), one,
+          0.95 * i / n, 0.95 * (i + 1) / n, "surface " + std::to_string(i + 1) + ": "))
+    {
+      output->Initialize();
+      return 0;
+    }
+    if (i == 0)
+    {
+      output->CopyStructure(one);
+    }
+    phis[i] = vtkFloatArray::SafeDownCast(one->GetPointData()->GetArray(name.c_str()));
+  }
+  const vtkIdType points = output->GetNumberOfPoints();
+  auto body = crystalmesh::NewArray<vtkFloatArray>(this->OutputArrayName, points);
+  std::vector<char> kept(n, 0);
+  vtkSMPTools::For(0, points, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType v = b; v < e; ++v)
+    {
+      float later = std::numeric_limits<float>::max(); // min phi of the surfaces after i
+      for (int i = n - 1; i >= 0; --i)
+      {
+        float* phi = phis[i]->GetPointer(0);
+        const float own = phi[v];
+        phi[v] = std::max(own, -later);
+        later = std::min(later, own);
+      }
+      body->SetValue(v, later);
+    }
+  });
+  auto labels = crystalmesh::NewArray<vtkIntArray>(crystalmesh::MaterialLabelsArray, 0);
+  for (int i = 0; i < n; ++i)
+  {
+    const float* phi = phis[i]->GetPointer(0);
+    if (*std::min_element(phi, phi + points) >= 0)
+    {
+      vtkWarningMacro("surface " << i + 1 << " lies inside later surfaces everywhere: they win "
+                      "where surfaces overlap, so it is no material of the mesh; give it after them");
+      continue;
+    }
+    labels->InsertNextValue(i + 1);
+    output->GetPointData()->AddArray(phis[i]);
+  }
+  output->GetPointData()->SetScalars(body);
+  if (labels->GetNumberOfTuples() > 1)
+  {
+    output->GetFieldData()->AddArray(labels);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSurfaceToSignedDistance::Distance(vtkPolyData* input, const crystalmesh::DistanceBox& box,
+  const char* name, vtkImageData* output, double from, double to, const std::string& which)
+{
   crystalmesh::DistanceMesh mesh;
   crystalmesh::SurfaceReport report;
   std::string error, warning;
   if (!crystalmesh::PolyDataToDistanceMesh(input, mesh, report, error, warning))
   {
-    vtkErrorMacro(<< error);
-    return 0;
+    vtkErrorMacro(<< which << error);
+    return false;
   }
   if (!warning.empty())
   {
-    vtkWarningMacro(<< warning); // what a user should know of the surface, not an error
+    vtkWarningMacro(<< which << warning); // what a user should know of the surface, not an error
   }
-  this->UpdateProgress(0.05);
-
-  if (!crystalmesh::DistanceImage(mesh, box, this->OutputArrayName, output,
-        crystalmesh::AlgorithmProgress(this, 0.05, 1), error))
+  this->UpdateProgress(from + 0.05 * (to - from));
+  if (!crystalmesh::DistanceImage(mesh, box, name, output,
+        crystalmesh::AlgorithmProgress(this, from + 0.05 * (to - from), to), error))
   {
-    vtkErrorMacro(<< error);
+    vtkErrorMacro(<< which << error);
     output->Initialize();
-    return 0;
+    return false;
   }
-  crystalmesh::AddSurfaceReport(output->GetFieldData(), report, mesh.SignByWindingNumber);
-  return 1;
+  if (which.empty())
+  {
+    crystalmesh::AddSurfaceReport(output->GetFieldData(), report, mesh.SignByWindingNumber);
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------

@@ -18,7 +18,13 @@
  * (first-order) estimate beyond, a few percent high far from the surface.
  *
  * Output: vtkImageData with the float point array `OutputArrayName`
- * (default "SignedDistance"). The distance is crystalmesh::MeshToDistance
+ * (default "SignedDistance").
+ *
+ * Several input connections (several surfaces, AddInputConnection) are
+ * several materials, labels 1..N in input order, as a material level set
+ * (Documentation/materials.md): one box covers them all, MaterialPhi_<i>
+ * is surface i's region and `OutputArrayName` their union. Where surfaces
+ * overlap the later one wins, so a bone inside a muscle is given after it. The distance is crystalmesh::MeshToDistance
  * (Core/LevelSet/DistanceField.h); the defaults are
  * crystalmesh::SurfaceLevelSetSettings (Core/Settings.h).
  */
@@ -30,6 +36,8 @@
 #include "vtkImageAlgorithm.h"
 
 #include "Settings.h" // for SurfaceLevelSetSettings
+
+#include <string> // for Distance
 
 class vtkPolyData;
 namespace crystalmesh
@@ -85,8 +93,12 @@ protected:
   char* OutputArrayName = nullptr;
 
 private:
-  // The output's box for this input and these properties; false after an error.
-  bool ComputeBox(vtkPolyData* input, crystalmesh::DistanceBox& box);
+  // The output's box for these inputs and properties; false after an error.
+  bool ComputeBox(vtkInformationVector* inputs, crystalmesh::DistanceBox& box);
+  // One surface's distance over `box` as the array `name` of `output`
+  // (progress from..to); errors and warnings start with `which`.
+  bool Distance(vtkPolyData* input, const crystalmesh::DistanceBox& box, const char* name,
+    vtkImageData* output, double from, double to, const std::string& which);
 
   vtkSurfaceToSignedDistance(const vtkSurfaceToSignedDistance&) = delete;
   void operator=(const vtkSurfaceToSignedDistance&) = delete;

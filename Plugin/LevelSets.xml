@@ -14,12 +14,17 @@
         triangles, soups) takes the generalized winding number's, which spans
         holes: a warning says what was found, and the field data count it
         (SurfaceHoles, SurfaceParts, ...). A shape with no inside (a single
-        sheet) is refused. The output feeds BCC Lattice.
+        sheet) is refused. The output feeds BCC Lattice. Several surfaces
+        (select them all, then apply) are several materials of one mesh,
+        labels 1, 2, ... in the order given, the later winning where they
+        overlap: MaterialPhi_1, MaterialPhi_2, ... and their union, which
+        the Crystalline Mesher meshes as one conforming mesh with a cell
+        array Material.
       </Documentation>
-      <InputProperty name="Input" command="SetInputConnection">
+      <InputProperty name="Input" command="AddInputConnection" clean_command="RemoveAllInputs" multiple_input="1">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
-        <Documentation>A triangle surface: closed, or open, holed, in overlapping or flipped parts, or a soup.</Documentation>
+        <Documentation>A triangle surface: closed, or open, holed, in overlapping or flipped parts, or a soup. Several surfaces: one material each, the later winning where they overlap.</Documentation>
       </InputProperty>
       <IntVectorProperty name="Dimension" command="SetDimension" number_of_elements="1" default_values="128">
         <IntRangeDomain name="range" min="8" max="1024"/>
