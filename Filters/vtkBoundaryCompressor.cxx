@@ -98,7 +98,7 @@ void WriteMesh(vtkUnstructuredGrid* input, const crystalmesh::CompressionMesh& m
   output->GetPointData()->AddArray(phi);
   crystalmesh::SetTetCells(output, mesh.Tets);
   vtkTetQuality::AddQualityArrays(output);
-  vtkTetQuality::MakeAspectRatioActive(output); // ParaView shows it coloured by AspectRatio
+  vtkTetQuality::MakeDisplayScalarsActive(output); // ParaView shows it coloured by AspectRatio (or Material)
 }
 }
 

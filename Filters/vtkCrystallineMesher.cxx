@@ -442,7 +442,7 @@ int vtkCrystallineMesher::RequestData(
   }
   crystalmesh::AddFieldInt(output->GetFieldData(), "FitToSurface", surface ? 1 : 0);
   // Whatever the last stage, the GUI colours the mesh by AspectRatio.
-  vtkTetQuality::MakeAspectRatioActive(output);
+  vtkTetQuality::MakeDisplayScalarsActive(output);
   run.AddRecords(output->GetFieldData());
   vtkTetQuality::SummaryTable(output->GetFieldData(), summary);
   this->SetProgressText(nullptr);

@@ -52,7 +52,7 @@ bool vtkEnvelopedNodeSelector::Execute(vtkUnstructuredGrid* input,
     boundary->SetValue(v, final.Boundary[v] ? 1 : 0);
   }
   output->GetPointData()->AddArray(boundary);
-  vtkTetQuality::MakeAspectRatioActive(output); // ParaView shows it coloured by AspectRatio
+  vtkTetQuality::MakeDisplayScalarsActive(output); // ParaView shows it coloured by AspectRatio (or Material)
   vtkFieldData* fd = output->GetFieldData();
   crystalmesh::AddFieldInt(fd, "SelectionPasses", report.Passes);
   crystalmesh::AddFieldInt(fd, "EdgesBisected", static_cast<int>(report.EdgesBisected));

@@ -213,13 +213,15 @@ void vtkTetQuality::SummaryTable(vtkFieldData* fd, vtkTable* table)
 }
 
 //------------------------------------------------------------------------------
-bool vtkTetQuality::MakeAspectRatioActive(vtkUnstructuredGrid* grid)
+bool vtkTetQuality::MakeDisplayScalarsActive(vtkUnstructuredGrid* grid)
 {
-  if (!grid->GetCellData()->GetArray("AspectRatio"))
+  // Several materials: the materials first; else the quality.
+  const char* name = grid->GetCellData()->GetArray("Material") ? "Material" : "AspectRatio";
+  if (!grid->GetCellData()->GetArray(name))
   {
     return false;
   }
-  grid->GetCellData()->SetActiveScalars("AspectRatio");
+  grid->GetCellData()->SetActiveScalars(name);
   grid->GetPointData()->SetActiveAttribute(-1, vtkDataSetAttributes::SCALARS);
   return true;
 }

@@ -42,12 +42,12 @@ public:
   static bool AddQualityArrays(vtkUnstructuredGrid* grid);
 
   /**
-   * Make `AspectRatio` the grid's active cell scalars and clear its active
-   * point scalars, so that ParaView colours a shown mesh by aspect ratio
-   * (it colours by the active scalars, point data first). Returns false if
-   * the grid has no `AspectRatio` cell array.
+   * Make `AspectRatio` (`Material` in a mesh of several materials) the
+   * grid's active cell scalars and clear its active point scalars, so that
+   * ParaView colours a shown mesh by it (it colours by the active scalars,
+   * point data first). Returns false if the grid has no such cell array.
    */
-  static bool MakeAspectRatioActive(vtkUnstructuredGrid* grid);
+  static bool MakeDisplayScalarsActive(vtkUnstructuredGrid* grid);
 
   /**
    * The mesh-wide figures of `fd` (AddQualityArrays' Mesh* values, and the
