@@ -15,7 +15,8 @@ for the Material cell array it checks):
   one patch of its material's boundary, no interior edge joining two nodes
   of one patch;
 - the mesh's InterfaceNode array agrees with the materials that meet at
-  each node; the field data list the labels;
+  each node; the field data list the labels; Material is the active cell
+  scalars (ParaView colours the mesh by it);
 - each material's volume within 6% of the phantom's (counted on a fine
   grid); on the two-material phantoms every interface node lies within one
   finest edge of its interface and their mean within a tenth, and the
@@ -28,6 +29,12 @@ for the Material cell array it checks):
 - every solver format (.msh .mesh .node .inp) carries each tet's material
   and the interface triangles, one tag per pair of materials, and meshio
   reads them back (and reads the .vtu, Material included);
+- several closed surfaces given to the CLI are several materials, the
+  later winning where they overlap (a ball in a ball, two overlapping
+  balls: volumes within 6% of the exact ones); a surface that a later one
+  hides is no material, with a warning;
+- a label that the smoothing erases is left out with a warning (refused
+  when listed);
 - the single-material pipeline is untouched: an image with one label gives
   no Material array.
 
@@ -112,6 +119,10 @@ def phantom_case(name):
         labels = phantoms.labels(name)
         require(field_ints(g, "MaterialLabels") == labels,
                 f"{name}: MaterialLabels {field_ints(g, 'MaterialLabels')}, want {labels}")
+        active = g.GetCellData().GetScalars()
+        require(active is not None and active.GetName() == "Material",
+                f"{name}: the active cell scalars (what ParaView colours by) are "
+                f"{active.GetName() if active else None}, not Material")
         rep = mcm.check(g, levelset=(img.GetOrigin(), img.GetSpacing(), phis_of(img)))
         require_valid(rep, name, labels)
         exact = exact_volumes(name)
@@ -331,10 +342,86 @@ def writers_round_trip():
     return f"{len(tets)} tets, {len(faces)} interface triangles in {len(pairs)} interfaces; " + " ".join(seen)
 
 
+def vanishing_label():
+    """A label of two voxels (as the liver's label 84) vanishes under the
+    smoothing: with --labels all it is left out with a warning that names
+    it and the flag; listed, it is refused."""
+    img = label_image("halves")
+    lab = vtk_to_numpy(img.GetPointData().GetScalars())
+    inside = np.nonzero(lab == 2)[0]
+    lab[inside[len(inside) // 2]] = 9
+    lab[inside[len(inside) // 2] + 1] = 9
+    img.GetPointData().GetScalars().Modified()
+    path = write_image(img, "halves_stray.vti")
+    p = cmtest.run_cli(path, "-o", "stray.vtu", "--cells", CELLS, "--levels", 0, "--labels", "all", "--quiet")
+    require(p.returncode == 0, f"--labels all failed: {p.stderr.strip()[-400:]}")
+    require("material 9 is left out" in p.stderr and "--smoothing" in p.stderr,
+            f"no warning naming material 9 and --smoothing: {p.stderr.strip()[-400:]!r}")
+    g = cmtest.read_vtu("stray.vtu")
+    require(field_ints(g, "MaterialLabels") == [1, 2], f"MaterialLabels {field_ints(g, 'MaterialLabels')}")
+    p = cmtest.run_cli(path, "-o", "stray_listed.vtu", "--cells", CELLS, "--levels", 0, "--labels", "1,2,9", "--quiet")
+    require(p.returncode != 0 and "material 9" in p.stderr and not os.path.exists("stray_listed.vtu"),
+            f"listed, the vanishing label was not refused: {p.stderr.strip()[-300:]!r}")
+    return "left out with a warning; refused when listed"
+
+
+def sphere_file(path, centre, radius):
+    from vtkmodules.vtkFiltersSources import vtkSphereSource
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+    src = vtkSphereSource()
+    src.SetCenter(*centre)
+    src.SetRadius(radius)
+    src.SetThetaResolution(96)
+    src.SetPhiResolution(96)
+    w = vtkXMLPolyDataWriter()
+    w.SetInputConnection(src.GetOutputPort())
+    w.SetFileName(path)
+    require(w.Write() == 1, f"cannot write {path}")
+    return path
+
+
+def several_surfaces():
+    """Several closed surfaces are several materials, labels 1, 2 in the
+    order given, the later winning where they overlap: a ball in a ball
+    (given after it), and two overlapping balls (the second keeps the lens).
+    Volumes against the exact ones; a surface given before one that hides
+    it is no material, with a warning that says to give it after."""
+    big = sphere_file("big.vtp", (0.013, -0.021, 0.017), 0.8)
+    small = sphere_file("small.vtp", (0.013, -0.021, 0.017), 0.4)
+    left = sphere_file("left.vtp", (-0.3, 0.011, 0.0), 0.5)
+    right = sphere_file("right.vtp", (0.3, 0.011, 0.0), 0.5)
+    ball = lambda r: 4 / 3 * np.pi * r ** 3
+    lens = np.pi * (4 * 0.5 + 0.6) * (2 * 0.5 - 0.6) ** 2 / 12
+    figures = []
+    for name, files, exact in (("nested", (big, small), {1: ball(0.8) - ball(0.4), 2: ball(0.4)}),
+                               ("overlapping", (left, right), {1: ball(0.5) - lens, 2: ball(0.5)})):
+        out = f"surfaces_{name}.vtu"
+        p = cmtest.run_cli(*files, "-o", out, "--cells", CELLS, "--levels", 0, "--quiet")
+        require(p.returncode == 0, f"{name}: crystalmesh failed: {p.stderr.strip()[-400:]}")
+        g = cmtest.read_vtu(out)
+        require(field_ints(g, "MaterialLabels") == [1, 2], f"{name}: MaterialLabels {field_ints(g, 'MaterialLabels')}")
+        rep = mcm.check(g)
+        require_valid(rep, name, [1, 2])
+        for m in (1, 2):
+            err = abs(rep[f"m{m}_volume"] / exact[m] - 1)
+            require(err < 0.06, f"{name}: material {m} volume {rep[f'm{m}_volume']:.4f}, exact {exact[m]:.4f}")
+        figures.append(f"{name} {rep['tets']} tets, volumes {rep['m1_volume']:.3f}/{rep['m2_volume']:.3f} "
+                       f"(exact {exact[1]:.3f}/{exact[2]:.3f})")
+    p = cmtest.run_cli(small, big, "-o", "hidden.vtu", "--cells", CELLS, "--levels", 0, "--quiet")
+    require(p.returncode == 0 and "surface 1 lies inside later surfaces" in p.stderr and "after" in p.stderr,
+            f"a hidden surface: no warning ({p.returncode}): {p.stderr.strip()[-300:]!r}")
+    require(cmtest.read_vtu("hidden.vtu").GetCellData().GetArray("Material") is None,
+            "a hidden surface: the mesh still has materials")
+    p = cmtest.run_cli(big, cmtest.data("liver.mha"), "-o", "mixed.vtu", "--quiet")
+    require(p.returncode != 0 and "no surface" in p.stderr, f"a surface and an image: {p.stderr.strip()[-300:]!r}")
+    return "; ".join(figures)
+
+
 CASES = {name: phantom_case(name) for name in phantoms.PHANTOMS}
 CASES.update(cli_labels_all=cli_labels_all, cli_labels_subset=cli_labels_subset,
              cli_refusals=cli_refusals, one_label_is_single_material=one_label_is_single_material,
-             writers_round_trip=writers_round_trip)
+             writers_round_trip=writers_round_trip, vanishing_label=vanishing_label,
+             several_surfaces=several_surfaces)
 
 for name in sys.argv[1:] or CASES:
     cmtest.run_case(name, CASES[name])

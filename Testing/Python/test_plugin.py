@@ -107,7 +107,8 @@ xml = cmtest.plugin_xml()
 mode = xml.find(".//SourceProxy[@name='LabelsToSignedDistance']/IntVectorProperty[@name='Mode']")
 entries = {e.get("text"): int(e.get("value")) for e in mode.iter("Entry")}
 check(entries == {"Label": crystalmesh.vtkLabelsToSignedDistance.LABEL,
-                  "Threshold": crystalmesh.vtkLabelsToSignedDistance.THRESHOLD},
+                  "Threshold": crystalmesh.vtkLabelsToSignedDistance.THRESHOLD,
+                  "Materials": crystalmesh.vtkLabelsToSignedDistance.MATERIALS},
       f"Mode enumeration {entries}")
 def enum(proxy, prop):
     node = xml.find(f".//SourceProxy[@name='{proxy}']/IntVectorProperty[@name='{prop}']")
