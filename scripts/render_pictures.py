@@ -2,7 +2,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Render README's pictures from real meshes, headless (run under xvfb-run):
 
-    xvfb-run -a pvpython scripts/render_pictures.py
+    xvfb-run -a pvpython scripts/render_pictures.py [bunny] [teapot] [histogram] [materials]
+
+(no name: all of them)
 
 Documentation/bunny_candidate.png: the bunny at --cells 12 --levels 2 after
 selection, cut open by a plane so the coarse interior and the fine boundary
@@ -16,6 +18,9 @@ by AspectRatio.
 Documentation/bunny_quality_histogram.png: histograms of the tets' aspect
 ratio and of their smallest and largest dihedral angles in the default bunny
 mesh (`crystalmesh Data/bunny.ply`), drawn with matplotlib (headless Agg).
+Documentation/liver_materials.png: Data/liver.mha with every label a
+material (`--labels all --cells 32 --levels 0`), cut open, tets coloured by
+Material (255 the liver, 127 and 85 inside it).
 
 The examples' pictures (Documentation/examples/) come from the examples
 themselves: `xvfb-run -a pvpython Examples/NAME.py OUTDIR --pictures`.
@@ -25,7 +30,7 @@ import subprocess
 import sys
 import tempfile
 
-from vtkmodules.vtkCommonCore import vtkLookupTable
+from vtkmodules.vtkCommonCore import vtkLookupTable, vtkVariant
 from vtkmodules.vtkCommonDataModel import vtkPlane
 from vtkmodules.vtkFiltersExtraction import vtkExtractGeometry
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
@@ -98,30 +103,55 @@ def level_lut():
     return lut
 
 
+def material_lut(labels):
+    """One colour per label (an indexed lookup table)."""
+    colours = [(0.80, 0.45, 0.40), (0.35, 0.55, 0.85), (0.95, 0.80, 0.35), (0.45, 0.75, 0.45)]
+    lut = vtkLookupTable()
+    lut.IndexedLookupOn()
+    lut.SetNumberOfTableValues(len(labels))
+    for i, label in enumerate(labels):
+        lut.SetTableValue(i, *colours[i % len(colours)], 1.0)
+        lut.SetAnnotation(vtkVariant(label), str(label))
+    return lut
+
+
+WANT = set(sys.argv[1:]) or {"bunny", "teapot", "histogram", "materials"}
+BIN = os.path.join(ROOT, "build", "bin", "crystalmesh")
 with tempfile.TemporaryDirectory() as tmp:
     for stage, name, array, lut in (
             ("select", "bunny_candidate.png", "RefinementLevel", level_lut()),
             ("compress", "bunny_compressed.png", "AspectRatio", cmrender.quality_lut(1.4, 4.0))):
+        if "bunny" not in WANT:
+            break
         mesh = os.path.join(tmp, stage + ".vtu")
-        subprocess.run([os.path.join(ROOT, "build", "bin", "crystalmesh"),
-                        os.path.join(ROOT, "Data", "bunny.ply"), "-o", mesh, "--cells", "12",
+        subprocess.run([BIN, os.path.join(ROOT, "Data", "bunny.ply"), "-o", mesh, "--cells", "12",
                         "--levels", "2", "--stop-after", stage, "--quiet"], check=True)
         out = os.path.join(ROOT, "Documentation", name)
         cut = cutaway(mesh)  # keep the filter alive while its port renders
         cmrender.render(cut.GetOutputPort(), out, size=(640, 560), cell_array=array,
                         lut=lut, azimuth=10, elevation=30, zoom=1.3)
         print("wrote", out)
-    mesh = os.path.join(tmp, "teapot.vtu")
-    subprocess.run([os.path.join(ROOT, "build", "bin", "crystalmesh"), os.path.join(ROOT, "Data", "teapot.obj"),
-                    "-o", mesh, "--cells", "32", "--levels", "0", "--quiet"], check=True)
-    out = os.path.join(ROOT, "Documentation", "teapot_open_shells.png")
-    cut = cutaway(mesh, normal=(0.0, 0.0, 1.0))  # the plane of the spout and handle (y is up)
-    cmrender.render(cut.GetOutputPort(), out, size=(640, 420), cell_array="AspectRatio",
-                    lut=cmrender.quality_lut(1.4, 4.0), azimuth=-20, elevation=15, zoom=1.3)
-    print("wrote", out)
-    mesh = os.path.join(tmp, "default.vtu")
-    subprocess.run([os.path.join(ROOT, "build", "bin", "crystalmesh"),
-                    os.path.join(ROOT, "Data", "bunny.ply"), "-o", mesh, "--quiet"], check=True)
-    out = os.path.join(ROOT, "Documentation", "bunny_quality_histogram.png")
-    quality_histogram(mesh, out)
-    print("wrote", out)
+    if "teapot" in WANT:
+        mesh = os.path.join(tmp, "teapot.vtu")
+        subprocess.run([BIN, os.path.join(ROOT, "Data", "teapot.obj"),
+                        "-o", mesh, "--cells", "32", "--levels", "0", "--quiet"], check=True)
+        out = os.path.join(ROOT, "Documentation", "teapot_open_shells.png")
+        cut = cutaway(mesh, normal=(0.0, 0.0, 1.0))  # the plane of the spout and handle (y is up)
+        cmrender.render(cut.GetOutputPort(), out, size=(640, 420), cell_array="AspectRatio",
+                        lut=cmrender.quality_lut(1.4, 4.0), azimuth=-20, elevation=15, zoom=1.3)
+        print("wrote", out)
+    if "histogram" in WANT:
+        mesh = os.path.join(tmp, "default.vtu")
+        subprocess.run([BIN, os.path.join(ROOT, "Data", "bunny.ply"), "-o", mesh, "--quiet"], check=True)
+        out = os.path.join(ROOT, "Documentation", "bunny_quality_histogram.png")
+        quality_histogram(mesh, out)
+        print("wrote", out)
+    if "materials" in WANT:
+        mesh = os.path.join(tmp, "liver.vtu")
+        subprocess.run([BIN, os.path.join(ROOT, "Data", "liver.mha"), "--labels", "all", "--cells", "32",
+                        "--levels", "0", "-o", mesh, "--quiet"], check=True)
+        out = os.path.join(ROOT, "Documentation", "liver_materials.png")
+        cut = cutaway(mesh, normal=(0.0, 0.0, 1.0))
+        cmrender.render(cut.GetOutputPort(), out, size=(640, 480), cell_array="Material",
+                        lut=material_lut([85, 127, 255]), azimuth=20, elevation=35, zoom=1.3)
+        print("wrote", out)
