@@ -72,7 +72,8 @@ bool vtkRedGreenRefiner::Execute(vtkUnstructuredGrid* input, const vtkLevelSetSa
   std::string error;
   std::vector<uint8_t> masks;
   if (!crystalmesh::RefineHierarchy(hierarchy, deepest, frame, levelSet->GetGrid(), this->Settings,
-        crystalmesh::AlgorithmProgress(this, 0, 1), masks, error))
+        crystalmesh::AlgorithmProgress(this, 0, 1), masks, error,
+        this->Materials.Empty() ? nullptr : &this->Materials))
   {
     vtkErrorMacro(<< error);
     return false;

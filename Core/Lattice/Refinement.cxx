@@ -4,6 +4,7 @@
 #include "Common/Geometry.h"
 #include "Common/Memory.h"
 #include "LevelSet/LevelSetGrid.h"
+#include "LevelSet/MaterialLevelSets.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,20 +18,22 @@ namespace
 // near the interface (for the curvature criterion).
 struct InterfaceProbe
 {
-  const LevelSetGrid& LevelSet;
+  // The body's level set, then (several materials) each material's: a
+  // material's boundary holds its interfaces, so the tets that meet any of
+  // them are the tets at the outer surface or at an interface.
+  std::vector<const LevelSetGrid*> Grids;
   const LatticeFrame& Frame;
   double Voxel;
 
-  // Returns whether the tet meets phi = 0; `curvature` gets max |k1|+|k2|
-  // over the samples within a voxel of it (when asked for).
+  // Returns whether the tet meets phi = 0 of any grid; `curvature` gets max
+  // |k1|+|k2| over the samples within a voxel of it (when asked for).
   bool Meets(const RedTet& t, double& longest, double* curvature) const
   {
-    double x[4][3], phi[4];
+    double x[4][3];
     longest = 0;
     for (int k = 0; k < 4; ++k)
     {
       this->Frame.Position(t.V[k], x[k]);
-      phi[k] = this->LevelSet.EvaluatePhi(x[k]);
     }
     for (int i = 0; i < 4; ++i)
     {
@@ -38,6 +41,35 @@ struct InterfaceProbe
       {
         longest = std::max(longest, std::sqrt(Distance2(x[i], x[j])));
       }
+    }
+    bool meets = false;
+    double kmax = 0;
+    for (const LevelSetGrid* grid : this->Grids)
+    {
+      double k = 0;
+      if (this->MeetsOne(*grid, x, longest, curvature ? &k : nullptr))
+      {
+        meets = true;
+        kmax = std::max(kmax, k);
+        if (!curvature)
+        {
+          break;
+        }
+      }
+    }
+    if (curvature)
+    {
+      *curvature = kmax;
+    }
+    return meets;
+  }
+
+  bool MeetsOne(const LevelSetGrid& grid, const double x[4][3], double longest, double* curvature) const
+  {
+    double phi[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      phi[k] = grid.EvaluatePhi(x[k]);
     }
     const double lo = *std::min_element(phi, phi + 4), hi = *std::max_element(phi, phi + 4);
     const double nearest = std::min(std::abs(lo), std::abs(hi));
@@ -50,11 +82,12 @@ struct InterfaceProbe
     {
       return true;
     }
-    return this->Sample(x, longest, curvature, signChange);
+    return this->Sample(grid, x, longest, curvature, signChange);
   }
 
   // Phi sampled at the level set's voxel size over the tet with corners x.
-  bool Sample(const double x[4][3], double longest, double* curvature, bool meets) const
+  bool Sample(const LevelSetGrid& grid, const double x[4][3], double longest, double* curvature,
+    bool meets) const
   {
     const int n = std::clamp(static_cast<int>(std::ceil(longest / this->Voxel)), 1, 16);
     double kmax = 0;
@@ -70,7 +103,7 @@ struct InterfaceProbe
           {
             s[a] = (i * x[0][a] + j * x[1][a] + k * x[2][a] + l * x[3][a]) / n;
           }
-          if (std::abs(this->LevelSet.EvaluatePhi(s)) < this->Voxel)
+          if (std::abs(grid.EvaluatePhi(s)) < this->Voxel)
           {
             meets = true;
             if (!curvature)
@@ -78,7 +111,7 @@ struct InterfaceProbe
               return true;
             }
             double kk[2];
-            this->LevelSet.EvaluatePrincipalCurvatures(s, kk);
+            grid.EvaluatePrincipalCurvatures(s, kk);
             kmax = std::max(kmax, std::abs(kk[0]) + std::abs(kk[1]));
           }
         }
@@ -162,14 +195,18 @@ std::string CheckRefinementSettings(const RefinementSettings& settings)
 //------------------------------------------------------------------------------
 bool RefineHierarchy(RedGreenHierarchy& hierarchy, int deepest, LatticeFrame& frame,
   const LevelSetGrid& levelSet, const RefinementSettings& settings, const Progress& progress,
-  std::vector<uint8_t>& masks, std::string& error)
+  std::vector<uint8_t>& masks, std::string& error, const MaterialLevelSets* materials)
 {
   // Express every level up to the target in integer coordinates.
   const int inLevel = frame.FinestLevel();
   const int target = std::max({ settings.MaxLevel, inLevel, deepest });
   hierarchy.RefineUnits(target - inLevel);
   frame.Unit = frame.CoarseCellSize / std::exp2(target + 1);
-  const InterfaceProbe probe{ levelSet, frame, levelSet.GetVoxelSize() };
+  InterfaceProbe probe{ { &levelSet }, frame, levelSet.GetVoxelSize() };
+  if (materials)
+  {
+    probe.Grids.insert(probe.Grids.end(), materials->Phi.begin(), materials->Phi.end());
+  }
   if (!CheckSize(hierarchy, probe, target, deepest, settings, error))
   {
     return false;

@@ -16,6 +16,7 @@
 namespace crystalmesh
 {
 class LevelSetGrid;
+struct MaterialLevelSets;
 
 /** An empty string, or what is wrong with `settings` (in property names). */
 CRYSTALMESHCORE_EXPORT std::string CheckRefinementSettings(const RefinementSettings& settings);
@@ -30,12 +31,15 @@ CRYSTALMESHCORE_EXPORT std::string CheckRefinementSettings(const RefinementSetti
  * goes below MaxLevel. `frame`'s unit is refined to express the new levels.
  * The leaves end canonically ordered and closed: `masks` holds each leaf's
  * green pattern, so the result does not depend on how many runs led to it.
+ * With `materials` (several), "phi = 0" is the body's surface and every
+ * material's boundary, so the interfaces are refined as the surface is.
  * False with `error` (in property names) when the coordinates would overflow,
  * the estimate exceeds the memory limit, or on abort.
  */
 CRYSTALMESHCORE_EXPORT bool RefineHierarchy(RedGreenHierarchy& hierarchy, int deepest,
   LatticeFrame& frame, const LevelSetGrid& levelSet, const RefinementSettings& settings,
-  const Progress& progress, std::vector<uint8_t>& masks, std::string& error);
+  const Progress& progress, std::vector<uint8_t>& masks, std::string& error,
+  const MaterialLevelSets* materials = nullptr);
 }
 
 #endif
