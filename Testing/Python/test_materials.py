@@ -23,6 +23,8 @@ for the Material cell array it checks):
   quality limits (dihedral angles 17-135 degrees, aspect ratio at most 5)
   hold (the three- and four-material ones are reported, not held: their
   junctions are not fitted yet);
+- at --levels 1 every tet at an interface is refined (the interfaces are
+  refined as the outer surface is) and the rules and limits hold;
 - the CLI meshes a label image with --labels all and --labels L1,L2 and
   refuses, with a message that names the flag, a label the image lacks, a
   malformed list and two label options at once;
@@ -186,6 +188,34 @@ def cli_labels_all():
     want = exact[1] / exact[2]
     require(abs(ratio / want - 1) < 0.08, f"--labels all: volume ratio {ratio:.3f}, want {want:.3f}")
     return f"{rep['tets']} tets, volume ratio {ratio:.3f} (exact {want:.3f})"
+
+
+def refined_interfaces():
+    """--levels 1: the interfaces are refined as the outer surface is (every
+    tet with a face between two materials is at level 1), and the rules
+    still hold."""
+    path = write_image(label_image("halves", background=7, offset=10), "halves_labels_refined.vti")
+    p = cmtest.run_cli(path, "-o", "halves_refined.vtu", "--cells", CELLS, "--levels", 1, "--labels", "all",
+                       "--background", 7, "--quiet")
+    require(p.returncode == 0, f"crystalmesh --levels 1 failed: {p.stderr.strip()[-400:]}")
+    g = cmtest.read_vtu("halves_refined.vtu")
+    rep = mcm.check(g)
+    require_valid(rep, "--levels 1", [11, 12])
+    _, tets, faces = regions_of(g)
+    level = vtk_to_numpy(g.GetCellData().GetArray("RefinementLevel"))
+    index = {}
+    for c in range(g.GetNumberOfCells()):
+        ids = g.GetCell(c).GetPointIds()
+        t = [ids.GetId(k) for k in range(4)]
+        for k in range(4):
+            index.setdefault(tuple(sorted(t[:k] + t[k + 1:])), []).append(c)
+    near = {c for f in faces for c in index[f]}
+    coarse = sum(1 for c in near if level[c] < 1)
+    require(coarse == 0, f"{coarse} of {len(near)} tets at the interface are not refined")
+    require(rep["min_dihedral"] >= 17 and rep["max_aspect"] <= 5,
+            f"--levels 1: dihedral {rep['min_dihedral']:.1f}, aspect {rep['max_aspect']:.2f}")
+    return (f"{rep['tets']} tets, {len(near)} at the interface all at level 1, dihedral "
+            f"{rep['min_dihedral']:.1f}-{rep['max_dihedral']:.1f}, aspect {rep['max_aspect']:.2f}")
 
 
 def cli_labels_subset():
@@ -418,7 +448,7 @@ def several_surfaces():
 
 
 CASES = {name: phantom_case(name) for name in phantoms.PHANTOMS}
-CASES.update(cli_labels_all=cli_labels_all, cli_labels_subset=cli_labels_subset,
+CASES.update(cli_labels_all=cli_labels_all, refined_interfaces=refined_interfaces, cli_labels_subset=cli_labels_subset,
              cli_refusals=cli_refusals, one_label_is_single_material=one_label_is_single_material,
              writers_round_trip=writers_round_trip, vanishing_label=vanishing_label,
              several_surfaces=several_surfaces)
