@@ -25,11 +25,13 @@ struct Entity
   std::vector<int> Bounding;       // a volume's surfaces (entity tags)
 };
 
-// minX minY minZ maxX maxY maxZ of the flagged points, as $Entities lists them.
-void Bounds(const vtkTetMeshWriterMesh& mesh, const std::vector<char>& use, double b[6])
+// An entity's tag and the bounds of its flagged points (minX minY minZ maxX
+// maxY maxZ), as $Entities lists them.
+void EntityHead(crystalmesh::TextFile& out, long long tag, const vtkTetMeshWriterMesh& mesh,
+  const std::vector<char>& use)
 {
-  b[0] = b[1] = b[2] = VTK_DOUBLE_MAX;
-  b[3] = b[4] = b[5] = VTK_DOUBLE_MIN;
+  double b[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MIN,
+    VTK_DOUBLE_MIN };
   for (std::size_t i = 0; i < mesh.Points.size(); ++i)
   {
     if (!use[i])
@@ -41,6 +43,11 @@ void Bounds(const vtkTetMeshWriterMesh& mesh, const std::vector<char>& use, doub
       b[k] = std::min(b[k], mesh.Points[i][k]);
       b[k + 3] = std::max(b[k + 3], mesh.Points[i][k]);
     }
+  }
+  out << tag;
+  for (double v : b)
+  {
+    out << ' ' << v;
   }
 }
 }
@@ -197,13 +204,7 @@ bool vtkGmshMeshWriter::WriteMesh(const vtkTetMeshWriterMesh& mesh, std::string&
         use[v] = 1;
       }
     }
-    double b[6];
-    Bounds(mesh, use, b);
-    out << static_cast<long long>(k + 1);
-    for (double v : b)
-    {
-      out << ' ' << v;
-    }
+    EntityHead(out, static_cast<long long>(k + 1), mesh, use);
     out << " 1 " << surfaces[k].Physical << " 0\n";
   }
   for (std::size_t k = 0; k < volumes.size(); ++k)
@@ -217,13 +218,7 @@ bool vtkGmshMeshWriter::WriteMesh(const vtkTetMeshWriterMesh& mesh, std::string&
         use[v] = 1;
       }
     }
-    double b[6];
-    Bounds(mesh, use, b);
-    out << static_cast<long long>(k + 1);
-    for (double v : b)
-    {
-      out << ' ' << v;
-    }
+    EntityHead(out, static_cast<long long>(k + 1), mesh, use);
     out << " 1 " << volumes[k].Physical << ' ' << static_cast<long long>(volumes[k].Bounding.size());
     for (int tag : volumes[k].Bounding)
     {
