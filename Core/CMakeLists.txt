@@ -10,7 +10,6 @@ set(sources
   Common/Threads.cxx
   LevelSet/DistanceField.cxx
   LevelSet/LevelSetGrid.cxx
-  LevelSet/MaterialLevelSets.cxx
   LevelSet/SurfaceAnalysis.cxx
   LevelSet/VDBFile.cxx
   LevelSet/WindingNumber.cxx
@@ -38,6 +37,7 @@ set(sources
   Physics/PhysicsCompression.cxx)
 set(headers
   Settings.h
+  Common/Adjacency.h
   Common/Geometry.h
   Common/Memory.h
   Common/MeshFaces.h

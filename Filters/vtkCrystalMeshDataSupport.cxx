@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCrystalMeshDataSupport.h"
 
+#include "LevelSet/MaterialLevelSets.h"
 #include "vtkAlgorithm.h"
 #include "vtkCellData.h"
 #include "vtkCellArray.h"
@@ -51,12 +52,7 @@ void AddMaterialRecords(
   auto meeting = NewArray<vtkUnsignedCharArray>("InterfaceNode", mesh->GetNumberOfPoints());
   for (size_t v = 0; v < seen.size(); ++v)
   {
-    int n = 0;
-    for (uint64_t b = seen[v]; b; b &= b - 1)
-    {
-      ++n;
-    }
-    meeting->SetValue(static_cast<vtkIdType>(v), static_cast<unsigned char>(n));
+    meeting->SetValue(static_cast<vtkIdType>(v), static_cast<unsigned char>(CountRegions(seen[v])));
   }
   mesh->GetPointData()->AddArray(meeting);
   vtkFieldData* fd = mesh->GetFieldData();

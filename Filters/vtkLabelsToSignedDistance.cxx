@@ -147,11 +147,11 @@ bool vtkLabelsToSignedDistance::ChooseMaterials(vtkDataArray* labels, std::strin
     error = msg.str();
     return false;
   }
-  if (this->Materials.size() > 63)
+  if (this->Materials.size() > static_cast<size_t>(crystalmesh::MaxMaterials))
   {
     std::ostringstream msg;
-    msg << "the image has " << this->Materials.size()
-        << " labels besides the Background; at most 63 materials are meshed together. List the "
+    msg << "the image has " << this->Materials.size() << " labels besides the Background; at most "
+        << crystalmesh::MaxMaterials << " materials are meshed together. List the "
            "ones to mesh in MaterialLabels";
     error = msg.str();
     return false;

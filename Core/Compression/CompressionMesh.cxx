@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Compression/CompressionMesh.h"
 
+#include "LevelSet/MaterialLevelSets.h"
+
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 
@@ -60,14 +62,7 @@ bool CompressionMesh::Build(
 void CompressionMesh::BuildAdjacency()
 {
   const vtkIdType n = this->NumberOfNodes();
-  auto fill = [n](Adjacency& adj, auto forEachPair) {
-    adj.Start.assign(n + 1, 0);
-    forEachPair([&](vtkIdType node, vtkIdType) { ++adj.Start[node + 1]; });
-    std::partial_sum(adj.Start.begin(), adj.Start.end(), adj.Start.begin());
-    adj.Items.resize(adj.Start[n]);
-    std::vector<vtkIdType> cursor(adj.Start.begin(), adj.Start.end() - 1);
-    forEachPair([&](vtkIdType node, vtkIdType item) { adj.Items[cursor[node]++] = item; });
-  };
+  auto fill = [n](Adjacency& adj, auto forEachPair) { FillAdjacency(adj, n, forEachPair); };
   fill(this->NodeTets, [this](auto emit) {
     for (size_t c = 0; c < this->Tets.size(); ++c)
       for (vtkIdType v : this->Tets[c])
@@ -151,7 +146,7 @@ void CompressionMesh::BuildAdjacency()
       {
         for (int k = 0; k < 3; ++k)
         {
-          this->Regions[t[f[k]]] |= uint64_t(1) << 63; // TargetShape::Outside
+          this->Regions[t[f[k]]] |= uint64_t(1) << OutsideRegion;
         }
       }
     }

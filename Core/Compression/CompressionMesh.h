@@ -6,6 +6,7 @@
 #define crystalmesh_CompressionMesh_h
 
 #include "CrystalMeshCoreModule.h"
+#include "Common/Adjacency.h"
 #include "Common/Geometry.h"
 #include "Common/MeshFaces.h"
 
@@ -16,16 +17,6 @@
 
 namespace crystalmesh
 {
-/** Compressed sparse rows: the items of row i are Items[Start[i] .. Start[i+1]). */
-struct Adjacency
-{
-  std::vector<vtkIdType> Start;
-  std::vector<vtkIdType> Items;
-  vtkIdType Size(vtkIdType i) const { return this->Start[i + 1] - this->Start[i]; }
-  const vtkIdType* Begin(vtkIdType i) const { return this->Items.data() + this->Start[i]; }
-  const vtkIdType* End(vtkIdType i) const { return this->Items.data() + this->Start[i + 1]; }
-};
-
 struct CRYSTALMESHCORE_EXPORT CompressionMesh
 {
   std::vector<Point> X;

@@ -8,6 +8,7 @@
 
 #include "CrystalMeshCoreModule.h"
 #include "Compression/CompressionReport.h"
+#include "LevelSet/MaterialLevelSets.h"
 
 #include "vtkType.h"
 
@@ -18,7 +19,6 @@ namespace crystalmesh
 {
 class LevelSetGrid;
 class SurfaceProjector;
-struct MaterialLevelSets;
 struct CompressionMesh;
 
 class CRYSTALMESHCORE_EXPORT TargetShape
@@ -41,7 +41,7 @@ public:
    */
   void SetMaterials(const MaterialLevelSets* materials, const std::vector<uint64_t>* regions);
   bool HasMaterials() const { return this->Materials != nullptr; }
-  static constexpr int Outside = 63;
+  static constexpr int Outside = OutsideRegion;
 
   /**
    * Node i's level: phi with one material, the union's phi or

@@ -6,23 +6,40 @@
 #ifndef crystalmesh_MaterialLevelSets_h
 #define crystalmesh_MaterialLevelSets_h
 
-#include "CrystalMeshCoreModule.h"
 #include "LevelSet/LevelSetGrid.h"
 
+#include <cstdint>
 #include <vector>
 
 namespace crystalmesh
 {
-struct CRYSTALMESHCORE_EXPORT MaterialLevelSets
+/**
+ * The regions that meet at a node, as the bits of a 64-bit word (the
+ * selection's repair and the compression's targets): bit m for material m
+ * (an index), bit OutsideRegion for the outside. So at most MaxMaterials
+ * materials are meshed together.
+ */
+constexpr int OutsideRegion = 63;
+constexpr int MaxMaterials = OutsideRegion;
+
+/** How many regions a node's bits hold. */
+inline int CountRegions(uint64_t regions)
+{
+  int n = 0;
+  for (; regions; regions &= regions - 1)
+  {
+    ++n;
+  }
+  return n;
+}
+
+struct MaterialLevelSets
 {
   std::vector<int> Labels;               // each material's label value
   std::vector<const LevelSetGrid*> Phi;  // each material's signed distance (not owned)
 
   size_t Size() const { return this->Phi.size(); }
   bool Empty() const { return this->Phi.empty(); }
-
-  /** The material whose phi is smallest at x (its index, not its label). */
-  int Winner(const double x[3]) const;
 };
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Selection/Materials.h"
 
+#include "Common/Adjacency.h"
 #include "Common/Threads.h"
 #include "LevelSet/MaterialLevelSets.h"
 
@@ -24,7 +25,7 @@ struct Partition
   const std::vector<Tet>& Tets;
   std::vector<float> Phi;             // Phi[m * N + v]
   std::vector<int> Label;             // the winner at each node
-  std::vector<vtkIdType> Start, Next; // node neighbours, compressed rows
+  Adjacency Neighbours;               // each node's neighbours
   std::vector<int> Owner;             // enveloping material, or -1
   std::vector<char> OnBody;           // on the body's (the union's) boundary
   MaterialPartitionReport& Report;
@@ -66,23 +67,13 @@ struct Partition
     }
     ParallelSort(edges.begin(), edges.end());
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-    this->Start.assign(this->N + 1, 0);
-    for (const Edge& e : edges)
-    {
-      ++this->Start[e.first + 1];
-      ++this->Start[e.second + 1];
-    }
-    for (vtkIdType v = 0; v < this->N; ++v)
-    {
-      this->Start[v + 1] += this->Start[v];
-    }
-    this->Next.resize(this->Start[this->N]);
-    std::vector<vtkIdType> fill(this->Start.begin(), this->Start.end() - 1);
-    for (const Edge& e : edges)
-    {
-      this->Next[fill[e.first]++] = e.second;
-      this->Next[fill[e.second]++] = e.first;
-    }
+    FillAdjacency(this->Neighbours, this->N, [&edges](auto emit) {
+      for (const Edge& e : edges)
+      {
+        emit(e.first, e.second);
+        emit(e.second, e.first);
+      }
+    });
   }
 
   // The paper's rule with phi_a - phi_b on each edge to another material's node.
@@ -93,9 +84,9 @@ struct Partition
       return false;
     }
     const int a = this->Label[v];
-    for (vtkIdType k = this->Start[v]; k < this->Start[v + 1]; ++k)
+    for (vtkIdType k = this->Neighbours.Start[v]; k < this->Neighbours.Start[v + 1]; ++k)
     {
-      const vtkIdType w = this->Next[k];
+      const vtkIdType w = this->Neighbours.Items[k];
       const int b = this->Label[w];
       if (b == a)
       {
@@ -115,9 +106,9 @@ struct Partition
   // Whether v can be enveloped by m without two materials in one tet.
   bool Compatible(vtkIdType v, int m) const
   {
-    for (vtkIdType k = this->Start[v]; k < this->Start[v + 1]; ++k)
+    for (vtkIdType k = this->Neighbours.Start[v]; k < this->Neighbours.Start[v + 1]; ++k)
     {
-      const int o = this->Owner[this->Next[k]];
+      const int o = this->Owner[this->Neighbours.Items[k]];
       if (o >= 0 && o != m)
       {
         return false;
@@ -211,7 +202,7 @@ struct Repair
   std::vector<int>& Material;
   const std::vector<char>& OnBody;
   vtkIdType N;
-  std::vector<vtkIdType> Start, Items; // node -> tets
+  Adjacency NodeTets;                  // each node's tets
   int M;
   std::vector<uint64_t> Present;       // node -> its materials, as bits
   std::vector<uint64_t> Patches;       // node, material -> the patches there, as bits
@@ -226,27 +217,15 @@ struct Repair
     , N(static_cast<vtkIdType>(onBody.size()))
     , M(materials)
   {
-    this->Start.assign(this->N + 1, 0);
-    for (const Tet& t : tets)
-    {
-      for (vtkIdType v : t)
+    FillAdjacency(this->NodeTets, this->N, [&tets](auto emit) {
+      for (size_t c = 0; c < tets.size(); ++c)
       {
-        ++this->Start[v + 1];
+        for (vtkIdType v : tets[c])
+        {
+          emit(v, static_cast<vtkIdType>(c));
+        }
       }
-    }
-    for (vtkIdType v = 0; v < this->N; ++v)
-    {
-      this->Start[v + 1] += this->Start[v];
-    }
-    this->Items.resize(this->Start[this->N]);
-    std::vector<vtkIdType> fill(this->Start.begin(), this->Start.end() - 1);
-    for (size_t c = 0; c < tets.size(); ++c)
-    {
-      for (vtkIdType v : tets[c])
-      {
-        this->Items[fill[v]++] = static_cast<vtkIdType>(c);
-      }
-    }
+    });
     this->Present.assign(this->N, 0);
     this->Patches.assign(static_cast<size_t>(this->N) * this->M, 0);
     this->Broken.assign(this->N, 0);
@@ -257,7 +236,7 @@ struct Repair
   }
 
   static uint64_t Bit(int m) { return uint64_t(1) << m; }
-  static constexpr int Outside = 63; // the patch bit of the body's boundary
+  static constexpr int Outside = OutsideRegion; // the patch bit of the body's boundary
 
   // Node v's materials; for each, the patches of its boundary at v (the
   // material, or Outside, across each boundary triangle) and whether those
@@ -265,9 +244,9 @@ struct Repair
   void Update(vtkIdType v)
   {
     uint64_t bits = 0;
-    for (vtkIdType k = this->Start[v]; k < this->Start[v + 1]; ++k)
+    for (vtkIdType k = this->NodeTets.Start[v]; k < this->NodeTets.Start[v + 1]; ++k)
     {
-      bits |= Bit(this->Material[this->Items[k]]);
+      bits |= Bit(this->Material[this->NodeTets.Items[k]]);
     }
     this->Present[v] = bits;
     this->Broken[v] = 0;
@@ -282,9 +261,9 @@ struct Repair
     uint64_t patches = 0;
     std::vector<std::pair<vtkIdType, vtkIdType>>& link = this->Link;
     link.clear();
-    for (vtkIdType k = this->Start[v]; k < this->Start[v + 1]; ++k)
+    for (vtkIdType k = this->NodeTets.Start[v]; k < this->NodeTets.Start[v + 1]; ++k)
     {
-      const vtkIdType c = this->Items[k];
+      const vtkIdType c = this->NodeTets.Items[k];
       if (this->Material[c] != m)
       {
         continue;
@@ -304,13 +283,13 @@ struct Repair
         // The face (v, a, b); across it, the other tet at v holding a and b.
         const vtkIdType a = others[f], b = others[(f + 1) % 3], opposite = others[(f + 2) % 3];
         int across = Outside;
-        for (vtkIdType j = this->Start[v]; j < this->Start[v + 1]; ++j)
+        for (vtkIdType j = this->NodeTets.Start[v]; j < this->NodeTets.Start[v + 1]; ++j)
         {
-          const Tet& s = this->Tets[this->Items[j]];
-          if (this->Items[j] != c && std::count(s.begin(), s.end(), a) &&
+          const Tet& s = this->Tets[this->NodeTets.Items[j]];
+          if (this->NodeTets.Items[j] != c && std::count(s.begin(), s.end(), a) &&
             std::count(s.begin(), s.end(), b) && !std::count(s.begin(), s.end(), opposite))
           {
-            across = this->Material[this->Items[j]];
+            across = this->Material[this->NodeTets.Items[j]];
             break;
           }
         }
@@ -389,12 +368,12 @@ struct Repair
       return -1; // (the body's own selection has no interior edge joining its boundary nodes)
     }
     int m = -1;
-    for (vtkIdType k = this->Start[u]; k < this->Start[u + 1]; ++k)
+    for (vtkIdType k = this->NodeTets.Start[u]; k < this->NodeTets.Start[u + 1]; ++k)
     {
-      const Tet& t = this->Tets[this->Items[k]];
+      const Tet& t = this->Tets[this->NodeTets.Items[k]];
       if (std::count(t.begin(), t.end(), w))
       {
-        const int tm = this->Material[this->Items[k]];
+        const int tm = this->Material[this->NodeTets.Items[k]];
         if (m >= 0 && tm != m)
         {
           return -1;
@@ -411,15 +390,6 @@ struct Repair
     return this->Present[v] | (this->OnBody[v] ? Bit(Outside) : 0);
   }
 
-  static int Count(uint64_t bits)
-  {
-    int n = 0;
-    for (; bits; bits &= bits - 1)
-    {
-      ++n;
-    }
-    return n;
-  }
 
   // The faces of tet c whose three nodes lie on one junction curve (three
   // regions or more in common: compression would put them on one line), and
@@ -434,11 +404,11 @@ struct Repair
     for (int f = 0; f < 4; ++f)
     {
       const int a = (f + 1) % 4, b = (f + 2) % 4, d = (f + 3) % 4;
-      n += Count(r[a] & r[b] & r[d]) >= 3 ? 1 : 0;
+      n += CountRegions(r[a] & r[b] & r[d]) >= 3 ? 1 : 0;
     }
     for (const auto& e : TetEdges)
     {
-      n += Count(r[e[0]] & r[e[1]]) >= 4 ? 1 : 0;
+      n += CountRegions(r[e[0]] & r[e[1]]) >= 4 ? 1 : 0;
     }
     return n;
   }
@@ -449,7 +419,7 @@ struct Repair
     std::vector<vtkIdType> tets;
     for (vtkIdType v : nodes)
     {
-      tets.insert(tets.end(), this->Items.begin() + this->Start[v], this->Items.begin() + this->Start[v + 1]);
+      tets.insert(tets.end(), this->NodeTets.Begin(v), this->NodeTets.End(v));
     }
     std::sort(tets.begin(), tets.end());
     tets.erase(std::unique(tets.begin(), tets.end()), tets.end());
@@ -530,7 +500,7 @@ struct Repair
 
   std::vector<vtkIdType> TetsAt(vtkIdType v) const
   {
-    return std::vector<vtkIdType>(this->Items.begin() + this->Start[v], this->Items.begin() + this->Start[v + 1]);
+    return std::vector<vtkIdType>(this->NodeTets.Begin(v), this->NodeTets.End(v));
   }
 
   // The best move among: each of `groups`, and each union of two of them,
@@ -601,12 +571,12 @@ struct Repair
           if (this->BadEdge(u, w) >= 0)
           {
             std::vector<vtkIdType> around;
-            for (vtkIdType k = this->Start[u]; k < this->Start[u + 1]; ++k)
+            for (vtkIdType k = this->NodeTets.Start[u]; k < this->NodeTets.Start[u + 1]; ++k)
             {
-              const Tet& s = this->Tets[this->Items[k]];
+              const Tet& s = this->Tets[this->NodeTets.Items[k]];
               if (std::count(s.begin(), s.end(), w))
               {
-                around.push_back(this->Items[k]);
+                around.push_back(this->NodeTets.Items[k]);
               }
             }
             made += this->Fix({ this->TetsAt(u), this->TetsAt(w), around }, { u, w }) ? 1 : 0;
@@ -718,9 +688,9 @@ std::vector<int> PartitionMaterials(const std::vector<Point>& points, const std:
   }
   for (vtkIdType v = 0; v < p.N; ++v)
   {
-    for (vtkIdType k = p.Start[v]; k < p.Start[v + 1] && p.Owner[v] >= 0; ++k)
+    for (vtkIdType k = p.Neighbours.Start[v]; k < p.Neighbours.Start[v + 1] && p.Owner[v] >= 0; ++k)
     {
-      const vtkIdType w = p.Next[k];
+      const vtkIdType w = p.Neighbours.Items[k];
       if (p.Owner[w] >= 0 && p.Owner[w] != p.Owner[v])
       {
         report.Conflicts.emplace_back(std::min(v, w), std::max(v, w));
