@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <utility>
 
 namespace crystalmesh
 {
@@ -73,9 +74,10 @@ void CompressionMesh::BuildAdjacency()
   // order, in the order of their sorted corners (as a sort of every face
   // use would give them, without holding four uses a tet). A face is shared
   // when another tet around one of its corners holds the other two.
-  vtkSMPThreadLocal<std::vector<FaceUse>> found;
+  // Each kept face with whether it is on the outside (not an interface).
+  vtkSMPThreadLocal<std::vector<std::pair<FaceUse, bool>>> found;
   vtkSMPTools::For(0, static_cast<vtkIdType>(this->Tets.size()), [&](vtkIdType b, vtkIdType e) {
-    std::vector<FaceUse>& local = found.Local();
+    std::vector<std::pair<FaceUse, bool>>& local = found.Local();
     for (vtkIdType c = b; c < e; ++c)
     {
       const Tet& t = this->Tets[c];
@@ -101,22 +103,22 @@ void CompressionMesh::BuildAdjacency()
           std::array<uint32_t, 3> corners = { static_cast<uint32_t>(p), static_cast<uint32_t>(q),
             static_cast<uint32_t>(r) };
           std::sort(corners.begin(), corners.end());
-          local.push_back({ corners, static_cast<uint32_t>(c), k });
+          local.push_back({ { corners, static_cast<uint32_t>(c), k }, !shared });
         }
       }
     }
   });
-  std::vector<FaceUse> boundary;
-  for (const std::vector<FaceUse>& local : found)
+  std::vector<std::pair<FaceUse, bool>> boundary;
+  for (const auto& local : found)
   {
     boundary.insert(boundary.end(), local.begin(), local.end());
   }
   std::sort(boundary.begin(), boundary.end());
   this->Faces.clear();
-  for (const FaceUse& use : boundary)
+  for (const auto& face : boundary)
   {
-    const Tet& t = this->Tets[use.Tet];
-    const int* f = TetFaces[use.Opposite];
+    const Tet& t = this->Tets[face.first.Tet];
+    const int* f = TetFaces[face.first.Opposite];
     this->Faces.push_back({ t[f[0]], t[f[1]], t[f[2]] });
   }
   this->Boundary.assign(n, 0);
@@ -138,15 +140,13 @@ void CompressionMesh::BuildAdjacency()
         this->Regions[v] |= uint64_t(1) << this->Material[c];
       }
     }
-    for (const FaceUse& use : boundary)
+    for (size_t k = 0; k < boundary.size(); ++k)
     {
-      const Tet& t = this->Tets[use.Tet];
-      const int* f = TetFaces[use.Opposite];
-      if (IsOuterFace(t[f[0]], t[f[1]], t[f[2]], use.Tet))
+      if (boundary[k].second)
       {
-        for (int k = 0; k < 3; ++k)
+        for (vtkIdType v : this->Faces[k])
         {
-          this->Regions[t[f[k]]] |= uint64_t(1) << OutsideRegion;
+          this->Regions[v] |= uint64_t(1) << OutsideRegion;
         }
       }
     }
@@ -197,20 +197,6 @@ void CompressionMesh::BuildAdjacency()
       std::copy(row.begin(), row.end(), nodes.Items.begin() + nodes.Start[i]);
     }
   });
-}
-
-//------------------------------------------------------------------------------
-bool CompressionMesh::IsOuterFace(vtkIdType p, vtkIdType q, vtkIdType r, vtkIdType tet) const
-{
-  for (const vtkIdType* o = this->NodeTets.Begin(p); o != this->NodeTets.End(p); ++o)
-  {
-    const Tet& u = this->Tets[*o];
-    if (*o != tet && std::count(u.begin(), u.end(), q) && std::count(u.begin(), u.end(), r))
-    {
-      return false;
-    }
-  }
-  return true;
 }
 
 //------------------------------------------------------------------------------

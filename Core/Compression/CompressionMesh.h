@@ -66,8 +66,6 @@ struct CRYSTALMESHCORE_EXPORT CompressionMesh
 
 private:
   void BuildAdjacency();
-  // Whether no tet but `tet` has the face (p, q, r) (NodeTets must be built).
-  bool IsOuterFace(vtkIdType p, vtkIdType q, vtkIdType r, vtkIdType tet) const;
 };
 }
 
