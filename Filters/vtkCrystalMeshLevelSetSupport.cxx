@@ -12,6 +12,7 @@
 #include "vtkImageData.h"
 #include "vtkLevelSetSampler.h"
 #include "vtkInformation.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -248,6 +249,24 @@ bool PolyDataToDistanceMesh(vtkPolyData* input, DistanceMesh& mesh, SurfaceRepor
 std::string MaterialArrayName(int label)
 {
   return "MaterialPhi_" + std::to_string(label);
+}
+
+//------------------------------------------------------------------------------
+void AddMaterialLevelSets(
+  vtkImageData* image, const std::vector<int>& labels, const std::vector<vtkDataArray*>& phis)
+{
+  if (labels.size() < 2)
+  {
+    return; // one material is the body itself
+  }
+  auto array = NewArray<vtkIntArray>(MaterialLabelsArray, static_cast<vtkIdType>(labels.size()));
+  for (size_t m = 0; m < labels.size(); ++m)
+  {
+    array->SetValue(static_cast<vtkIdType>(m), labels[m]);
+    phis[m]->SetName(MaterialArrayName(labels[m]).c_str());
+    image->GetPointData()->AddArray(phis[m]);
+  }
+  image->GetFieldData()->AddArray(array);
 }
 
 //------------------------------------------------------------------------------

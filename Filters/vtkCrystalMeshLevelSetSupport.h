@@ -19,6 +19,7 @@
 class vtkAlgorithm;
 class vtkLevelSetSampler;
 class vtkFieldData;
+class vtkDataArray;
 class vtkImageData;
 class vtkInformation;
 class vtkPolyData;
@@ -77,6 +78,14 @@ CRYSTALMESHFILTERS_EXPORT void AddSurfaceReport(vtkFieldData* fd, const SurfaceR
  */
 inline constexpr const char* MaterialLabelsArray = "MaterialLabels";
 CRYSTALMESHFILTERS_EXPORT std::string MaterialArrayName(int label);
+
+/**
+ * Make `image` a level set of several materials: `phis` (one per label,
+ * renamed MaterialArrayName(label)) beside its body's array, and
+ * MaterialLabels. Nothing with fewer than two: one material is the body.
+ */
+CRYSTALMESHFILTERS_EXPORT void AddMaterialLevelSets(
+  vtkImageData* image, const std::vector<int>& labels, const std::vector<vtkDataArray*>& phis);
 
 /**
  * The materials of level-set image `image`: a sampler each in `samplers`

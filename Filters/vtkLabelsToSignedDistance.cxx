@@ -13,8 +13,6 @@
 #include "vtkImageGaussianSmooth.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkIntArray.h"
-#include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -67,6 +65,12 @@ bool vtkLabelsToSignedDistance::IsInside(double value) const
 }
 
 //------------------------------------------------------------------------------
+bool vtkLabelsToSignedDistance::ListsMaterials() const
+{
+  return this->MaterialLabels && std::string(this->MaterialLabels).find_first_not_of(" ,") != std::string::npos;
+}
+
+//------------------------------------------------------------------------------
 bool vtkLabelsToSignedDistance::ChooseMaterials(vtkDataArray* labels, std::string& error)
 {
   this->Materials.clear();
@@ -96,7 +100,7 @@ bool vtkLabelsToSignedDistance::ChooseMaterials(vtkDataArray* labels, std::strin
   }
   held << (present.size() > 32 ? " ..." : "");
   const std::string list = this->MaterialLabels ? this->MaterialLabels : "";
-  if (list.find_first_not_of(" ,") == std::string::npos)
+  if (!this->ListsMaterials())
   {
     for (double v : present)
     {
@@ -384,7 +388,7 @@ int vtkLabelsToSignedDistance::RequestData(
   // Each material's own level set. A label that smoothing erases (a few
   // stray voxels) is left out with a warning when every label was asked
   // for, and refused when the user listed it.
-  const bool listed = this->MaterialLabels && std::string(this->MaterialLabels).find_first_not_of(" ,") != std::string::npos;
+  const bool listed = this->ListsMaterials();
   std::vector<int> kept;
   std::vector<vtkSmartPointer<vtkDataArray>> phis;
   for (size_t m = 0; m < this->Materials.size(); ++m)
@@ -418,19 +422,8 @@ int vtkLabelsToSignedDistance::RequestData(
     kept.push_back(value);
     phis.push_back(one->GetPointData()->GetScalars());
   }
-  if (kept.size() < 2)
-  {
-    // One material is the plain single-material level set (the body's).
-    return 1;
-  }
-  auto labelArray = crystalmesh::NewArray<vtkIntArray>(
-    crystalmesh::MaterialLabelsArray, static_cast<vtkIdType>(kept.size()));
-  for (size_t m = 0; m < kept.size(); ++m)
-  {
-    labelArray->SetValue(static_cast<vtkIdType>(m), kept[m]);
-    output->GetPointData()->AddArray(phis[m]);
-  }
-  output->GetFieldData()->AddArray(labelArray);
+  crystalmesh::AddMaterialLevelSets(
+    output, kept, std::vector<vtkDataArray*>(phis.begin(), phis.end()));
   output->GetPointData()->SetActiveScalars(this->OutputArrayName);
   return 1;
 }

@@ -118,6 +118,8 @@ private:
   // Materials mode: the label values that are materials, sorted; false with
   // `error` when a listed label is absent or none is left.
   bool ChooseMaterials(vtkDataArray* labels, std::string& error);
+  // Whether MaterialLabels lists labels (else every label but Background).
+  bool ListsMaterials() const;
   // The signed distance to the 0.5 isosurface of the smoothed mask of the
   // voxels for which `inside(value)` holds, over the selected voxels' box
   // (lo..hi) and the output `box`, as the float point array `name` of `target`.

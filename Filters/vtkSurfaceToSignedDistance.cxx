@@ -5,6 +5,7 @@
 #include "vtkCrystalMeshLevelSetSupport.h"
 
 #include "Common/Threads.h"
+#include "vtkBoundingBox.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -13,7 +14,6 @@
 #include "vtkObjectFactory.h"
 #include "vtkAlgorithmOutput.h"
 #include "vtkFloatArray.h"
-#include "vtkIntArray.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
@@ -54,8 +54,7 @@ bool vtkSurfaceToSignedDistance::ComputeBox(vtkInformationVector* inputs, crysta
     return false;
   }
   // The box covers every surface.
-  double bounds[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX,
-    VTK_DOUBLE_MIN };
+  vtkBoundingBox all;
   const int n = inputs->GetNumberOfInformationObjects();
   for (int i = 0; i < n; ++i)
   {
@@ -74,12 +73,10 @@ bool vtkSurfaceToSignedDistance::ComputeBox(vtkInformationVector* inputs, crysta
       }
       return false;
     }
-    for (int k = 0; k < 3; ++k)
-    {
-      bounds[2 * k] = std::min(bounds[2 * k], b[2 * k]);
-      bounds[2 * k + 1] = std::max(bounds[2 * k + 1], b[2 * k + 1]);
-    }
+    all.AddBounds(b);
   }
+  double bounds[6];
+  all.GetBounds(bounds);
   std::string error;
   const crystalmesh::SurfaceLevelSetSettings& s = this->Settings;
   if (!crystalmesh::MakeDistanceBox(bounds, s.VoxelSize, s.Dimension, s.Padding, s.MemoryLimit, box, error))
@@ -150,7 +147,6 @@ int vtkSurfaceToSignedDistance::RequestData(
   }
   const vtkIdType points = output->GetNumberOfPoints();
   auto body = crystalmesh::NewArray<vtkFloatArray>(this->OutputArrayName, points);
-  std::vector<char> kept(n, 0);
   vtkSMPTools::For(0, points, [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType v = b; v < e; ++v)
     {
@@ -165,7 +161,8 @@ int vtkSurfaceToSignedDistance::RequestData(
       body->SetValue(v, later);
     }
   });
-  auto labels = crystalmesh::NewArray<vtkIntArray>(crystalmesh::MaterialLabelsArray, 0);
+  std::vector<int> labels;
+  std::vector<vtkDataArray*> kept;
   for (int i = 0; i < n; ++i)
   {
     const float* phi = phis[i]->GetPointer(0);
@@ -175,14 +172,11 @@ int vtkSurfaceToSignedDistance::RequestData(
                       "where surfaces overlap, so it is no material of the mesh; give it after them");
       continue;
     }
-    labels->InsertNextValue(i + 1);
-    output->GetPointData()->AddArray(phis[i]);
+    labels.push_back(i + 1);
+    kept.push_back(phis[i]);
   }
   output->GetPointData()->SetScalars(body);
-  if (labels->GetNumberOfTuples() > 1)
-  {
-    output->GetFieldData()->AddArray(labels);
-  }
+  crystalmesh::AddMaterialLevelSets(output, labels, kept);
   return 1;
 }
 
