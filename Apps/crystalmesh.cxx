@@ -12,6 +12,7 @@
 
 #include "vtkBoundaryCompressor.h"
 #include "vtkCrystallineMesher.h"
+#include "vtkBoundingBox.h"
 #include "vtkLabelsToSignedDistance.h"
 #include "vtkLevelSetSampler.h"
 #include "vtkOFFSurfaceReader.h"
@@ -46,7 +47,6 @@
 #include "vtkXMLImageDataWriter.h"
 #include "vtkXMLPolyDataReader.h"
 
-#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -340,22 +340,17 @@ vtkSmartPointer<vtkImageData> LevelSet(const Options& o, const ArgumentParser& c
     // Several surfaces are several materials (the later wins where they
     // overlap); the boundary then fits the level set, not one surface.
     vtkNew<vtkSurfaceToSignedDistance> sdf;
-    double bounds[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX,
-    VTK_DOUBLE_MIN };
+    vtkBoundingBox all;
     for (const std::string& input : o.Inputs)
     {
       surface = ReadSurface(input);
       sdf->AddInputData(surface);
-      double b[6];
-      surface->GetBounds(b);
-      for (int k = 0; k < 3; ++k)
-      {
-        bounds[2 * k] = std::min(bounds[2 * k], b[2 * k]);
-        bounds[2 * k + 1] = std::max(bounds[2 * k + 1], b[2 * k + 1]);
-      }
+      all.AddBounds(surface->GetBounds());
     }
     if (o.Inputs.size() > 1)
       surface = nullptr;
+    double bounds[6];
+    all.GetBounds(bounds);
     // Refuse an oversized lattice before spending time on the level set.
     int cubes[3];
     double H;
