@@ -173,12 +173,17 @@ def write_image(img, path):
     return path
 
 
+def cli_mesh(tag, out, *args, levels=0):
+    """crystalmesh ARGS -o OUT at CELLS and `levels`, required to succeed;
+    returns the mesh read back and the CLI's stderr."""
+    p = cmtest.run_cli(*args, "-o", out, "--cells", CELLS, "--levels", levels, "--quiet")
+    require(p.returncode == 0, f"{tag}: crystalmesh failed: {p.stderr.strip()[-400:]}")
+    return cmtest.read_vtu(out), p.stderr
+
+
 def cli_labels_all():
     path = write_image(label_image("halves", background=7, offset=10), "halves_labels.vti")
-    out = "halves_labels.vtu"
-    p = cmtest.run_cli(path, "-o", out, "--cells", CELLS, "--levels", 0, "--labels", "all", "--background", 7, "--quiet")
-    require(p.returncode == 0, f"crystalmesh --labels all failed: {p.stderr.strip()[-400:]}")
-    g = cmtest.read_vtu(out)
+    g, _ = cli_mesh("--labels all", "halves_labels.vtu", path, "--labels", "all", "--background", 7)
     require(field_ints(g, "MaterialLabels") == [11, 12],
             f"--labels all: MaterialLabels {field_ints(g, 'MaterialLabels')}, want [11, 12]")
     rep = mcm.check(g)
@@ -195,10 +200,7 @@ def refined_interfaces():
     tet with a face between two materials is at level 1), and the rules
     still hold."""
     path = write_image(label_image("halves", background=7, offset=10), "halves_labels_refined.vti")
-    p = cmtest.run_cli(path, "-o", "halves_refined.vtu", "--cells", CELLS, "--levels", 1, "--labels", "all",
-                       "--background", 7, "--quiet")
-    require(p.returncode == 0, f"crystalmesh --levels 1 failed: {p.stderr.strip()[-400:]}")
-    g = cmtest.read_vtu("halves_refined.vtu")
+    g, _ = cli_mesh("--levels 1", "halves_refined.vtu", path, "--labels", "all", "--background", 7, levels=1)
     rep = mcm.check(g)
     require_valid(rep, "--levels 1", [11, 12])
     _, tets, faces = regions_of(g)
@@ -220,10 +222,7 @@ def refined_interfaces():
 
 def cli_labels_subset():
     path = write_image(label_image("three"), "three_labels.vti")
-    out = "three_subset.vtu"
-    p = cmtest.run_cli(path, "-o", out, "--cells", CELLS, "--levels", 0, "--labels", "1,3", "--quiet")
-    require(p.returncode == 0, f"crystalmesh --labels 1,3 failed: {p.stderr.strip()[-400:]}")
-    g = cmtest.read_vtu(out)
+    g, _ = cli_mesh("--labels 1,3", "three_subset.vtu", path, "--labels", "1,3")
     require(field_ints(g, "MaterialLabels") == [1, 3],
             f"--labels 1,3: MaterialLabels {field_ints(g, 'MaterialLabels')}")
     rep = mcm.check(g)
@@ -255,9 +254,7 @@ def one_label_is_single_material():
     Material array), as the single-material pipeline makes it."""
     path = write_image(label_image("halves"), "halves_one.vti")
     out = "halves_one.vtu"
-    p = cmtest.run_cli(path, "-o", out, "--cells", CELLS, "--levels", 0, "--labels", "2", "--quiet")
-    require(p.returncode == 0, f"crystalmesh --labels 2 failed: {p.stderr.strip()[-400:]}")
-    g = cmtest.read_vtu(out)
+    g, _ = cli_mesh("--labels 2", out, path, "--labels", "2")
     require(g.GetCellData().GetArray("Material") is None, "one label: the mesh has a Material array")
     r = cmtest.meshcheck(out)
     for key, want in (("inverted", 0), ("manifold", 1), ("tets_with_4_boundary_nodes", 0),
@@ -334,9 +331,7 @@ def writers_round_trip():
     meshio reads them back: each tet's label, and the interface triangles
     (one tag per pair of materials, the same triangles as the mesh's)."""
     path = write_image(label_image("three"), "three_all.vti")
-    p = cmtest.run_cli(path, "-o", "three_all.vtu", "--cells", CELLS, "--levels", 0, "--labels", "all", "--quiet")
-    require(p.returncode == 0, f"crystalmesh failed: {p.stderr.strip()[-400:]}")
-    g = cmtest.read_vtu("three_all.vtu")
+    g, _ = cli_mesh("--labels all", "three_all.vtu", path, "--labels", "all")
     pts, tets, faces = regions_of(g)
     pairs = sorted(set(faces.values()))
     require(len(pairs) >= 2, f"the mesh has interfaces {pairs}, want at least two")
@@ -383,11 +378,9 @@ def vanishing_label():
     lab[inside[len(inside) // 2] + 1] = 9
     img.GetPointData().GetScalars().Modified()
     path = write_image(img, "halves_stray.vti")
-    p = cmtest.run_cli(path, "-o", "stray.vtu", "--cells", CELLS, "--levels", 0, "--labels", "all", "--quiet")
-    require(p.returncode == 0, f"--labels all failed: {p.stderr.strip()[-400:]}")
-    require("material 9 is left out" in p.stderr and "--smoothing" in p.stderr,
-            f"no warning naming material 9 and --smoothing: {p.stderr.strip()[-400:]!r}")
-    g = cmtest.read_vtu("stray.vtu")
+    g, stderr = cli_mesh("--labels all", "stray.vtu", path, "--labels", "all")
+    require("material 9 is left out" in stderr and "--smoothing" in stderr,
+            f"no warning naming material 9 and --smoothing: {stderr.strip()[-400:]!r}")
     require(field_ints(g, "MaterialLabels") == [1, 2], f"MaterialLabels {field_ints(g, 'MaterialLabels')}")
     p = cmtest.run_cli(path, "-o", "stray_listed.vtu", "--cells", CELLS, "--levels", 0, "--labels", "1,2,9", "--quiet")
     require(p.returncode != 0 and "material 9" in p.stderr and not os.path.exists("stray_listed.vtu"),
@@ -426,9 +419,7 @@ def several_surfaces():
     for name, files, exact in (("nested", (big, small), {1: ball(0.8) - ball(0.4), 2: ball(0.4)}),
                                ("overlapping", (left, right), {1: ball(0.5) - lens, 2: ball(0.5)})):
         out = f"surfaces_{name}.vtu"
-        p = cmtest.run_cli(*files, "-o", out, "--cells", CELLS, "--levels", 0, "--quiet")
-        require(p.returncode == 0, f"{name}: crystalmesh failed: {p.stderr.strip()[-400:]}")
-        g = cmtest.read_vtu(out)
+        g, _ = cli_mesh(name, out, *files)
         require(field_ints(g, "MaterialLabels") == [1, 2], f"{name}: MaterialLabels {field_ints(g, 'MaterialLabels')}")
         rep = mcm.check(g)
         require_valid(rep, name, [1, 2])
