@@ -89,13 +89,15 @@ void vtkEnvelopedNodeSelector::AddMaterials(
   crystalmesh::AddFieldInt(fd, "MaterialRepairMoves", static_cast<int>(m.Moves));
   crystalmesh::AddFieldInt(fd, "MaterialsManifold", m.NonManifoldNodes == 0);
   crystalmesh::AddFieldInt(fd, "MaterialsNoTetOnOnePatch", m.FourOnOnePatch == 0);
-  crystalmesh::AddFieldInt(fd, "MaterialsNoInteriorEdgeOnOnePatch", m.FaultEdges.empty());
+  crystalmesh::AddFieldInt(fd, "MaterialsNoInteriorEdgeOnOnePatch", m.InteriorEdgesOnOnePatch == 0);
+  crystalmesh::AddFieldInt(fd, "MaterialsJunctionRule", m.JunctionFaults == 0);
   if (!m.Holds())
   {
     vtkWarningMacro("the materials' sub-meshes still break the topology after "
       << m.Moves << " repairs: " << m.NonManifoldNodes << " non-manifold nodes, "
-      << m.FaultEdges.size() << " interior edges and " << m.FourOnOnePatch
-      << " tets with all their nodes on one surface of their material's boundary. Raise the "
+      << m.InteriorEdgesOnOnePatch << " interior edges and " << m.FourOnOnePatch
+      << " tets with all their nodes on one surface of their material's boundary, "
+      << m.JunctionFaults << " faces or edges on one junction curve or point. Raise the "
          "lattice's NumberOfCells or the refinement levels (MaxLevel) so the lattice resolves "
          "every material");
   }

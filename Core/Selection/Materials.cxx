@@ -710,6 +710,7 @@ std::vector<int> PartitionMaterials(const std::vector<Point>& points, const std:
     report.PerMaterial[m] = AnalyzeTopology(p.N, MaterialTets(tets, material, m));
   }
   // The faults left, by the patch rule.
+  std::vector<Edge> badEdges; // each bad edge once, where tets share it
   for (size_t c = 0; c < tets.size(); ++c)
   {
     const Tet& t = tets[c];
@@ -741,11 +742,16 @@ std::vector<int> PartitionMaterials(const std::vector<Point>& points, const std:
       if (repair.BadEdge(u, w) >= 0)
       {
         report.FaultEdges.emplace_back(u, w);
+        badEdges.emplace_back(u, w);
       }
     }
   }
-  std::sort(report.FaultEdges.begin(), report.FaultEdges.end());
-  report.FaultEdges.erase(std::unique(report.FaultEdges.begin(), report.FaultEdges.end()), report.FaultEdges.end());
+  for (std::vector<Edge>* edges : { &report.FaultEdges, &badEdges })
+  {
+    std::sort(edges->begin(), edges->end());
+    edges->erase(std::unique(edges->begin(), edges->end()), edges->end());
+  }
+  report.InteriorEdgesOnOnePatch = badEdges.size();
   for (vtkIdType v = 0; v < p.N; ++v)
   {
     for (int m = 0; m < p.M; ++m)

@@ -42,6 +42,8 @@ struct MaterialPartitionReport
    * ends on one junction point (four or more), counted once per tet.
    */
   size_t JunctionFaults = 0;
+  /** Interior edges of a material joining two nodes of one patch of its boundary. */
+  size_t InteriorEdgesOnOnePatch = 0;
   std::vector<Edge> FaultEdges; // the bad edges, and the longest edge of each tet on one patch or junction
   /** Each material's sub-mesh's topology by the literal rule, every boundary node alike. */
   std::vector<Topology> PerMaterial;
