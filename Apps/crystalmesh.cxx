@@ -71,8 +71,9 @@ const char* Formats = R"(INPUT
                      surfaces are several materials of one mesh, labels 1, 2, ...
                      in order, the later winning where they overlap)
   distance image     .vti .mha .mhd .nrrd .nii .nii.gz  (negative inside; --array NAME)
-  label image        same formats, with --label L or --threshold T (one shape), or
-                     --labels all | L1,L2,... (several materials, one mesh)
+  label image        same formats: every label but --background (0) a material of one
+                     mesh (as --labels all), or --labels L1,L2,..., or one shape with
+                     --label L or --threshold T
   OpenVDB level set  .vdb                         (--grid NAME)
 
 OUTPUT, by extension (each solver format also carries the boundary faces,
@@ -304,7 +305,9 @@ vtkSmartPointer<vtkImageData> ReadImage(const std::string& file)
 }
 
 // The signed distance array of an image input: --array, else SignedDistance,
-// else the image's only array; refused (with a hint for label images) when unusable.
+// else the image's only array; refused when unusable. Empty when the image
+// is, by all signs, a label image or a mask (no array is ever negative) and
+// no --array was named: it is then meshed as one, every label a material.
 std::string DistanceArray(vtkImageData* image, const Options& o, const ArgumentParser& cli)
 {
   vtkPointData* pd = image->GetPointData();
@@ -312,6 +315,8 @@ std::string DistanceArray(vtkImageData* image, const Options& o, const ArgumentP
   if (o.Array.empty() && !pd->GetArray(name.c_str()) && pd->GetNumberOfArrays() == 1 && pd->GetArrayName(0))
     name = pd->GetArrayName(0); // a single unnamed-in-doubt array is the distance
   const std::string why = vtkLevelSetSampler::Validate(image, name.c_str());
+  if (!why.empty() && o.Array.empty() && why.find(vtkLevelSetSampler::LabelImageHint()) != std::string::npos)
+    return std::string();
   if (!why.empty())
   {
     // The filters' advice for label images names a filter; here it is a flag.
@@ -378,7 +383,15 @@ vtkSmartPointer<vtkImageData> LevelSet(const Options& o, const ArgumentParser& c
   if (!o.Labels && !o.Threshold && !o.Materials)
   {
     arrayName = DistanceArray(image, o, cli);
-    return image;
+    if (!arrayName.empty())
+      return image;
+    // A label image given as it is: every label but the background is a
+    // material (one label gives a plain mesh), as with --labels all.
+    labels->SetMode(vtkLabelsToSignedDistance::MATERIALS);
+    labels->SetMaterialLabels("");
+    std::cerr << "crystalmesh: '" << o.Input << "' has no signed distance and is read as a label image: "
+              << "every label but --background " << labels->GetBackground()
+              << " is a material (as --labels all); give --label L for one shape\n";
   }
   labels->SetInputData(image);
   if (!o.Array.empty())

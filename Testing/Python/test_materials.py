@@ -25,8 +25,8 @@ for the Material cell array it checks):
   junctions are not fitted yet);
 - at --levels 1 every tet at an interface is refined (the interfaces are
   refined as the outer surface is) and the rules and limits hold;
-- the CLI meshes a label image with --labels all and --labels L1,L2 and
-  refuses, with a message that names the flag, a label the image lacks, a
+- the CLI meshes a label image with --labels all (or no flag: the same
+  mesh) and --labels L1,L2 and refuses, with a message that names the flag, a label the image lacks, a
   malformed list and two label options at once;
 - every solver format (.msh .mesh .node .inp) carries each tet's material
   and the interface triangles, one tag per pair of materials, and meshio
@@ -192,7 +192,14 @@ def cli_labels_all():
     exact = exact_volumes("halves")
     want = exact[1] / exact[2]
     require(abs(ratio / want - 1) < 0.08, f"--labels all: volume ratio {ratio:.3f}, want {want:.3f}")
-    return f"{rep['tets']} tets, volume ratio {ratio:.3f} (exact {want:.3f})"
+    # A label image given with no flag is meshed as with --labels all.
+    plain, stderr = cli_mesh("no flag", "halves_plain.vtu", path, "--background", 7)
+    require("label image" in stderr, f"no flag: the CLI says how it read the image: {stderr.strip()[-300:]}")
+    require(np.array_equal(vtk_to_numpy(plain.GetCellData().GetArray("Material")),
+                           vtk_to_numpy(g.GetCellData().GetArray("Material"))) and
+            np.array_equal(vtk_to_numpy(plain.GetPoints().GetData()), vtk_to_numpy(g.GetPoints().GetData())),
+            "no flag: not the mesh of --labels all")
+    return f"{rep['tets']} tets, volume ratio {ratio:.3f} (exact {want:.3f}); the same with no flag"
 
 
 def refined_interfaces():
