@@ -3,13 +3,13 @@
 """The bigger fuzz run: the random soups of Python.fuzz_soups (Testing/
 Python/test_fuzz_soups.py, the same generator and checks) for many seeds,
 each in a child pvpython so a crash or hang is caught and counted, not fatal.
-Prints one line per seed and a summary: valid meshes, clear errors, topology
-failures, crashes or hangs, and how many meshes fall outside 20-135 degrees
-or above max aspect 4 (quality at these coarse lattices is reported, not
-required). Failing seeds go to fuzz_soups_failures.json; rerun one with
+Prints one line per seed and a summary: valid meshes, clear errors,
+failures (topology, quality outside 20-135 degrees or above max aspect 4,
+volume off the winding number's by more than 3%), crashes or hangs, and the
+worst quality seen. Failing seeds go to fuzz_soups_failures.json; rerun one with
 `pvpython Testing/Python/test_fuzz_soups.py --seeds S`.
 
-usage: pvpython scripts/fuzz_soups.py [--first 0] [--count 5000] [--batch 50]
+usage: pvpython scripts/fuzz_soups.py [--first 0] [--count 5000] [--batch 50] [--cells 32]
 """
 import argparse
 import json
@@ -22,7 +22,7 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TEST = os.path.join(ROOT, "Testing", "Python", "test_fuzz_soups.py")
 LINE = re.compile(r"^(PASS|FAIL) seed (\d+): (.*)$")
-QUALITY = re.compile(r"(\d+) tets, dihedral ([\d.]+)-([\d.]+), aspect ([\d.]+)")
+QUALITY = re.compile(r"(\d+) tets, dihedral ([\d.]+)-([\d.]+), aspect ([\d.]+), volume ([-+\d.]+)%")
 
 
 def environment():
@@ -36,9 +36,10 @@ def environment():
     return env
 
 
-def run_batch(seeds, env, workdir):
+def run_batch(seeds, cells, env, workdir):
     """The seeds' outcome: {seed: (PASS|FAIL|CRASH, text)}."""
-    proc = subprocess.run(["pvpython", TEST, "--seeds", *map(str, seeds)], cwd=workdir, env=env,
+    proc = subprocess.run(["pvpython", TEST, "--cells", str(cells), "--limits", "--seeds", *map(str, seeds)],
+                          cwd=workdir, env=env,
                           capture_output=True, text=True, timeout=150 * len(seeds))
     seen = {}
     for line in proc.stdout.splitlines():
@@ -49,7 +50,7 @@ def run_batch(seeds, env, workdir):
     if missing:  # the child died (crash or watchdog) at the first missing seed
         seen[missing[0]] = ("CRASH", (proc.stderr.strip().splitlines() or ["no output"])[-1][:200])
         if len(missing) > 1:
-            seen.update(run_batch(missing[1:], env, workdir))
+            seen.update(run_batch(missing[1:], cells, env, workdir))
     return seen
 
 
@@ -58,30 +59,36 @@ def main():
     ap.add_argument("--first", type=int, default=0)
     ap.add_argument("--count", type=int, default=5000)
     ap.add_argument("--batch", type=int, default=50)
+    ap.add_argument("--cells", type=int, default=32, help="lattice cells (issue 15's limits are at 32)")
     args = ap.parse_args()
     env, workdir = environment(), os.path.abspath("fuzz_soups_work")
     os.makedirs(workdir, exist_ok=True)
     outcome, start = {}, time.time()
     seeds = list(range(args.first, args.first + args.count))
     for b in range(0, len(seeds), args.batch):
-        outcome.update(run_batch(seeds[b:b + args.batch], env, workdir))
+        batch = run_batch(seeds[b:b + args.batch], args.cells, env, workdir)
+        for seed in sorted(batch):
+            print(f"{batch[seed][0]} seed {seed}: {batch[seed][1]}", flush=True)
+        outcome.update(batch)
         done = min(b + args.batch, len(seeds))
         print(f"fuzz: {done}/{len(seeds)} seeds, {time.time() - start:.0f} s", file=sys.stderr, flush=True)
-    meshes = [QUALITY.search(t) for k, t in outcome.values() if k == "PASS" and QUALITY.search(t)]
+    meshes = [QUALITY.search(t) for k, t in outcome.values() if k != "CRASH" and QUALITY.search(t)]
     errors = sum(1 for k, t in outcome.values() if k == "PASS" and t.startswith("error"))
+    valid = sum(1 for k, t in outcome.values() if k == "PASS" and not t.startswith("error"))
     failed = sorted(s for s, (k, _) in outcome.items() if k == "FAIL")
+    kinds = {"quality": sum(1 for s in failed if "quality outside" in outcome[s][1]),
+             "volume": sum(1 for s in failed if "volume outside" in outcome[s][1])}
+    kinds["topology"] = len(failed) - kinds["quality"] - kinds["volume"]
     crashed = sorted(s for s, (k, _) in outcome.items() if k == "CRASH")
-    angles = [m for m in meshes if float(m.group(2)) < 20 or float(m.group(3)) > 135]
-    aspect = [m for m in meshes if float(m.group(4)) > 4.0]
-    print(f"{len(seeds)} soups (seeds {seeds[0]}-{seeds[-1]}) in {time.time() - start:.0f} s: "
-          f"{len(meshes)} valid meshes, {errors} clear errors, {len(failed)} topology failures, "
-          f"{len(crashed)} crashes or hangs")
+    print(f"{len(seeds)} soups (seeds {seeds[0]}-{seeds[-1]}, --cells {args.cells}) in {time.time() - start:.0f} s: "
+          f"{valid} valid meshes, {errors} clear errors, {len(failed)} failures ({kinds['topology']} topology, "
+          f"{kinds['quality']} quality, {kinds['volume']} volume), {len(crashed)} crashes or hangs")
     if meshes:
         low = min(float(m.group(2)) for m in meshes)
         high = max(float(m.group(3)) for m in meshes)
         worst = max(float(m.group(4)) for m in meshes)
-        print(f"quality: {len(angles)} meshes outside 20-135 degrees, {len(aspect)} above aspect 4; "
-              f"worst {low:.1f}-{high:.1f} degrees, aspect {worst:.2f}")
+        off = max(abs(float(m.group(5))) for m in meshes)
+        print(f"worst: {low:.1f}-{high:.1f} degrees, aspect {worst:.2f}, volume off by {off:.2f}%")
     with open("fuzz_soups_failures.json", "w") as f:
         json.dump({"failed": failed, "crashed": crashed,
                    "messages": {s: outcome[s][1] for s in failed + crashed}}, f, indent=1)

@@ -1,16 +1,22 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Fuzzing the surface input: random soups, each a random union of spheres
 and boxes with random holes cut, parts flipped, triangles duplicated and
-points jittered, meshed in-process by vtkCrystallineMesher at --cells 10.
-Every run must end in a valid mesh (by the independent meshcheck: no
-inverted tet, a manifold conforming boundary, no tet with four boundary
-nodes, no interior edge joining two boundary nodes) or in a clear error (a
-message, and no output); nothing may crash or hang (a watchdog ends a case
-after 120 s). The seed of every failure is printed and written to
+points jittered, meshed in-process by vtkCrystallineMesher (--levels 0).
+Every run must end in a valid mesh or in a clear error (a message, and no
+output); nothing may crash or hang (a watchdog ends a case after 120 s). A
+valid mesh has, by the independent meshcheck, no inverted tet, a manifold
+conforming boundary, no tet with four boundary nodes and no interior edge
+joining two boundary nodes. With --limits it must also meet what issue 15
+asks of every made input at --cells 32: dihedral angles within 20-135
+degrees, max aspect at most 4, and a volume within 3% of the winding-number
+volume of the soup as meant (numpy's, soups.winding_volume_beside; the
+repeated and misoriented triangles left out). Quality and volume are
+printed either way. The seed of every failure is printed and written to
 fuzz_failures.json, so `test_fuzz_soups.py --seeds S` reruns it.
 
-usage: pvpython test_fuzz_soups.py FIRST COUNT | --seeds S [S ...]
+usage: pvpython test_fuzz_soups.py [--cells 10] [--limits] FIRST COUNT | --seeds S [S ...]
 (scripts/fuzz_soups.py runs thousands and summarizes them)"""
+import argparse
 import json
 import os
 import sys
@@ -24,11 +30,14 @@ import soups
 from cmtest import require
 from crystalmesh.CrystalMeshFilters import vtkCrystallineMesher
 
-CELLS = 10
+LIMITS = {"min_dihedral": 20.0, "max_dihedral": 135.0, "max_aspect": 4.0, "volume": 0.03}
 
 
 def random_soup(seed):
-    """A random union of 1 to 4 primitives with holes, flips, duplicates and noise."""
+    """A random union of 1 to 4 primitives with holes, flips, duplicates and
+    noise; and the same soup as meant, without the repeated and misoriented
+    triangles (its winding number is the volume to compare with: they are
+    defects the mesher repairs, not shape)."""
     rng = np.random.default_rng(seed)
     parts = []
     for _ in range(rng.integers(1, 5)):
@@ -48,23 +57,26 @@ def random_soup(seed):
             part = soups.flip(part)
         parts.append(part)
     pts, tris = soups.join(*parts)
+    meant = len(tris)
     if rng.random() < 0.3:  # duplicated triangles
         tris = np.vstack([tris, tris[rng.choice(len(tris), max(1, len(tris) // 20))]])
+    flip = np.zeros(len(tris), bool)
     if rng.random() < 0.3:  # some triangles misoriented
         flip = rng.random(len(tris)) < 0.1
         tris[flip] = tris[flip][:, [0, 2, 1]]
-    if rng.random() < 0.3:  # an unwelded soup, jittered
+    if rng.random() < 0.3:  # an unwelded soup, jittered (triangle i keeps row i)
         pts, tris = soups.unweld((pts, tris), rng.uniform(0, 1e-3), rng)
     elif rng.random() < 0.5:  # noise on shared points
         pts = pts + rng.normal(0, rng.uniform(0, 3e-3), pts.shape)
-    return pts, tris
+    as_meant = np.where(flip[:, None], tris[:, [0, 2, 1]], tris)[:meant]
+    return (pts, tris), (pts, as_meant)
 
 
-def run_seed(seed):
-    part = random_soup(seed)
+def run_seed(seed, cells, limits):
+    part, meant = random_soup(seed)
     mesher = vtkCrystallineMesher()
     mesher.SetInputData(soups.polydata(part))
-    mesher.SetNumberOfCells(CELLS)
+    mesher.SetNumberOfCells(cells)
     mesher.SetLevels(0)
     errors = []
     mesher.AddObserver(vtkCommand.ErrorEvent, lambda caller, event: errors.append(event))
@@ -79,6 +91,7 @@ def run_seed(seed):
     w.SetInputData(grid)
     w.Write()
     r = cmtest.meshcheck(out)
+    winding, error = soups.winding_volume_beside(meant, grid, n=16, seed=seed)
     os.remove(out)
     for path in (out + ".meshcheck.json",):
         if os.path.exists(path):
@@ -86,13 +99,24 @@ def run_seed(seed):
     for key, want in (("inverted", 0), ("manifold", 1), ("conforming", 1),
                       ("tets_with_4_boundary_nodes", 0), ("interior_edges_joining_boundary_nodes", 0)):
         require(r[key] == want, f"{key} is {r[key]}, want {want}")
-    return f"{r['tets']} tets, dihedral {r['min_dihedral']:.1f}-{r['max_dihedral']:.1f}, aspect {r['max_aspect']:.2f}"
+    volume = r["volume"] / winding - 1
+    quality = (f"{r['tets']} tets, dihedral {r['min_dihedral']:.1f}-{r['max_dihedral']:.1f}, "
+               f"aspect {r['max_aspect']:.2f}, volume {100 * volume:+.2f}% (+-{100 * error / winding:.2f}%)")
+    if limits:
+        require(r["min_dihedral"] >= LIMITS["min_dihedral"] and r["max_dihedral"] <= LIMITS["max_dihedral"]
+                and r["max_aspect"] <= LIMITS["max_aspect"], f"quality outside the limits: {quality}")
+        require(abs(volume) <= LIMITS["volume"], f"volume outside 3% of the winding number's: {quality}")
+    return quality
 
 
 def main(argv):
-    seeds = cmtest.seeds(argv)
+    ap = argparse.ArgumentParser(usage=__doc__.split("usage: ")[1].splitlines()[0])
+    ap.add_argument("--cells", type=int, default=10)
+    ap.add_argument("--limits", action="store_true", help="require issue 15's quality and volume")
+    options, rest = ap.parse_known_args(argv)
+    seeds = cmtest.seeds(rest)
     for seed in seeds:
-        cmtest.run_case(f"seed {seed}", lambda: run_seed(seed), watchdog_s=120)
+        cmtest.run_case(f"seed {seed}", lambda: run_seed(seed, options.cells, options.limits), watchdog_s=120)
     failed = [int(name.split()[1]) for name in cmtest._failures]
     with open("fuzz_failures.json", "w") as f:
         json.dump({"seeds": seeds[:1] + seeds[-1:], "failed": failed}, f)

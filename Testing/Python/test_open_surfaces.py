@@ -10,8 +10,9 @@ lib/soups.py, or the shipped bunny with holes cut), meshed by the CLI at
   boundary nodes, no interior edge joining two boundary nodes;
 - every dihedral angle within 20-135 degrees, max aspect ratio at most 4;
 - the volume within 3% of the winding-number volume: the union's exact
-  volume for closed parts, numpy's independent winding-number volume for
-  the cup, the closed bunny's mesh for the bunny with holes;
+  volume for closed parts, numpy's independent winding-number volume
+  (soups.winding_volume_beside) for the cup and the teapots, the closed
+  bunny's mesh for the bunny with holes;
 - the field data say what was found (holes, parts, orientation), and the
   CLI printed it as a warning, not an error;
 - a teapot of open shells (body open at the top, lid, spout and handle
@@ -91,17 +92,24 @@ def judge(r, volume, tolerance=0.03):
            f"aspect {r['max_aspect']:.2f}, volume {100 * error:+.2f}%"
 
 
+def winding_volume(part):
+    """The reference volume of an open input, measured beside its mesh."""
+    return lambda grid: soups.winding_volume_beside(part, grid, 24)[0]
+
+
 def case(name, part, volume, expect, winding=True):
     """A made input: mesh it, judge it, and check what the field data say
-    (`winding`: the winding number gave the sign; welded soups are closed)."""
+    (`winding`: the winding number gave the sign; welded soups are closed;
+    `volume` a number, or a function of the mesh)."""
     def run():
-        r, field, stderr, _ = mesh(write(part, name), name)
+        r, field, stderr, grid = mesh(write(part, name), name)
+        reference = volume(grid) if callable(volume) else volume
         for key, test in expect.items():
             require(key in field and test(field[key]), f"{key} is {field.get(key)}")
         require(field.get("SurfaceWindingNumber") == (1 if winding else 0),
                 f"signed by the {'winding number' if winding else 'closed surface'}")
         require(not winding or "winding number" in stderr, "the CLI warned what it found")
-        return judge(r, volume) + f"; holes {field.get('SurfaceHoles'):.0f}, parts {field.get('SurfaceParts'):.0f}"
+        return judge(r, reference) + f"; holes {field.get('SurfaceHoles'):.0f}, parts {field.get('SurfaceParts'):.0f}"
     return run
 
 
@@ -110,7 +118,7 @@ def teapot():
     its spout's and handle's creases squash tets (max aspect 3.65 against
     3.35), which the relax mends."""
     part = soups.teapot_like()
-    run = case("teapot_open_shells", part, soups.winding_volume(part, 40),
+    run = case("teapot_open_shells", part, winding_volume(part),
                {"SurfaceParts": lambda v: v == 4, "SurfaceHoles": lambda v: v >= 4})
 
     def both():
@@ -131,7 +139,7 @@ def public_model(name, holes, parts):
     teapot's open lid, body and spout; Data/spot.obj: split at its UV
     seams), meshed as it is; its volume against the exact enclosed volume
     (divergence theorem) when it is closed, else numpy's winding-number
-    volume on a 24^3 grid (within about 1% on the teapot)."""
+    volume measured beside the mesh."""
     def run():
         path = cmtest.data(name)
         reader = cmtest.surface_reader(name)
@@ -140,7 +148,7 @@ def public_model(name, holes, parts):
         pd = reader.GetOutput()
         part = (vtk_to_numpy(pd.GetPoints().GetData()).astype(float),
                 vtk_to_numpy(pd.GetPolys().GetConnectivityArray()).reshape(-1, 3).astype(np.int64))
-        r, field, stderr, _ = mesh(path, name.split(".")[0])
+        r, field, stderr, grid = mesh(path, name.split(".")[0])
         require(field.get("SurfaceHoles") == holes and field.get("SurfaceParts") == parts,
                 f"found {field.get('SurfaceHoles')} holes and {field.get('SurfaceParts')} parts, "
                 f"want {holes} and {parts}")
@@ -148,7 +156,7 @@ def public_model(name, holes, parts):
             p, t = part
             volume = abs(np.einsum("ij,ij->i", p[t[:, 0]], np.cross(p[t[:, 1]], p[t[:, 2]])).sum()) / 6
         else:
-            volume = soups.winding_volume(part, 24)
+            volume = winding_volume(part)(grid)
         return judge(r, volume) + f"; {holes} holes, {parts} parts"
     return run
 
@@ -256,7 +264,7 @@ def cases():
     side = 0.9 * 11 + 1
     cup = soups.cylinder_cup()
     yield "bunny_holes", bunny_with_holes()
-    yield "cup", case("cup", cup, soups.winding_volume(cup, 40), {"SurfaceHoles": lambda v: v == 1})
+    yield "cup", case("cup", cup, winding_volume(cup), {"SurfaceHoles": lambda v: v == 1})
     yield "overlapping", case("overlapping", soups.join(one, soups.sphere((d, 0, 0), 0.5)),
                               2 * SPHERE / 8 - lens(0.5, d), {"SurfaceParts": lambda v: v == 2})
     yield "flipped_part", case("flipped_part", soups.join(one, soups.flip(soups.sphere((1.5, 0, 0), 0.5))),

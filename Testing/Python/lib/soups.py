@@ -2,9 +2,9 @@
 """Surfaces as users bring them, made procedurally for the tests: open,
 holed, overlapping, flipped, nested, soups, many pieces. Each maker returns
 (points, triangles) as numpy arrays; `polydata` turns them into a
-vtkPolyData. `winding_volume` measures the volume where the generalized
-winding number's magnitude is above 1/2 with an independent numpy sum of
-solid angles, for comparing a mesh's volume with."""
+vtkPolyData. `winding_volume_beside` measures the volume where the
+generalized winding number's magnitude is above 1/2 with an independent
+numpy sum of solid angles, for comparing a mesh's volume with."""
 import numpy as np
 from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
 from vtkmodules.vtkCommonCore import vtkPoints
@@ -177,14 +177,34 @@ def winding_number(part, q):
     return w
 
 
-def winding_volume(part, n=48):
-    """The volume where |w| > 1/2, by the midpoint rule on an n^3 grid
-    over the surface's bounds (its error is about a cell's layer)."""
+def winding_volume_beside(part, grid, n=20, seed=0):
+    """The winding-number volume measured against a tet mesh `grid` of the
+    same shape: (estimate, its standard error). One jittered sample per cell
+    of an n^3 grid over the bounds; the estimate is the mesh's exact volume
+    plus the sampled volume where |w| > 1/2 and the mesh disagree, so its
+    error comes only from where they differ (a control variate): near zero
+    when the mesh is right, and unbiased when it is not (a plain grid sum
+    errs by a few percent on boxes aligned with the grid)."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkFiltersCore import vtkProbeFilter
     p, _ = part
-    lo, hi = p.min(axis=0), p.max(axis=0)
+    mesh_points = vtk_to_numpy(grid.GetPoints().GetData())
+    tets = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    a, b, c, d = (mesh_points[tets[:, k]] for k in range(4))
+    mesh_volume = np.abs(np.einsum("ij,ij->i", b - a, np.cross(c - a, d - a))).sum() / 6
+    lo = np.minimum(p.min(axis=0), mesh_points.min(axis=0))
+    hi = np.maximum(p.max(axis=0), mesh_points.max(axis=0))
     pad = 0.02 * (hi - lo).max()
     lo, hi = lo - pad, hi + pad
-    axes = [lo[a] + (np.arange(n) + 0.5) * (hi[a] - lo[a]) / n for a in range(3)]
-    q = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3)
-    inside = np.abs(winding_number(part, q)) > 0.5
-    return inside.mean() * np.prod(hi - lo)
+    axes = [np.arange(n) for _ in range(3)]
+    cell = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3)
+    q = lo + (cell + np.random.default_rng(seed).random(cell.shape)) * (hi - lo) / n
+    in_winding = np.abs(winding_number(part, q)) > 0.5
+    probe = vtkProbeFilter()
+    probe.SetInputData(polydata((q, np.zeros((0, 3), np.int64))))
+    probe.SetSourceData(grid)
+    probe.Update()
+    in_mesh = vtk_to_numpy(probe.GetOutput().GetPointData().GetArray("vtkValidPointMask")) > 0
+    cell_volume = np.prod(hi - lo) / len(q)
+    differ = in_winding.astype(float) - in_mesh
+    return mesh_volume + differ.sum() * cell_volume, np.sqrt(np.count_nonzero(differ)) * cell_volume
