@@ -314,9 +314,9 @@ std::string DistanceArray(vtkImageData* image, const Options& o, const ArgumentP
   std::string name = o.Array.empty() ? "SignedDistance" : o.Array;
   if (o.Array.empty() && !pd->GetArray(name.c_str()) && pd->GetNumberOfArrays() == 1 && pd->GetArrayName(0))
     name = pd->GetArrayName(0); // a single unnamed-in-doubt array is the distance
-  const std::string why = vtkLevelSetSampler::Validate(image, name.c_str());
-  if (!why.empty() && o.Array.empty() && why.find(vtkLevelSetSampler::LabelImageHint()) != std::string::npos)
+  if (o.Array.empty() && vtkLevelSetSampler::IsLabelImage(image, name.c_str()))
     return std::string();
+  const std::string why = vtkLevelSetSampler::Validate(image, name.c_str());
   if (!why.empty())
   {
     // The filters' advice for label images names a filter; here it is a flag.

@@ -5,6 +5,8 @@
 #include "vtkBoundaryCompressor.h"
 #include "vtkCrystalMeshDataSupport.h"
 #include "vtkEnvelopedNodeSelector.h"
+#include "vtkLabelsToSignedDistance.h"
+#include "vtkLevelSetSampler.h"
 #include "vtkRedGreenRefiner.h"
 #include "vtkSurfaceToSignedDistance.h"
 #include "vtkTetQuality.h"
@@ -100,12 +102,14 @@ struct vtkCrystallineMesher::Run
   std::string Errors, Warnings;
   std::vector<Record> Records;
 
+  static constexpr double LevelSetWeight = 0.15; // of the progress bar, when the level set is made
+
   Run(vtkCrystallineMesher* outer, bool levelSetStage)
     : Outer(outer)
   {
     const crystalmesh::MesherSettings& s = outer->Settings;
     const bool refine = s.Levels > 0 && s.LastStage >= REFINE;
-    const double weights[5] = { levelSetStage ? 0.15 : 0.0, 0.05, refine ? 0.3 : 0.0,
+    const double weights[5] = { levelSetStage ? LevelSetWeight : 0.0, 0.05, refine ? 0.3 : 0.0,
       s.LastStage >= SELECT ? 0.2 : 0.0, s.LastStage >= COMPRESS ? 0.3 : 0.0 };
     for (int k = 0; k < 5; ++k)
     {
@@ -283,6 +287,28 @@ vtkSmartPointer<vtkImageData> vtkCrystallineMesher::Run::LevelSet(
   if (chosen && chosen->GetName())
   {
     arrayName = chosen->GetName();
+  }
+  if (vtkLevelSetSampler::IsLabelImage(levelSet, arrayName.c_str()))
+  {
+    // A label image or mask as it is: every label but 0 is a material, as
+    // Labels To Signed Distance makes them in Materials mode (one label
+    // gives a plain mesh).
+    vtkNew<vtkLabelsToSignedDistance> labels;
+    labels->SetInputData(levelSet);
+    labels->SetMode(vtkLabelsToSignedDistance::MATERIALS);
+    if (chosen && chosen->GetName())
+    {
+      labels->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, chosen->GetName());
+    }
+    labels->SetMemoryLimit(s.MemoryLimit);
+    this->Total += LevelSetWeight - this->Weights[0]; // a stage after all
+    this->Weights[0] = LevelSetWeight;
+    if (!this->Stage(labels, "level set", 0))
+    {
+      return nullptr;
+    }
+    arrayName = crystalmesh::DefaultLevelSetArray;
+    return labels->GetOutput();
   }
   return levelSet;
 }

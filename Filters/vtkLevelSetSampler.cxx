@@ -102,6 +102,12 @@ std::string vtkLevelSetSampler::Validate(vtkImageData* image, const char* name)
 }
 
 //------------------------------------------------------------------------------
+bool vtkLevelSetSampler::IsLabelImage(vtkImageData* image, const char* name)
+{
+  return image && Validate(image, name).find(LabelImageHint()) != std::string::npos;
+}
+
+//------------------------------------------------------------------------------
 const char* vtkLevelSetSampler::LabelImageHint()
 {
   return "If this is a label image or a mask, make its signed distance first with Labels To "

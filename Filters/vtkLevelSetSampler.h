@@ -88,6 +88,13 @@ public:
   /** The advice Validate gives when the array looks like labels (never negative). */
   static const char* LabelImageHint();
 
+  /**
+   * True when `name` is no usable level set because the image looks like a
+   * label image or a mask (the case of LabelImageHint): the mesher and the
+   * CLI then take its labels as the materials.
+   */
+  static bool IsLabelImage(vtkImageData* image, const char* name);
+
 protected:
   vtkLevelSetSampler() = default;
   ~vtkLevelSetSampler() override = default;

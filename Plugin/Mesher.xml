@@ -11,7 +11,10 @@
         times red-green near the surface, the tets around enveloped nodes
         selected for a robust topology, and the boundary compressed onto the
         shape by optimization. Apply it straight to a loaded surface such as
-        Data/bunny.ply. The mesh shows as Surface With Edges coloured by
+        Data/bunny.ply, or to a label image such as Data/liver.mha (an image
+        with no negative values): every label but 0 is then a material of one
+        conforming mesh, coloured by the cell array Material (Labels To Signed
+        Distance gives the choice of labels). The mesh shows as Surface With Edges coloured by
         AspectRatio. Its second output, Quality Summary, is a table of the
         mesh-wide figures (tets, points, inverted tets, dihedral angles,
         aspect ratios, boundary fit, seconds) that opens in a spreadsheet
@@ -25,7 +28,7 @@
           <DataType value="vtkImageData"/>
         </DataTypeDomain>
         <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" optional="1"/>
-        <Documentation>A triangle surface (closed or not), or a level set image (signed distance, negative inside).</Documentation>
+        <Documentation>A triangle surface (closed or not), a level set image (signed distance, negative inside), or a label image (its labels besides 0 are the materials).</Documentation>
       </InputProperty>
       <InputProperty name="Surface" port_index="1" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
@@ -40,7 +43,7 @@
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
         </ArrayListDomain>
-        <Documentation>For a level set input: the signed distance point array.</Documentation>
+        <Documentation>For an image input: the signed distance point array (or the labels of a label image).</Documentation>
         <!-- A surface input has no arrays to pick: show this for images only. -->
         <Hints><PropertyWidgetDecorator type="InputDataTypeDecorator" name="vtkImageData" mode="visibility"/></Hints>
       </StringVectorProperty>

@@ -26,8 +26,10 @@ for the Material cell array it checks):
 - at --levels 1 every tet at an interface is refined (the interfaces are
   refined as the outer surface is) and the rules and limits hold;
 - the CLI meshes a label image with --labels all (or no flag: the same
-  mesh) and --labels L1,L2 and refuses, with a message that names the flag, a label the image lacks, a
-  malformed list and two label options at once;
+  mesh) and --labels L1,L2 and refuses, with a message that names the
+  flag, a label the image lacks, a malformed list and two label options at
+  once; vtkCrystallineMesher given the label image as it is gives the
+  CLI's --labels all mesh;
 - every solver format (.msh .mesh .node .inp) carries each tet's material
   and the interface triangles, one tag per pair of materials, and meshio
   reads them back (and reads the .vtu, Material included);
@@ -225,6 +227,29 @@ def refined_interfaces():
             f"--levels 1: dihedral {rep['min_dihedral']:.1f}, aspect {rep['max_aspect']:.2f}")
     return (f"{rep['tets']} tets, {len(near)} at the interface all at level 1, dihedral "
             f"{rep['min_dihedral']:.1f}-{rep['max_dihedral']:.1f}, aspect {rep['max_aspect']:.2f}")
+
+
+def mesher_label_image():
+    """vtkCrystallineMesher given a label image as it is (as ParaView's
+    Apply on a loaded segmentation) meshes its labels as materials: the same
+    mesh as the CLI's --labels all."""
+    from crystalmesh.CrystalMeshFilters import vtkCrystallineMesher
+    image = label_image("three")
+    cli, _ = cli_mesh("--labels all", "three_cli.vtu", write_image(image, "three_cli.vti"), "--labels", "all")
+    mesher = vtkCrystallineMesher()
+    mesher.SetInputData(image)
+    mesher.SetNumberOfCells(CELLS)
+    mesher.SetLevels(0)
+    mesher.Update()
+    g = mesher.GetOutput()
+    require(g.GetCellData().GetScalars() is not None and g.GetCellData().GetScalars().GetName() == "Material",
+            "the mesh is coloured by Material")
+    require(field_ints(g, "MaterialLabels") == [1, 2, 3], f"MaterialLabels {field_ints(g, 'MaterialLabels')}")
+    require(np.array_equal(vtk_to_numpy(g.GetCellData().GetArray("Material")),
+                           vtk_to_numpy(cli.GetCellData().GetArray("Material"))) and
+            np.array_equal(vtk_to_numpy(g.GetPoints().GetData()), vtk_to_numpy(cli.GetPoints().GetData())),
+            "not the mesh of crystalmesh --labels all")
+    return f"{g.GetNumberOfCells()} tets of labels 1, 2, 3, the CLI's mesh"
 
 
 def cli_labels_subset():
@@ -446,7 +471,7 @@ def several_surfaces():
 
 
 CASES = {name: phantom_case(name) for name in phantoms.PHANTOMS}
-CASES.update(cli_labels_all=cli_labels_all, refined_interfaces=refined_interfaces, cli_labels_subset=cli_labels_subset,
+CASES.update(mesher_label_image=mesher_label_image, cli_labels_all=cli_labels_all, refined_interfaces=refined_interfaces, cli_labels_subset=cli_labels_subset,
              cli_refusals=cli_refusals, one_label_is_single_material=one_label_is_single_material,
              writers_round_trip=writers_round_trip, vanishing_label=vanishing_label,
              several_surfaces=several_surfaces)
