@@ -92,6 +92,17 @@ if (PARAVIEW_EXECUTABLE)
     WORKING_DIRECTORY "${workdir}")
   set_tests_properties(GUI.mesher_screenshot PROPERTIES ENVIRONMENT "${crystalmesh_test_env}" TIMEOUT 600)
 
+  # The GUI opens Data/liver.mha, a label image, applies Crystalline Mesher
+  # with its defaults (every label a material) and compares a screenshot of
+  # a clip coloured by Material with Testing/Data/Baseline/gui_materials.png.
+  set(workdir "${CMAKE_CURRENT_BINARY_DIR}/work/gui_materials")
+  file(MAKE_DIRECTORY "${workdir}")
+  add_test(NAME GUI.materials_screenshot
+    COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/gui/run_gui_materials.py"
+            "${PARAVIEW_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/gui/gui_materials.py"
+    WORKING_DIRECTORY "${workdir}")
+  set_tests_properties(GUI.materials_screenshot PROPERTIES ENVIRONMENT "${crystalmesh_test_env}" TIMEOUT 900)
+
   # The GUI creates every proxy of the plugin and runs README's paths, and
   # no error or warning reaches its Output Messages (the GUI issue).
   # It opens the .vdb Cxx.TestVDBLevelSetReader writes.
