@@ -29,7 +29,8 @@ for the Material cell array it checks):
   mesh) and --labels L1,L2 and refuses, with a message that names the
   flag, a label the image lacks, a malformed list and two label options at
   once; vtkCrystallineMesher given the label image as it is gives the
-  CLI's --labels all mesh;
+  CLI's --labels all mesh, and Threshold by Material gives each
+  material's MaterialTets;
 - every solver format (.msh .mesh .node .inp) carries each tet's material
   and the interface triangles, one tag per pair of materials, and meshio
   reads them back (and reads the .vtu, Material included);
@@ -249,7 +250,19 @@ def mesher_label_image():
                            vtk_to_numpy(cli.GetCellData().GetArray("Material"))) and
             np.array_equal(vtk_to_numpy(g.GetPoints().GetData()), vtk_to_numpy(cli.GetPoints().GetData())),
             "not the mesh of crystalmesh --labels all")
-    return f"{g.GetNumberOfCells()} tets of labels 1, 2, 3, the CLI's mesh"
+    # Threshold by Material, as a ParaView user picks one tissue: the material's tets.
+    from vtkmodules.vtkFiltersCore import vtkThreshold
+    counts = field_ints(g, "MaterialTets")
+    for label, count in zip(field_ints(g, "MaterialLabels"), counts):
+        threshold = vtkThreshold()
+        threshold.SetInputData(g)
+        threshold.SetInputArrayToProcess(0, 0, 0, 1, "Material")  # cell data
+        threshold.SetLowerThreshold(label - 0.5)
+        threshold.SetUpperThreshold(label + 0.5)
+        threshold.Update()
+        got = threshold.GetOutput().GetNumberOfCells()
+        require(got == count, f"Threshold on Material = {label} gives {got} tets, MaterialTets says {count}")
+    return f"{g.GetNumberOfCells()} tets of labels 1, 2, 3 ({counts} by Threshold), the CLI's mesh"
 
 
 def cli_labels_subset():
