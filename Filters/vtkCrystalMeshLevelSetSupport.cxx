@@ -79,6 +79,8 @@ void AddSurfaceReport(vtkFieldData* fd, const SurfaceReport& report, bool windin
   AddFieldCount(fd, "SurfaceFlippedTriangles", static_cast<vtkIdType>(report.FlippedTriangles));
   AddFieldCount(fd, "SurfaceDroppedTriangles", static_cast<vtkIdType>(report.DroppedTriangles));
   AddFieldValue(fd, "SurfaceWeldTolerance", report.WeldTolerance);
+  AddFieldCount(fd, "SurfaceCrackEdges", static_cast<vtkIdType>(report.CrackEdges));
+  AddFieldValue(fd, "SurfaceCrackTolerance", report.CrackTolerance);
 }
 
 //------------------------------------------------------------------------------

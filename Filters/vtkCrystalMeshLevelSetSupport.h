@@ -66,7 +66,8 @@ CRYSTALMESHFILTERS_EXPORT bool PolyDataToDistanceMesh(vtkPolyData* surface, Dist
  * `report` as field data of a level set (SurfaceWindingNumber 1 when the
  * winding number gave the sign, SurfaceHoles, SurfaceHoleLength,
  * SurfaceParts, SurfaceMisorientedEdges, SurfaceFlippedTriangles,
- * SurfaceDroppedTriangles, SurfaceWeldTolerance).
+ * SurfaceDroppedTriangles, SurfaceWeldTolerance, SurfaceCrackEdges,
+ * SurfaceCrackTolerance).
  */
 CRYSTALMESHFILTERS_EXPORT void AddSurfaceReport(vtkFieldData* fd, const SurfaceReport& report, bool winding);
 

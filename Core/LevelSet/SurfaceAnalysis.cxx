@@ -88,6 +88,62 @@ std::unordered_map<uint64_t, EdgeUses> EdgeMap(const DistanceMesh& mesh)
   return edges;
 }
 
+// For each point, a point within `tolerance` of it that stands for both
+// (itself if none): points on open edges only, each given to the first such
+// representative found in index order, so clusters never chain beyond the
+// tolerance.
+std::vector<uint32_t> CrackPoints(
+  const DistanceMesh& mesh, const std::unordered_map<uint64_t, EdgeUses>& edges, double tolerance)
+{
+  std::vector<uint32_t> rep(mesh.Points.size());
+  std::iota(rep.begin(), rep.end(), 0u);
+  std::vector<char> open(mesh.Points.size(), 0);
+  for (const auto& e : edges)
+  {
+    if (e.second.Count == 1)
+    {
+      open[e.first >> 32] = open[e.first & 0xffffffffu] = 1;
+    }
+  }
+  auto cell = [tolerance](float x) { return static_cast<int64_t>(std::floor(x / tolerance)); };
+  auto key = [](int64_t i, int64_t j, int64_t k) {
+    return (static_cast<uint64_t>(i) * 73856093u) ^ (static_cast<uint64_t>(j) * 19349663u) ^
+      (static_cast<uint64_t>(k) * 83492791u);
+  };
+  std::unordered_multimap<uint64_t, uint32_t> grid;
+  for (uint32_t p = 0; p < mesh.Points.size(); ++p)
+  {
+    if (!open[p])
+    {
+      continue;
+    }
+    const auto& x = mesh.Points[p];
+    const int64_t c[3] = { cell(x[0]), cell(x[1]), cell(x[2]) };
+    bool found = false;
+    for (int64_t di = -1; di <= 1 && !found; ++di)
+      for (int64_t dj = -1; dj <= 1 && !found; ++dj)
+        for (int64_t dk = -1; dk <= 1 && !found; ++dk)
+        {
+          auto range = grid.equal_range(key(c[0] + di, c[1] + dj, c[2] + dk));
+          for (auto it = range.first; it != range.second && !found; ++it)
+          {
+            const auto& y = mesh.Points[it->second];
+            const double d[3] = { double(x[0]) - y[0], double(x[1]) - y[1], double(x[2]) - y[2] };
+            if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= tolerance * tolerance)
+            {
+              rep[p] = it->second;
+              found = true;
+            }
+          }
+        }
+    if (!found)
+    {
+      grid.emplace(key(c[0], c[1], c[2]), p);
+    }
+  }
+  return rep;
+}
+
 double TriangleArea(const DistanceMesh& mesh, const std::array<uint32_t, 3>& t)
 {
   const auto& a = mesh.Points[t[0]];
@@ -122,6 +178,11 @@ std::string SurfaceReport::Summary() const
   if (this->NonManifoldEdges)
   {
     s << "; " << this->NonManifoldEdges << " edges shared by three or more polygons";
+  }
+  if (this->CrackEdges)
+  {
+    s << "; " << this->CrackEdges << " cracks (open edges within " << this->CrackTolerance
+      << " of another's) bridged to orient the parts";
   }
   if (this->DroppedTriangles)
   {
@@ -212,26 +273,40 @@ void RepairSurface(DistanceMesh& mesh, SurfaceReport& report)
   mesh.Triangles = std::move(kept);
   mesh.Quads.clear();
 
-  // Orient each part by breadth-first search over edges of two triangles.
+  // Orient each part by breadth-first search over edges of two triangles,
+  // and across cracks over pairs of open edges whose ends nearly meet.
   const auto edges = EdgeMap(mesh);
-  auto forward = [&](uint32_t t, uint32_t a, uint32_t b) {
+  double lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, hi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
+  for (const auto& x : mesh.Points)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = std::min(lo[a], double(x[a]));
+      hi[a] = std::max(hi[a], double(x[a]));
+    }
+  }
+  const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
+    (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  const double tolerance = 1e-3 * diagonal;
+  const std::vector<uint32_t> rep =
+    tolerance > 0 ? CrackPoints(mesh, edges, tolerance) : std::vector<uint32_t>();
+  std::unordered_map<uint64_t, EdgeUses> cracks; // open edges by their ends' representatives
+  for (uint32_t t = 0; t < mesh.Triangles.size() && !rep.empty(); ++t)
+  {
     const auto& c = mesh.Triangles[t];
     for (int k = 0; k < 3; ++k)
     {
-      if (c[k] == a && c[(k + 1) % 3] == b)
+      const uint32_t a = c[k], b = c[(k + 1) % 3];
+      if (edges.at(EdgeKey(a, b)).Count == 1 && rep[a] != rep[b])
       {
-        return a < b;
-      }
-      if (c[k] == b && c[(k + 1) % 3] == a)
-      {
-        return b < a;
+        cracks[EdgeKey(rep[a], rep[b])].Add(t, rep[a] < rep[b]);
       }
     }
-    return false;
-  };
+  }
   const size_t n = mesh.Triangles.size();
   std::vector<char> flip(n, 0), visited(n, 0);
   report.FlippedTriangles = 0;
+  report.CrackEdges = 0;
   for (size_t seed = 0; seed < n; ++seed)
   {
     if (visited[seed])
@@ -251,21 +326,30 @@ void RepairSurface(DistanceMesh& mesh, SurfaceReport& report)
       for (int k = 0; k < 3; ++k)
       {
         const uint32_t a = c[k], b = c[(k + 1) % 3];
-        const EdgeUses& use = edges.at(EdgeKey(a, b));
-        if (use.Count != 2)
+        const EdgeUses* use = &edges.at(EdgeKey(a, b));
+        if (use->Count == 1 && !rep.empty() && rep[a] != rep[b])
+        {
+          use = &cracks.at(EdgeKey(rep[a], rep[b])); // its twin across a crack, if one
+        }
+        if (use->Count != 2 || use->Polygon[0] == use->Polygon[1])
         {
           continue;
         }
-        const uint32_t other = use.Polygon[0] == t ? use.Polygon[1] : use.Polygon[0];
+        const int self = use->Polygon[0] == t ? 0 : 1;
+        const uint32_t other = use->Polygon[1 - self];
         if (visited[other])
         {
           continue;
         }
         // Agreeing neighbours run their shared edge in opposite directions.
-        const bool runs = forward(t, a, b) != (flip[t] != 0);
-        flip[other] = (forward(other, a, b) == runs) ? 1 : 0;
+        const bool runs = use->Forward[self] != (flip[t] != 0);
+        flip[other] = (use->Forward[1 - self] == runs) ? 1 : 0;
         visited[other] = 1;
         queue.push(other);
+        if (use != &edges.at(EdgeKey(a, b)))
+        {
+          ++report.CrackEdges;
+        }
       }
     }
     double turned = 0, total = 0;
@@ -285,5 +369,6 @@ void RepairSurface(DistanceMesh& mesh, SurfaceReport& report)
       }
     }
   }
+  report.CrackTolerance = report.CrackEdges ? tolerance : 0;
 }
 }

@@ -26,6 +26,8 @@ struct SurfaceReport
   size_t FlippedTriangles = 0; // turned by RepairSurface to agree with their part
   size_t DroppedTriangles = 0; // degenerate or repeated, dropped by RepairSurface
   double WeldTolerance = 0;    // points this close were merged before (0: equal ones)
+  size_t CrackEdges = 0;       // pairs of open edges RepairSurface oriented across a crack
+  double CrackTolerance = 0;   // how close such an edge's ends are to its twin's
 
   /**
    * One closed, consistently oriented part: OpenVDB's sign is right, and is
@@ -47,8 +49,11 @@ CRYSTALMESHCORE_EXPORT void AnalyzeSurface(const DistanceMesh& mesh, SurfaceRepo
  * Make `mesh` ready for the winding number: quads split into triangles,
  * degenerate and repeated triangles dropped, and each part's triangles
  * turned to agree with their neighbours across edges of two triangles (the
- * orientation most of the part's area already has wins). Fills the counts
- * of `report` it changes.
+ * orientation most of the part's area already has wins). Across a crack,
+ * as in an unwelded soup whose copies of a point differ slightly, an open
+ * edge whose ends lie within a thousandth of the surface's diagonal of
+ * another open edge's counts as shared, for the orientation only (no point
+ * moves). Fills the counts of `report` it changes.
  */
 CRYSTALMESHCORE_EXPORT void RepairSurface(DistanceMesh& mesh, SurfaceReport& report);
 }
