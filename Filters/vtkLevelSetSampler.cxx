@@ -104,7 +104,33 @@ std::string vtkLevelSetSampler::Validate(vtkImageData* image, const char* name)
 //------------------------------------------------------------------------------
 bool vtkLevelSetSampler::IsLabelImage(vtkImageData* image, const char* name)
 {
-  return image && Validate(image, name).find(LabelImageHint()) != std::string::npos;
+  if (!image || Validate(image, name).find(LabelImageHint()) == std::string::npos)
+  {
+    return false;
+  }
+  // Never negative is not enough (a distance with no zero crossing is that
+  // too): labels are whole numbers.
+  vtkPointData* pd = image->GetPointData();
+  vtkDataArray* labels = name ? pd->GetArray(name) : nullptr;
+  labels = labels ? labels : pd->GetScalars();
+  labels = labels ? labels : (pd->GetNumberOfArrays() == 1 ? pd->GetArray(0) : nullptr);
+  if (!labels || labels->GetNumberOfComponents() != 1)
+  {
+    return false;
+  }
+  if (labels->GetDataType() != VTK_FLOAT && labels->GetDataType() != VTK_DOUBLE)
+  {
+    return true;
+  }
+  std::atomic<bool> whole(true);
+  vtkSMPTools::For(0, labels->GetNumberOfTuples(), [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType i = b; i < e && whole; ++i)
+    {
+      const double v = labels->GetComponent(i, 0);
+      whole = whole && v == std::floor(v);
+    }
+  });
+  return whole;
 }
 
 //------------------------------------------------------------------------------

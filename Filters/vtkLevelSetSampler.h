@@ -90,8 +90,9 @@ public:
 
   /**
    * True when `name` is no usable level set because the image looks like a
-   * label image or a mask (the case of LabelImageHint): the mesher and the
-   * CLI then take its labels as the materials.
+   * label image or a mask (the case of LabelImageHint) and its labels
+   * (`name`, else the active or only point array) are whole numbers: the
+   * mesher and the CLI then take its labels as the materials.
    */
   static bool IsLabelImage(vtkImageData* image, const char* name);
 

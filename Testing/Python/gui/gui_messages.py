@@ -216,11 +216,15 @@ def run(result):
     result["open_field"] = {name: fd.GetArray(name).GetTuple1(0) for name in ("SurfaceWindingNumber", "SurfaceHoles")
                             if fd.GetArray(name) is not None}
 
-    # Crystalline Mesher on a raw label image: a clear message, expected.
+    # Crystalline Mesher on a raw label image: its labels are the materials;
+    # the liver's label 84 (two voxels) is left out with a warning, expected.
     raw = create("CrystallineMesher on a label image", pv.CrystallineMesher, result, Input=liver)
-    step[0] = "expected: CrystallineMesher on a raw label image"
+    step[0] = "expected label warning: CrystallineMesher on a raw label image"
     pv.UpdatePipeline(proxy=raw)
     step[0] = "idle"
+    fd = sm.Fetch(raw).GetFieldData()
+    labels = fd.GetArray("MaterialLabels")
+    result["raw_materials"] = [labels.GetValue(i) for i in range(labels.GetNumberOfTuples())] if labels else []
     result["proxies"] = plugin_proxies()
 
 

@@ -14,8 +14,8 @@ output window (Output Messages) at error or warning level. Judged here:
 - an open cup, through Surface To Signed Distance and Crystalline Mesher, is
   meshed, with warnings (no error) that name its hole, and the mesh's field
   data say the winding number signed it;
-- Crystalline Mesher on a raw label image fails with a message that says
-  to use Labels To Signed Distance;
+- Crystalline Mesher on a raw label image meshes its labels as materials
+  (85, 127, 255), with warnings only (label 84, two voxels, left out);
 - every slider (a range domain with a minimum and a maximum, the data-driven
   ArrayRangeDomain ones included) has its value on these inputs inside its
   range, 5% away from both ends. LabelValue is the one exception, on purpose:
@@ -38,6 +38,12 @@ from cmtest import check
 SLIDER_MARGIN = 0.05
 # A label pick, not a magnitude: the largest label is the default by design.
 AT_AN_END = {("LabelsToSignedDistance", "LabelValue")}
+
+# What the expected steps warn of: the open cup's hole (the winding number
+# signs it); the liver label image's label 84, too thin to mesh, and its
+# junctions' fit.
+EXPECTED_WARNINGS = ("winding number", "is left out", "finest edges from the shape")
+
 
 paraview, script, plugin_dir, vdb = sys.argv[1:5]
 p, r = cmgui.run_paraview_script(paraview, script, "gui_messages.json",
@@ -62,11 +68,12 @@ if r is not None:
             check(name in created, f"{group} {name} created on a valid input")
     # The log on the terminal agrees: no ERR or WARN line but the expected ones.
     log = [line for line in p.stderr.splitlines() if " ERR| " in line or " WARN| " in line]
-    open_log = [line for line in log if " WARN| " in line and "winding number" in line]
-    expected_log = [line for line in log if " ERR| " in line and
-                    ("vtkCrystallineMesher" in line or "vtkExecutive" in line)]
-    check(len(log) == len(expected_log) + len(open_log) and len(expected_log) <= 2,
-          f"the terminal log has only the expected raw-label-image error and open-cup warnings ({len(log)} "
+    raw = [m for m in messages if m["step"].startswith("expected label")]
+    # The terminal shows the expected steps' warnings (the open cup's, the raw label image's).
+    expected_log = [line for line in log if " WARN| " in line and
+                    any(words in line for words in EXPECTED_WARNINGS)]
+    check(len(log) == len(expected_log),
+          f"the terminal log has only the expected open-cup and label-image warnings ({len(log)} "
           "lines: " + " / ".join(line[-200:] for line in log[:6]) + ")")
     opened = [m for m in messages if m["step"].startswith("expected warning")]
     check(opened and all(m["level"] == "warning" for m in opened) and any("hole" in m["text"] for m in opened),
@@ -75,10 +82,9 @@ if r is not None:
     check(r.get("open_tets", 0) > 1000, f"the open cup is meshed ({r.get('open_tets')} tets)")
     check(r.get("open_field") == {"SurfaceWindingNumber": 1, "SurfaceHoles": 1},
           f"its field data: signed by the winding number, one hole ({r.get('open_field')})")
-    raw = [m["text"] for m in messages if m["step"].startswith("expected:")]
-    check(any("Labels To Signed Distance" in text for text in raw),
-          "Crystalline Mesher on a raw label image says to use Labels To Signed Distance: "
-          + (raw[0].strip()[:300] if raw else "(no message)"))
+    check(r.get("raw_materials") == [85, 127, 255] and all(m["level"] == "warning" for m in raw),
+          f"Crystalline Mesher on a raw label image meshes its labels ({r.get('raw_materials')}), "
+          "with warnings only: " + " / ".join(f"{m['level']}: {m['text'].strip()[:200]}" for m in raw))
     check(r.get("label_value") == 255, f"LabelValue defaults to the liver's largest label ({r.get('label_value')})")
     # Sliders on real inputs.
     sliders = r.get("sliders", [])
