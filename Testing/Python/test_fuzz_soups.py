@@ -10,8 +10,8 @@ joining two boundary nodes. With --limits it must also meet what issue 15
 asks of every made input at --cells 32: dihedral angles within 20-135
 degrees, max aspect at most 4, and a volume within 3% of the winding-number
 volume of the soup as meant (numpy's, soups.winding_volume_beside; the
-repeated and misoriented triangles left out). Quality and volume are
-printed either way. The seed of every failure is printed and written to
+repeated and misoriented triangles left out). Quality is printed either
+way, the volume with --limits. The seed of every failure is printed and written to
 fuzz_failures.json, so `test_fuzz_soups.py --seeds S` reruns it.
 
 usage: pvpython test_fuzz_soups.py [--cells 10] [--limits] FIRST COUNT | --seeds S [S ...]
@@ -91,7 +91,6 @@ def run_seed(seed, cells, limits):
     w.SetInputData(grid)
     w.Write()
     r = cmtest.meshcheck(out)
-    winding, error = soups.winding_volume_beside(meant, grid, n=16, seed=seed)
     os.remove(out)
     for path in (out + ".meshcheck.json",):
         if os.path.exists(path):
@@ -99,10 +98,12 @@ def run_seed(seed, cells, limits):
     for key, want in (("inverted", 0), ("manifold", 1), ("conforming", 1),
                       ("tets_with_4_boundary_nodes", 0), ("interior_edges_joining_boundary_nodes", 0)):
         require(r[key] == want, f"{key} is {r[key]}, want {want}")
-    volume = r["volume"] / winding - 1
     quality = (f"{r['tets']} tets, dihedral {r['min_dihedral']:.1f}-{r['max_dihedral']:.1f}, "
-               f"aspect {r['max_aspect']:.2f}, volume {100 * volume:+.2f}% (+-{100 * error / winding:.2f}%)")
+               f"aspect {r['max_aspect']:.2f}")
     if limits:
+        winding, error = soups.winding_volume_beside(meant, grid, n=16, seed=seed)
+        volume = r["volume"] / winding - 1
+        quality += f", volume {100 * volume:+.2f}% (+-{100 * error / winding:.2f}%)"
         require(r["min_dihedral"] >= LIMITS["min_dihedral"] and r["max_dihedral"] <= LIMITS["max_dihedral"]
                 and r["max_aspect"] <= LIMITS["max_aspect"], f"quality outside the limits: {quality}")
         require(abs(volume) <= LIMITS["volume"], f"volume outside 3% of the winding number's: {quality}")
