@@ -52,21 +52,11 @@ def run(result):
     pv.ColorBy(cut, ("CELLS", "Material"))
     cut.SetRepresentationType("Surface")
     result["clip_cells"] = clip.GetDataInformation().GetNumberOfCells()
-    # A fixed picture: fixed size and camera (from the mesh's bounds), white
-    # background, no text (fonts cannot move pixels).
-    pv.GetLayout(view).PreviewMode = SIZE
-    view.OrientationAxesVisibility = 0
-    cut.SetScalarBarVisibility(view, False)
-    view.UseColorPaletteForBackground = 0
-    view.Background = [1.0, 1.0, 1.0]
-    pv.Render(view)  # paraview.simple resets the camera on a view's first render
+    # The camera from the mesh's bounds, looking at the cut face.
     size = max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
-    view.CameraFocalPoint = centre
-    view.CameraPosition = [centre[0] + 0.6 * size, centre[1] - 1.9 * size, centre[2] + 0.9 * size]
-    view.CameraViewUp = [0.0, 0.0, 1.0]
-    view.CameraViewAngle = 30.0
-    view.CameraParallelProjection = 0
-    pv.Render(view)
+    cmgui.fixed_picture(pv, view, cut, SIZE, focal=centre,
+                        position=(centre[0] + 0.6 * size, centre[1] - 1.9 * size, centre[2] + 0.9 * size),
+                        up=(0.0, 0.0, 1.0))
     result["view_size"] = list(view.ViewSize)
     pv.SaveScreenshot("gui_materials.png", view, ImageResolution=SIZE, TransparentBackground=0)
 

@@ -38,20 +38,8 @@ def run(result):
     lut = pv.GetColorTransferFunction("AspectRatio")
     points = lut.RGBPoints
     result["lut_range"] = [points[0], points[-4]]
-    # A fixed picture: fixed view size, camera, background; no text on it
-    # (orientation axes and colour legend off) so fonts cannot move pixels.
-    pv.GetLayout(view).PreviewMode = SIZE
-    view.OrientationAxesVisibility = 0
-    display.SetScalarBarVisibility(view, False)
-    view.UseColorPaletteForBackground = 0
-    view.Background = [1.0, 1.0, 1.0]
-    pv.Render(view)  # paraview.simple resets the camera on a view's first render
-    view.CameraFocalPoint = [0.0, 0.0, 0.0]
-    view.CameraPosition = [1.36, 0.99, 2.36]
-    view.CameraViewUp = [0.0, 1.0, 0.0]
-    view.CameraViewAngle = 30.0
-    view.CameraParallelProjection = 0
-    pv.Render(view)
+    cmgui.fixed_picture(pv, view, display, SIZE, focal=(0.0, 0.0, 0.0), position=(1.36, 0.99, 2.36),
+                        up=(0.0, 1.0, 0.0))
     result["view_size"] = list(view.ViewSize)
     pv.SaveScreenshot("gui_mesher.png", view, ImageResolution=SIZE, TransparentBackground=0)
 

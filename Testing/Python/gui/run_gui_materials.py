@@ -19,13 +19,9 @@ shown as Apply shows it), then judge:
 
 usage: pvpython run_gui_materials.py PARAVIEW GUI_SCRIPT
 """
-import os
 import sys
 
-from vtkmodules.vtkIOImage import vtkPNGReader
-
 import cmgui
-import cmrender
 import cmtest
 from cmtest import check
 
@@ -51,15 +47,5 @@ if r is not None:
     lut = r.get("lut_range") or [0, 0]
     check(material == [85, 255] and abs(lut[0] - 85) < 1e-6 and abs(lut[1] - 255) < 1e-6,
           f"the colour map spans the labels ({lut}, Material {material})")
-    check(r.get("view_size") is not None, "the view was rendered")
-    if check(os.path.exists("gui_materials.png"), "screenshot saved"):
-        image = vtkPNGReader()
-        image.SetFileName("gui_materials.png")
-        image.Update()
-        dims = image.GetOutput().GetDimensions()
-        check(dims[:2] == (600, 420), f"the screenshot is 600 x 420 ({dims[:2]})")
-        ok, message = cmrender.compare_with_baseline(image, "gui_materials.png", cmtest.BASELINE,
-                                                     threshold=THRESHOLD)
-        print(message)
-        check(ok, message)
+    cmgui.check_screenshot(r, "gui_materials.png", (600, 420), THRESHOLD)
 cmtest.finish()

@@ -19,13 +19,9 @@ Crystalline Mesher with its defaults, shown as Apply shows it), then judge:
 
 usage: pvpython run_gui_mesher.py PARAVIEW GUI_SCRIPT
 """
-import os
 import sys
 
-from vtkmodules.vtkIOImage import vtkPNGReader
-
 import cmgui
-import cmrender
 import cmtest
 from cmtest import check
 
@@ -66,15 +62,5 @@ if r is not None:
           "dihedral angles within 20-140 degrees")
     check(value("MeshMaxAspectRatio") < 4, "max aspect ratio under 4")
     print("stage seconds in the GUI:", field.get("StageSeconds"))
-    check(r.get("view_size") is not None, "the view was rendered")
-    if check(os.path.exists("gui_mesher.png"), "screenshot saved"):
-        image = vtkPNGReader()
-        image.SetFileName("gui_mesher.png")
-        image.Update()
-        dims = image.GetOutput().GetDimensions()
-        check(dims[:2] == (600, 420), f"the screenshot is 600 x 420 ({dims[:2]})")
-        ok, message = cmrender.compare_with_baseline(image, "gui_mesher.png", cmtest.BASELINE,
-                                                     threshold=THRESHOLD)
-        print(message)
-        check(ok, message)
+    cmgui.check_screenshot(r, "gui_mesher.png", (600, 420), THRESHOLD)
 cmtest.finish()

@@ -48,3 +48,39 @@ def report_and_exit(result_file, run, result=None):
         with open(result_file, "w") as f:
             json.dump(result, f, indent=1, default=str)
         os._exit(0)
+
+
+def check_screenshot(result, png, size, threshold):
+    """The GUI script's screenshot `png` was taken at `size` and matches its
+    baseline (cmrender.compare_with_baseline) within `threshold`."""
+    from vtkmodules.vtkIOImage import vtkPNGReader
+
+    import cmrender
+    cmtest.check(result.get("view_size") is not None, "the view was rendered")
+    if cmtest.check(os.path.exists(png), "screenshot saved"):
+        image = vtkPNGReader()
+        image.SetFileName(png)
+        image.Update()
+        dims = image.GetOutput().GetDimensions()
+        cmtest.check(list(dims[:2]) == list(size), f"the screenshot is {size[0]} x {size[1]} ({dims[:2]})")
+        ok, message = cmrender.compare_with_baseline(image, png, cmtest.BASELINE, threshold=threshold)
+        print(message)
+        cmtest.check(ok, message)
+
+
+def fixed_picture(pv, view, display, size, focal, position, up):
+    """Inside the GUI: a picture that cannot drift, for a screenshot test:
+    fixed view size, white background, no text (orientation axes and colour
+    legend off, so fonts cannot move pixels), and a fixed camera."""
+    pv.GetLayout(view).PreviewMode = size
+    view.OrientationAxesVisibility = 0
+    display.SetScalarBarVisibility(view, False)
+    view.UseColorPaletteForBackground = 0
+    view.Background = [1.0, 1.0, 1.0]
+    pv.Render(view)  # paraview.simple resets the camera on a view's first render
+    view.CameraFocalPoint = list(focal)
+    view.CameraPosition = list(position)
+    view.CameraViewUp = list(up)
+    view.CameraViewAngle = 30.0
+    view.CameraParallelProjection = 0
+    pv.Render(view)
