@@ -287,9 +287,20 @@ void RepairSurface(DistanceMesh& mesh, SurfaceReport& report)
   }
   const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
     (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
-  const double tolerance = 1e-3 * diagonal;
+  const double tolerance = 1e-2 * diagonal;
   const std::vector<uint32_t> rep =
     tolerance > 0 ? CrackPoints(mesh, edges, tolerance) : std::vector<uint32_t>();
+  // Pieces joined by shared edges: a crack joins two of them, never one to
+  // itself (two open edges of one piece nearly meeting, as along a hole's
+  // rim of short edges, are no crack; their piece orients them).
+  Components pieces(mesh.Triangles.size());
+  for (const auto& e : edges)
+  {
+    if (e.second.Count == 2)
+    {
+      pieces.Join(e.second.Polygon[0], e.second.Polygon[1]);
+    }
+  }
   std::unordered_map<uint64_t, EdgeUses> cracks; // open edges by their ends' representatives
   for (uint32_t t = 0; t < mesh.Triangles.size() && !rep.empty(); ++t)
   {
@@ -331,7 +342,8 @@ void RepairSurface(DistanceMesh& mesh, SurfaceReport& report)
         {
           use = &cracks.at(EdgeKey(rep[a], rep[b])); // its twin across a crack, if one
         }
-        if (use->Count != 2 || use->Polygon[0] == use->Polygon[1])
+        if (use->Count != 2 || use->Polygon[0] == use->Polygon[1] ||
+          (use != &edges.at(EdgeKey(a, b)) && pieces.Find(use->Polygon[0]) == pieces.Find(use->Polygon[1])))
         {
           continue;
         }

@@ -51,9 +51,9 @@ CRYSTALMESHCORE_EXPORT void AnalyzeSurface(const DistanceMesh& mesh, SurfaceRepo
  * turned to agree with their neighbours across edges of two triangles (the
  * orientation most of the part's area already has wins). Across a crack,
  * as in an unwelded soup whose copies of a point differ slightly, an open
- * edge whose ends lie within a thousandth of the surface's diagonal of
- * another open edge's counts as shared, for the orientation only (no point
- * moves). Fills the counts of `report` it changes.
+ * edge whose ends lie within a hundredth of the surface's diagonal of
+ * another piece's open edge's counts as shared, for the orientation only
+ * (no point moves). Fills the counts of `report` it changes.
  */
 CRYSTALMESHCORE_EXPORT void RepairSurface(DistanceMesh& mesh, SurfaceReport& report);
 }
