@@ -104,12 +104,10 @@ std::string vtkLevelSetSampler::Validate(vtkImageData* image, const char* name)
 //------------------------------------------------------------------------------
 bool vtkLevelSetSampler::IsLabelImage(vtkImageData* image, const char* name)
 {
-  if (!image || Validate(image, name).find(LabelImageHint()) == std::string::npos)
+  if (!image)
   {
     return false;
   }
-  // Never negative is not enough (a distance with no zero crossing is that
-  // too): labels are whole numbers.
   vtkPointData* pd = image->GetPointData();
   vtkDataArray* labels = name ? pd->GetArray(name) : nullptr;
   labels = labels ? labels : pd->GetScalars();
@@ -118,6 +116,16 @@ bool vtkLevelSetSampler::IsLabelImage(vtkImageData* image, const char* name)
   {
     return false;
   }
+  // A level set goes negative: it is known from the (cached) range, before
+  // Validate scans every value.
+  double range[2];
+  labels->GetRange(range, 0);
+  if (!(range[0] >= 0) || Validate(image, name).find(LabelImageHint()) == std::string::npos)
+  {
+    return false;
+  }
+  // Never negative is not enough (a distance with no zero crossing is that
+  // too): labels are whole numbers.
   if (labels->GetDataType() != VTK_FLOAT && labels->GetDataType() != VTK_DOUBLE)
   {
     return true;

@@ -337,13 +337,12 @@ void RepairSurface(DistanceMesh& mesh, SurfaceReport& report)
       for (int k = 0; k < 3; ++k)
       {
         const uint32_t a = c[k], b = c[(k + 1) % 3];
-        const EdgeUses* use = &edges.at(EdgeKey(a, b));
-        if (use->Count == 1 && !rep.empty() && rep[a] != rep[b])
-        {
-          use = &cracks.at(EdgeKey(rep[a], rep[b])); // its twin across a crack, if one
-        }
+        const EdgeUses& shared = edges.at(EdgeKey(a, b));
+        const bool crack = shared.Count == 1 && !rep.empty() && rep[a] != rep[b];
+        // An open edge's twin across a crack, if one.
+        const EdgeUses* use = crack ? &cracks.at(EdgeKey(rep[a], rep[b])) : &shared;
         if (use->Count != 2 || use->Polygon[0] == use->Polygon[1] ||
-          (use != &edges.at(EdgeKey(a, b)) && pieces.Find(use->Polygon[0]) == pieces.Find(use->Polygon[1])))
+          (crack && pieces.Find(use->Polygon[0]) == pieces.Find(use->Polygon[1])))
         {
           continue;
         }
@@ -358,10 +357,7 @@ void RepairSurface(DistanceMesh& mesh, SurfaceReport& report)
         flip[other] = (use->Forward[1 - self] == runs) ? 1 : 0;
         visited[other] = 1;
         queue.push(other);
-        if (use != &edges.at(EdgeKey(a, b)))
-        {
-          ++report.CrackEdges;
-        }
+        report.CrackEdges += crack ? 1 : 0;
       }
     }
     double turned = 0, total = 0;
