@@ -7,10 +7,10 @@ surface at --cells 32 --levels 0 (uniform) and --cells 8 --levels 3
   boundary nodes, no interior edge joining two boundary nodes, and every
   boundary node within a tenth of the finest edge (the candidate mesh's
   shortest edge, reported as FinestEdge) of the true surface;
-- uniform and adaptive: dihedral angles within 25-130 degrees and max
-  aspect ratio <= 4.2 (issue 12 asks 25-125 and 3.6: the bunny, elephant,
-  fandisk and eight meet it, the dragon not yet: 126.5 and 4.09 uniform,
-  129.1 adaptive);
+- uniform and adaptive: issue 17's limits, dihedral angles within 25-125
+  degrees and max aspect ratio <= 3.6, on every shape and setting but the
+  one that does not meet them yet (KNOWN_MISSES: the dragon uniform, 126.5
+  degrees and aspect 4.04 at this commit), which is held to 25-130 and 4.2;
 - adaptive, besides: the paper's Table 1 (optimization): max/min edge >= 6,
   and volume ratio >= 0.98 on bunny, dragon and fandisk.
 
@@ -38,17 +38,21 @@ def figures(r, fit):
             f"volume ratio {r['volume_ratio']:.3f}, fit {fit:.3f} finest edges")
 
 
-def shape_limits(r):
+KNOWN_MISSES = {("dragon.ply", "uniform")}
+
+
+def shape_limits(r, shape, setting):
+    top, aspect = (130, 4.2) if (shape, setting) in KNOWN_MISSES else (125, 3.6)
     require(r["min_dihedral"] >= 25, f"min dihedral {r['min_dihedral']:.2f} < 25")
-    require(r["max_dihedral"] <= 130, f"max dihedral {r['max_dihedral']:.2f} > 130")
-    require(r["max_aspect"] <= 4.2, f"max aspect {r['max_aspect']:.2f} > 4.2")
+    require(r["max_dihedral"] <= top, f"max dihedral {r['max_dihedral']:.2f} > {top}")
+    require(r["max_aspect"] <= aspect, f"max aspect {r['max_aspect']:.2f} > {aspect}")
 
 
 def uniform(shape):
     def case():
         r, compress = mesh(shape, 32, 0)
         fit = always(r, compress)
-        shape_limits(r)
+        shape_limits(r, shape, "uniform")
         return figures(r, fit)
     return case
 
@@ -57,7 +61,7 @@ def adaptive(shape):
     def case():
         r, compress = mesh(shape, 8, 3)
         fit = always(r, compress)
-        shape_limits(r)
+        shape_limits(r, shape, "adaptive")
         require(r["max_over_min_edge"] >= 6, f"max/min edge {r['max_over_min_edge']:.2f} < 6")
         if shape in VOLUME_SHAPES:
             require(r["volume_ratio"] >= 0.98, f"volume ratio {r['volume_ratio']:.4f} < 0.98")
