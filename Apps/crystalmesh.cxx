@@ -475,6 +475,7 @@ void AddStageFigures(vtkUnstructuredGrid* mesh, std::vector<Stage>& stages)
     { "select", { "SelectionPasses", "EdgesBisected", "NodesAdded", "Manifold",
                   "NoTetWithFourBoundaryNodes", "NoInteriorEdgeJoiningBoundaryNodes" } },
     { "compress", { "CompressionSweeps", "OptimizedNodeFraction", "MendCollapses", "MendFlips",
+                    "MendSplits",
                     "FinestEdge", "BoundaryDistanceMax", "BoundaryFits", "TimeStep", "ForceSteps",
                     "MeanCGIterations", "LimitedAltitudes" } } };
   for (vtkIdType s = 0; s < names->GetNumberOfValues(); ++s)

@@ -99,7 +99,9 @@ struct OptimizationSettings
   // mend). Both leave alone the tets still as good as in the candidate mesh.
   double PolishQuality = 0.45;
   double MendQuality = 0.5;
-  int MendRounds = 4;         // rounds of mending, each followed by polish sweeps
+  // Rounds of mending, then as many that may also split edges; each is
+  // followed by polish sweeps.
+  int MendRounds = 4;
   // Then, when the shape is a level set's zero (no surface to fit: a label
   // image, a .vdb, a surface signed by the winding number), the boundary
   // nodes of tets still below MendQuality may stand off it by up to this

@@ -93,11 +93,14 @@ compressor.SetLevelSetConnection(sdf.GetOutputPort())
 compressor.SetSurfaceConnection(reader.GetOutputPort())  # optional: fit the true surface
 compressor.Update()
 final = ex.meshcheck(ex.write_vtu(args, compressor, "4_compressed"), surface=ex.data("bunny.ply"))
-# Compression moves nodes; only the mend's few edge collapses, flips and
-# edge removals change tets, and each collapse removes one node.
+# Compression moves nodes; only the mend's few edge collapses, flips, edge
+# removals and edge splits change tets: each collapse removes one node, each
+# split adds one.
 collapses = ex.field(compressor.GetOutput(), "MendCollapses")
-ex.require(final["points"] == selected["points"] - collapses,
-           f"{selected['points']} nodes, {final['points']} after {collapses:.0f} collapses")
+splits = ex.field(compressor.GetOutput(), "MendSplits")
+ex.require(final["points"] == selected["points"] - collapses + splits,
+           f"{selected['points']} nodes, {final['points']} after {collapses:.0f} collapses "
+           f"and {splits:.0f} splits")
 ex.require(abs(final["tets"] - selected["tets"]) <= 0.01 * selected["tets"],
            f"compression keeps the tets but for the mend's changes ({selected['tets']} -> {final['tets']})")
 ex.require_good_mesh(final, max_aspect=4.5)

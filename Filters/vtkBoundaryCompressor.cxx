@@ -157,7 +157,7 @@ bool vtkBoundaryCompressor::Execute(vtkUnstructuredGrid* input, const vtkLevelSe
     return false;
   }
   mesh.ReleaseAdjacency(); // room for the output
-  WriteMesh(input, mesh, report.CollapsedEdges + report.Flips > 0, levelSet->GetGrid(), output);
+  WriteMesh(input, mesh, report.CollapsedEdges + report.Flips + report.SplitEdges > 0, levelSet->GetGrid(), output);
   if (!mesh.Material.empty())
   {
     crystalmesh::AddMaterialRecords(output, this->Materials.Labels, mesh.Material);
@@ -206,6 +206,7 @@ void vtkBoundaryCompressor::AddFigures(const crystalmesh::CompressionReport& rep
   crystalmesh::AddFieldValue(fd, "FinestEdge", finestEdge);
   crystalmesh::AddFieldValue(fd, "MendCollapses", static_cast<double>(report.CollapsedEdges));
   crystalmesh::AddFieldValue(fd, "MendFlips", static_cast<double>(report.Flips));
+  crystalmesh::AddFieldValue(fd, "MendSplits", static_cast<double>(report.SplitEdges));
   crystalmesh::AddFieldValue(fd, "BoundaryDistanceMax", report.MaxBoundaryDistance);
   const double tolerance = this->Settings.FitTolerance * finestEdge;
   const bool fits = report.MaxBoundaryDistance <= tolerance * (1 + 1e-9);

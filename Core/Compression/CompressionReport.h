@@ -15,6 +15,7 @@ struct CompressionReport
   vtkIdType BoundaryNodesOff = 0;   // boundary nodes still beyond the fit tolerance
   double WorstQuality = 0;          // min tet metric afterwards
   vtkIdType CollapsedEdges = 0;     // edges collapsed by the mend
+  vtkIdType SplitEdges = 0;         // edges the mend split at a new node
   vtkIdType Flips = 0;              // and 2-3 flips and edge removals
   // How far the relax let the boundary stand off a level set's zero, by
   // design (world units; 0: no relax ran).

@@ -49,13 +49,37 @@ void Normal(const double* p, const double* q, const double* r, double n[3])
   Cross(u, v, n);
 }
 
-// A local change: tets that go, tets that come, and the node a collapse
-// removes (or -1).
+// The worst of each quality figure over some tets.
+struct Figures
+{
+  double MaxAspect = 0, MinDihedral = 180, MaxDihedral = 0;
+  void Add(const TetQuality& q)
+  {
+    this->MaxAspect = std::max(this->MaxAspect, q.AspectRatio);
+    this->MinDihedral = std::min(this->MinDihedral, q.MinDihedral);
+    this->MaxDihedral = std::max(this->MaxDihedral, q.MaxDihedral);
+  }
+  bool NoWorseThan(const Figures& o) const
+  {
+    return this->MaxAspect <= o.MaxAspect && this->MinDihedral >= o.MinDihedral &&
+      this->MaxDihedral <= o.MaxDihedral;
+  }
+};
+
+// In a split's added tets, the node it adds (numbered when it is taken).
+constexpr vtkIdType NewNode = -2;
+
+// A local change: tets that go, tets that come, the node a collapse
+// removes (or -1), the node a split adds (where, and the node whose arrays
+// it takes; -1: none) and the nodes it moves.
 struct Change
 {
   std::vector<vtkIdType> Removed;
   std::vector<Tet> Added;
   vtkIdType RemovedNode = -1;
+  Point AddedPoint{ { 0, 0, 0 } };
+  vtkIdType AddedLike = -1;
+  std::vector<std::pair<vtkIdType, Point>> Moves;
   double Quality = -Infinity; // worst metric of the tets around it afterwards
 };
 
@@ -607,6 +631,184 @@ public:
     return change;
   }
 
+  // Split of edge pq, which an interior node ends, at a new interior node m:
+  // each tet (p, q, x, y) around pq becomes (p, m, x, y) and (m, q, x, y).
+  // Where no collapse or flip has anything to offer, as for a wide dihedral
+  // angle at a boundary edge that only two tets share (along a concave
+  // crease) or a tet stretched along an interior edge, the split of the edge
+  // opposite the angle, or of the long edge, gives it more tets. Halves are
+  // worse than the whole until the nodes around them move, so the split is
+  // scored after a pattern search of m (from the midpoint) and of the
+  // interior nodes of the tets around pq, for the worst of every tet they
+  // are in. m is interior, so no new tet has four boundary nodes and no new
+  // edge joins two.
+  Change SplitEdge(vtkIdType p, vtkIdType q) const
+  {
+    Change change;
+    const CompressionMesh& m = this->Mesh;
+    if (m.Boundary[p] && m.Boundary[q])
+    {
+      return change;
+    }
+    std::vector<vtkIdType> movable{ NewNode }; // and the ring's interior nodes
+    for (const vtkIdType* c = m.NodeTets.Begin(p); c != m.NodeTets.End(p); ++c)
+    {
+      const Tet& t = m.Tets[*c];
+      if (Has(t, q))
+      {
+        change.Removed.push_back(*c);
+        Tet near = t, far = t; // p's half and q's half, in t's order: positive when m is inside
+        std::replace(near.begin(), near.end(), q, NewNode);
+        std::replace(far.begin(), far.end(), p, NewNode);
+        change.Added.push_back(near);
+        change.Added.push_back(far);
+        for (vtkIdType v : t)
+        {
+          if (!m.Boundary[v] && std::find(movable.begin(), movable.end(), v) == movable.end())
+          {
+            movable.push_back(v);
+          }
+        }
+      }
+    }
+    // The tets the moves change: the added ones, then the others around the
+    // movable nodes; per movable node, the tets it is in.
+    std::vector<Tet> tets = change.Added;
+    double before = Infinity;
+    for (vtkIdType c : change.Removed)
+    {
+      before = std::min(before, this->Quality(m.Tets[c]));
+    }
+    std::vector<vtkIdType> seen;
+    for (size_t k = 1; k < movable.size(); ++k)
+    {
+      const vtkIdType v = movable[k];
+      for (const vtkIdType* c = m.NodeTets.Begin(v); c != m.NodeTets.End(v); ++c)
+      {
+        const Tet& t = m.Tets[*c];
+        if (!(Has(t, p) && Has(t, q)) && std::find(seen.begin(), seen.end(), *c) == seen.end())
+        {
+          seen.push_back(*c);
+          tets.push_back(t);
+          before = std::min(before, this->Quality(t));
+        }
+      }
+    }
+    std::vector<Point> at(movable.size());
+    const auto& x = m.X;
+    double step = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      at[0][k] = 0.5 * (x[p][k] + x[q][k]);
+      step += (x[p][k] - x[q][k]) * (x[p][k] - x[q][k]);
+    }
+    step = 0.25 * std::sqrt(step);
+    for (size_t k = 1; k < movable.size(); ++k)
+    {
+      at[k] = x[movable[k]];
+    }
+    std::vector<std::vector<size_t>> around(movable.size());
+    for (size_t c = 0; c < tets.size(); ++c)
+    {
+      for (size_t k = 0; k < movable.size(); ++k)
+      {
+        if (Has(tets[c], movable[k]))
+        {
+          around[k].push_back(c);
+        }
+      }
+    }
+    auto position = [&](vtkIdType v) -> const double* {
+      for (size_t k = 0; k < movable.size(); ++k)
+      {
+        if (movable[k] == v)
+        {
+          return at[k].data();
+        }
+      }
+      return x[v].data();
+    };
+    // The worst of node k's tets, given up on as soon as one is at or below `floor`.
+    auto worst = [&](size_t k, double floor) {
+      double w = Infinity;
+      for (size_t c : around[k])
+      {
+        const Tet& t = tets[c];
+        w = std::min(w, TetOptimizationQuality(
+                          position(t[0]), position(t[1]), position(t[2]), position(t[3]), this->Metric));
+        if (w <= floor)
+        {
+          break;
+        }
+      }
+      return w;
+    };
+    for (int pass = 0; pass < 2; ++pass)
+    {
+      for (size_t k = 0; k < movable.size(); ++k)
+      {
+        double best = worst(k, -Infinity);
+        double h = k == 0 && pass == 0 ? step : 0.25 * step;
+        for (int level = 0; level < 5; ++level, h *= 0.5)
+        {
+          for (int moves = 0, improved = 1; improved && moves < 4; ++moves)
+          {
+            improved = 0;
+            for (int d = 0; d < 6; ++d)
+            {
+              const Point old = at[k];
+              at[k][d / 2] += d % 2 ? -h : h;
+              const double w = worst(k, best);
+              if (w > best)
+              {
+                best = w;
+                improved = 1;
+              }
+              else
+              {
+                at[k] = old;
+              }
+            }
+          }
+        }
+      }
+    }
+    // Taken only if it raises the worst quality and makes none of the three
+    // figures of these tets worse: the shape quality weighs aspect against
+    // dihedral angles, and a split, with its moves, has the room to trade
+    // one for the other (which, on the bunny at --cells 8 --levels 3, took
+    // the max aspect ratio from 3.20 to 3.59).
+    double after = Infinity;
+    Figures was, is;
+    for (size_t c = 0; c < tets.size(); ++c)
+    {
+      const Tet& t = tets[c];
+      const double* v[4] = { position(t[0]), position(t[1]), position(t[2]), position(t[3]) };
+      after = std::min(after, TetOptimizationQuality(v[0], v[1], v[2], v[3], this->Metric));
+      is.Add(ComputeTetQuality(v[0], v[1], v[2], v[3]));
+      if (c >= change.Added.size())
+      {
+        was.Add(ComputeTetQuality(x[t[0]].data(), x[t[1]].data(), x[t[2]].data(), x[t[3]].data()));
+      }
+    }
+    for (vtkIdType c : change.Removed)
+    {
+      const Tet& t = m.Tets[c];
+      was.Add(ComputeTetQuality(x[t[0]].data(), x[t[1]].data(), x[t[2]].data(), x[t[3]].data()));
+    }
+    if (after > before && is.NoWorseThan(was))
+    {
+      change.Quality = after;
+      change.AddedPoint = at[0];
+      change.AddedLike = m.Boundary[p] ? q : p;
+      for (size_t k = 1; k < movable.size(); ++k)
+      {
+        change.Moves.emplace_back(movable[k], at[k]);
+      }
+    }
+    return change;
+  }
+
   // Collapse of a onto b as a change, if it is better than `floor` too (the
   // shape test, which is costly, is left out otherwise).
   Change Collapse(vtkIdType a, vtkIdType b, double floor) const
@@ -656,8 +858,8 @@ namespace
 {
 
 // The best change for bad tet c: its 12 directed edge collapses, its 4 face
-// 2-3 flips and the removals of its 6 edges.
-Change BestChange(const Mender& mender, const CompressionMesh& mesh, vtkIdType c)
+// 2-3 flips and the removals of its 6 edges; failing those, with `split`, a split.
+Change BestChange(const Mender& mender, const CompressionMesh& mesh, vtkIdType c, bool split)
 {
   const Tet t = mesh.Tets[c];
   Change best;
@@ -685,14 +887,57 @@ Change BestChange(const Mender& mender, const CompressionMesh& mesh, vtkIdType c
   {
     consider(mender.RemoveEdge(t[e[0]], t[e[1]]));
   }
+  // Splits, which add tets and move nodes, only where nothing else helps,
+  // and (they cost many quality evaluations) only of the edge opposite the
+  // widest dihedral angle and of the longest edge.
+  if (!split || best.Quality > -Infinity)
+  {
+    return best;
+  }
+  const auto& x = mesh.X;
+  int widest = 0, longest = 0;
+  double widestCos = Infinity, longestSquared = -1;
+  for (int e = 0; e < 6; ++e)
+  {
+    const vtkIdType i = t[TetEdges[e][0]], j = t[TetEdges[e][1]];
+    const vtkIdType k = t[TetEdges[5 - e][0]], l = t[TetEdges[5 - e][1]]; // the opposite edge
+    double ij[3], ik[3], il[3], nk[3], nl[3];
+    for (int d = 0; d < 3; ++d)
+    {
+      ij[d] = x[j][d] - x[i][d];
+      ik[d] = x[k][d] - x[i][d];
+      il[d] = x[l][d] - x[i][d];
+    }
+    Cross(ij, ik, nk);
+    Cross(ij, il, nl);
+    const double cosine = Dot(nk, nl) / std::sqrt(Dot(nk, nk) * Dot(nl, nl)); // the dihedral angle's at ij
+    if (cosine < widestCos)
+    {
+      widestCos = cosine;
+      widest = 5 - e;
+    }
+    if (Dot(ij, ij) > longestSquared)
+    {
+      longestSquared = Dot(ij, ij);
+      longest = e;
+    }
+  }
+  consider(mender.SplitEdge(t[TetEdges[widest][0]], t[TetEdges[widest][1]]));
+  if (longest != widest)
+  {
+    consider(mender.SplitEdge(t[TetEdges[longest][0]], t[TetEdges[longest][1]]));
+  }
   return best;
+
 }
 
 // The mesh without the dead tets and the nodes no tet uses any more, with
-// the added tets; InputNode and InputTet follow.
-// Returns each old node's new index (-1: removed).
+// the added tets and the added nodes (numbered from the mesh's count on,
+// each taking the input node of its `like` node); InputNode and InputTet
+// follow. Returns each old node's new index (-1: removed).
 std::vector<vtkIdType> Rebuild(CompressionMesh& mesh, const std::vector<char>& dead,
-  const std::vector<Tet>& added, const std::vector<vtkIdType>& addedInput)
+  const std::vector<Tet>& added, const std::vector<vtkIdType>& addedInput,
+  const std::vector<Point>& addedPoints, const std::vector<vtkIdType>& addedLike)
 {
   std::vector<Tet> tets;
   std::vector<vtkIdType> inputTet;
@@ -706,7 +951,8 @@ std::vector<vtkIdType> Rebuild(CompressionMesh& mesh, const std::vector<char>& d
   }
   tets.insert(tets.end(), added.begin(), added.end());
   inputTet.insert(inputTet.end(), addedInput.begin(), addedInput.end());
-  std::vector<vtkIdType> newId(mesh.NumberOfNodes(), -1);
+  const vtkIdType oldNodes = mesh.NumberOfNodes();
+  std::vector<vtkIdType> newId(oldNodes + addedPoints.size(), -1);
   for (const Tet& u : tets)
   {
     for (vtkIdType v : u)
@@ -716,13 +962,14 @@ std::vector<vtkIdType> Rebuild(CompressionMesh& mesh, const std::vector<char>& d
   }
   std::vector<Point> points;
   std::vector<vtkIdType> inputNode;
-  for (vtkIdType i = 0; i < mesh.NumberOfNodes(); ++i)
+  for (vtkIdType i = 0; i < static_cast<vtkIdType>(newId.size()); ++i)
   {
     if (newId[i] == 0)
     {
       newId[i] = static_cast<vtkIdType>(points.size());
-      points.push_back(mesh.X[i]);
-      inputNode.push_back(mesh.InputNode[i]);
+      const bool old = i < oldNodes;
+      points.push_back(old ? mesh.X[i] : addedPoints[i - oldNodes]);
+      inputNode.push_back(mesh.InputNode[old ? i : addedLike[i - oldNodes]]);
     }
   }
   for (Tet& u : tets)
@@ -766,7 +1013,7 @@ std::vector<vtkIdType> BadTets(const CompressionMesh& mesh, const QualityMetric&
 //------------------------------------------------------------------------------
 MendReport MendBadTets(CompressionMesh& mesh, double minQuality, const QualityMetric& metric,
   const ShapeDistance& distance, double maxDeviation, const std::vector<char>* changed,
-  const std::vector<double>* floors)
+  const std::vector<double>* floors, bool split)
 {
   MendReport report;
   std::vector<vtkIdType> bad = BadTets(mesh, metric, minQuality, floors);
@@ -793,7 +1040,7 @@ MendReport MendBadTets(CompressionMesh& mesh, double minQuality, const QualityMe
   vtkSMPTools::For(0, static_cast<vtkIdType>(bad.size()), [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType k = b; k < e; ++k)
     {
-      best[k] = BestChange(mender, mesh, bad[k]);
+      best[k] = BestChange(mender, mesh, bad[k], split);
     }
   });
 
@@ -801,7 +1048,8 @@ MendReport MendBadTets(CompressionMesh& mesh, double minQuality, const QualityMe
   // is stale for the rest of the round. Worst tet first.
   std::vector<char> locked(mesh.NumberOfNodes(), 0), dead(mesh.Tets.size(), 0);
   std::vector<Tet> added;
-  std::vector<vtkIdType> addedInput, waiting;
+  std::vector<vtkIdType> addedInput, waiting, addedLike;
+  std::vector<Point> addedPoints;
   auto aroundFree = [&](vtkIdType v) {
     for (const vtkIdType* c = mesh.NodeTets.Begin(v); c != mesh.NodeTets.End(v); ++c)
     {
@@ -829,6 +1077,27 @@ MendReport MendBadTets(CompressionMesh& mesh, double minQuality, const QualityMe
       continue;
     }
     const Change& change = best[k];
+    bool free = true; // a split's moves change the tets around the nodes it moves too
+    for (const auto& move : change.Moves)
+    {
+      free = free && aroundFree(move.first);
+    }
+    if (!free)
+    {
+      waiting.insert(waiting.end(), t.begin(), t.end());
+      continue;
+    }
+    for (const auto& move : change.Moves)
+    {
+      for (const vtkIdType* n = mesh.NodeTets.Begin(move.first); n != mesh.NodeTets.End(move.first); ++n)
+      {
+        for (vtkIdType w : mesh.Tets[*n])
+        {
+          locked[w] = 1;
+        }
+      }
+      mesh.X[move.first] = move.second;
+    }
     for (vtkIdType r : change.Removed)
     {
       for (vtkIdType w : mesh.Tets[r])
@@ -843,16 +1112,25 @@ MendReport MendBadTets(CompressionMesh& mesh, double minQuality, const QualityMe
       }
       dead[r] = 1;
     }
-    for (const Tet& u : change.Added)
+    const vtkIdType addedNode = mesh.NumberOfNodes() + static_cast<vtkIdType>(addedPoints.size());
+    if (change.AddedLike >= 0)
     {
+      addedPoints.push_back(change.AddedPoint);
+      addedLike.push_back(change.AddedLike);
+    }
+    for (Tet u : change.Added)
+    {
+      std::replace(u.begin(), u.end(), NewNode, addedNode);
       added.push_back(u);
       addedInput.push_back(mesh.InputTet[change.Removed[0]]);
     }
-    ++(change.RemovedNode >= 0 ? report.Collapses : report.Flips);
+    ++(change.RemovedNode >= 0 ? report.Collapses
+                               : change.AddedLike >= 0 ? report.Splits : report.Flips);
   }
-  if (report.Collapses + report.Flips > 0)
+  if (report.Collapses + report.Flips + report.Splits > 0)
   {
-    const std::vector<vtkIdType> newId = Rebuild(mesh, dead, added, addedInput);
+    const std::vector<vtkIdType> newId =
+      Rebuild(mesh, dead, added, addedInput, addedPoints, addedLike);
     // The added tets are the last ones: their nodes are where to polish.
     std::vector<char> touched(mesh.NumberOfNodes(), 0);
     for (vtkIdType v : waiting)

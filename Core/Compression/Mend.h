@@ -8,7 +8,9 @@
 // interior node is squeezed under a long boundary edge, or the boundary
 // triangles meet an interior face at a wide dihedral angle along a boundary
 // edge; a flip of a face or the removal of an edge (and with it a flip of
-// the boundary triangulation) replaces those tets by good ones.
+// the boundary triangulation) replaces those tets by good ones. Along a
+// concave crease, two tets sharing a boundary edge split its wide angle
+// between them; splitting the edge opposite gives it a third.
 #ifndef crystalmesh_Mend_h
 #define crystalmesh_Mend_h
 
@@ -29,6 +31,7 @@ struct MendReport
 {
   vtkIdType Collapses = 0; // edges collapsed
   vtkIdType Flips = 0;     // 2-3 flips and edge removals (3-2, 4-4, ..., boundary flips)
+  vtkIdType Splits = 0;    // edges split at a new interior node
   std::vector<vtkIdType> Touched; // the nodes of the new tets, in the rebuilt mesh
   std::vector<vtkIdType> Waiting; // the nodes of bad tets a nearby change kept from theirs
 };
@@ -68,7 +71,13 @@ CRYSTALMESHCORE_EXPORT std::vector<vtkIdType> BadTets(const CompressionMesh& mes
  *   smallest cases). An interior edge's tets are replaced exactly; a
  *   boundary edge's removal also flips the boundary triangulation (two
  *   boundary triangles abx, aby become axy, bxy), under the same fit rule
- *   as a collapse.
+ *   as a collapse;
+ * - with `split`, where none of these raises it, the split of the tet's
+ *   edge opposite its widest dihedral angle, or of its longest edge, if an
+ *   interior node ends it: a new interior node, placed (with the interior
+ *   nodes of the tets around the edge, which move too) by a pattern
+ *   search, and taken only if no figure (max aspect, min and max dihedral)
+ *   of the tets it changes gets worse.
  * None may invert a tet, make a new tet with four boundary nodes or make an
  * interior edge join two boundary nodes (the selection's rules, paper
  * section 7). With `changed` (per node), only the bad tets with a changed
@@ -82,7 +91,8 @@ CRYSTALMESHCORE_EXPORT std::vector<vtkIdType> BadTets(const CompressionMesh& mes
  */
 CRYSTALMESHCORE_EXPORT MendReport MendBadTets(CompressionMesh& mesh, double minQuality,
   const QualityMetric& metric, const ShapeDistance& distance, double maxDeviation,
-  const std::vector<char>* changed = nullptr, const std::vector<double>* floors = nullptr);
+  const std::vector<char>* changed = nullptr, const std::vector<double>* floors = nullptr,
+  bool split = false);
 }
 
 #endif

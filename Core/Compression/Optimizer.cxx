@@ -285,19 +285,32 @@ bool Sweeps::Mend(CompressionReport& report)
   // How far the boundary strays from the shape now, once: no change of any
   // round may make it stray farther.
   const double maxDeviation = WorstDeviation(this->Mesh, distance, this->Slack);
+  // MendRounds of collapses and flips, then as many again that may also
+  // split edges: a split's search costs many times the others', and where
+  // it is needed the others have nothing to offer, so it waits until they
+  // are done (in the same rounds, a change nearby took its place nine times
+  // in ten on the dragon).
+  const int rounds = 2 * this->Settings.MendRounds;
   std::vector<char> changed; // per node, since the last round (empty: all)
-  for (int r = 0; r < this->Settings.MendRounds; ++r)
+  for (int r = 0; r < rounds; ++r)
   {
-    if (this->Aborted(1.0 - 1e-3 * (this->Settings.MendRounds - r)))
+    if (this->Aborted(1.0 - 1e-3 * (rounds - r)))
     {
       return false;
     }
+    const bool split = r >= this->Settings.MendRounds;
     const std::vector<double> floors = this->StartFloors();
+    const bool all = r == 0 || r == this->Settings.MendRounds; // every bad tet is tried anew
     const MendReport mended = MendBadTets(this->Mesh, this->Settings.MendQuality,
-      this->PolishMetric, distance, maxDeviation, r == 0 ? nullptr : &changed, &floors);
-    if (mended.Collapses + mended.Flips == 0)
+      this->PolishMetric, distance, maxDeviation, all ? nullptr : &changed, &floors, split);
+    if (mended.Collapses + mended.Flips + mended.Splits == 0)
     {
-      break;
+      if (split)
+      {
+        break;
+      }
+      r = this->Settings.MendRounds - 1; // on to the split rounds
+      continue;
     }
     if (!this->Mended.empty())
     {
@@ -308,6 +321,7 @@ bool Sweeps::Mend(CompressionReport& report)
     }
     report.CollapsedEdges += mended.Collapses;
     report.Flips += mended.Flips;
+    report.SplitEdges += mended.Splits;
     // The rest of the mesh was polished already: only the new tets' nodes
     // and those of their neighbours still in a bad tet are searched again.
     NodeSearch again = this->FreshSearch();

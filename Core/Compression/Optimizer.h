@@ -24,7 +24,8 @@ namespace crystalmesh
  * neighbourhoods of the tets below PolishQuality, for shape quality
  * (QualityMetric::ShapeQuality),
  * then MendRounds of edge collapses, flips and edge removals on the tets
- * still below MendQuality, each followed by PolishSweeps around the new tets;
+ * still below MendQuality, and as many again that may also split edges,
+ * each followed by PolishSweeps around the new tets;
  * then, when the shape has no surface (a level set's zero), the relax: the
  * nodes of the tets still below it searched again with the boundary free to
  * stand off the shape by up to RelaxDistance x `finestEdge`. The polish, the

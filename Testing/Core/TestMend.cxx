@@ -2,7 +2,8 @@
 // Unit tests of the mend (Core/Compression/Mend.h): on a Kuhn box with one node
 // pushed out of shape, the edge collapses and flips remove the bad tets,
 // keep the box whole (volume, boundary) and every rule of the selection, and
-// keep the surviving nodes where they were.
+// keep the surviving nodes where they were (an edge split may move interior
+// ones, never a boundary node).
 #include "TestHarness.h"
 #include "TestMeshes.h"
 #include "Common/TetQuality.h"
@@ -20,7 +21,7 @@ const crystalmesh::QualityMetric Shape = crystalmesh::QualityMetric::ShapeQualit
 
 struct Figures
 {
-  double WorstAspect = 0, WorstShape = 1e300, Volume = 0;
+  double WorstAspect = 0, WorstShape = 1e300, Volume = 0, MinDihedral = 180, MaxDihedral = 0;
   int Inverted = 0, FourBoundary = 0, InteriorBoundaryEdges = 0;
   size_t BoundaryFaces = 0;
 };
@@ -35,6 +36,8 @@ Figures Measure(const CompressionMesh& mesh)
       mesh.X[t[0]].data(), mesh.X[t[1]].data(), mesh.X[t[2]].data(), mesh.X[t[3]].data());
     const double aspect = q.AspectRatio, volume = q.Volume;
     f.WorstAspect = std::max(f.WorstAspect, aspect);
+    f.MinDihedral = std::min(f.MinDihedral, q.MinDihedral);
+    f.MaxDihedral = std::max(f.MaxDihedral, q.MaxDihedral);
     f.WorstShape = std::min(f.WorstShape, crystalmesh::TetOptimizationQuality(mesh.X[t[0]].data(),
       mesh.X[t[1]].data(), mesh.X[t[2]].data(), mesh.X[t[3]].data(), Shape));
     f.Volume += volume;
@@ -95,16 +98,33 @@ void PushAndMend(const char* what, vtkIdType node, const std::array<double, 3>& 
   };
   const double maxDeviation = crystalmesh::WorstDeviation(mesh, box, 1e-9);
   crystalmesh::MendReport total;
-  for (int round = 0; round < 4; ++round)
+  for (int round = 0; round < 8; ++round)
   {
-    const auto r = crystalmesh::MendBadTets(mesh, limit, metric, box, maxDeviation);
+    // As the optimizer does: four rounds of collapses and flips, then four
+    // that may split too.
+    const Figures was = Measure(mesh);
+    const auto r = crystalmesh::MendBadTets(
+      mesh, limit, metric, box, maxDeviation, nullptr, nullptr, round >= 4);
     total.Collapses += r.Collapses;
     total.Flips += r.Flips;
+    total.Splits += r.Splits;
+    // A split makes no figure of the tets it changes worse than they were,
+    // so a round of splits alone cannot make the mesh's worst figures worse.
+    if (r.Splits > 0 && r.Collapses + r.Flips == 0)
+    {
+      const Figures is = Measure(mesh);
+      CHECK(is.WorstAspect <= was.WorstAspect && is.WorstShape >= was.WorstShape &&
+          is.MinDihedral >= was.MinDihedral && is.MaxDihedral <= was.MaxDihedral,
+        what << ": a round of splits made the worst figures worse");
+      std::cout << what << ": a round of " << r.Splits << " splits, worst shape quality "
+                << was.WorstShape << " -> " << is.WorstShape << "\n";
+    }
   }
   const Figures after = Measure(mesh);
   std::cout << what << ": worst aspect " << before.WorstAspect << " -> " << after.WorstAspect
-            << ", shape quality " << before.WorstShape << " -> " << after.WorstShape << " by " << total.Collapses << " collapses and " << total.Flips << " flips\n";
-  CHECK(total.Collapses + total.Flips > 0, what << ": nothing was mended");
+            << ", shape quality " << before.WorstShape << " -> " << after.WorstShape << " by " << total.Collapses << " collapses, " << total.Flips << " flips and " << total.Splits
+            << " splits\n";
+  CHECK(total.Collapses + total.Flips + total.Splits > 0, what << ": nothing was mended");
   CHECK(after.WorstAspect < before.WorstAspect, what << ": the worst aspect ratio did not fall");
   CHECK(after.WorstShape > before.WorstShape, what << ": the worst shape quality did not rise");
   CHECK(after.Inverted == 0, what << ": " << after.Inverted << " inverted tets");
@@ -116,12 +136,16 @@ void PushAndMend(const char* what, vtkIdType node, const std::array<double, 3>& 
          << after.InteriorBoundaryEdges);
   // Boundary collapses remove two boundary triangles each; flips none.
   CHECK(after.BoundaryFaces <= before.BoundaryFaces, what << ": boundary triangles were added");
-  CHECK(input.NumberOfNodes() - mesh.NumberOfNodes() == total.Collapses,
-    what << ": each collapse removes one node");
+  CHECK(input.NumberOfNodes() - mesh.NumberOfNodes() == total.Collapses - total.Splits,
+    what << ": each collapse removes one node, each split adds one");
+  // Collapses and flips move no node; a split moves only interior ones
+  // (and its new node takes an interior node's arrays).
   bool kept = mesh.InputNode.size() == mesh.X.size() && mesh.InputTet.size() == mesh.Tets.size();
   for (vtkIdType i = 0; kept && i < mesh.NumberOfNodes(); ++i)
   {
-    kept = mesh.X[i] == input.X[mesh.InputNode[i]];
+    const vtkIdType from = mesh.InputNode[i];
+    kept = from >= 0 && from < input.NumberOfNodes() &&
+      (mesh.X[i] == input.X[from] || (total.Splits > 0 && !mesh.Boundary[i] && !input.Boundary[from]));
   }
   CHECK(kept, what << ": a surviving node moved, or InputNode does not name it");
   for (vtkIdType t : mesh.InputTet)
@@ -130,7 +154,7 @@ void PushAndMend(const char* what, vtkIdType node, const std::array<double, 3>& 
   }
   // A limit below the worst tet changes nothing.
   const auto none = crystalmesh::MendBadTets(mesh, after.WorstShape, metric, box, maxDeviation);
-  CHECK(none.Collapses + none.Flips == 0, what << ": changes with no tet below the limit");
+  CHECK(none.Collapses + none.Flips + none.Splits == 0, what << ": changes with no tet below the limit");
 }
 }
 

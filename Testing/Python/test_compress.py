@@ -8,9 +8,9 @@ surface at --cells 32 --levels 0 (uniform) and --cells 8 --levels 3
   boundary node within a tenth of the finest edge (the candidate mesh's
   shortest edge, reported as FinestEdge) of the true surface;
 - uniform and adaptive: issue 17's limits, dihedral angles within 25-125
-  degrees and max aspect ratio <= 3.6, on every shape and setting but the
-  one that does not meet them yet (KNOWN_MISSES: the dragon uniform, 126.5
-  degrees and aspect 4.04 at this commit), which is held to 25-130 and 4.2;
+  degrees and max aspect ratio <= 3.6, on every shape and setting, but for
+  the one figure that does not meet them yet (KNOWN_MISSES: the dragon
+  uniform's max aspect ratio, 3.95 at this commit), which is held to 4.2;
 - adaptive, besides: the paper's Table 1 (optimization): max/min edge >= 6,
   and volume ratio >= 0.98 on bunny, dragon and fandisk.
 
@@ -38,11 +38,12 @@ def figures(r, fit):
             f"volume ratio {r['volume_ratio']:.3f}, fit {fit:.3f} finest edges")
 
 
-KNOWN_MISSES = {("dragon.ply", "uniform")}
+KNOWN_MISSES = {("dragon.ply", "uniform"): {"aspect": 4.2}}
 
 
 def shape_limits(r, shape, setting):
-    top, aspect = (130, 4.2) if (shape, setting) in KNOWN_MISSES else (125, 3.6)
+    miss = KNOWN_MISSES.get((shape, setting), {})
+    top, aspect = miss.get("max_dihedral", 125), miss.get("aspect", 3.6)
     require(r["min_dihedral"] >= 25, f"min dihedral {r['min_dihedral']:.2f} < 25")
     require(r["max_dihedral"] <= top, f"max dihedral {r['max_dihedral']:.2f} > {top}")
     require(r["max_aspect"] <= aspect, f"max aspect {r['max_aspect']:.2f} > {aspect}")
@@ -77,18 +78,20 @@ def mend_on_off():
     always(off, compress_off)
     require(off["max_aspect"] > 4.5, f"without the mend the dragon is {off['max_aspect']:.2f}, "
             "so this case no longer shows the mend at work")
-    require(compress_off["MendCollapses"] == 0 and compress_off["MendFlips"] == 0, "mend off, yet changes")
+    require(compress_off["MendCollapses"] == 0 and compress_off["MendFlips"] == 0 and
+            compress_off["MendSplits"] == 0, "mend off, yet changes")
     on, compress_on = mesh("dragon.ply", 32, 0)
-    changes = compress_on["MendCollapses"] + compress_on["MendFlips"]
+    changes = compress_on["MendCollapses"] + compress_on["MendFlips"] + compress_on["MendSplits"]
     require(changes >= 1, "the mend did nothing")
     require(on["max_aspect"] <= 4.2, f"max aspect {on['max_aspect']:.2f} > 4.2 with the mend")
     # The boundary's triangles stray no farther from the surface (meshcheck
     # samples the distance, hence the 1% slack).
     require(on["hausdorff"] <= 1.01 * off["hausdorff"],
             f"Hausdorff distance {off['hausdorff']:.5f} -> {on['hausdorff']:.5f} with the mend")
-    # A collapse removes one node; flips keep the nodes.
-    require(off["points"] - on["points"] == compress_on["MendCollapses"],
-            f"{off['points']} points without, {on['points']} with {compress_on['MendCollapses']} collapses")
+    # A collapse removes one node, a split adds one; flips keep the nodes.
+    require(off["points"] - on["points"] == compress_on["MendCollapses"] - compress_on["MendSplits"],
+            f"{off['points']} points without, {on['points']} with {compress_on['MendCollapses']:.0f} "
+            f"collapses and {compress_on['MendSplits']:.0f} splits")
     # The selector's arrays follow their nodes and tets: every array has one
     # tuple per point or tet, and BoundaryNode still marks the boundary.
     import numpy as np
@@ -106,7 +109,8 @@ def mend_on_off():
     marked = vtk_to_numpy(grid.GetPointData().GetArray("BoundaryNode")) != 0
     require((marked == boundary).all(), f"BoundaryNode disagrees with the mesh at {(marked != boundary).sum()} nodes")
     return (f"max aspect {off['max_aspect']:.2f} -> {on['max_aspect']:.2f} by "
-            f"{compress_on['MendCollapses']:.0f} collapses and {compress_on['MendFlips']:.0f} flips")
+            f"{compress_on['MendCollapses']:.0f} collapses, {compress_on['MendFlips']:.0f} flips and "
+            f"{compress_on['MendSplits']:.0f} splits")
 
 
 for shape in SHAPES:
