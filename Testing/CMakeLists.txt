@@ -57,11 +57,10 @@ crystalmesh_python_test("open_surfaces_b" "test_open_surfaces.py" misoriented
 crystalmesh_python_test("fuzz_soups_a" "test_fuzz_soups.py" 0 100)
 crystalmesh_python_test("fuzz_soups_b" "test_fuzz_soups.py" 100 100)
 set_tests_properties(Python.fuzz_soups_a Python.fuzz_soups_b PROPERTIES TIMEOUT 1200)
-# 100 random procedural shapes at random resolutions held to issue 12's
-# quality limits, in two halves; each half allows one mesh outside them
-# (seed 74 is, at aspect 3.70: see the script).
-crystalmesh_python_test("stress_shapes_a" "test_stress_shapes.py" --misses-allowed 1 0 50)
-crystalmesh_python_test("stress_shapes_b" "test_stress_shapes.py" --misses-allowed 1 50 50)
+# 100 random procedural shapes at random resolutions held to issue 17's
+# quality limits, in two halves; none may miss them.
+crystalmesh_python_test("stress_shapes_a" "test_stress_shapes.py" 0 50)
+crystalmesh_python_test("stress_shapes_b" "test_stress_shapes.py" 50 50)
 set_tests_properties(Python.stress_shapes_a Python.stress_shapes_b PROPERTIES TIMEOUT 1200)
 # Refinement at --cells 16 --levels 3 makes 1-2 million tets per shape and its
 # independent checks take minutes each: one test per shape.

@@ -11,11 +11,12 @@ within 0.05 finest edge of the surface. The seed of every failure is printed
 and written to stress_failures.json, so `test_stress_shapes.py --seeds S`
 reruns it.
 
-Issue 12 asks all 100 to meet the limits. At this commit one does not (seed
-74, rods 2.4 coarse cells thick: max aspect 3.70), so the quality limits
-are held with --misses-allowed (the CMake halves allow one each): every
-mesh must still be valid, fitted and topologically sound, every miss is
-reported with its seed, and more misses than allowed fail the test.
+Issue 17 asks all 100 to meet the limits, and the CMake halves allow no
+miss. Until the mend's edge splits one did not (seed 74, rods 2.4 coarse
+cells thick: max aspect 3.70; now 3.39). --misses-allowed N lets a run
+report more than N misses as a failure while still checking that every mesh
+is valid, fitted and topologically sound (for trying other seeds); every
+miss is reported with its seed.
 
 usage: pvpython test_stress_shapes.py [--misses-allowed N] FIRST COUNT | --seeds S [S ...]"""
 import json
