@@ -14,10 +14,11 @@ surface at --cells 32 --levels 0 (uniform) and --cells 8 --levels 3
 - adaptive, besides: the paper's Table 1 (optimization): max/min edge >= 6,
   and volume ratio >= 0.98 on bunny, dragon and fandisk.
 
-The dragon meets the aspect ratio only through the mend (MendQuality: edge
-collapses, flips and edge removals after the polish): a last case shows it
-above 4.5 without it, and that the mend keeps the boundary's fit to the
-surface."""
+The dragon's aspect ratio comes down to 4.2 only through the mend
+(MendQuality: edge collapses, flips, edge removals and edge splits after the
+polish): a last case shows it above 4.5 without it, that the mend keeps the
+boundary's fit to the surface, and that its collapses and splits account
+for the change in the node count."""
 import cmtest
 from cmtest import require, run_case
 
