@@ -900,21 +900,18 @@ Change BestChange(const Mender& mender, const CompressionMesh& mesh, vtkIdType c
   for (int e = 0; e < 6; ++e)
   {
     const vtkIdType i = t[TetEdges[e][0]], j = t[TetEdges[e][1]];
-    const vtkIdType k = t[TetEdges[5 - e][0]], l = t[TetEdges[5 - e][1]]; // the opposite edge
+    const vtkIdType k = t[TetEdges[OppositeEdge[e]][0]], l = t[TetEdges[OppositeEdge[e]][1]];
     double ij[3], ik[3], il[3], nk[3], nl[3];
-    for (int d = 0; d < 3; ++d)
-    {
-      ij[d] = x[j][d] - x[i][d];
-      ik[d] = x[k][d] - x[i][d];
-      il[d] = x[l][d] - x[i][d];
-    }
+    Sub(x[j].data(), x[i].data(), ij);
+    Sub(x[k].data(), x[i].data(), ik);
+    Sub(x[l].data(), x[i].data(), il);
     Cross(ij, ik, nk);
     Cross(ij, il, nl);
     const double cosine = Dot(nk, nl) / std::sqrt(Dot(nk, nk) * Dot(nl, nl)); // the dihedral angle's at ij
     if (cosine < widestCos)
     {
       widestCos = cosine;
-      widest = 5 - e;
+      widest = OppositeEdge[e];
     }
     if (Dot(ij, ij) > longestSquared)
     {
@@ -928,7 +925,6 @@ Change BestChange(const Mender& mender, const CompressionMesh& mesh, vtkIdType c
     consider(mender.SplitEdge(t[TetEdges[longest][0]], t[TetEdges[longest][1]]));
   }
   return best;
-
 }
 
 // The mesh without the dead tets and the nodes no tet uses any more, with
@@ -1087,15 +1083,10 @@ MendReport MendBadTets(CompressionMesh& mesh, double minQuality, const QualityMe
       waiting.insert(waiting.end(), t.begin(), t.end());
       continue;
     }
+    // (The nodes it moves are nodes of the tets it removes, so the locks
+    // below cover the tets around them.)
     for (const auto& move : change.Moves)
     {
-      for (const vtkIdType* n = mesh.NodeTets.Begin(move.first); n != mesh.NodeTets.End(move.first); ++n)
-      {
-        for (vtkIdType w : mesh.Tets[*n])
-        {
-          locked[w] = 1;
-        }
-      }
       mesh.X[move.first] = move.second;
     }
     for (vtkIdType r : change.Removed)
