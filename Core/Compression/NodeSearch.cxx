@@ -45,9 +45,36 @@ bool NodeSearch::Unsettled(vtkIdType i) const
 }
 
 //------------------------------------------------------------------------------
-double NodeSearch::MinTetQuality(vtkIdType i) const
+NodeSearch::Star NodeSearch::MakeStar(vtkIdType i) const
+{
+  Star star;
+  star.reserve(this->Mesh.NodeTets.End(i) - this->Mesh.NodeTets.Begin(i));
+  for (const vtkIdType* c = this->Mesh.NodeTets.Begin(i); c != this->Mesh.NodeTets.End(i); ++c)
+  {
+    const auto& t = this->Mesh.Tets[*c];
+    const int k = static_cast<int>(std::find(t.begin(), t.end(), i) - t.begin());
+    star.emplace_back(this->Mesh.X[t[0]].data(), this->Mesh.X[t[1]].data(),
+      this->Mesh.X[t[2]].data(), this->Mesh.X[t[3]].data(), k);
+  }
+  return star;
+}
+
+//------------------------------------------------------------------------------
+double NodeSearch::MinTetQuality(vtkIdType i, const Star* star) const
 {
   double q = Infinity;
+  if (star)
+  {
+    for (const auto& t : *star)
+    {
+      q = std::min(q, t.Quality(this->Mesh.X[i].data(), this->Metric));
+      if (q == -Infinity)
+      {
+        break;
+      }
+    }
+    return q;
+  }
   for (const vtkIdType* c = this->Mesh.NodeTets.Begin(i); c != this->Mesh.NodeTets.End(i); ++c)
   {
     const auto& t = this->Mesh.Tets[*c];
@@ -79,27 +106,33 @@ double NodeSearch::MinTriangleQuality(vtkIdType i) const
 //------------------------------------------------------------------------------
 // Soft minimum of the node's tet metrics: smooth where the plain minimum has
 // ridges that a pattern search cannot climb.
-double NodeSearch::SoftTetQuality(vtkIdType i) const
+double NodeSearch::SoftTetQuality(vtkIdType i, const Star* star) const
 {
   const double p = this->Settings.SoftMinSharpness;
   if (p <= 0)
   {
-    return this->MinTetQuality(i);
+    return this->MinTetQuality(i, star);
   }
+  const int n = std::min<int>(64, static_cast<int>(this->Mesh.NodeTets.End(i) - this->Mesh.NodeTets.Begin(i)));
   double qs[64];
-  int n = 0;
   double m = Infinity;
-  for (const vtkIdType* c = this->Mesh.NodeTets.Begin(i); c != this->Mesh.NodeTets.End(i) && n < 64; ++c)
+  for (int k = 0; k < n; ++k)
   {
-    const auto& t = this->Mesh.Tets[*c];
-    qs[n] = TetOptimizationQuality(this->Mesh.X[t[0]].data(), this->Mesh.X[t[1]].data(),
-      this->Mesh.X[t[2]].data(), this->Mesh.X[t[3]].data(), this->Metric);
-    if (qs[n] == -Infinity)
+    if (star)
+    {
+      qs[k] = (*star)[k].Quality(this->Mesh.X[i].data(), this->Metric);
+    }
+    else
+    {
+      const auto& t = this->Mesh.Tets[this->Mesh.NodeTets.Begin(i)[k]];
+      qs[k] = TetOptimizationQuality(this->Mesh.X[t[0]].data(), this->Mesh.X[t[1]].data(),
+        this->Mesh.X[t[2]].data(), this->Mesh.X[t[3]].data(), this->Metric);
+    }
+    if (qs[k] == -Infinity)
     {
       return -Infinity;
     }
-    m = std::min(m, qs[n]);
-    ++n;
+    m = std::min(m, qs[k]);
   }
   double sum = 0;
   for (int k = 0; k < n; ++k)
@@ -111,12 +144,12 @@ double NodeSearch::SoftTetQuality(vtkIdType i) const
 
 //------------------------------------------------------------------------------
 // The node's objective at its current position.
-double NodeSearch::Objective(vtkIdType i) const
+double NodeSearch::Objective(vtkIdType i, const Star* star) const
 {
   // The sweeps add the paper's boundary-triangle term; the shape quality's
   // searches (polish, mend, relax) leave it out, as it could trade a tet's
   // shape for its boundary triangle's.
-  const double q = this->SoftTetQuality(i);
+  const double q = this->SoftTetQuality(i, star);
   if (q == -Infinity || !this->Mesh.Boundary[i] || this->Metric.Shape)
   {
     return q;
@@ -337,7 +370,8 @@ int NodeSearch::Directions(vtkIdType i, uint64_t& seed, int scale, double dirs[3
 // boundary neighbours, landed on the shape, for a boundary node) when that is
 // better than `best`. It makes the long moves that small pattern steps would
 // take many sweeps for.
-bool NodeSearch::TryLaplacian(vtkIdType i, bool onShape, double level, double& best) const
+bool NodeSearch::TryLaplacian(
+  vtkIdType i, bool onShape, double level, double& best, const Star* star) const
 {
   const bool boundary = this->Mesh.Boundary[i] != 0;
   auto& x = this->Mesh.X[i];
@@ -364,7 +398,7 @@ bool NodeSearch::TryLaplacian(vtkIdType i, bool onShape, double level, double& b
     x[k] = c[k] / n;
   }
   this->Constrain(i, x.data(), onShape, level);
-  const double q = this->Objective(i);
+  const double q = this->Objective(i, star);
   if (q > best)
   {
     best = q;
@@ -387,8 +421,10 @@ bool NodeSearch::Search(vtkIdType i, int sweep, double threshold, bool onShape, 
   const int count = this->Directions(i, seed, scale, dirs);
   const double level = this->Mesh.Boundary[i] ? this->Shape.Level(i, x.data()) : 0;
 
-  double best = this->Objective(i);
-  const bool movedByLaplacian = this->Settings.Laplacian && this->TryLaplacian(i, onShape, level, best);
+  const Star star = this->MakeStar(i);
+  double best = this->Objective(i, &star);
+  const bool movedByLaplacian =
+    this->Settings.Laplacian && this->TryLaplacian(i, onShape, level, best, &star);
   double step = this->Settings.InitialStepFraction * this->SmallestAltitude(i);
   int strikes = 0, moves = 0, next = 0;
   while (strikes < this->Settings.Strikes && moves < scale * this->Settings.MaxMovesPerNode && step > 0)
@@ -404,7 +440,7 @@ bool NodeSearch::Search(vtkIdType i, int sweep, double threshold, bool onShape, 
         x[c] = from[c] + step * d[c];
       }
       this->Constrain(i, x.data(), onShape, level);
-      const double q = this->Objective(i);
+      const double q = this->Objective(i, &star);
       if (q > best)
       {
         best = q;

@@ -48,19 +48,28 @@ struct NodeSearch
    */
   bool Search(vtkIdType i, int sweep, double threshold, bool onShape, int scale = 1) const;
 
-  double MinTetQuality(vtkIdType i) const;
+  /**
+   * Node i's tets, each with what does not depend on i's position computed
+   * once: a search's trials move only node i (no other node of its group
+   * shares a tet with it), so each trial computes only what it changes.
+   */
+  using Star = std::vector<TetWithMovingCorner>;
+  Star MakeStar(vtkIdType i) const;
+
+  /** The worst metric of node i's tets (from `star`, Star(i), if given). */
+  double MinTetQuality(vtkIdType i, const Star* star = nullptr) const;
   /** The quality of the BCC lattice's tet under Metric. */
   double LatticeQuality() const;
 
 private:
   bool Unsettled(vtkIdType i) const;
   double MinTriangleQuality(vtkIdType i) const;
-  double SoftTetQuality(vtkIdType i) const;
-  double Objective(vtkIdType i) const;
+  double SoftTetQuality(vtkIdType i, const Star* star) const;
+  double Objective(vtkIdType i, const Star* star = nullptr) const;
   double SmallestAltitude(vtkIdType i) const;
   void Constrain(vtkIdType i, double x[3], bool onShape, double level) const;
   int Directions(vtkIdType i, uint64_t& seed, int scale, double dirs[32][3]) const;
-  bool TryLaplacian(vtkIdType i, bool onShape, double level, double& best) const;
+  bool TryLaplacian(vtkIdType i, bool onShape, double level, double& best, const Star* star) const;
 };
 }
 

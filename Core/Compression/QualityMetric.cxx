@@ -41,35 +41,50 @@ double FastAcos(double x)
 }
 
 //------------------------------------------------------------------------------
-double TetOptimizationQuality(const double* p0, const double* p1, const double* p2,
-  const double* p3, const QualityMetric& metric)
+namespace
 {
-  // This runs for every trial of the pattern search: edges once, no acos.
-  double e01[3], e02[3], e03[3], e12[3], e13[3], e23[3];
-  Sub(p1, p0, e01);
-  Sub(p2, p0, e02);
-  Sub(p3, p0, e03);
-  Sub(p2, p1, e12);
-  Sub(p3, p1, e13);
-  Sub(p3, p2, e23);
-  double n[4][3]; // outward face normals of a positive tet, face k opposite corner k
-  Cross(e12, e13, n[0]);
-  Cross(e03, e02, n[1]);
-  Cross(e01, e03, n[2]);
-  Cross(e02, e01, n[3]);
-  const double vol6 = -Dot(n[3], e03);
+// The normal of face k (opposite corner k) is the cross product of these
+// two edges (TetEdges order): outward for a positive tet.
+constexpr int NormalEdges[4][2] = { { 3, 4 }, { 2, 1 }, { 0, 2 }, { 1, 0 } };
+
+// What a tet's metric is made of: its edges (TetEdges order), their squared
+// lengths, its face normals and their lengths.
+struct TetParts
+{
+  double Edge[6][3];
+  double Edge2[6];
+  double Normal[4][3];
+  double NormalLength[4];
+};
+
+void ComputeEdge(const double* const p[4], int e, TetParts& t)
+{
+  Sub(p[TetEdges[e][1]], p[TetEdges[e][0]], t.Edge[e]);
+  t.Edge2[e] = Dot(t.Edge[e], t.Edge[e]);
+}
+
+void ComputeNormal(int f, TetParts& t)
+{
+  Cross(t.Edge[NormalEdges[f][0]], t.Edge[NormalEdges[f][1]], t.Normal[f]);
+  t.NormalLength[f] = std::sqrt(Dot(t.Normal[f], t.Normal[f]));
+}
+
+// The metric from the parts (the same operations, in the same order,
+// whichever parts were computed once for many trials).
+double Quality(const TetParts& t, const QualityMetric& metric)
+{
+  const double vol6 = -Dot(t.Normal[3], t.Edge[2]);
   if (!(vol6 > 0))
   {
     return -Infinity;
   }
-  const double longest2 = std::max({ Dot(e01, e01), Dot(e02, e02), Dot(e03, e03), Dot(e12, e12),
-    Dot(e13, e13), Dot(e23, e23) });
+  const double longest2 =
+    std::max({ t.Edge2[0], t.Edge2[1], t.Edge2[2], t.Edge2[3], t.Edge2[4], t.Edge2[5] });
   double inv[4], largestArea2 = 0;
   for (int f = 0; f < 4; ++f)
   {
-    const double len = std::sqrt(Dot(n[f], n[f]));
-    largestArea2 = std::max(largestArea2, len);
-    inv[f] = 1.0 / len;
+    largestArea2 = std::max(largestArea2, t.NormalLength[f]);
+    inv[f] = 1.0 / t.NormalLength[f];
   }
   // The smallest cosine between outward normals is the smallest dihedral
   // angle's, the largest cosine the largest dihedral angle's.
@@ -78,7 +93,7 @@ double TetOptimizationQuality(const double* p0, const double* p1, const double* 
   {
     for (int g = f + 1; g < 4; ++g)
     {
-      const double c = Dot(n[f], n[g]) * inv[f] * inv[g];
+      const double c = Dot(t.Normal[f], t.Normal[g]) * inv[f] * inv[g];
       cosMax = std::min(cosMax, c);
       cosMin = std::max(cosMin, c);
     }
@@ -95,6 +110,100 @@ double TetOptimizationQuality(const double* p0, const double* p1, const double* 
       (LargestDeviation - LatticeDeviation);
   }
   return aOverL + metric.AngleWeight * cosMax - metric.CapWeight * cosMin;
+}
+}
+
+//------------------------------------------------------------------------------
+double TetOptimizationQuality(const double* p0, const double* p1, const double* p2,
+  const double* p3, const QualityMetric& metric)
+{
+  // This runs for every trial of the pattern search: edges once, no acos.
+  const double* const p[4] = { p0, p1, p2, p3 };
+  TetParts t;
+  for (int e = 0; e < 6; ++e)
+  {
+    ComputeEdge(p, e, t);
+  }
+  for (int f = 0; f < 4; ++f)
+  {
+    ComputeNormal(f, t);
+  }
+  return Quality(t, metric);
+}
+
+//------------------------------------------------------------------------------
+TetWithMovingCorner::TetWithMovingCorner(
+  const double* p0, const double* p1, const double* p2, const double* p3, int moving)
+  : Corner{ p0, p1, p2, p3 }
+  , Moving(moving)
+{
+  TetParts t;
+  for (int k = 0; k < 3; ++k)
+  {
+    const int e = FaceEdges[moving][k];
+    ComputeEdge(this->Corner, e, t);
+    std::copy(t.Edge[e], t.Edge[e] + 3, this->Edge[k]);
+    this->Edge2[k] = t.Edge2[e];
+  }
+  ComputeNormal(moving, t);
+  std::copy(t.Normal[moving], t.Normal[moving] + 3, this->Normal);
+  this->NormalLength = t.NormalLength[moving];
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+// TetWithMovingCorner::Quality for corner K (a constant, so that the
+// compiler lays out the parts' copies and products without lookups).
+template <int K>
+double MovingCornerQuality(const double* const corner[4], const double* x, const double (&edge)[3][3],
+  const double (&edge2)[3], const double (&normal)[3], double normalLength, const QualityMetric& metric)
+{
+  const double* p[4] = { corner[0], corner[1], corner[2], corner[3] };
+  p[K] = x;
+  TetParts t;
+  for (int k = 0; k < 3; ++k)
+  {
+    const int e = FaceEdges[K][k];
+    t.Edge[e][0] = edge[k][0];
+    t.Edge[e][1] = edge[k][1];
+    t.Edge[e][2] = edge[k][2];
+    t.Edge2[e] = edge2[k];
+    ComputeEdge(p, CornerEdges[K][k], t);
+  }
+  for (int f = 0; f < 4; ++f)
+  {
+    if (f != K)
+    {
+      ComputeNormal(f, t);
+    }
+  }
+  t.Normal[K][0] = normal[0];
+  t.Normal[K][1] = normal[1];
+  t.Normal[K][2] = normal[2];
+  t.NormalLength[K] = normalLength;
+  return Quality(t, metric);
+}
+}
+
+//------------------------------------------------------------------------------
+double TetWithMovingCorner::Quality(const double* x, const QualityMetric& metric) const
+{
+  switch (this->Moving)
+  {
+    case 0:
+      return MovingCornerQuality<0>(
+        this->Corner, x, this->Edge, this->Edge2, this->Normal, this->NormalLength, metric);
+    case 1:
+      return MovingCornerQuality<1>(
+        this->Corner, x, this->Edge, this->Edge2, this->Normal, this->NormalLength, metric);
+    case 2:
+      return MovingCornerQuality<2>(
+        this->Corner, x, this->Edge, this->Edge2, this->Normal, this->NormalLength, metric);
+    default:
+      return MovingCornerQuality<3>(
+        this->Corner, x, this->Edge, this->Edge2, this->Normal, this->NormalLength, metric);
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -55,6 +55,29 @@ struct QualityMetric
 CRYSTALMESHCORE_EXPORT double TetOptimizationQuality(const double* p0, const double* p1,
   const double* p2, const double* p3, const QualityMetric& metric = QualityMetric());
 
+/**
+ * A tet's metric for trials that move only its corner `moving` (0-3): the
+ * three edges and the face that do not touch it are computed once, on
+ * construction. Quality(x) is TetOptimizationQuality with that corner at x,
+ * bit for bit. The other corners' coordinates are read through the given
+ * pointers, and must not change while it is used.
+ */
+class CRYSTALMESHCORE_EXPORT TetWithMovingCorner
+{
+public:
+  TetWithMovingCorner(
+    const double* p0, const double* p1, const double* p2, const double* p3, int moving);
+  double Quality(const double* x, const QualityMetric& metric) const;
+
+private:
+  const double* Corner[4];
+  int Moving;
+  double Edge[3][3]; // the edges of the face opposite Moving, FaceEdges order
+  double Edge2[3];
+  double Normal[3];  // that face's outward normal, and its length
+  double NormalLength;
+};
+
 /** Every tet's metric, in parallel. */
 CRYSTALMESHCORE_EXPORT std::vector<double> TetQualities(
   const CompressionMesh& mesh, const QualityMetric& metric);

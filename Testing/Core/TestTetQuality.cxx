@@ -1,12 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // crystalmesh::ComputeTetQuality against closed forms: the BCC tet (aspect
 // sqrt 2, dihedral angles 60 and 90), the regular tet, a degenerate, an
-// inverted one and a sliver.
+// inverted one and a sliver. And the compression's metric for trials that
+// move one corner (TetWithMovingCorner) against the whole computation, bit
+// for bit, on random tets, good, bad and inverted.
 #include "TestHarness.h"
 
 #include "Common/TetQuality.h"
+#include "Compression/QualityMetric.h"
 
 #include <cmath>
+#include <cstring>
+#include <random>
 
 namespace
 {
@@ -57,6 +62,52 @@ int main()
   const double s0[3] = { 0, 0, 0 }, s1[3] = { 1, 1, 0 }, s2[3] = { 1, 0, 0.01 }, s3[3] = { 0, 1, 0.01 };
   Compute(s0, s1, s2, s3, a, mn, mx, v);
   CHECK(a > 50 && mn < 2 && mx > 178, "sliver " << a << " " << mn << " " << mx);
+
+  // The moving corner's quality is the full computation's, bit for bit (the
+  // pattern search's results must not depend on which one it uses), for
+  // every corner, both metrics and positions that invert the tet too.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.6, 0.6);
+  const double bcc[4][3] = { { 0, 0, 0 }, { 2, 0, 0 }, { 1, 1, -1 }, { 1, 1, 1 } }; // positive
+  const crystalmesh::QualityMetric metrics[2] = { crystalmesh::QualityMetric(),
+    crystalmesh::QualityMetric::ShapeQuality() };
+  int differ = 0, inverted = 0, trials = 0;
+  for (int t = 0; t < 200; ++t)
+  {
+    double p[4][3];
+    for (int k = 0; k < 4; ++k)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        p[k][c] = bcc[k][c] + jitter(rng);
+      }
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      const crystalmesh::TetWithMovingCorner moving(p[0], p[1], p[2], p[3], k);
+      for (int trial = 0; trial < 5; ++trial)
+      {
+        double x[3];
+        for (int c = 0; c < 3; ++c)
+        {
+          x[c] = p[k][c] + jitter(rng);
+        }
+        double q[4][3];
+        std::memcpy(q, p, sizeof(q));
+        std::memcpy(q[k], x, sizeof(x));
+        for (const auto& metric : metrics)
+        {
+          const double whole = crystalmesh::TetOptimizationQuality(q[0], q[1], q[2], q[3], metric);
+          const double part = moving.Quality(x, metric);
+          differ += std::memcmp(&whole, &part, sizeof(double)) != 0 ? 1 : 0;
+          inverted += whole == -INFINITY ? 1 : 0;
+          ++trials;
+        }
+      }
+    }
+  }
+  CHECK(differ == 0, "moving-corner quality differs from the whole in " << differ << " of " << trials);
+  CHECK(inverted > 0 && inverted < trials / 2, "inverted trials " << inverted << " of " << trials);
 
   return TEST_RESULT();
 }
