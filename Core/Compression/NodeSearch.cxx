@@ -113,8 +113,13 @@ double NodeSearch::SoftTetQuality(vtkIdType i, const Star* star) const
   {
     return this->MinTetQuality(i, star);
   }
-  const int n = std::min<int>(64, static_cast<int>(this->Mesh.NodeTets.End(i) - this->Mesh.NodeTets.Begin(i)));
-  double qs[64];
+  // Every tet counts: refined meshes have nodes with more than 64 tets (up
+  // to 96 in the adaptive bunny), whose tets past the 64th the search once
+  // left out.
+  const int n = static_cast<int>(this->Mesh.NodeTets.End(i) - this->Mesh.NodeTets.Begin(i));
+  double buffer[64];
+  std::vector<double> more(n > 64 ? n : 0);
+  double* qs = n > 64 ? more.data() : buffer;
   double m = Infinity;
   for (int k = 0; k < n; ++k)
   {
