@@ -5,6 +5,8 @@
 #include "vtkAlgorithmOutput.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkCrystalMeshDataSupport.h"
 #include "vtkDataObject.h"
 #include "vtkFieldData.h"
@@ -12,6 +14,7 @@
 #include "vtkImageData.h"
 #include "vtkLevelSetSampler.h"
 #include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -81,6 +84,52 @@ void AddSurfaceReport(vtkFieldData* fd, const SurfaceReport& report, bool windin
   AddFieldValue(fd, "SurfaceWeldTolerance", report.WeldTolerance);
   AddFieldCount(fd, "SurfaceCrackEdges", static_cast<vtkIdType>(report.CrackEdges));
   AddFieldValue(fd, "SurfaceCrackTolerance", report.CrackTolerance);
+}
+
+//------------------------------------------------------------------------------
+bool CollectSurfaces(
+  vtkInformationVector* inputs, std::vector<vtkPolyData*>& surfaces, std::string& error)
+{
+  surfaces.clear();
+  for (int c = 0; c < inputs->GetNumberOfInformationObjects(); ++c)
+  {
+    vtkDataObject* input = vtkDataObject::GetData(inputs, c);
+    if (auto surface = vtkPolyData::SafeDownCast(input))
+    {
+      surfaces.push_back(surface);
+      continue;
+    }
+    auto composite = vtkCompositeDataSet::SafeDownCast(input);
+    if (!composite)
+    {
+      error = std::string("input ") + std::to_string(c + 1) + " is a " +
+        (input ? input->GetClassName() : "null object") +
+        ": connect triangle surfaces (vtkPolyData), or a multiblock of them";
+      return false;
+    }
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(composite->NewIterator());
+    it->SkipEmptyNodesOn();
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      auto leaf = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
+      if (!leaf)
+      {
+        error = std::string("the block at flat index ") + std::to_string(it->GetCurrentFlatIndex()) +
+          " of the " + composite->GetClassName() + " is a " + it->GetCurrentDataObject()->GetClassName() +
+          ": every block must be a triangle surface (vtkPolyData), one material each";
+        return false;
+      }
+      surfaces.push_back(leaf);
+    }
+  }
+  if (surfaces.empty())
+  {
+    error = "no surface: connect a triangle surface (.stl, .obj, .ply, .off, .vtp), or a "
+            "multiblock of them";
+    return false;
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------

@@ -17,6 +17,8 @@
 #include <vector>
 
 class vtkAlgorithm;
+class vtkDataObject;
+class vtkInformationVector;
 class vtkLevelSetSampler;
 class vtkFieldData;
 class vtkDataArray;
@@ -46,6 +48,16 @@ CRYSTALMESHFILTERS_EXPORT void PublishBox(vtkInformation* outInfo, const Distanc
  */
 CRYSTALMESHFILTERS_EXPORT bool DistanceImage(const DistanceMesh& mesh, const DistanceBox& box,
   const char* arrayName, vtkImageData* output, const Progress& progress, std::string& error);
+
+/**
+ * The surfaces of every connection of `inputs`, in order: a polydata is one
+ * surface, a multiblock (any composite dataset) its polydata leaves, depth
+ * first in block order (how ParaView's Group Datasets lists them). False,
+ * with `error`, when a connection or leaf is something else or there is no
+ * surface at all.
+ */
+CRYSTALMESHFILTERS_EXPORT bool CollectSurfaces(
+  vtkInformationVector* inputs, std::vector<vtkPolyData*>& surfaces, std::string& error);
 
 /** Bounds of the points that `surface`'s polygons use (unused points do not count). */
 CRYSTALMESHFILTERS_EXPORT bool PolygonBounds(vtkPolyData* surface, double bounds[6]);

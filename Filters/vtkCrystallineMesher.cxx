@@ -14,6 +14,8 @@
 #include "Common/Memory.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkCrystalMeshLevelSetSupport.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
@@ -62,6 +64,8 @@ int vtkCrystallineMesher::FillInputPortInformation(int port, vtkInformation* inf
     info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
     info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
     info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    // A multiblock of surfaces: one material each (Surface To Signed Distance).
+    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
   }
   else
   {
@@ -260,10 +264,12 @@ vtkSmartPointer<vtkImageData> vtkCrystallineMesher::Run::LevelSet(
 {
   const crystalmesh::MesherSettings& s = this->Outer->Settings;
   arrayName = crystalmesh::DefaultLevelSetArray;
-  if (auto polys = vtkPolyData::SafeDownCast(input))
+  if (vtkPolyData::SafeDownCast(input) || vtkCompositeDataSet::SafeDownCast(input))
   {
-    vtkNew<vtkPolyData> copy;
-    copy->ShallowCopy(polys);
+    // A surface, or a multiblock of surfaces (several materials).
+    vtkSmartPointer<vtkDataObject> copy;
+    copy.TakeReference(input->NewInstance());
+    copy->ShallowCopy(input);
     vtkNew<vtkSurfaceToSignedDistance> sdf;
     sdf->SetInputData(copy);
     sdf->SetDimension(
@@ -278,7 +284,8 @@ vtkSmartPointer<vtkImageData> vtkCrystallineMesher::Run::LevelSet(
   auto image = vtkImageData::SafeDownCast(input);
   if (!image)
   {
-    vtkErrorWithObjectMacro(this->Outer, "the input must be a level set image or a closed surface");
+    vtkErrorWithObjectMacro(this->Outer, "the input must be a level set image, a label image, a "
+                                         "triangle surface or a multiblock of surfaces");
     return nullptr;
   }
   auto levelSet = vtkSmartPointer<vtkImageData>::New();
@@ -428,6 +435,14 @@ int vtkCrystallineMesher::RequestData(
 {
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);
   vtkPolyData* surface = vtkPolyData::SafeDownCast(input);
+  const bool surfaces = surface || vtkCompositeDataSet::SafeDownCast(input);
+  std::vector<vtkPolyData*> blocks;
+  std::string blockError;
+  if (vtkCompositeDataSet::SafeDownCast(input) &&
+    crystalmesh::CollectSurfaces(inputVector[0], blocks, blockError) && blocks.size() == 1)
+  {
+    surface = blocks[0]; // a multiblock of one surface is that surface, fitted exactly
+  }
   if (vtkPolyData* fit = vtkPolyData::GetData(inputVector[1]))
   {
     surface = fit;
@@ -437,7 +452,7 @@ int vtkCrystallineMesher::RequestData(
   output->Initialize();
   summary->Initialize();
 
-  Run run(this, vtkPolyData::SafeDownCast(input) != nullptr);
+  Run run(this, surfaces);
   std::string arrayName;
   vtkSmartPointer<vtkImageData> levelSet = run.LevelSet(input, inputVector, arrayName);
   vtkDataArray* winding =

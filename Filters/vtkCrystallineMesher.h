@@ -4,9 +4,10 @@
  * @brief   The whole pipeline in one filter: a shape in, a compressed tet mesh out.
  *
  * Input port 0: a level set (vtkImageData, signed distance negative inside,
- * chosen with SetInputArrayToProcess) or a closed surface (vtkPolyData,
+ * chosen with SetInputArrayToProcess), a label image, a surface (vtkPolyData,
  * turned into a level set by vtkSurfaceToSignedDistance with Voxels voxels
- * along its longest side). Input port 1 (optional): the surface a level set
+ * along its longest side) or a multiblock of surfaces (one material each,
+ * as vtkSurfaceToSignedDistance makes them). Input port 1 (optional): the surface a level set
  * was made from, so that compression fits it exactly (a surface on port 0 is
  * used for this by itself).
  *

@@ -40,26 +40,36 @@ vtkSurfaceToSignedDistance::~vtkSurfaceToSignedDistance()
 //------------------------------------------------------------------------------
 int vtkSurfaceToSignedDistance::FillInputPortInformation(int, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  info->Set(vtkAlgorithm::INPUT_IS_REPEATABLE(), 1); // several surfaces: several materials
+  // Several surfaces, or a multiblock of them: several materials.
+  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
+  info->Set(vtkAlgorithm::INPUT_IS_REPEATABLE(), 1);
   return 1;
 }
 
 //------------------------------------------------------------------------------
-bool vtkSurfaceToSignedDistance::ComputeBox(vtkInformationVector* inputs, crystalmesh::DistanceBox& box)
+bool vtkSurfaceToSignedDistance::ComputeBox(vtkInformationVector* inputs,
+  std::vector<vtkPolyData*>& surfaces, crystalmesh::DistanceBox& box)
 {
   if (!this->OutputArrayName || !*this->OutputArrayName)
   {
     vtkErrorMacro("OutputArrayName is empty; name the signed distance array (e.g. SignedDistance)");
     return false;
   }
+  std::string error;
+  if (!crystalmesh::CollectSurfaces(inputs, surfaces, error))
+  {
+    vtkErrorMacro(<< error);
+    return false;
+  }
   // The box covers every surface.
   vtkBoundingBox all;
-  const int n = inputs->GetNumberOfInformationObjects();
+  const int n = static_cast<int>(surfaces.size());
   for (int i = 0; i < n; ++i)
   {
     double b[6];
-    if (!crystalmesh::PolygonBounds(vtkPolyData::GetData(inputs, i), b))
+    if (!crystalmesh::PolygonBounds(surfaces[i], b))
     {
       if (n == 1)
       {
@@ -77,7 +87,6 @@ bool vtkSurfaceToSignedDistance::ComputeBox(vtkInformationVector* inputs, crysta
   }
   double bounds[6];
   all.GetBounds(bounds);
-  std::string error;
   const crystalmesh::SurfaceLevelSetSettings& s = this->Settings;
   if (!crystalmesh::MakeDistanceBox(bounds, s.VoxelSize, s.Dimension, s.Padding, s.MemoryLimit, box, error))
   {
@@ -94,7 +103,8 @@ int vtkSurfaceToSignedDistance::RequestInformation(
 {
   crystalmesh::UpdateInputData(this); // the box follows the input's data
   crystalmesh::DistanceBox box;
-  if (!this->ComputeBox(inputVector[0], box))
+  std::vector<vtkPolyData*> surfaces;
+  if (!this->ComputeBox(inputVector[0], surfaces, box))
   {
     vtkImageData::GetData(outputVector)->Initialize(); // no stale image after an error
     return 0;
@@ -112,14 +122,15 @@ int vtkSurfaceToSignedDistance::RequestData(
   output->Initialize();
 
   crystalmesh::DistanceBox box;
-  if (!this->ComputeBox(inputVector[0], box))
+  std::vector<vtkPolyData*> surfaces;
+  if (!this->ComputeBox(inputVector[0], surfaces, box))
   {
     return 0;
   }
-  const int n = inputVector[0]->GetNumberOfInformationObjects();
+  const int n = static_cast<int>(surfaces.size());
   if (n == 1)
   {
-    return this->Distance(vtkPolyData::GetData(inputVector[0], 0), box, this->OutputArrayName, output,
+    return this->Distance(surfaces[0], box, this->OutputArrayName, output,
              0, 1, "")
       ? 1
       : 0;
@@ -133,7 +144,7 @@ int vtkSurfaceToSignedDistance::RequestData(
   {
     vtkNew<vtkImageData> one;
     const std::string name = crystalmesh::MaterialArrayName(i + 1);
-    if (!this->Distance(vtkPolyData::GetData(inputVector[0], i), box, name.c_str(), one,
+    if (!this->Distance(surfaces[i], box, name.c_str(), one,
           0.95 * i / n, 0.95 * (i + 1) / n, "surface " + std::to_string(i + 1) + ": "))
     {
       output->Initialize();

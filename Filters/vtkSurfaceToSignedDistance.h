@@ -24,7 +24,9 @@
  * several materials, labels 1..N in input order, as a material level set
  * (Documentation/materials.md): one box covers them all, MaterialPhi_<i>
  * is surface i's region and `OutputArrayName` their union. Where surfaces
- * overlap the later one wins, so a bone inside a muscle is given after it. The distance is crystalmesh::MeshToDistance
+ * overlap the later one wins, so a bone inside a muscle is given after it.
+ * A multiblock input (ParaView's Group Datasets) is the same: its polydata
+ * blocks, depth first, are the surfaces. The distance is crystalmesh::MeshToDistance
  * (Core/LevelSet/DistanceField.h); the defaults are
  * crystalmesh::SurfaceLevelSetSettings (Core/Settings.h).
  */
@@ -93,8 +95,10 @@ protected:
   char* OutputArrayName = nullptr;
 
 private:
-  // The output's box for these inputs and properties; false after an error.
-  bool ComputeBox(vtkInformationVector* inputs, crystalmesh::DistanceBox& box);
+  // The surfaces of the inputs (crystalmesh::CollectSurfaces) and the
+  // output's box for them and the properties; false after an error.
+  bool ComputeBox(vtkInformationVector* inputs, std::vector<vtkPolyData*>& surfaces,
+    crystalmesh::DistanceBox& box);
   // One surface's distance over `box` as the array `name` of `output`
   // (progress from..to); errors and warnings start with `which`.
   bool Distance(vtkPolyData* input, const crystalmesh::DistanceBox& box, const char* name,

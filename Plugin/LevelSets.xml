@@ -23,8 +23,11 @@
       </Documentation>
       <InputProperty name="Input" command="AddInputConnection" clean_command="RemoveAllInputs" multiple_input="1">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
-        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
-        <Documentation>A triangle surface: closed, or open, holed, in overlapping or flipped parts, or a soup. Several surfaces: one material each, the later winning where they overlap.</Documentation>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+          <DataType value="vtkCompositeDataSet"/>
+        </DataTypeDomain>
+        <Documentation>A triangle surface: closed, or open, holed, in overlapping or flipped parts, or a soup. Several surfaces, or a multiblock of them (Group Datasets): one material each, the later winning where they overlap.</Documentation>
       </InputProperty>
       <IntVectorProperty name="Dimension" command="SetDimension" number_of_elements="1" default_values="128">
         <IntRangeDomain name="range" min="8" max="1024"/>

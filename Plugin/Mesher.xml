@@ -26,9 +26,10 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
           <DataType value="vtkImageData"/>
+          <DataType value="vtkCompositeDataSet"/>
         </DataTypeDomain>
         <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" optional="1"/>
-        <Documentation>A triangle surface (closed or not), a level set image (signed distance, negative inside), or a label image (its labels besides 0 are the materials).</Documentation>
+        <Documentation>A triangle surface (closed or not), a multiblock of surfaces (Group Datasets: one material each, the later winning where they overlap), a level set image (signed distance, negative inside), or a label image (its labels besides 0 are the materials).</Documentation>
       </InputProperty>
       <InputProperty name="Surface" port_index="1" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>

@@ -468,6 +468,29 @@ def case_l_mesher_cells_zero():
                                "ball level set -> vtkCrystallineMesher SetNumberOfCells(0)")
 
 
+def multiblock(*blocks):
+    from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet
+    m = vtkMultiBlockDataSet()
+    for i, block in enumerate(blocks):
+        m.SetBlock(i, block)
+    return m
+
+
+def case_l_mesher_multiblock_with_image():
+    return expect_filter_error(mesher(multiblock(sphere_surface(), ball_lattice_image()), NumberOfCells=4),
+                               ["block", "vtkImageData", "triangle surface"],
+                               "multiblock of a surface and an image -> vtkCrystallineMesher")
+
+
+def case_a_sdf_empty_multiblock():
+    return expect_filter_error(sdf(multiblock()), ["no surface"],
+                               "empty vtkMultiBlockDataSet -> vtkSurfaceToSignedDistance")
+
+
+def ball_lattice_image():
+    return level_set_image(ball(4.0))
+
+
 def case_l_mesher_no_zero_crossing():
     image = level_set_image(lambda x, y, z: 1.0 + x * x + y * y + z * z)
     return expect_filter_error(mesher(image), ["lattice", "zero crossing"],
@@ -680,6 +703,8 @@ def main():
         ("l.mesher plane", case_l_mesher_open_surface),
         ("l.mesher NumberOfCells 0", case_l_mesher_cells_zero),
         ("l.mesher no zero crossing", case_l_mesher_no_zero_crossing),
+        ("l.mesher multiblock with an image block", case_l_mesher_multiblock_with_image),
+        ("a.sdf empty multiblock", case_a_sdf_empty_multiblock),
     ]
     for name, check in filter_cases:
         run(name, check)

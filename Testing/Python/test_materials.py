@@ -483,11 +483,53 @@ def several_surfaces():
     return "; ".join(figures)
 
 
+def multiblock_surfaces():
+    """A multiblock of surfaces (ParaView's Group Datasets) given to
+    vtkCrystallineMesher is several materials, its blocks depth first: the
+    same mesh, node for node, as the same surfaces given to the CLI one
+    after the other. A multiblock of one surface is that surface (no
+    materials, fitted to it exactly). (test_bad_input: a block that is not
+    a surface is refused.)"""
+    from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+    big = sphere_file("mb_big.vtp", (0.013, -0.021, 0.017), 0.8)
+    small = sphere_file("mb_small.vtp", (0.013, -0.021, 0.017), 0.4)
+
+    def read(path):
+        r = vtkXMLPolyDataReader()
+        r.SetFileName(path)
+        r.Update()
+        return r.GetOutput()
+
+    inner = vtkMultiBlockDataSet()
+    inner.SetBlock(0, read(small))
+    blocks = vtkMultiBlockDataSet()
+    blocks.SetBlock(0, read(big))
+    blocks.SetBlock(1, inner)  # nested: still after the big ball
+    g = mesh(blocks)
+    require(field_ints(g, "MaterialLabels") == [1, 2], f"multiblock: MaterialLabels {field_ints(g, 'MaterialLabels')}")
+    require_valid(mcm.check(g), "multiblock", [1, 2])
+    c, _ = cli_mesh("multiblock_cli", "mb_cli.vtu", big, small)
+    for what, a, b in (("points", g.GetPoints().GetData(), c.GetPoints().GetData()),
+                       ("tets", g.GetCells().GetConnectivityArray(), c.GetCells().GetConnectivityArray()),
+                       ("Material", g.GetCellData().GetArray("Material"), c.GetCellData().GetArray("Material"))):
+        x, y = vtk_to_numpy(a), vtk_to_numpy(b)
+        require(x.shape == y.shape and (x == y).all(), f"multiblock and CLI meshes differ in {what}")
+
+    one = vtkMultiBlockDataSet()
+    one.SetBlock(0, read(big))
+    g1 = mesh(one)
+    require(g1.GetNumberOfCells() > 0 and g1.GetCellData().GetArray("Material") is None,
+            "a multiblock of one surface: not a plain mesh")
+    require(field_ints(g1, "FitToSurface") == [1], f"one surface: FitToSurface {field_ints(g1, 'FitToSurface')}")
+    return f"{g.GetNumberOfCells()} tets, the CLI's mesh node for node; one surface {g1.GetNumberOfCells()} tets"
+
+
 CASES = {name: phantom_case(name) for name in phantoms.PHANTOMS}
 CASES.update(mesher_label_image=mesher_label_image, cli_labels_all=cli_labels_all, refined_interfaces=refined_interfaces, cli_labels_subset=cli_labels_subset,
              cli_refusals=cli_refusals, one_label_is_single_material=one_label_is_single_material,
              writers_round_trip=writers_round_trip, vanishing_label=vanishing_label,
-             several_surfaces=several_surfaces)
+             several_surfaces=several_surfaces, multiblock_surfaces=multiblock_surfaces)
 
 for name in sys.argv[1:] or CASES:
     cmtest.run_case(name, CASES[name])

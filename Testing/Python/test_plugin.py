@@ -74,6 +74,19 @@ print(f"plugin mesher (defaults): {n_mesher} tets, aspect ratio up to "
 check(n_mesher > 10000, "Crystalline Mesher with its defaults meshes the bunny")
 check(mesher.CellData["Volume"].GetRange()[0] > 0, "no mesher tet is inverted")
 check(mesher.CellData["AspectRatio"].GetRange()[1] < 5, "the default mesh is well shaped")
+# Two surfaces grouped (Group Datasets: a multiblock) are two materials, the
+# later winning where they overlap: a ball inside a ball.
+outer = pv.Sphere(Radius=0.8, ThetaResolution=64, PhiResolution=64)
+inner = pv.Sphere(Radius=0.4, ThetaResolution=64, PhiResolution=64)
+group = pv.GroupDatasets(Input=[outer, inner])
+layered = pv.CrystallineMesher(Input=group, NumberOfCells=12, Levels=0)
+layered.UpdatePipeline()
+layers = pv.servermanager.Fetch(layered)
+check(layers is not None and layers.GetNumberOfCells() > 1000,
+      f"Crystalline Mesher on Group Datasets meshes ({layers.GetNumberOfCells() if layers else 0} tets)")
+material = layers.GetCellData().GetArray("Material") if layers else None
+check(material is not None and material.GetRange() == (1.0, 2.0),
+      f"Group Datasets: materials {material.GetRange() if material else None}, want 1 and 2")
 # The selector's, compressor's and mesher's outputs show as Surface With
 # Edges coloured by AspectRatio (their active cell scalars; no active point
 # scalars), with the mesh-wide figures as single-value field arrays.
