@@ -1,16 +1,18 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Issue 5's acceptance, checked by the independent meshcheck on every shipped
-surface at --cells 32 --levels 0 (uniform) and --cells 8 --levels 3
-(adaptive), after optimization compression:
+surface at --cells 32 --levels 0 (uniform), --cells 8 --levels 3
+(adaptive) and the defaults, --cells 16 --levels 1, after optimization
+compression:
 
 - always: no inverted tet, a manifold conforming boundary, no tet with four
   boundary nodes, no interior edge joining two boundary nodes, and every
   boundary node within a tenth of the finest edge (the candidate mesh's
   shortest edge, reported as FinestEdge) of the true surface;
-- uniform and adaptive: issue 17's limits, dihedral angles within 25-125
-  degrees and max aspect ratio <= 3.6, on every shape and setting, but for
-  the one figure that does not meet them yet (KNOWN_MISSES: the dragon
-  uniform's max aspect ratio, 3.95 at this commit), which is held to 4.2;
+- every setting: issue 17's limits, dihedral angles within 25-125 degrees
+  and max aspect ratio <= 3.6, on every shape, but for the figures that do
+  not meet them yet (KNOWN_MISSES: the dragon uniform's max aspect ratio,
+  3.95 at this commit, held to 4.2; the dragon at the defaults, 125.1
+  degrees, held to 126);
 - adaptive, besides: the paper's Table 1 (optimization): max/min edge >= 6,
   and volume ratio >= 0.98 on bunny, dragon and fandisk.
 
@@ -39,7 +41,8 @@ def figures(r, fit):
             f"volume ratio {r['volume_ratio']:.3f}, fit {fit:.3f} finest edges")
 
 
-KNOWN_MISSES = {("dragon.ply", "uniform"): {"aspect": 4.2}}
+KNOWN_MISSES = {("dragon.ply", "uniform"): {"aspect": 4.2},
+                ("dragon.ply", "default"): {"max_dihedral": 126}}
 
 
 def shape_limits(r, shape, setting):
@@ -67,6 +70,15 @@ def adaptive(shape):
         require(r["max_over_min_edge"] >= 6, f"max/min edge {r['max_over_min_edge']:.2f} < 6")
         if shape in VOLUME_SHAPES:
             require(r["volume_ratio"] >= 0.98, f"volume ratio {r['volume_ratio']:.4f} < 0.98")
+        return figures(r, fit)
+    return case
+
+
+def default(shape):
+    def case():
+        r, compress = mesh(shape, 16, 1)
+        fit = always(r, compress)
+        shape_limits(r, shape, "default")
         return figures(r, fit)
     return case
 
@@ -117,5 +129,6 @@ def mend_on_off():
 for shape in SHAPES:
     run_case(f"{shape} uniform --cells 32 --levels 0", uniform(shape))
     run_case(f"{shape} adaptive --cells 8 --levels 3", adaptive(shape))
+    run_case(f"{shape} default --cells 16 --levels 1", default(shape))
 run_case("dragon uniform: the mend on and off", mend_on_off)
 cmtest.finish()
