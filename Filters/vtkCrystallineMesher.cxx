@@ -435,11 +435,12 @@ int vtkCrystallineMesher::RequestData(
 {
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);
   vtkPolyData* surface = vtkPolyData::SafeDownCast(input);
-  const bool surfaces = surface || vtkCompositeDataSet::SafeDownCast(input);
+  const bool multiblock = vtkCompositeDataSet::SafeDownCast(input) != nullptr;
+  const bool levelSetStage = surface || multiblock; // a surface or surfaces in, not an image
   std::vector<vtkPolyData*> blocks;
-  std::string blockError;
-  if (vtkCompositeDataSet::SafeDownCast(input) &&
-    crystalmesh::CollectSurfaces(inputVector[0], blocks, blockError) && blocks.size() == 1)
+  std::string blockError; // (the level set stage reports it)
+  if (multiblock && crystalmesh::CollectSurfaces(inputVector[0], blocks, blockError) &&
+    blocks.size() == 1)
   {
     surface = blocks[0]; // a multiblock of one surface is that surface, fitted exactly
   }
@@ -452,7 +453,7 @@ int vtkCrystallineMesher::RequestData(
   output->Initialize();
   summary->Initialize();
 
-  Run run(this, surfaces);
+  Run run(this, levelSetStage);
   std::string arrayName;
   vtkSmartPointer<vtkImageData> levelSet = run.LevelSet(input, inputVector, arrayName);
   vtkDataArray* winding =

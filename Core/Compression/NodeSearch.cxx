@@ -60,31 +60,25 @@ NodeSearch::Star NodeSearch::MakeStar(vtkIdType i) const
 }
 
 //------------------------------------------------------------------------------
+double NodeSearch::TetQuality(vtkIdType i, int k, const Star* star) const
+{
+  if (star)
+  {
+    return (*star)[k].Quality(this->Mesh.X[i].data(), this->Metric);
+  }
+  const auto& t = this->Mesh.Tets[this->Mesh.NodeTets.Begin(i)[k]];
+  return TetOptimizationQuality(this->Mesh.X[t[0]].data(), this->Mesh.X[t[1]].data(),
+    this->Mesh.X[t[2]].data(), this->Mesh.X[t[3]].data(), this->Metric);
+}
+
+//------------------------------------------------------------------------------
 double NodeSearch::MinTetQuality(vtkIdType i, const Star* star) const
 {
   double q = Infinity;
-  if (star)
+  const int n = static_cast<int>(this->Mesh.NodeTets.End(i) - this->Mesh.NodeTets.Begin(i));
+  for (int k = 0; k < n && q != -Infinity; ++k)
   {
-    for (const auto& t : *star)
-    {
-      q = std::min(q, t.Quality(this->Mesh.X[i].data(), this->Metric));
-      if (q == -Infinity)
-      {
-        break;
-      }
-    }
-    return q;
-  }
-  for (const vtkIdType* c = this->Mesh.NodeTets.Begin(i); c != this->Mesh.NodeTets.End(i); ++c)
-  {
-    const auto& t = this->Mesh.Tets[*c];
-    q = std::min(q,
-      TetOptimizationQuality(this->Mesh.X[t[0]].data(), this->Mesh.X[t[1]].data(),
-        this->Mesh.X[t[2]].data(), this->Mesh.X[t[3]].data(), this->Metric));
-    if (q == -Infinity)
-    {
-      break;
-    }
+    q = std::min(q, this->TetQuality(i, k, star));
   }
   return q;
 }
@@ -123,16 +117,7 @@ double NodeSearch::SoftTetQuality(vtkIdType i, const Star* star) const
   double m = Infinity;
   for (int k = 0; k < n; ++k)
   {
-    if (star)
-    {
-      qs[k] = (*star)[k].Quality(this->Mesh.X[i].data(), this->Metric);
-    }
-    else
-    {
-      const auto& t = this->Mesh.Tets[this->Mesh.NodeTets.Begin(i)[k]];
-      qs[k] = TetOptimizationQuality(this->Mesh.X[t[0]].data(), this->Mesh.X[t[1]].data(),
-        this->Mesh.X[t[2]].data(), this->Mesh.X[t[3]].data(), this->Metric);
-    }
+    qs[k] = this->TetQuality(i, k, star);
     if (qs[k] == -Infinity)
     {
       return -Infinity;

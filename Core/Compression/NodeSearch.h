@@ -63,6 +63,8 @@ struct NodeSearch
 
 private:
   bool Unsettled(vtkIdType i) const;
+  // The metric of node i's k-th tet (from `star`, if given).
+  double TetQuality(vtkIdType i, int k, const Star* star) const;
   double MinTriangleQuality(vtkIdType i) const;
   double SoftTetQuality(vtkIdType i, const Star* star) const;
   double Objective(vtkIdType i, const Star* star = nullptr) const;
