@@ -53,34 +53,26 @@ def shape_limits(r, shape, setting):
     require(r["max_aspect"] <= aspect, f"max aspect {r['max_aspect']:.2f} > {aspect}")
 
 
-def uniform(shape):
+def limited(shape, setting, cells, levels, more=None):
+    """A case: the mesh valid, fitted and within issue 17's limits, and
+    whatever `more(report)` requires besides."""
     def case():
-        r, compress = mesh(shape, 32, 0)
+        r, compress = mesh(shape, cells, levels)
         fit = always(r, compress)
-        shape_limits(r, shape, "uniform")
+        shape_limits(r, shape, setting)
+        if more:
+            more(r)
         return figures(r, fit)
     return case
 
 
-def adaptive(shape):
-    def case():
-        r, compress = mesh(shape, 8, 3)
-        fit = always(r, compress)
-        shape_limits(r, shape, "adaptive")
+def table_1(shape):
+    """The paper's Table 1 (optimization), for the adaptive meshes."""
+    def check(r):
         require(r["max_over_min_edge"] >= 6, f"max/min edge {r['max_over_min_edge']:.2f} < 6")
         if shape in VOLUME_SHAPES:
             require(r["volume_ratio"] >= 0.98, f"volume ratio {r['volume_ratio']:.4f} < 0.98")
-        return figures(r, fit)
-    return case
-
-
-def default(shape):
-    def case():
-        r, compress = mesh(shape, 16, 1)
-        fit = always(r, compress)
-        shape_limits(r, shape, "default")
-        return figures(r, fit)
-    return case
+    return check
 
 
 def mend_on_off():
@@ -127,8 +119,8 @@ def mend_on_off():
 
 
 for shape in SHAPES:
-    run_case(f"{shape} uniform --cells 32 --levels 0", uniform(shape))
-    run_case(f"{shape} adaptive --cells 8 --levels 3", adaptive(shape))
-    run_case(f"{shape} default --cells 16 --levels 1", default(shape))
+    run_case(f"{shape} uniform --cells 32 --levels 0", limited(shape, "uniform", 32, 0))
+    run_case(f"{shape} adaptive --cells 8 --levels 3", limited(shape, "adaptive", 8, 3, table_1(shape)))
+    run_case(f"{shape} default --cells 16 --levels 1", limited(shape, "default", 16, 1))
 run_case("dragon uniform: the mend on and off", mend_on_off)
 cmtest.finish()
