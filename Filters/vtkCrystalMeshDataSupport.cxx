@@ -5,6 +5,7 @@
 #include "vtkAlgorithm.h"
 #include "vtkCellData.h"
 #include "vtkCellArray.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
@@ -20,6 +21,7 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 
 namespace crystalmesh
@@ -112,6 +114,152 @@ std::vector<Point> PointsOf(vtkUnstructuredGrid* grid)
     grid->GetPoint(i, points[i].data());
   }
   return points;
+}
+
+//------------------------------------------------------------------------------
+std::vector<int> PartitionTets(vtkUnstructuredGrid* grid, int pieces)
+{
+  const std::vector<Tet> tets = TetsOf(grid);
+  const std::vector<Point> points = PointsOf(grid);
+  std::vector<Point> centroid(tets.size());
+  for (size_t t = 0; t < tets.size(); ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      centroid[t][c] = 0.25 *
+        (points[tets[t][0]][c] + points[tets[t][1]][c] + points[tets[t][2]][c] + points[tets[t][3]][c]);
+    }
+  }
+  std::vector<vtkIdType> order(tets.size());
+  for (size_t t = 0; t < order.size(); ++t)
+  {
+    order[t] = static_cast<vtkIdType>(t);
+  }
+  std::vector<int> pieceOf(tets.size(), 0);
+  // Split order[begin, end) into `count` pieces numbered from `first`.
+  std::function<void(size_t, size_t, int, int)> split = [&](size_t begin, size_t end, int first, int count) {
+    if (count == 1 || end - begin < 2)
+    {
+      for (size_t i = begin; i < end; ++i)
+      {
+        pieceOf[order[i]] = first;
+      }
+      return;
+    }
+    Point low = centroid[order[begin]], high = low;
+    for (size_t i = begin; i < end; ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        low[c] = std::min(low[c], centroid[order[i]][c]);
+        high[c] = std::max(high[c], centroid[order[i]][c]);
+      }
+    }
+    int axis = 0;
+    for (int c = 1; c < 3; ++c)
+    {
+      if (high[c] - low[c] > high[axis] - low[axis])
+      {
+        axis = c;
+      }
+    }
+    const int left = count / 2;
+    const size_t middle = begin + (end - begin) * left / count;
+    std::nth_element(order.begin() + begin, order.begin() + middle, order.begin() + end,
+      [&](vtkIdType a, vtkIdType b) {
+        return centroid[a][axis] < centroid[b][axis] ||
+          (centroid[a][axis] == centroid[b][axis] && a < b);
+      });
+    split(begin, middle, first, left);
+    split(middle, end, first + left, count - left);
+  };
+  split(0, order.size(), 0, std::max(pieces, 1));
+  return pieceOf;
+}
+
+//------------------------------------------------------------------------------
+void ExtractPiece(vtkUnstructuredGrid* whole, int piece, int pieces, vtkUnstructuredGrid* output)
+{
+  const std::vector<int> pieceOf = PartitionTets(whole, pieces);
+  const std::vector<Tet> tets = TetsOf(whole);
+  const vtkIdType numberOfPoints = whole->GetNumberOfPoints();
+  // A point's owner is the lowest piece one of its tets is in.
+  std::vector<int> owner(numberOfPoints, pieces);
+  for (size_t t = 0; t < tets.size(); ++t)
+  {
+    for (vtkIdType p : tets[t])
+    {
+      owner[p] = std::min(owner[p], pieceOf[t]);
+    }
+  }
+  std::vector<vtkIdType> cells, local(numberOfPoints, -1);
+  for (size_t t = 0; t < tets.size(); ++t)
+  {
+    if (pieceOf[t] == piece)
+    {
+      cells.push_back(static_cast<vtkIdType>(t));
+      for (vtkIdType p : tets[t])
+      {
+        local[p] = 0; // used; numbered below, in the whole mesh's order
+      }
+    }
+  }
+  std::vector<vtkIdType> used;
+  for (vtkIdType p = 0; p < numberOfPoints; ++p)
+  {
+    if (local[p] == 0)
+    {
+      local[p] = static_cast<vtkIdType>(used.size());
+      used.push_back(p);
+    }
+  }
+
+  vtkNew<vtkUnstructuredGrid> part;
+  vtkNew<vtkPoints> points;
+  points->SetDataType(whole->GetPoints()->GetDataType());
+  points->SetNumberOfPoints(static_cast<vtkIdType>(used.size()));
+  vtkPointData* inPoints = whole->GetPointData();
+  vtkPointData* outPoints = part->GetPointData();
+  outPoints->CopyAllocate(inPoints, static_cast<vtkIdType>(used.size()));
+  vtkNew<vtkIdTypeArray> pointIds;
+  pointIds->SetName("GlobalIds");
+  pointIds->SetNumberOfTuples(static_cast<vtkIdType>(used.size()));
+  vtkNew<vtkUnsignedCharArray> ghosts;
+  ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  ghosts->SetNumberOfTuples(static_cast<vtkIdType>(used.size()));
+  for (size_t i = 0; i < used.size(); ++i)
+  {
+    const vtkIdType id = static_cast<vtkIdType>(i);
+    points->SetPoint(id, whole->GetPoint(used[i]));
+    outPoints->CopyData(inPoints, used[i], id);
+    pointIds->SetValue(id, used[i]);
+    ghosts->SetValue(id, owner[used[i]] == piece ? 0 : vtkDataSetAttributes::DUPLICATEPOINT);
+  }
+  part->SetPoints(points);
+  outPoints->SetGlobalIds(pointIds);
+  outPoints->AddArray(ghosts);
+
+  std::vector<Tet> partTets(cells.size());
+  vtkCellData* inCells = whole->GetCellData();
+  vtkCellData* outCells = part->GetCellData();
+  outCells->CopyAllocate(inCells, static_cast<vtkIdType>(cells.size()));
+  vtkNew<vtkIdTypeArray> cellIds;
+  cellIds->SetName("GlobalIds");
+  cellIds->SetNumberOfTuples(static_cast<vtkIdType>(cells.size()));
+  for (size_t i = 0; i < cells.size(); ++i)
+  {
+    const vtkIdType id = static_cast<vtkIdType>(i);
+    for (int k = 0; k < 4; ++k)
+    {
+      partTets[i][k] = local[tets[cells[i]][k]];
+    }
+    outCells->CopyData(inCells, cells[i], id);
+    cellIds->SetValue(id, cells[i]);
+  }
+  SetTetCells(part, partTets);
+  outCells->SetGlobalIds(cellIds);
+  part->GetFieldData()->ShallowCopy(whole->GetFieldData());
+  output->ShallowCopy(part);
 }
 
 //------------------------------------------------------------------------------

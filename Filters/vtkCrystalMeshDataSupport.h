@@ -38,6 +38,25 @@ CRYSTALMESHFILTERS_EXPORT vtkIdType FirstNonTet(vtkUnstructuredGrid* grid);
 /** The corners of every cell of a tet-only grid (callers check FirstNonTet). */
 CRYSTALMESHFILTERS_EXPORT std::vector<Tet> TetsOf(vtkUnstructuredGrid* grid);
 
+/**
+ * Which of `pieces` pieces each tet of `grid` belongs to: recursive bisection
+ * of the tets' centroids along the longest side of their box, each half
+ * holding as many tets as its share of the pieces (ties broken by tet id), so
+ * the split depends on the mesh alone and the pieces are equal within a tet.
+ */
+CRYSTALMESHFILTERS_EXPORT std::vector<int> PartitionTets(vtkUnstructuredGrid* grid, int pieces);
+
+/**
+ * Piece `piece` of `pieces` of the tet mesh `whole` (Documentation/parallel.md):
+ * its tets (PartitionTets) and the points they use, both in the whole mesh's
+ * order, with every point and cell array and the field data. The point and
+ * cell `GlobalIds` are their ids in `whole`, and `vtkGhostType` marks as
+ * DUPLICATEPOINT the points a lower piece also holds, so that every point is
+ * owned by exactly one piece. The pieces together are `whole`, point for point.
+ */
+CRYSTALMESHFILTERS_EXPORT void ExtractPiece(
+  vtkUnstructuredGrid* whole, int piece, int pieces, vtkUnstructuredGrid* output);
+
 /** The positions of every point of `grid`. */
 CRYSTALMESHFILTERS_EXPORT std::vector<Point> PointsOf(vtkUnstructuredGrid* grid);
 

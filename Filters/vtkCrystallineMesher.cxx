@@ -27,6 +27,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkTimerLog.h"
@@ -430,6 +431,40 @@ void vtkCrystallineMesher::Run::AddRecords(vtkFieldData* fd) const
 }
 
 //------------------------------------------------------------------------------
+int vtkCrystallineMesher::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  // Any piece of the mesh can be asked for (RequestData cuts it out).
+  outputVector->GetInformationObject(0)->Set(CAN_HANDLE_PIECE_REQUEST(), 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkCrystallineMesher::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // Whatever piece is asked for, the mesh is made from the whole shape: ask
+  // every input for all of it (a reader that does not split its data
+  // gives piece 0 only, and nothing to the other pieces).
+  for (int port = 0; port < this->GetNumberOfInputPorts(); ++port)
+  {
+    for (int i = 0; i < inputVector[port]->GetNumberOfInformationObjects(); ++i)
+    {
+      vtkInformation* in = inputVector[port]->GetInformationObject(i);
+      in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+      in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+      in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+      if (in->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+      {
+        in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+          in->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+      }
+    }
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 int vtkCrystallineMesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -487,6 +522,16 @@ int vtkCrystallineMesher::RequestData(
   vtkTetQuality::MakeDisplayScalarsActive(output);
   run.AddRecords(output->GetFieldData());
   vtkTetQuality::SummaryTable(output->GetFieldData(), summary);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int pieces = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
+  if (pieces > 1)
+  {
+    vtkNew<vtkUnstructuredGrid> whole;
+    whole->ShallowCopy(output);
+    crystalmesh::ExtractPiece(
+      whole, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()), pieces, output);
+    vtkTetQuality::MakeDisplayScalarsActive(output);
+  }
   this->SetProgressText(nullptr);
   this->UpdateProgress(1.0);
   return 1;

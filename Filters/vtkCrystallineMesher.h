@@ -21,6 +21,14 @@
  * and GetStageProgress() is its own fraction. Errors of a stage come out as
  * this filter's, prefixed with the stage name. The defaults are
  * crystalmesh::MesherSettings (Core/Settings.h), which holds each stage's.
+ *
+ * Asked for piece p of N (pvbatch or pvserver under MPI, or UpdatePiece), it
+ * reads its whole input, meshes the whole shape and outputs piece p of it
+ * (crystalmesh::ExtractPiece: the tets of one block of a recursive bisection,
+ * with point and cell `GlobalIds` and `vtkGhostType` marking the points
+ * another piece owns), so that the pieces together are the serial mesh, bit
+ * for bit. Each process still computes the whole mesh: see
+ * Documentation/parallel.md for what is distributed and what is not yet.
  */
 #ifndef vtkCrystallineMesher_h
 #define vtkCrystallineMesher_h
@@ -166,6 +174,8 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   crystalmesh::MesherSettings Settings;
