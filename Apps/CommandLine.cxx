@@ -66,10 +66,39 @@ const std::string& ProgramName()
   return Program();
 }
 
+namespace
+{
+std::function<void(const std::string&)> PrintFailure;
+std::function<void(int)> ExitProgram;
+
+[[noreturn]] void Exit(int code)
+{
+  if (ExitProgram)
+  {
+    ExitProgram(code);
+  }
+  std::exit(code);
+}
+}
+
+void SetEnding(std::function<void(const std::string&)> print, std::function<void(int)> exit)
+{
+  PrintFailure = std::move(print);
+  ExitProgram = std::move(exit);
+}
+
 void Fail(const std::string& message, int code)
 {
-  std::cerr << Program() << ": " << message << std::endl;
-  std::exit(code);
+  const std::string line = Program() + ": " + message;
+  if (PrintFailure)
+  {
+    PrintFailure(line);
+  }
+  else
+  {
+    std::cerr << line << std::endl;
+  }
+  Exit(code);
 }
 
 bool EndsWith(const std::string& s, const std::string& tail)
@@ -232,7 +261,7 @@ std::vector<std::string> ArgumentParser::Parse(int argc, char* argv[])
     if (a == "-h" || a == "--help")
     {
       std::cout << this->Help();
-      std::exit(0);
+      Exit(0);
     }
     if (a.empty() || a[0] != '-')
     {

@@ -25,6 +25,14 @@ const std::string& ProgramName();
 /** Print "PROGRAM: message" to stderr and exit with `code` (2: bad usage or input). */
 [[noreturn]] void Fail(const std::string& message, int code = 2);
 
+/**
+ * How Fail() prints its line and how Fail() and --help end the program
+ * (std::cerr and std::exit when not set). crystalmesh-mpi ends the whole job
+ * instead, so that no process is left waiting for one that has gone.
+ * `exit` must not return.
+ */
+void SetEnding(std::function<void(const std::string& line)> print, std::function<void(int code)> exit);
+
 bool EndsWith(const std::string& s, const std::string& tail);
 std::string Lower(std::string s);
 

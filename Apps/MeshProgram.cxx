@@ -1,18 +1,23 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// crystalmesh: the command-line front end of the CrystalMesh pipeline.
+// The crystalmesh program, for both of its front ends:
 //
 //   crystalmesh INPUT -o OUTPUT.EXT [options]   (EXT: vtu msh mesh node inp)
+//   mpirun -np N crystalmesh-mpi INPUT -o OUTPUT.pvtu [the same options]
 //
 // INPUT is a closed surface, a signed distance image, a label image or an
 // OpenVDB level set; the program builds the level set, then runs
-// vtkCrystallineMesher up to --stop-after and writes the mesh. The options
-// set the filters' own properties, so their defaults are the filters'. See --help.
+// vtkCrystallineMesher up to --stop-after and writes the mesh (under MPI,
+// each process its piece of it: Documentation/parallel.md). The options set
+// the filters' own properties, so their defaults are the filters'. See --help.
+
+#include "MeshProgram.h"
 
 #include "CommandLine.h"
 
 #include "vtkBoundaryCompressor.h"
 #include "vtkCrystallineMesher.h"
 #include "vtkBoundingBox.h"
+#include "vtkCrystalMeshDataSupport.h"
 #include "vtkLabelsToSignedDistance.h"
 #include "vtkLevelSetSampler.h"
 #include "vtkOFFSurfaceReader.h"
@@ -30,6 +35,8 @@
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkMetaImageReader.h"
+#include "vtkMultiProcessController.h"
+#include "vtkMultiProcessStream.h"
 #include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
 #include "vtkNrrdReader.h"
@@ -45,13 +52,16 @@
 #include "vtkUnstructuredGrid.h"
 #include "vtkXMLImageDataReader.h"
 #include "vtkXMLImageDataWriter.h"
+#include "vtkXMLPUnstructuredGridWriter.h"
 #include "vtkXMLPolyDataReader.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <string>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <vector>
 
@@ -63,6 +73,15 @@ const char* Synopsis = R"(usage: crystalmesh INPUT [INPUT ...] -o OUTPUT.EXT [op
 
 Meshes the inside of a shape with tetrahedra on the body-centred cubic lattice
 (Molino, Bridson, Teran, Fedkiw 2003).
+
+)";
+
+const char* ParallelSynopsis = R"(usage: mpirun -np N crystalmesh-mpi INPUT [INPUT ...] -o OUTPUT.pvtu [options]
+
+Meshes the inside of a shape with tetrahedra on the body-centred cubic lattice
+(Molino, Bridson, Teran, Fedkiw 2003), as crystalmesh does, and writes the mesh
+in N pieces, one per process: OUTPUT.pvtu and OUTPUT_0.vtu ... OUTPUT_<N-1>.vtu,
+whose points and cells carry GlobalIds (their ids in crystalmesh's mesh).
 
 )";
 
@@ -242,7 +261,7 @@ void AddOptions(ArgumentParser& cli, Options& o, vtkCrystallineMesher* m, vtkLab
 }
 
 // The options after parsing: the input, the output and what goes together.
-void Parse(int argc, char* argv[], ArgumentParser& cli, Options& o)
+void Parse(int argc, char* argv[], ArgumentParser& cli, Options& o, bool pieces)
 {
   const std::vector<std::string> inputs = cli.Parse(argc, argv);
   if (inputs.empty())
@@ -259,7 +278,10 @@ void Parse(int argc, char* argv[], ArgumentParser& cli, Options& o)
   o.Inputs = inputs;
   if (o.Output.empty())
     Fail("no output given: add -o OUTPUT.vtu");
-  if (!*vtkTetMeshWriterFactory::GetFormat(o.Output.c_str()))
+  if (pieces && !EndsWith(Lower(o.Output), ".pvtu"))
+    Fail("the output '" + o.Output + "' is no .pvtu: crystalmesh-mpi writes the mesh in pieces, "
+      "give -o OUTPUT.pvtu (or run crystalmesh for one file)");
+  if (!pieces && !*vtkTetMeshWriterFactory::GetFormat(o.Output.c_str()))
     Fail("unknown output format '" + o.Output + "': use " + vtkTetMeshWriterFactory::GetFormatList());
   if (int(o.Labels) + int(o.Threshold) + int(o.Materials) > 1)
     Fail("give one of --label, --threshold and --labels");
@@ -389,7 +411,7 @@ vtkSmartPointer<vtkImageData> LevelSet(const Options& o, const ArgumentParser& c
     // material (one label gives a plain mesh), as with --labels all.
     labels->SetMode(vtkLabelsToSignedDistance::MATERIALS);
     labels->SetMaterialLabels("");
-    std::cerr << "crystalmesh: '" << o.Input << "' has no signed distance and is read as a label image: "
+    std::cerr << ProgramName() << ": '" << o.Input << "' has no signed distance and is read as a label image: "
               << "every label but --background " << labels->GetBackground()
               << " is a material (as --labels all); give --label L for one shape\n";
   }
@@ -401,8 +423,10 @@ vtkSmartPointer<vtkImageData> LevelSet(const Options& o, const ArgumentParser& c
   return labels->GetOutput();
 }
 
-// Runs the mesher with one progress line per stage (the mesher names the stage it runs).
-void RunMesher(vtkCrystallineMesher* mesher, const ArgumentParser& cli, ProgressLine& line)
+// Runs the mesher with one progress line per stage (the mesher names the
+// stage it runs), for piece `piece` of `pieces`.
+void RunMesher(vtkCrystallineMesher* mesher, const ArgumentParser& cli, ProgressLine& line,
+  int piece, int pieces)
 {
   struct StageLines
   {
@@ -429,7 +453,7 @@ void RunMesher(vtkCrystallineMesher* mesher, const ArgumentParser& cli, Progress
   mesher->AddObserver(vtkCommand::ProgressEvent, onProgress);
   Watch watch;
   watch.Attach(mesher);
-  mesher->Update();
+  mesher->UpdatePiece(piece, pieces, 0);
   if (lines.Open)
     line.End();
   if (!watch.Errors.empty())
@@ -448,12 +472,81 @@ void WriteMesh(vtkUnstructuredGrid* mesh, const Options& o)
     Fail(watch.Errors.empty() ? "cannot write '" + o.Output + "'" : watch.Errors);
   if (o.Quiet)
     return;
-  std::cerr << "crystalmesh: wrote " << mesh->GetNumberOfCells() << " tets, " << mesh->GetNumberOfPoints()
+  std::cerr << ProgramName() << ": wrote " << mesh->GetNumberOfCells() << " tets, " << mesh->GetNumberOfPoints()
             << " points";
   if (auto solver = vtkTetMeshWriter::SafeDownCast(writer))
     std::cerr << ", " << solver->GetNumberOfBoundaryFaces() << " boundary faces";
   std::cerr << " to " << o.Output << (EndsWith(Lower(o.Output), ".node") ? " (and its .ele, .face)" : "")
             << std::endl;
+}
+
+// Called by every process at the same point with its own failure ("" for
+// none): when any failed, rank 0 prints each failure (naming the rank of the
+// others) and every process ends with status 2; else it returns.
+void FailTogether(vtkMultiProcessController* controller, const std::string& failure)
+{
+  int failed = failure.empty() ? 0 : 1, any = 0;
+  controller->AllReduce(&failed, &any, 1, vtkCommunicator::MAX_OP);
+  if (!any)
+    return;
+  vtkMultiProcessStream mine;
+  mine << failure;
+  std::vector<vtkMultiProcessStream> all;
+  controller->Gather(mine, all, 0);
+  for (size_t r = 0; r < all.size(); ++r)
+  {
+    std::string message;
+    all[r] >> message;
+    if (!message.empty())
+      std::cerr << (r > 0 ? "[rank " + std::to_string(r) + "] " : "") << ProgramName() << ": " << message
+                << std::endl;
+  }
+  controller->Finalize();
+  std::exit(2);
+}
+
+// Write this process's piece of the .pvtu; rank 0 also writes the .pvtu. If
+// any piece fails, no file of the .pvtu is left.
+void WritePiece(vtkUnstructuredGrid* piece, const Options& o, vtkMultiProcessController* controller)
+{
+  const int rank = controller->GetLocalProcessId(), ranks = controller->GetNumberOfProcesses();
+  vtkNew<vtkXMLPUnstructuredGridWriter> writer;
+  writer->SetController(controller);
+  writer->SetFileName(o.Output.c_str());
+  writer->SetNumberOfPieces(ranks);
+  writer->SetStartPiece(rank);
+  writer->SetEndPiece(rank);
+  writer->SetDataModeToAppended(); // (as crystalmesh's .vtu)
+  writer->SetCompressorTypeToZLib();
+  writer->SetInputDataObject(0, piece);
+  Watch watch;
+  watch.Attach(writer);
+  // (The writer's piece writer reports its failure to VTK's output only: the
+  // file it should have made says whether it did.)
+  const std::string file = o.Output.substr(0, o.Output.size() - 5) + "_" + std::to_string(rank) + ".vtu";
+  struct stat written;
+  const bool ok = vtkTetMeshWriterFactory::Write(writer) && watch.Errors.empty() &&
+    stat(file.c_str(), &written) == 0 && S_ISREG(written.st_mode) && written.st_size > 0;
+  int mine = ok ? 1 : 0, all = 0;
+  controller->AllReduce(&mine, &all, 1, vtkCommunicator::MIN_OP);
+  if (!all)
+  {
+    if (ok)
+      std::remove(file.c_str());
+    if (rank == 0)
+      std::remove(o.Output.c_str());
+  }
+  FailTogether(controller, ok ? "" : "cannot write piece " + std::to_string(rank) + " of '" + o.Output +
+      "' to '" + file + "'" + (watch.Errors.empty() ? "" : ": " + watch.Errors));
+  // The mesh's size: its tets, and the points each piece owns (the others are ghosts).
+  vtkIdType counts[2] = { piece->GetNumberOfCells(), 0 }, totals[2] = { 0, 0 };
+  vtkDataArray* ghosts = piece->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName());
+  for (vtkIdType p = 0; p < piece->GetNumberOfPoints(); ++p)
+    counts[1] += !ghosts || ghosts->GetComponent(p, 0) == 0 ? 1 : 0;
+  controller->Reduce(counts, totals, 2, vtkCommunicator::SUM_OP, 0);
+  if (rank == 0 && !o.Quiet)
+    std::cerr << ProgramName() << ": wrote " << totals[0] << " tets, " << totals[1] << " points to "
+              << o.Output << " in " << ranks << " pieces" << std::endl;
 }
 
 struct Stage
@@ -524,15 +617,18 @@ std::string JsonNumber(double v)
   return s.str();
 }
 
-void WriteStats(const std::string& file, const std::string& input, const std::vector<Stage>& stages)
+// The stages' figures as JSON; `peakKiB` is the process's peak memory (the
+// largest of all processes' under MPI, of which there are `processes`).
+void WriteStats(const std::string& file, const std::string& input, const std::vector<Stage>& stages,
+  long peakKiB, int processes)
 {
   std::ofstream js(file);
   if (!js)
     Fail("cannot write '" + file + "'");
   js << "{\n  \"input\": \"" << input << "\",\n  \"threads\": "
      << vtkSMPTools::GetEstimatedNumberOfThreads() << ",\n  \"smp_backend\": \""
-     << vtkSMPTools::GetBackend() << "\",\n  \"peak_memory_mib\": "
-     << JsonNumber(PeakMemoryKiB() / 1024.0) << ",\n  \"stages\": [\n";
+     << vtkSMPTools::GetBackend() << "\",\n  \"processes\": " << processes
+     << ",\n  \"peak_memory_mib\": " << JsonNumber(peakKiB / 1024.0) << ",\n  \"stages\": [\n";
   for (size_t s = 0; s < stages.size(); ++s)
   {
     js << "    {\"name\": \"" << stages[s].Name << "\", \"seconds\": " << JsonNumber(stages[s].Seconds);
@@ -544,15 +640,18 @@ void WriteStats(const std::string& file, const std::string& input, const std::ve
 }
 }
 
-int main(int argc, char* argv[])
+//------------------------------------------------------------------------------
+int crystalmesh::cli::MeshProgram(int argc, char* argv[], vtkMultiProcessController* controller)
 {
+  const int rank = controller ? controller->GetLocalProcessId() : 0;
+  const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
   crystalmesh::ReturnFreedMemory();
   vtkNew<vtkCrystallineMesher> mesher;
   vtkNew<vtkLabelsToSignedDistance> labels;
-  ArgumentParser cli("crystalmesh", Synopsis);
+  ArgumentParser cli(controller ? "crystalmesh-mpi" : "crystalmesh", controller ? ParallelSynopsis : Synopsis);
   Options opt;
   AddOptions(cli, opt, mesher, labels);
-  Parse(argc, argv, cli, opt);
+  Parse(argc, argv, cli, opt, controller != nullptr);
   const bool isSurface = HasExtension(opt.Input, SurfaceExtensions);
   const bool isImage = HasExtension(opt.Input, ImageExtensions);
   if (!isSurface && !isImage && !EndsWith(Lower(opt.Input), ".vdb"))
@@ -562,6 +661,12 @@ int main(int argc, char* argv[])
     Fail("--label, --threshold and --labels apply to image inputs only");
   crystalmesh::SetThreadCount(opt.Threads);
   vtkOutputWindow::GetInstance()->SetDisplayModeToAlwaysStdErr();
+  if (rank > 0)
+  {
+    // Every process computes the same figures: rank 0 reports them.
+    opt.Quiet = true;
+    opt.SaveLevelSet.clear();
+  }
 
   ProgressLine line;
   line.Quiet = opt.Quiet;
@@ -590,11 +695,24 @@ int main(int argc, char* argv[])
   if (surface)
     mesher->SetInputData(1, surface);
   mesher->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, arrayName.c_str());
-  RunMesher(mesher, cli, line);
+  RunMesher(mesher, cli, line, rank, ranks);
   vtkUnstructuredGrid* mesh = mesher->GetOutput();
   AddStageFigures(mesh, stages);
-  WriteMesh(mesh, opt);
-  if (!opt.Stats.empty())
-    WriteStats(opt.Stats, opt.Input, stages);
+  long peakKiB = PeakMemoryKiB();
+  if (!controller)
+  {
+    WriteMesh(mesh, opt);
+  }
+  else
+  {
+    vtkNew<vtkUnstructuredGrid> piece; // one piece is the whole mesh, with GlobalIds all the same
+    if (ranks == 1)
+      crystalmesh::ExtractPiece(mesh, 0, 1, piece);
+    WritePiece(ranks == 1 ? piece.Get() : mesh, opt, controller);
+    long mine = PeakMemoryKiB();
+    controller->Reduce(&mine, &peakKiB, 1, vtkCommunicator::MAX_OP, 0);
+  }
+  if (!opt.Stats.empty() && rank == 0)
+    WriteStats(opt.Stats, opt.Input, stages, peakKiB, ranks);
   return 0;
 }

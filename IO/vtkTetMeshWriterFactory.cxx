@@ -13,6 +13,7 @@
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkXMLUnstructuredGridWriter.h"
+#include "vtkXMLWriter.h"
 
 #include <algorithm>
 #include <cctype>
@@ -121,7 +122,7 @@ vtkSmartPointer<vtkFieldData> TextAsBytes(vtkFieldData* data)
 //------------------------------------------------------------------------------
 int vtkTetMeshWriterFactory::Write(vtkAlgorithm* writer)
 {
-  if (auto xml = vtkXMLUnstructuredGridWriter::SafeDownCast(writer))
+  if (auto xml = vtkXMLWriter::SafeDownCast(writer)) // .vtu, or .pvtu (crystalmesh-mpi)
   {
     vtkDataObject* input = xml->GetInputDataObject(0, 0);
     if (!input)

@@ -34,9 +34,10 @@ public:
   VTK_NEWINSTANCE static vtkAlgorithm* NewWriter(const char* fileName);
 
   /**
-   * Write() of a writer NewWriter made; 1 on success. A .vtu gets its field
-   * data's text records as bytes (UTF-8, see the .cxx), so readers outside VTK
-   * such as meshio can read it.
+   * Write() of a writer NewWriter made (or of any VTK XML writer, such as
+   * crystalmesh-mpi's .pvtu one); 1 on success. A .vtu gets its field data's
+   * text records as bytes (UTF-8, see the .cxx), so readers outside VTK such
+   * as meshio can read it.
    */
   static int Write(vtkAlgorithm* writer);
 
