@@ -14,6 +14,9 @@ set(crystalmesh_test_env
   "CRYSTALMESH_BASELINE=${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline"
   "CRYSTALMESH_SOURCE=${CMAKE_SOURCE_DIR}"
   "VTK_SMP_MAX_THREADS=2")
+# The MPI test's program (crystalmesh-mpi, run by mpirun).
+list(APPEND crystalmesh_test_env
+  "CRYSTALMESH_MPI_BIN=$<TARGET_FILE:crystalmesh-mpi>")
 # The deformation test's CLI (issue 8).
 list(APPEND crystalmesh_test_env
   "CRYSTALMESH_DEFORM_BIN=$<TARGET_FILE:crystalmesh-deform>")
@@ -120,7 +123,8 @@ endif ()
 # test, Example.NAME: it asserts on its own result and exits non-zero when an
 # assertion fails. Its meshes and its picture go to the test's work folder.
 file(GLOB crystalmesh_examples RELATIVE "${CMAKE_SOURCE_DIR}/Examples" "${CMAKE_SOURCE_DIR}/Examples/*.py")
-list(REMOVE_ITEM crystalmesh_examples "examplelib.py")
+# (mesh_in_parallel.py runs under mpirun and pvbatch, in Python.mpi.)
+list(REMOVE_ITEM crystalmesh_examples "examplelib.py" "mesh_in_parallel.py")
 foreach (script IN LISTS crystalmesh_examples)
   get_filename_component(name "${script}" NAME_WE)
   set(workdir "${CMAKE_CURRENT_BINARY_DIR}/work/example_${name}")

@@ -4,6 +4,8 @@
 # README and .ci/run both call this script; keep the list here only.
 # paraview-dev alone is not enough: find_package(ParaView) also looks for the
 # Qt5, HDF5/MPI, GDAL, codec and GL development packages listed below.
+# openmpi-bin: mpirun, for crystalmesh-mpi and pvbatch/pvserver under MPI
+# (Debian's ParaView is built with Open MPI).
 set -euo pipefail
 SUDO=""
 if [ "$(id -u)" != 0 ]; then SUDO=sudo; fi
@@ -17,6 +19,7 @@ PACKAGES=(
   libhdf5-openmpi-dev libutfcpp-dev libtheora-dev libavformat-dev libswscale-dev
   libgl2ps-dev libgdal-dev libglew-dev libfreetype-dev libdouble-conversion-dev
   python3-venv
+  openmpi-bin libopenmpi-dev
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
