@@ -707,7 +707,7 @@ int crystalmesh::cli::MeshProgram(int argc, char* argv[], vtkMultiProcessControl
   {
     vtkNew<vtkUnstructuredGrid> piece; // one piece is the whole mesh, with GlobalIds all the same
     if (ranks == 1)
-      crystalmesh::ExtractPiece(mesh, 0, 1, piece);
+      crystalmesh::ExtractPiece(mesh, 0, 1, 0, piece);
     WritePiece(ranks == 1 ? piece.Get() : mesh, opt, controller);
     long mine = PeakMemoryKiB();
     controller->Reduce(&mine, &peakKiB, 1, vtkCommunicator::MAX_OP, 0);

@@ -178,7 +178,8 @@ std::vector<int> PartitionTets(vtkUnstructuredGrid* grid, int pieces)
 }
 
 //------------------------------------------------------------------------------
-void ExtractPiece(vtkUnstructuredGrid* whole, int piece, int pieces, vtkUnstructuredGrid* output)
+void ExtractPiece(
+  vtkUnstructuredGrid* whole, int piece, int pieces, int ghostLevels, vtkUnstructuredGrid* output)
 {
   const std::vector<int> pieceOf = PartitionTets(whole, pieces);
   const std::vector<Tet> tets = TetsOf(whole);
@@ -192,10 +193,46 @@ void ExtractPiece(vtkUnstructuredGrid* whole, int piece, int pieces, vtkUnstruct
       owner[p] = std::min(owner[p], pieceOf[t]);
     }
   }
-  std::vector<vtkIdType> cells, local(numberOfPoints, -1);
+  // The piece's tets, then each ghost level: the other tets that share a
+  // point with the tets so far (level 0: none).
+  std::vector<int> level(tets.size(), -1);
+  std::vector<char> reached(numberOfPoints, 0);
   for (size_t t = 0; t < tets.size(); ++t)
   {
     if (pieceOf[t] == piece)
+    {
+      level[t] = 0;
+      for (vtkIdType p : tets[t])
+      {
+        reached[p] = 1;
+      }
+    }
+  }
+  for (int g = 1; g <= ghostLevels; ++g)
+  {
+    for (size_t t = 0; t < tets.size(); ++t)
+    {
+      if (level[t] < 0 &&
+        (reached[tets[t][0]] || reached[tets[t][1]] || reached[tets[t][2]] || reached[tets[t][3]]))
+      {
+        level[t] = g;
+      }
+    }
+    for (size_t t = 0; t < tets.size(); ++t)
+    {
+      if (level[t] == g)
+      {
+        for (vtkIdType p : tets[t])
+        {
+          reached[p] = 1;
+        }
+      }
+    }
+  }
+  std::vector<vtkIdType> cells, local(numberOfPoints, -1);
+  for (size_t t = 0; t < tets.size(); ++t)
+  {
+    if (level[t] >= 0)
     {
       cells.push_back(static_cast<vtkIdType>(t));
       for (vtkIdType p : tets[t])
@@ -246,6 +283,9 @@ void ExtractPiece(vtkUnstructuredGrid* whole, int piece, int pieces, vtkUnstruct
   vtkNew<vtkIdTypeArray> cellIds;
   cellIds->SetName("GlobalIds");
   cellIds->SetNumberOfTuples(static_cast<vtkIdType>(cells.size()));
+  vtkNew<vtkUnsignedCharArray> ghostCells;
+  ghostCells->SetName(vtkDataSetAttributes::GhostArrayName());
+  ghostCells->SetNumberOfTuples(static_cast<vtkIdType>(cells.size()));
   for (size_t i = 0; i < cells.size(); ++i)
   {
     const vtkIdType id = static_cast<vtkIdType>(i);
@@ -255,9 +295,14 @@ void ExtractPiece(vtkUnstructuredGrid* whole, int piece, int pieces, vtkUnstruct
     }
     outCells->CopyData(inCells, cells[i], id);
     cellIds->SetValue(id, cells[i]);
+    ghostCells->SetValue(id, level[cells[i]] == 0 ? 0 : vtkDataSetAttributes::DUPLICATECELL);
   }
   SetTetCells(part, partTets);
   outCells->SetGlobalIds(cellIds);
+  if (ghostLevels > 0)
+  {
+    outCells->AddArray(ghostCells);
+  }
   part->GetFieldData()->ShallowCopy(whole->GetFieldData());
   output->ShallowCopy(part);
 }

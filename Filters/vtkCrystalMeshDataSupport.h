@@ -53,9 +53,12 @@ CRYSTALMESHFILTERS_EXPORT std::vector<int> PartitionTets(vtkUnstructuredGrid* gr
  * cell `GlobalIds` are their ids in `whole`, and `vtkGhostType` marks as
  * DUPLICATEPOINT the points a lower piece also holds, so that every point is
  * owned by exactly one piece. The pieces together are `whole`, point for point.
+ * With `ghostLevels` > 0, each level adds the tets that share a point with
+ * the piece so far, marked DUPLICATECELL in the cells' `vtkGhostType` (what
+ * ParaView asks for, so that the faces between pieces are not drawn).
  */
-CRYSTALMESHFILTERS_EXPORT void ExtractPiece(
-  vtkUnstructuredGrid* whole, int piece, int pieces, vtkUnstructuredGrid* output);
+CRYSTALMESHFILTERS_EXPORT void ExtractPiece(vtkUnstructuredGrid* whole, int piece, int pieces,
+  int ghostLevels, vtkUnstructuredGrid* output);
 
 /** The positions of every point of `grid`. */
 CRYSTALMESHFILTERS_EXPORT std::vector<Point> PointsOf(vtkUnstructuredGrid* grid);

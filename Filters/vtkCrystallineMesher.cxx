@@ -528,8 +528,8 @@ int vtkCrystallineMesher::RequestData(
   {
     vtkNew<vtkUnstructuredGrid> whole;
     whole->ShallowCopy(output);
-    crystalmesh::ExtractPiece(
-      whole, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()), pieces, output);
+    crystalmesh::ExtractPiece(whole, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()),
+      pieces, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS()), output);
     vtkTetQuality::MakeDisplayScalarsActive(output);
   }
   this->SetProgressText(nullptr);

@@ -25,8 +25,9 @@
  * Asked for piece p of N (pvbatch or pvserver under MPI, or UpdatePiece), it
  * reads its whole input, meshes the whole shape and outputs piece p of it
  * (crystalmesh::ExtractPiece: the tets of one block of a recursive bisection,
- * with point and cell `GlobalIds` and `vtkGhostType` marking the points
- * another piece owns), so that the pieces together are the serial mesh, bit
+ * with point and cell `GlobalIds`, `vtkGhostType` marking the points
+ * another piece owns, and the ghost levels asked for as ghost cells), so
+ * that the pieces together are the serial mesh, bit
  * for bit. Each process still computes the whole mesh: see
  * Documentation/parallel.md for what is distributed and what is not yet.
  */

@@ -15,6 +15,8 @@
   parallel engine asks the Crystalline Mesher for one piece per process;
   the pieces ParaView writes are again crystalmesh's mesh. So are those a
   client connected to `mpirun -np 2 pvserver` saves.
+- Asked for a piece with one ghost level (as ParaView's views ask), the
+  mesher adds the tets around the piece, marked DUPLICATECELL.
 - Faults: a bad option stops every process with one message and writes
   nothing; a process that cannot write its piece (a folder is in the way)
   ends the job with its message, naming its rank, on rank 0's output, and no
@@ -127,6 +129,46 @@ def pvserver_session():
     return f"{pieces.read_vtu(vtu).GetNumberOfCells()} tets in 2 pieces from 2 server processes"
 
 
+def ghost_levels():
+    """vtkCrystallineMesher asked for piece p of 3 with one ghost level (as
+    ParaView's views ask): the piece's own tets are a third of the mesh,
+    the ghost tets (vtkGhostType DUPLICATECELL) are exactly the other tets
+    that share a point with them, and the owned tets of the three pieces are
+    the mesh, each once."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid
+    from crystalmesh import vtkCrystallineMesher
+    reader = cmtest.surface_reader("bunny.ply")  # (kept: the connection does not hold it)
+    mesher = vtkCrystallineMesher()
+    mesher.SetInputConnection(reader.GetOutputPort())
+    mesher.SetNumberOfCells(8)
+    mesher.SetLevels(0)
+    mesher.UpdatePiece(0, 1, 0)
+    whole = vtkUnstructuredGrid()
+    whole.DeepCopy(mesher.GetOutput())
+    tets = pieces.tets_of(whole)
+    owned = np.zeros(len(tets), dtype=int)
+    told = []
+    for p in range(3):
+        mesher.UpdatePiece(p, 3, 1)
+        piece = mesher.GetOutput()
+        cid = vtk_to_numpy(piece.GetCellData().GetGlobalIds())
+        ghost = vtk_to_numpy(piece.GetCellData().GetArray("vtkGhostType"))
+        own, extra = cid[ghost == 0], cid[ghost != 0]
+        require((ghost[ghost != 0] == 1).all(), "ghost cells are marked DUPLICATECELL (1)")
+        owned[own] += 1
+        touched = np.zeros(whole.GetNumberOfPoints(), dtype=bool)
+        touched[tets[own].reshape(-1)] = True
+        neighbours = np.flatnonzero(touched[tets].any(axis=1))
+        want = np.setdiff1d(neighbours, own)
+        require(np.array_equal(np.sort(extra), want),
+                f"piece {p}: {len(extra)} ghost tets, {len(want)} tets share a point with its own")
+        told.append(f"{len(own)} own + {len(extra)} ghost")
+    require((owned == 1).all(), f"{int((owned != 1).sum())} tets not owned by exactly one piece")
+    return f"{len(tets)} tets in 3 pieces: {'; '.join(told)}"
+
+
 def left_behind(stem):
     return sorted(glob.glob(stem + ".pvtu") + [f for f in glob.glob(stem + "_*.vtu") if os.path.isfile(f)])
 
@@ -166,6 +208,7 @@ CASES = {
                                         "--voxel-size", "2"]),
     "pvbatch_example": pvbatch_example,
     "pvserver_session": pvserver_session,
+    "ghost_levels": ghost_levels,
     "bad_option": bad_option,
     "piece_not_written": piece_not_written,
     "not_pvtu": not_pvtu,
