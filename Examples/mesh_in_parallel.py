@@ -21,6 +21,8 @@ import os
 
 from paraview import simple as pv
 from paraview import servermanager
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOXML import vtkXMLPUnstructuredGridReader
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -43,8 +45,13 @@ mesher = pv.CrystallineMesher(Input=surface, NumberOfCells=args.cells, Levels=ar
 out = os.path.join(args.outdir, os.path.splitext(os.path.basename(args.input))[0] + ".pvtu")
 pv.SaveData(out, proxy=mesher)
 
-processes = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
-info = mesher.GetDataInformation()
-if info.GetNumberOfCells() == 0 or not os.path.exists(out):
+# Read back on rank 0: the pieces, less the ghost tets ParaView's writer
+# asked for (each belongs to another piece), are the mesh.
+if not os.path.exists(out):
     raise RuntimeError(f"no mesh written to {out}")  # (sys.exit would leave the other processes behind)
-print(f"{info.GetNumberOfCells()} tets in {processes} pieces written to {out}")
+reader = vtkXMLPUnstructuredGridReader()
+reader.SetFileName(out)
+reader.Update()
+ghosts = vtk_to_numpy(reader.GetOutput().GetCellData().GetArray("vtkGhostType"))
+processes = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+print(f"{int((ghosts == 0).sum())} tets in {processes} pieces written to {out}")

@@ -24,7 +24,9 @@
 
 Open MPI's shared-memory single copy hangs in containers (a job of two
 pvbatch processes never ends): OMPI_MCA_btl_vader_single_copy_mechanism=none
-turns it off. --allow-run-as-root: CI runs as root.
+turns it off. --allow-run-as-root: CI runs as root. --bind-to none: each
+process runs on 2 threads, which Open MPI's default binding would put on
+one core.
 """
 import glob
 import os
@@ -41,7 +43,7 @@ MPI_BIN = os.environ.get("CRYSTALMESH_MPI_BIN", "crystalmesh-mpi")
 # make mpirun's processes join pvpython's job instead of their own.
 ENV = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}
 ENV["OMPI_MCA_btl_vader_single_copy_mechanism"] = "none"
-MPIRUN = ["mpirun", "--allow-run-as-root", "--oversubscribe"]
+MPIRUN = ["mpirun", "--allow-run-as-root", "--oversubscribe", "--bind-to", "none"]
 
 
 def mpirun(n, *args, timeout=600):

@@ -2,7 +2,8 @@
 """A mesh in pieces (.pvtu) against the mesh in one file (.vtu), item by item.
 
 Each piece is read alone, as a user would open it in ParaView; the pieces
-are then merged by their GlobalIds (points and cells), checking on the way
+are then merged by their GlobalIds (points and cells; ghost cells, which
+ParaView's writer asks for, left out), checking on the way
 that they make one mesh: every global id present, every point owned by
 exactly one piece (vtkGhostType), a point held by several pieces the same in
 each. The merged mesh is compared with the one-file mesh bit for bit: the
@@ -70,7 +71,7 @@ def merge(pvtu, problems):
         problems.append("the .pvtu names no piece")
         return None
     n_points = 1 + max(int(vtk_to_numpy(p.GetPointData().GetGlobalIds()).max()) for p in pieces)
-    n_tets = sum(p.GetNumberOfCells() for p in pieces)
+    n_tets = 1 + max(int(vtk_to_numpy(p.GetCellData().GetGlobalIds()).max()) for p in pieces)
     points = np.full((n_points, 3), np.nan)
     owners = np.zeros(n_points, dtype=int)
     held = np.zeros(n_points, dtype=bool)
@@ -86,6 +87,9 @@ def merge(pvtu, problems):
             problems.append(f"piece {k} is empty")
         gid = vtk_to_numpy(pd.GetGlobalIds()).astype(np.int64)
         cid = vtk_to_numpy(cd.GetGlobalIds()).astype(np.int64)
+        # Ghost cells (ParaView's writer asks for a ghost level) belong to another piece.
+        own = vtk_to_numpy(cd.GetArray("vtkGhostType")) == 0 if cd.GetArray("vtkGhostType") else \
+            np.ones(len(cid), dtype=bool)
         ghost = vtk_to_numpy(pd.GetArray("vtkGhostType")) if pd.GetArray("vtkGhostType") else np.zeros(len(gid))
         xyz = vtk_to_numpy(piece.GetPoints().GetData())
         again = held[gid]
@@ -94,15 +98,12 @@ def merge(pvtu, problems):
         points[gid] = xyz
         held[gid] = True
         owners[gid[ghost != DUPLICATEPOINT]] += 1
-        if cid.max() >= n_tets:
-            problems.append(f"piece {k} has a cell GlobalId {cid.max()} beyond the {n_tets} tets")
-            return None
-        tets[cid] = gid[tets_of(piece)]
-        cell_seen[cid] += 1
+        tets[cid[own]] = gid[tets_of(piece)[own]]
+        cell_seen[cid[own]] += 1
         for kind, data, store, ids, n in (("point", pd, point_arrays, gid, n_points),
-                                          ("cell", cd, cell_arrays, cid, n_tets)):
+                                          ("cell", cd, cell_arrays, cid[own], n_tets)):
             for name, array in arrays(data, ADDED).items():
-                v = vtk_to_numpy(array)
+                v = vtk_to_numpy(array) if kind == "point" else vtk_to_numpy(array)[own]
                 if name not in store:
                     store[name] = np.zeros((n,) + v.shape[1:], dtype=v.dtype)
                 elif kind == "point" and not np.array_equal(store[name][ids[again]], v[again]):
