@@ -12,6 +12,7 @@
 #include "vtkTetQuality.h"
 
 #include "Common/Memory.h"
+#include "Common/Threads.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCompositeDataSet.h"
@@ -23,6 +24,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
@@ -35,6 +37,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <memory>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -488,6 +491,39 @@ int vtkCrystallineMesher::RequestData(
   output->Initialize();
   summary->Initialize();
 
+  // Asked for piece p of N by N processes (crystalmesh-mpi, pvbatch,
+  // pvserver), each holding the same whole mesh: they share each sweep of
+  // the compression, and all end with the same mesh.
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int pieces = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
+  const int piece = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  std::unique_ptr<crystalmesh::ScopedDivision> division;
+  if (pieces > 1 && controller && controller->GetNumberOfProcesses() == pieces &&
+    controller->GetLocalProcessId() == piece)
+  {
+    crystalmesh::ProcessDivision d;
+    d.Rank = piece;
+    d.Size = pieces;
+    d.AllGather = [controller](const std::vector<double>& mine, std::vector<double>& all,
+                    const std::vector<vtkIdType>& counts) {
+      std::vector<vtkIdType> lengths(counts), offsets(counts.size(), 0);
+      for (size_t r = 1; r < counts.size(); ++r)
+      {
+        offsets[r] = offsets[r - 1] + counts[r - 1];
+      }
+      all.resize(static_cast<size_t>(offsets.back() + counts.back()));
+      controller->AllGatherV(mine.data(), all.data(), static_cast<vtkIdType>(mine.size()),
+        lengths.data(), offsets.data());
+    };
+    d.Any = [controller](bool mine) {
+      int in = mine ? 1 : 0, out = 0;
+      controller->AllReduce(&in, &out, 1, vtkCommunicator::MAX_OP);
+      return out != 0;
+    };
+    division = std::make_unique<crystalmesh::ScopedDivision>(d);
+  }
+
   Run run(this, levelSetStage);
   std::string arrayName;
   vtkSmartPointer<vtkImageData> levelSet = run.LevelSet(input, inputVector, arrayName);
@@ -522,14 +558,12 @@ int vtkCrystallineMesher::RequestData(
   vtkTetQuality::MakeDisplayScalarsActive(output);
   run.AddRecords(output->GetFieldData());
   vtkTetQuality::SummaryTable(output->GetFieldData(), summary);
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  const int pieces = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
   if (pieces > 1)
   {
     vtkNew<vtkUnstructuredGrid> whole;
     whole->ShallowCopy(output);
-    crystalmesh::ExtractPiece(whole, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()),
-      pieces, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS()), output);
+    crystalmesh::ExtractPiece(whole, piece, pieces,
+      outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS()), output);
     vtkTetQuality::MakeDisplayScalarsActive(output);
   }
   this->SetProgressText(nullptr);

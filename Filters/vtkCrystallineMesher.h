@@ -28,8 +28,10 @@
  * with point and cell `GlobalIds`, `vtkGhostType` marking the points
  * another piece owns, and the ghost levels asked for as ghost cells), so
  * that the pieces together are the serial mesh, bit
- * for bit. Each process still computes the whole mesh: see
- * Documentation/parallel.md for what is distributed and what is not yet.
+ * for bit. When the N pieces are asked of N processes (VTK's global
+ * controller), the processes divide the compression's sweeps
+ * (crystalmesh::ProcessDivision); every other stage runs whole on each: see
+ * Documentation/parallel.md for what is divided and what is not yet.
  */
 #ifndef vtkCrystallineMesher_h
 #define vtkCrystallineMesher_h

@@ -36,4 +36,28 @@ void SetThreadCount(int threads)
       tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
   }
 }
+
+namespace
+{
+ProcessDivision& Current()
+{
+  static ProcessDivision division;
+  return division;
+}
+}
+
+const ProcessDivision& Division()
+{
+  return Current();
+}
+
+ScopedDivision::ScopedDivision(const ProcessDivision& division)
+{
+  Current() = division;
+}
+
+ScopedDivision::~ScopedDivision()
+{
+  Current() = ProcessDivision();
+}
 }

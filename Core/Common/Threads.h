@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Thread set-up shared by every stage and program.
+// Thread set-up shared by every stage and program, and the division of a
+// loop among processes.
 #ifndef crystalmesh_Threads_h
 #define crystalmesh_Threads_h
 
@@ -9,6 +10,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <vector>
 
 namespace crystalmesh
 {
@@ -21,6 +23,40 @@ CRYSTALMESHCORE_EXPORT void UseAllCores();
 
 /** Limit both vtkSMPTools and OpenVDB's TBB to `threads` (0 = all cores). */
 CRYSTALMESHCORE_EXPORT void SetThreadCount(int threads);
+
+/**
+ * Processes that each hold the same whole mesh and share the work of a loop
+ * (the compression's sweeps): process Rank of Size takes the share
+ * [Begin(n), End(n)) of n items, and AllGather hands every process all
+ * processes' results, concatenated in rank order (counts[r] values from
+ * process r); Any tells every process whether any passed true. One process,
+ * the default, takes everything. Core knows no MPI: vtkCrystallineMesher
+ * sets a division from VTK's controller for one run (ScopedDivision).
+ */
+struct ProcessDivision
+{
+  int Rank = 0, Size = 1;
+  std::function<void(const std::vector<double>& mine, std::vector<double>& all,
+    const std::vector<vtkIdType>& counts)>
+    AllGather;
+  std::function<bool(bool)> Any;
+
+  size_t Begin(size_t n, int rank) const { return n * rank / this->Size; }
+  size_t Begin(size_t n) const { return this->Begin(n, this->Rank); }
+  size_t End(size_t n) const { return this->Begin(n, this->Rank + 1); }
+};
+
+/** The division in force (one process when none was set). */
+CRYSTALMESHCORE_EXPORT const ProcessDivision& Division();
+
+/** Sets a division for its lifetime, and restores one process after. */
+struct CRYSTALMESHCORE_EXPORT ScopedDivision
+{
+  explicit ScopedDivision(const ProcessDivision& division);
+  ~ScopedDivision();
+  ScopedDivision(const ScopedDivision&) = delete;
+  void operator=(const ScopedDivision&) = delete;
+};
 
 /**
  * std::sort on every thread: vtkSMPTools::Sort is std::sort, on one thread,

@@ -2,6 +2,7 @@
 #include "Compression/Optimizer.h"
 
 #include "Compression/Mend.h"
+#include "Common/Threads.h"
 #include "Compression/NodeSearch.h"
 #include "LevelSet/LevelSetGrid.h"
 
@@ -21,6 +22,75 @@ constexpr double Infinity = std::numeric_limits<double>::infinity();
 double Worst(const std::vector<double>& qualities)
 {
   return qualities.empty() ? Infinity : *std::min_element(qualities.begin(), qualities.end());
+}
+
+// Visit every node of a sweep's group (`visit` returns whether it counts),
+// on all threads; with several processes (Division()), each visits its
+// share, then every process takes all the group's positions and stamps. A
+// node's visit writes only its own position and stamps and reads only its
+// neighbours', none of them in the group, so the order does not matter and
+// every process ends the group as one process would. A small group (the
+// rings deep inside, the few nodes a polish searches) is visited whole by
+// every process: the exchange would cost more than the visits. Returns the
+// count of all processes.
+template <typename Visit>
+vtkIdType ForGroup(const std::vector<vtkIdType>& group, const NodeSearch& search, Visit&& visit)
+{
+  const ProcessDivision& division = Division();
+  constexpr size_t SmallestShare = 64; // nodes a process takes at least
+  const size_t n = group.size();
+  const bool divided = division.Size > 1 && n >= SmallestShare * division.Size;
+  const size_t begin = divided ? division.Begin(n) : 0, end = divided ? division.End(n) : n;
+  vtkSMPThreadLocal<vtkIdType> count(0);
+  vtkSMPTools::For(static_cast<vtkIdType>(begin), static_cast<vtkIdType>(end), [&](vtkIdType b, vtkIdType e) {
+    vtkIdType& c = count.Local();
+    for (vtkIdType k = b; k < e; ++k)
+    {
+      c += visit(group[k]) ? 1 : 0;
+    }
+  });
+  vtkIdType total = 0;
+  for (vtkIdType c : count)
+  {
+    total += c;
+  }
+  if (!divided)
+  {
+    return total;
+  }
+  // Per node x, y, z and its two stamps (exact as doubles), then the count.
+  constexpr int Values = 5;
+  std::vector<double> mine;
+  mine.reserve(Values * (end - begin) + 1);
+  for (size_t k = begin; k < end; ++k)
+  {
+    const vtkIdType i = group[k];
+    mine.insert(mine.end(), search.Mesh.X[i].begin(), search.Mesh.X[i].end());
+    mine.push_back(static_cast<double>(search.Moved[i]));
+    mine.push_back(static_cast<double>(search.Settled[i]));
+  }
+  mine.push_back(static_cast<double>(total));
+  std::vector<vtkIdType> counts(division.Size);
+  for (int r = 0; r < division.Size; ++r)
+  {
+    counts[r] = static_cast<vtkIdType>(Values * (division.Begin(n, r + 1) - division.Begin(n, r)) + 1);
+  }
+  std::vector<double> all;
+  division.AllGather(mine, all, counts);
+  total = 0;
+  size_t at = 0;
+  for (int r = 0; r < division.Size; ++r)
+  {
+    for (size_t k = division.Begin(n, r); k < division.Begin(n, r + 1); ++k, at += Values)
+    {
+      const vtkIdType i = group[k];
+      search.Mesh.X[i] = { all[at], all[at + 1], all[at + 2] };
+      search.Moved[i] = static_cast<int64_t>(all[at + 3]);
+      search.Settled[i] = static_cast<int64_t>(all[at + 4]);
+    }
+    total += static_cast<vtkIdType>(all[at++]);
+  }
+  return total;
 }
 
 // One run's sweeps, in the order the paper gives them.
@@ -71,7 +141,12 @@ struct Sweeps
   // A search for the shape quality that has seen no sweep yet (every node
   // unsettled), as the mend's and the relax's polish start.
   NodeSearch FreshSearch() const;
-  bool Aborted(double fraction) const { return this->Report && this->Report(fraction); }
+  // (With several processes, all stop when one is aborted.)
+  bool Aborted(double fraction) const
+  {
+    const bool aborted = this->Report && this->Report(fraction);
+    return Division().Size > 1 ? Division().Any(aborted) : aborted;
+  }
   // Per tet, the quality at or above which the polish, the mend and the
   // relax leave it alone (BadTets' floors): its quality in the candidate
   // mesh, or infinity once a mend change touched it (empty when StartQuality
@@ -146,12 +221,9 @@ bool Sweeps::Compress(CompressionReport& report, std::string& error)
     for (size_t g = 0; g < boundaryGroups; ++g)
     {
       ++opt.Clock;
-      const auto& group = this->Groups[g];
-      vtkSMPTools::For(0, static_cast<vtkIdType>(group.size()), [&](vtkIdType b, vtkIdType e) {
-        for (vtkIdType k = b; k < e; ++k)
-        {
-          opt.MoveBoundaryNode(group[k], fraction);
-        }
+      ForGroup(this->Groups[g], opt, [&](vtkIdType i) {
+        opt.MoveBoundaryNode(i, fraction);
+        return false;
       });
     }
     const double worst = Worst(TetQualities(this->Mesh, this->Metric));
@@ -166,18 +238,8 @@ bool Sweeps::Compress(CompressionReport& report, std::string& error)
     {
       const auto& group = this->Groups[s % 2 == 0 ? k : this->Groups.size() - 1 - k];
       ++opt.Clock;
-      vtkSMPThreadLocal<vtkIdType> count(0);
-      vtkSMPTools::For(0, static_cast<vtkIdType>(group.size()), [&](vtkIdType b, vtkIdType e) {
-        vtkIdType& n = count.Local();
-        for (vtkIdType j = b; j < e; ++j)
-        {
-          n += opt.Search(group[j], s, threshold, fraction >= 1) ? 1 : 0;
-        }
-      });
-      for (vtkIdType n : count)
-      {
-        optimized += n;
-      }
+      optimized +=
+        ForGroup(group, opt, [&](vtkIdType i) { return opt.Search(i, s, threshold, fraction >= 1); });
     }
     optimizedSum += static_cast<double>(optimized) / std::max<vtkIdType>(1, this->Mesh.NumberOfNodes());
     ++report.Sweeps;
@@ -215,15 +277,13 @@ void Sweeps::SearchAround(NodeSearch& search, const std::vector<char>& mark,
         }
       }
       ++search.Clock;
-      vtkSMPTools::For(0, static_cast<vtkIdType>(members.size()), [&](vtkIdType b, vtkIdType e) {
-        for (vtkIdType j = b; j < e; ++j)
+      ForGroup(members, search, [&](vtkIdType i) {
+        if (p == 0)
         {
-          if (p == 0)
-          {
-            search.Settled[members[j]] = -1;
-          }
-          search.Search(members[j], sweep, threshold, true, 2);
+          search.Settled[i] = -1;
         }
+        search.Search(i, sweep, threshold, true, 2);
+        return false;
       });
     }
 }
