@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """The mesher under MPI (issue "past one machine"): crystalmesh-mpi and pvbatch.
 
-- `mpirun -np N crystalmesh-mpi` for N = 1, 2, 3 and 4 (oversubscribed on a
-  2-core machine) writes a .pvtu of N pieces that, each read alone and then
+- `mpirun -np N crystalmesh-mpi --threads 1` for N = 1, 2, 3 and 4
+  (oversubscribed on a 2-core machine; the processes divide the
+  compression's sweeps) writes a .pvtu of N pieces that, each read alone and then
   merged by GlobalIds, is crystalmesh's mesh of the same input bit for bit:
   points, tets, every point and cell array and the field data (lib/pieces.py
   says what is compared and what the merge checks: every point owned by
@@ -24,9 +25,9 @@
 
 Open MPI's shared-memory single copy hangs in containers (a job of two
 pvbatch processes never ends): OMPI_MCA_btl_vader_single_copy_mechanism=none
-turns it off. --allow-run-as-root: CI runs as root. --bind-to none: each
-process runs on 2 threads, which Open MPI's default binding would put on
-one core.
+turns it off. --allow-run-as-root: CI runs as root. --bind-to none: a pvbatch
+or pvserver process runs on 2 threads, which Open MPI's default binding
+would put on one core.
 """
 import glob
 import os
@@ -64,7 +65,9 @@ def same_in_pieces(name, inputs, options):
         told = []
         for n in (1, 2, 3, 4):
             out = f"{name}_{n}.pvtu"
-            p = mpirun(n, MPI_BIN, *inputs, "-o", out, "--quiet", *options)
+            # (One thread a process, where crystalmesh ran on two: fewer
+            # threads than cores' turns, and the mesh must not depend on it.)
+            p = mpirun(n, MPI_BIN, *inputs, "-o", out, "--quiet", "--threads", 1, *options)
             require(p.returncode == 0, f"-np {n}: crystalmesh-mpi failed: {p.stderr.strip()[-600:]}")
             files = pieces.piece_files(out)
             require(len(files) == n, f"-np {n}: {len(files)} pieces")
