@@ -117,10 +117,8 @@ std::vector<Point> PointsOf(vtkUnstructuredGrid* grid)
 }
 
 //------------------------------------------------------------------------------
-std::vector<int> PartitionTets(vtkUnstructuredGrid* grid, int pieces)
+std::vector<int> PartitionTets(const std::vector<Tet>& tets, const std::vector<Point>& points, int pieces)
 {
-  const std::vector<Tet> tets = TetsOf(grid);
-  const std::vector<Point> points = PointsOf(grid);
   std::vector<Point> centroid(tets.size());
   for (size_t t = 0; t < tets.size(); ++t)
   {
@@ -181,8 +179,8 @@ std::vector<int> PartitionTets(vtkUnstructuredGrid* grid, int pieces)
 void ExtractPiece(
   vtkUnstructuredGrid* whole, int piece, int pieces, int ghostLevels, vtkUnstructuredGrid* output)
 {
-  const std::vector<int> pieceOf = PartitionTets(whole, pieces);
   const std::vector<Tet> tets = TetsOf(whole);
+  const std::vector<int> pieceOf = PartitionTets(tets, PointsOf(whole), pieces);
   const vtkIdType numberOfPoints = whole->GetNumberOfPoints();
   // A point's owner is the lowest piece one of its tets is in.
   std::vector<int> owner(numberOfPoints, pieces);
@@ -283,9 +281,6 @@ void ExtractPiece(
   vtkNew<vtkIdTypeArray> cellIds;
   cellIds->SetName("GlobalIds");
   cellIds->SetNumberOfTuples(static_cast<vtkIdType>(cells.size()));
-  vtkNew<vtkUnsignedCharArray> ghostCells;
-  ghostCells->SetName(vtkDataSetAttributes::GhostArrayName());
-  ghostCells->SetNumberOfTuples(static_cast<vtkIdType>(cells.size()));
   for (size_t i = 0; i < cells.size(); ++i)
   {
     const vtkIdType id = static_cast<vtkIdType>(i);
@@ -295,12 +290,18 @@ void ExtractPiece(
     }
     outCells->CopyData(inCells, cells[i], id);
     cellIds->SetValue(id, cells[i]);
-    ghostCells->SetValue(id, level[cells[i]] == 0 ? 0 : vtkDataSetAttributes::DUPLICATECELL);
   }
   SetTetCells(part, partTets);
   outCells->SetGlobalIds(cellIds);
   if (ghostLevels > 0)
   {
+    vtkNew<vtkUnsignedCharArray> ghostCells;
+    ghostCells->SetName(vtkDataSetAttributes::GhostArrayName());
+    ghostCells->SetNumberOfTuples(static_cast<vtkIdType>(cells.size()));
+    for (size_t i = 0; i < cells.size(); ++i)
+    {
+      ghostCells->SetValue(static_cast<vtkIdType>(i), level[cells[i]] == 0 ? 0 : vtkDataSetAttributes::DUPLICATECELL);
+    }
     outCells->AddArray(ghostCells);
   }
   part->GetFieldData()->ShallowCopy(whole->GetFieldData());

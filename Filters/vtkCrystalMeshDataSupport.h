@@ -39,12 +39,13 @@ CRYSTALMESHFILTERS_EXPORT vtkIdType FirstNonTet(vtkUnstructuredGrid* grid);
 CRYSTALMESHFILTERS_EXPORT std::vector<Tet> TetsOf(vtkUnstructuredGrid* grid);
 
 /**
- * Which of `pieces` pieces each tet of `grid` belongs to: recursive bisection
+ * Which of `pieces` pieces each of `tets` (corners in `points`) belongs to: recursive bisection
  * of the tets' centroids along the longest side of their box, each half
  * holding as many tets as its share of the pieces (ties broken by tet id), so
  * the split depends on the mesh alone and the pieces are equal within a tet.
  */
-CRYSTALMESHFILTERS_EXPORT std::vector<int> PartitionTets(vtkUnstructuredGrid* grid, int pieces);
+CRYSTALMESHFILTERS_EXPORT std::vector<int> PartitionTets(
+  const std::vector<Tet>& tets, const std::vector<Point>& points, int pieces);
 
 /**
  * Piece `piece` of `pieces` of the tet mesh `whole` (Documentation/parallel.md):
