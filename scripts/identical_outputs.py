@@ -39,14 +39,13 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+# The arrays two runs of one mesh may differ in, shared with the test that
+# compares a mesh in pieces with the mesh in one file.
+sys.path.insert(0, os.path.join(ROOT, "Testing", "Python", "lib"))
+from pieces import MEANS, TEXTS, TIMINGS, same_means  # noqa: E402
+
 SHAPES = ["bunny.ply", "dragon.ply", "elephant.off", "fandisk.off", "eight.off"]
 SETTINGS = [(16, 1), (32, 0), (8, 3)]
-# Arrays whose values are measurements of the run, not of the mesh.
-TIMINGS = {"StageSeconds"}
-# Arrays holding a mean summed in thread order (last component, or the only one).
-MEANS = {"AspectRatioStats", "MinDihedralAngleStats", "MaxDihedralAngleStats", "VolumeStats",
-         "MeshMeanAspectRatio"}
-MEAN_TOLERANCE = 1e-12
 
 
 def runs():
@@ -63,10 +62,9 @@ def runs():
     return out
 
 
-# Text records: string arrays in memory, UTF-8 bytes in the .vtu files the CLI
-# writes since issue 11 (for meshio; see Documentation/formats.md). They are
-# digested as the strings they hold, so the digests recorded before match.
-TEXTS = {"StageNames", "CompressionMethod", "CompressionStop"}
+# Text records (TEXTS): string arrays in memory, UTF-8 bytes in the .vtu files
+# the CLI writes since issue 11 (for meshio; see Documentation/formats.md).
+# They are digested as the strings they hold, so the digests recorded before match.
 
 
 def as_strings(array):
@@ -121,9 +119,8 @@ def digests(vtu):
 
 def same(want, got):
     """Digests equal; for a mean array, its min and max equal and its mean within MEAN_TOLERANCE."""
-    if isinstance(want, list) and isinstance(got, list) and len(want) == len(got):
-        return all(w == g if c + 1 < len(want) else abs(w - g) <= MEAN_TOLERANCE * max(abs(w), 1e-300)
-                   for c, (w, g) in enumerate(zip(want, got)))
+    if isinstance(want, list) and isinstance(got, list):
+        return same_means(want, got)
     return want == got
 
 

@@ -19,10 +19,23 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
 
 ADDED = {"GlobalIds", "vtkGhostType"}  # what a piece adds to the mesh's arrays
+# What two runs of the same mesh may differ in (scripts/identical_outputs.py
+# uses these too). Field arrays that are measurements of the run, not of the mesh:
 TIMINGS = {"StageSeconds"}
+# Field arrays holding a mean summed in thread order (last component, or the only one):
 MEANS = {"AspectRatioStats", "MinDihedralAngleStats", "MaxDihedralAngleStats", "VolumeStats",
          "MeshMeanAspectRatio"}
+MEAN_TOLERANCE = 1e-12
+# Text records, UTF-8 bytes in the .vtu files crystalmesh writes:
+TEXTS = {"StageNames", "CompressionMethod", "CompressionStop"}
 DUPLICATEPOINT = 1
+
+
+def same_means(want, got):
+    """Two records of a MEANS array (their components in order, the mean
+    last): the others equal, the mean within MEAN_TOLERANCE relative."""
+    return len(want) == len(got) and all(w == g for w, g in zip(want[:-1], got[:-1])) and \
+        abs(want[-1] - got[-1]) <= MEAN_TOLERANCE * max(abs(want[-1]), 1e-300)
 
 
 def read_vtu(path):
@@ -48,7 +61,7 @@ def values(array):
         return tuple(array.GetValue(i) for i in range(array.GetNumberOfValues()))
     v = vtk_to_numpy(array)
     if array.IsA("vtkUnsignedCharArray") and array.GetNumberOfComponents() == 1 and \
-            array.GetName() in ("StageNames", "CompressionMethod", "CompressionStop"):
+            array.GetName() in TEXTS:
         return tuple(bytes(v.tolist()).decode().split("\0")[:-1])
     return v
 
@@ -149,8 +162,7 @@ def differences(vtu, pvtu, skip_field=()):
     for name in set(want) & set(got):
         a, b = values(want[name]), values(got[name])
         if name in MEANS:
-            same = a.shape == b.shape and np.array_equal(a.reshape(-1)[:-1], b.reshape(-1)[:-1]) and \
-                abs(a.reshape(-1)[-1] - b.reshape(-1)[-1]) <= 1e-12 * max(abs(a.reshape(-1)[-1]), 1e-300)
+            same = a.shape == b.shape and same_means(a.reshape(-1), b.reshape(-1))
         elif isinstance(a, tuple) or isinstance(b, tuple):
             same = a == b
         else:
