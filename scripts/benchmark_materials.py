@@ -46,11 +46,12 @@ def run(args):
     return time.time() - start, usage.ru_maxrss / 1024.0
 
 
-def voxel_volumes():
+def voxel_volumes(image=LIVER):
+    """Each label's voxel count x voxel volume, background 0 left out."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
     from vtkmodules.vtkIOImage import vtkMetaImageReader
     r = vtkMetaImageReader()
-    r.SetFileName(LIVER)
+    r.SetFileName(image)
     r.Update()
     img = r.GetOutput()
     voxel = float(np.prod(img.GetSpacing()))
