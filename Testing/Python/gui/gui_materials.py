@@ -59,6 +59,11 @@ def run(result):
                         up=(0.0, 0.0, 1.0))
     result["view_size"] = list(view.ViewSize)
     pv.SaveScreenshot("gui_materials.png", view, ImageResolution=SIZE, TransparentBackground=0)
+    # The plugin's pqMaterialColoring made the map categorical when the
+    # mesh's data reached the view: one annotation per label.
+    result["lut_categorical"] = int(lut.InterpretValuesAsCategories)
+    result["lut_annotations"] = list(lut.Annotations)
+    result["lut_colors"] = len(lut.IndexedColors) // 3
 
 
 cmgui.report_and_exit("gui_materials.json", run)

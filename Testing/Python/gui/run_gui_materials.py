@@ -11,7 +11,8 @@ shown as Apply shows it), then judge:
   84 is thinner than the smoothing) as materials, each with tets, and
   MaterialTets adds up to the tet count;
 - it shows as Surface With Edges coloured by the cell array Material, the
-  colour map spanning the labels;
+  colour map spanning the labels, made categorical by the plugin
+  (pqMaterialColoring): one annotation per label, a colour each;
 - the screenshot (600 x 420, fixed view) matches
   Testing/Data/Baseline/gui_materials.png: vtkImageDifference's thresholded
   error at most 0.05. CRYSTALMESH_NEW_BASELINE=1 makes this run's
@@ -47,5 +48,9 @@ if r is not None:
     lut = r.get("lut_range") or [0, 0]
     check(material == [85, 255] and abs(lut[0] - 85) < 1e-6 and abs(lut[1] - 255) < 1e-6,
           f"the colour map spans the labels ({lut}, Material {material})")
+    check(r.get("lut_categorical") == 1, "the Material map is categorical (Interpret Values As Categories)")
+    check(r.get("lut_annotations") == ["85", "85", "127", "127", "255", "255"],
+          f"one annotation per label ({r.get('lut_annotations')})")
+    check((r.get("lut_colors") or 0) >= 3, f"a colour per label ({r.get('lut_colors')} indexed colours)")
     cmgui.check_screenshot(r, "gui_materials.png", (600, 420), THRESHOLD)
 cmtest.finish()
