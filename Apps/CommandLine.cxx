@@ -370,6 +370,8 @@ double ProgressLine::End()
 }
 
 //------------------------------------------------------------------------------
+bool Watch::PrintWarnings = true;
+
 void Watch::Attach(vtkAlgorithm* algorithm)
 {
   vtkNew<vtkCallbackCommand> cb;
@@ -384,7 +386,7 @@ void Watch::Attach(vtkAlgorithm* algorithm)
     {
       self->Errors += (self->Errors.empty() ? "" : "\n") + self->Named(MessageText(data));
     }
-    else
+    else if (Watch::PrintWarnings)
     {
       std::cerr << Program() << ": warning: " << self->Named(MessageText(data)) << std::endl;
     }

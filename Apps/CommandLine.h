@@ -147,6 +147,9 @@ struct Watch
   std::string Errors;
   // Warnings go to stderr as "PROGRAM: warning: ..." when set (else VTK prints them).
   bool CatchWarnings = false;
+  // Whether this process prints the warnings it catches: under MPI every
+  // process meshes the same and warns the same, and rank 0 says it once.
+  static bool PrintWarnings;
   // When set, errors and caught warnings name the flags of the properties they name.
   const ArgumentParser* Flags = nullptr;
 

@@ -452,6 +452,8 @@ void RunMesher(vtkCrystallineMesher* mesher, const ArgumentParser& cli, Progress
   });
   mesher->AddObserver(vtkCommand::ProgressEvent, onProgress);
   Watch watch;
+  watch.Flags = &cli;
+  watch.CatchWarnings = true; // (a stage's warning, as the level set's, not VTK's raw output)
   watch.Attach(mesher);
   mesher->UpdatePiece(piece, pieces, 0);
   if (lines.Open)
@@ -663,8 +665,9 @@ int crystalmesh::cli::MeshProgram(int argc, char* argv[], vtkMultiProcessControl
   vtkOutputWindow::GetInstance()->SetDisplayModeToAlwaysStdErr();
   if (rank > 0)
   {
-    // Every process computes the same figures: rank 0 reports them.
+    // Every process computes the same figures and warnings: rank 0 reports them.
     opt.Quiet = true;
+    Watch::PrintWarnings = false;
     opt.SaveLevelSet.clear();
   }
 

@@ -36,7 +36,9 @@ hold no Python traceback, no crash report and no stack trace.
      surface (.stl and .vtp), a .vti with a NaN, a .vti without zero
      crossing, --array NoSuchArray, --label 7 on a label image without 7.
   j. positive control: bunny.ply --cells 4 -o out.vtu exits 0 and writes a
-     mesh with tets.
+     mesh with tets; a mesher stage's warning (mass-spring stopped by
+     --max-steps 1) is one "crystalmesh: warning:" line naming the flag,
+     with none of VTK's raw output.
 
 A watchdog (faulthandler) ends the script with a traceback if any single
 case, including one stuck inside C++, runs longer than 300 s.
@@ -670,6 +672,23 @@ def case_cli_good_run(tmp):
     return fed, f"{last} [exit 0, {seconds:.1f} s, {tets} tets read back]"
 
 
+def case_cli_stage_warning(tmp):
+    out = os.path.join(tmp, "warned.vtu")
+    args = [BUNNY, "--cells", "8", "--levels", "0", "--compression", "mass-spring", "--max-steps", "1",
+            "-o", out, "--quiet"]
+    proc, seconds = run_cli(args, tmp)
+    fed = "crystalmesh " + " ".join(args)
+    require(proc.returncode == 0, f"{fed}: exit status {proc.returncode}; stderr: {one_line(proc.stderr)}")
+    require(os.path.isfile(out), f"{fed}: {out} was not written")
+    lines = [s for s in proc.stderr.splitlines() if s.strip()]
+    noise = [s for s in lines if not s.startswith("crystalmesh: ")]
+    require(not noise, f"{fed}: VTK's raw output on stderr: {one_line(' | '.join(noise))}")
+    warned = [s for s in lines if s.startswith("crystalmesh: warning: compress: ")]
+    require(len(warned) == 1 and "--max-steps" in warned[0],
+            f"{fed}: expected one compress warning naming --max-steps: {one_line(proc.stderr)}")
+    return fed, f"{warned[0][:160]} [exit 0, {seconds:.1f} s]"
+
+
 # ---------------------------------------------------------------------------
 def main():
     start = time.time()
@@ -724,6 +743,7 @@ def main():
         run("i.cli --cells 100000 memory refusal", lambda: case_cli_memory_refusal(tmp))
         run("i.cli --memory-limit refusal and retry", lambda: case_cli_memory_limit(tmp))
         run("j.cli good run", lambda: case_cli_good_run(tmp))
+        run("j.cli stage warning", lambda: case_cli_stage_warning(tmp))
 
     print(f"test_bad_input: {time.time() - start:.1f} s", flush=True)
     cmtest.finish()
