@@ -56,10 +56,10 @@ void PublishBox(vtkInformation* outInfo, const DistanceBox& box)
 
 //------------------------------------------------------------------------------
 bool DistanceImage(const DistanceMesh& mesh, const DistanceBox& box, const char* arrayName,
-  vtkImageData* output, const Progress& progress, std::string& error)
+  vtkImageData* output, const Progress& progress, std::string& error, FarField farField)
 {
   auto phi = NewArray<vtkFloatArray>(arrayName, static_cast<vtkIdType>(box.NumberOfPoints()));
-  if (!MeshToDistance(mesh, box, phi->GetPointer(0), progress, error))
+  if (!MeshToDistance(mesh, box, phi->GetPointer(0), progress, error, farField))
   {
     return false;
   }

@@ -43,11 +43,13 @@ CRYSTALMESHFILTERS_EXPORT void PublishBox(vtkInformation* outInfo, const Distanc
 
 /**
  * Fill `output` with the signed distance to `mesh` over `box`
- * (Core/LevelSet/DistanceField.h) as the float point array `arrayName`, the
- * active scalars. False with `error` on abort or an OpenVDB failure.
+ * (Core/LevelSet/DistanceField.h, extended beyond its band by `farField`)
+ * as the float point array `arrayName`, the active scalars. False with
+ * `error` on abort or an OpenVDB failure.
  */
 CRYSTALMESHFILTERS_EXPORT bool DistanceImage(const DistanceMesh& mesh, const DistanceBox& box,
-  const char* arrayName, vtkImageData* output, const Progress& progress, std::string& error);
+  const char* arrayName, vtkImageData* output, const Progress& progress, std::string& error,
+  FarField farField = FarField::FastSweeping);
 
 /**
  * The surfaces of every connection of `inputs`, in order: a polydata is one

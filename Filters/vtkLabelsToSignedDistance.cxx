@@ -164,8 +164,9 @@ bool vtkLabelsToSignedDistance::ChooseMaterials(vtkDataArray* labels, std::strin
 }
 
 //------------------------------------------------------------------------------
+template <typename Inside>
 vtkIdType vtkLabelsToSignedDistance::SelectedBox(
-  vtkDataArray* labels, const int dims[3], int lo[3], int hi[3]) const
+  vtkDataArray* labels, const int dims[3], Inside inside, int lo[3], int hi[3])
 {
   std::atomic<vtkIdType> count(0);
   struct Box
@@ -184,7 +185,7 @@ vtkIdType vtkLabelsToSignedDistance::SelectedBox(
         const vtkIdType row = dims[0] * (j + static_cast<vtkIdType>(dims[1]) * k);
         for (int i = 0; i < dims[0]; ++i)
         {
-          if (this->IsInside(labels->GetComponent(row + i, 0)))
+          if (inside(labels->GetComponent(row + i, 0)))
           {
             const int ijk[3] = { i, j, static_cast<int>(k) };
             for (int a = 0; a < 3; ++a)
@@ -289,7 +290,7 @@ bool vtkLabelsToSignedDistance::ComputeRegion(vtkInformationVector** inputVector
   // Index box of the selected voxels.
   int dims[3];
   input->GetDimensions(dims);
-  if (this->SelectedBox(labels, dims, lo, hi) == 0)
+  if (SelectedBox(labels, dims, [this](double v) { return this->IsInside(v); }, lo, hi) == 0)
   {
     error = this->NoSelectionMessage(labels);
     return false;
@@ -374,8 +375,8 @@ int vtkLabelsToSignedDistance::RequestData(
   // The body (in Materials mode the union of the materials), then each material.
   const double share = materials ? 0.95 / (1 + this->Materials.size()) : 0.95;
   if (!this->SignedDistance(input, labels, lo, hi, box,
-        [this](double v) { return this->IsInside(v); }, this->OutputArrayName, output, 0.05,
-        0.05 + share, error))
+        [this](double v) { return this->IsInside(v); }, crystalmesh::FarField::FastSweeping,
+        this->OutputArrayName, output, 0.05, 0.05 + share, error))
   {
     vtkErrorMacro(<< error);
     output->Initialize();
@@ -385,9 +386,15 @@ int vtkLabelsToSignedDistance::RequestData(
   {
     return 1;
   }
-  // Each material's own level set. A label that smoothing erases (a few
-  // stray voxels) is left out with a warning when every label was asked
-  // for, and refused when the user listed it.
+  // Each material's own level set, from the mask over its own voxels' box
+  // (the rest of the mask would be empty) and chamfered beyond its band:
+  // the body's level set carries the far field, a material's only its sign
+  // and its interfaces, so it needs no fast sweeping (the slow part).
+  // A label that smoothing erases (a few stray voxels) is left out with a
+  // warning when every label was asked for, and refused when the user
+  // listed it.
+  int dims[3];
+  input->GetDimensions(dims);
   const bool listed = this->ListsMaterials();
   std::vector<int> kept;
   std::vector<vtkSmartPointer<vtkDataArray>> phis;
@@ -405,9 +412,12 @@ int vtkLabelsToSignedDistance::RequestData(
     vtkNew<vtkImageData> one;
     const double from = 0.05 + share * (1 + m);
     bool vanished = false;
-    if (!this->SignedDistance(input, labels, lo, hi, box,
-          [label](double v) { return v == label; }, crystalmesh::MaterialArrayName(value).c_str(),
-          one, from, from + share, error, &vanished))
+    auto isLabel = [label](double v) { return v == label; };
+    int own[2][3];
+    SelectedBox(labels, dims, isLabel, own[0], own[1]);
+    if (!this->SignedDistance(input, labels, own[0], own[1], box, isLabel,
+          crystalmesh::FarField::Chamfer, crystalmesh::MaterialArrayName(value).c_str(), one, from,
+          from + share, error, &vanished))
     {
       if (vanished && !listed)
       {
@@ -432,7 +442,8 @@ int vtkLabelsToSignedDistance::RequestData(
 template <typename Inside>
 bool vtkLabelsToSignedDistance::SignedDistance(vtkImageData* input, vtkDataArray* labels,
   const int lo[3], const int hi[3], const crystalmesh::DistanceBox& box, Inside inside,
-  const char* name, vtkImageData* target, double from, double to, std::string& error, bool* vanished)
+  crystalmesh::FarField farField, const char* name, vtkImageData* target, double from, double to,
+  std::string& error, bool* vanished)
 {
   // The mask over the selected voxels' box, grown so that smoothing has room
   // and the isosurface closes (the margin is empty).
@@ -514,7 +525,7 @@ bool vtkLabelsToSignedDistance::SignedDistance(vtkImageData* input, vtkDataArray
     return false;
   }
   return crystalmesh::DistanceImage(mesh, box, name, target,
-    crystalmesh::AlgorithmProgress(this, from + 0.25 * (to - from), to), error);
+    crystalmesh::AlgorithmProgress(this, from + 0.25 * (to - from), to), error, farField);
 }
 
 //------------------------------------------------------------------------------

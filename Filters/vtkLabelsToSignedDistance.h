@@ -23,16 +23,13 @@
 #include "vtkCrystalMeshSettingMacros.h"
 #include "vtkImageAlgorithm.h"
 
+#include "LevelSet/DistanceField.h" // for DistanceBox, FarField
 #include "Settings.h" // for LabelLevelSetSettings
 
 #include <string>
 #include <vector>
 
 class vtkDataArray;
-namespace crystalmesh
-{
-struct DistanceBox;
-}
 
 class CRYSTALMESHFILTERS_EXPORT vtkLabelsToSignedDistance : public vtkImageAlgorithm
 {
@@ -121,17 +118,22 @@ private:
   // Whether MaterialLabels lists labels (else every label but Background).
   bool ListsMaterials() const;
   // The signed distance to the 0.5 isosurface of the smoothed mask of the
-  // voxels for which `inside(value)` holds, over the selected voxels' box
-  // (lo..hi) and the output `box`, as the float point array `name` of `target`.
-  // `vanished` (if given) is set when it fails because smoothing erased the region.
+  // voxels for which `inside(value)` holds, which all lie in the index box
+  // lo..hi, over the output `box` and extended beyond its band by
+  // `farField`, as the float point array `name` of `target`. `vanished` (if
+  // given) is set when it fails because smoothing erased the region.
   template <typename Inside>
   bool SignedDistance(vtkImageData* input, vtkDataArray* labels, const int lo[3], const int hi[3],
-    const crystalmesh::DistanceBox& box, Inside inside, const char* name, vtkImageData* target,
-    double from, double to, std::string& error, bool* vanished = nullptr);
+    const crystalmesh::DistanceBox& box, Inside inside, crystalmesh::FarField farField,
+    const char* name, vtkImageData* target, double from, double to, std::string& error,
+    bool* vanished = nullptr);
   std::vector<double> Materials; // the chosen labels (Materials mode)
   bool IsInside(double value) const;
-  // Index box of the selected voxels of `labels` (an image of `dims`); returns how many.
-  vtkIdType SelectedBox(vtkDataArray* labels, const int dims[3], int lo[3], int hi[3]) const;
+  // Index box of the voxels of `labels` (an image of `dims`) for which
+  // `inside(value)` holds; returns how many.
+  template <typename Inside>
+  static vtkIdType SelectedBox(
+    vtkDataArray* labels, const int dims[3], Inside inside, int lo[3], int hi[3]);
   // Why no voxel is selected, naming the labels the image holds.
   std::string NoSelectionMessage(vtkDataArray* labels) const;
   // Index box of the selected voxels and the output's box; false with the

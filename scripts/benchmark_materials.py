@@ -7,8 +7,10 @@ label as a material against label 255 alone, at the default setting and at
     pvpython scripts/benchmark_materials.py [--markdown] [--keep DIR]
 
 For each setting it runs `build/bin/crystalmesh Data/liver.mha --labels all`
-(saving the level set) and `--label 255`, each a child waited for with
-os.wait4 (wall time, peak resident memory), then checks the multi-material
+and `--label 255`, each a child waited for with os.wait4 (wall time, peak
+resident memory), saves the level set of all labels in a third, untimed run
+(writing half a gigabyte of images is no part of meshing), then checks the
+multi-material
 mesh with Testing/Python/lib/meshcheck_materials.py against the saved level
 set: tets, dihedral range, max aspect, inverted, topology and the rules,
 each material's volume against its voxels (count x voxel volume), and the
@@ -72,7 +74,9 @@ def main():
     for name, extra in SETTINGS.items():
         tag = name.replace(" ", "_").replace(",", "")
         mesh, ls = os.path.join(work, f"all_{tag}.vtu"), os.path.join(work, f"all_{tag}.vti")
-        t_all, m_all = run([LIVER, "--labels", "all", "-o", mesh, "--save-level-set", ls, "--quiet"] + extra)
+        t_all, m_all = run([LIVER, "--labels", "all", "-o", mesh, "--quiet"] + extra)
+        run([LIVER, "--labels", "all", "--stop-after", "lattice", "-o", os.path.join(work, "lattice.vtu"),
+             "--save-level-set", ls, "--quiet"] + extra)
         t_one, m_one = run([LIVER, "--label", "255", "-o", os.path.join(work, f"255_{tag}.vtu"), "--quiet"] + extra)
         g = mc.read_grid(mesh)
         rep = mcm.check(g, levelset=mcm.read_levelset(ls))

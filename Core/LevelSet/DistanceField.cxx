@@ -363,14 +363,101 @@ private:
   std::vector<float> Values;
 };
 
+// |band| (world units) at the band's voxels, the float maximum elsewhere:
+// the seeds the chamfer passes extend.
+void SeedFromBand(const openvdb::FloatGrid& band, const DistanceBox& box, float* d)
+{
+  const int nx = box.Dimensions[0], ny = box.Dimensions[1], nz = box.Dimensions[2];
+  const float h = static_cast<float>(box.VoxelSize);
+  std::fill_n(d, box.NumberOfPoints(), std::numeric_limits<float>::max());
+  for (auto v = band.cbeginValueOn(); v; ++v)
+  {
+    const openvdb::Coord c = v.getCoord();
+    if (c[0] >= 0 && c[1] >= 0 && c[2] >= 0 && c[0] < nx && c[1] < ny && c[2] < nz)
+    {
+      d[c[0] + static_cast<size_t>(nx) * (c[1] + static_cast<size_t>(ny) * c[2])] = h * std::abs(*v);
+    }
+  }
+}
+
+// Two chamfer passes over the box's 3 x 3 x 3 neighbourhoods (weights 1,
+// sqrt 2, sqrt 3 voxels) extend the unsigned distances `d` to every voxel:
+// never below the distance (a path's length), up to 12% above it far from
+// the seeds, exact at them. Voxels off the
+// box's faces take the offsets straight; the faces check their neighbours.
+void ChamferPasses(float* d, const DistanceBox& box)
+{
+  const int nx = box.Dimensions[0], ny = box.Dimensions[1], nz = box.Dimensions[2];
+  const float h = static_cast<float>(box.VoxelSize);
+  const float weight[4] = { 0, h, std::sqrt(2.0f) * h, std::sqrt(3.0f) * h };
+  const ptrdiff_t sy = nx, sz = static_cast<ptrdiff_t>(nx) * ny;
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    const int step = pass == 0 ? 1 : -1;
+    // The 13 neighbours already visited in this pass's raster order.
+    int nd[13][3];
+    ptrdiff_t offset[13];
+    float w[13];
+    int count = 0;
+    for (int dk = -1; dk <= 0; ++dk)
+    {
+      for (int dj = -1; dj <= 1; ++dj)
+      {
+        for (int di = -1; di <= 1; ++di)
+        {
+          if (dk == 0 && (dj > 0 || (dj == 0 && di >= 0)))
+          {
+            continue;
+          }
+          nd[count][0] = step * di;
+          nd[count][1] = step * dj;
+          nd[count][2] = step * dk;
+          offset[count] = step * (di + dj * sy + dk * sz);
+          w[count] = weight[std::abs(di) + std::abs(dj) + std::abs(dk)];
+          ++count;
+        }
+      }
+    }
+    for (int k = pass == 0 ? 0 : nz - 1; k >= 0 && k < nz; k += step)
+    {
+      for (int j = pass == 0 ? 0 : ny - 1; j >= 0 && j < ny; j += step)
+      {
+        const bool face = k == (pass == 0 ? 0 : nz - 1) || j == 0 || j == ny - 1;
+        for (int i = pass == 0 ? 0 : nx - 1; i >= 0 && i < nx; i += step)
+        {
+          float* here = d + i + j * sy + k * sz;
+          float best = *here;
+          if (!face && i > 0 && i < nx - 1)
+          {
+            for (int c = 0; c < 13; ++c)
+            {
+              best = std::min(best, here[offset[c]] + w[c]);
+            }
+          }
+          else
+          {
+            for (int c = 0; c < 13; ++c)
+            {
+              const int x = i + nd[c][0], y = j + nd[c][1], z = k + nd[c][2];
+              if (x >= 0 && y >= 0 && z >= 0 && x < nx && y < ny && z < nz)
+              {
+                best = std::min(best, here[offset[c]] + w[c]);
+              }
+            }
+          }
+          *here = best;
+        }
+      }
+    }
+  }
+}
+
 // The signed distance of the winding path, into `phi` (world units): exact
 // within the band about the triangles; where the winding number's side
 // changes away from them (across a hole), the distance to where |w| = 1/2
 // between the two voxels, linearly interpolated (so a voxel on that surface
 // gets about 0, whichever side rounding puts it); and elsewhere the distance
-// to those, by two chamfer passes over the box's 3 x 3 x 3 neighbourhoods
-// (weights 1, sqrt 2, sqrt 3 voxels: a few percent high at most). The sign
-// is the winding number's.
+// to those, by the chamfer passes. The sign is the winding number's.
 void WindingDistance(
   const openvdb::FloatGrid& band, const WindingSigns& signs, const DistanceBox& box, float* phi)
 {
@@ -378,15 +465,7 @@ void WindingDistance(
   const float h = static_cast<float>(box.VoxelSize);
   const size_t n = box.NumberOfPoints();
   float* d = phi; // the unsigned distance first, signed at the end
-  std::fill_n(d, n, std::numeric_limits<float>::max());
-  for (auto v = band.cbeginValueOn(); v; ++v)
-  {
-    const openvdb::Coord c = v.getCoord();
-    if (c[0] >= 0 && c[1] >= 0 && c[2] >= 0 && c[0] < nx && c[1] < ny && c[2] < nz)
-    {
-      d[signs.Index(c[0], c[1], c[2])] = h * std::abs(*v);
-    }
-  }
+  SeedFromBand(band, box, d);
   const auto& w = signs.GetValues();
   const size_t stride[3] = { 1, static_cast<size_t>(nx), static_cast<size_t>(nx) * ny };
   for (int k = 0; k < nz; ++k)
@@ -412,45 +491,35 @@ void WindingDistance(
       }
     }
   }
-  const float weight[4] = { 0, h, std::sqrt(2.0f) * h, std::sqrt(3.0f) * h };
-  for (int pass = 0; pass < 2; ++pass)
-  {
-    const int step = pass == 0 ? 1 : -1;
-    for (int k = pass == 0 ? 0 : nz - 1; k >= 0 && k < nz; k += step)
-    {
-      for (int j = pass == 0 ? 0 : ny - 1; j >= 0 && j < ny; j += step)
-      {
-        for (int i = pass == 0 ? 0 : nx - 1; i >= 0 && i < nx; i += step)
-        {
-          float& here = d[signs.Index(i, j, k)];
-          // The 13 neighbours already visited in this pass's order.
-          for (int dk = -1; dk <= 0; ++dk)
-          {
-            for (int dj = -1; dj <= 1; ++dj)
-            {
-              for (int di = -1; di <= 1; ++di)
-              {
-                if (dk == 0 && (dj > 0 || (dj == 0 && di >= 0)))
-                {
-                  continue;
-                }
-                const int x = i + step * di, y = j + step * dj, z = k + step * dk;
-                if (x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz)
-                {
-                  continue;
-                }
-                here = std::min(here, d[signs.Index(x, y, z)] + weight[std::abs(di) + std::abs(dj) + std::abs(dk)]);
-              }
-            }
-          }
-        }
-      }
-    }
-  }
+  ChamferPasses(d, box);
   vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType i = b; i < e; ++i)
     {
       phi[i] = signs.Inside(static_cast<size_t>(i)) ? -d[i] : d[i];
+    }
+  });
+}
+
+// The closed path's chamfered distance, into `phi` (world units): the band's
+// distances extended by the chamfer passes, with the band's sign (OpenVDB's
+// flood fill carries it to every voxel of the grid, inside the band or not).
+void ChamferDistance(const openvdb::FloatGrid& band, const DistanceBox& box, float* phi)
+{
+  SeedFromBand(band, box, phi);
+  ChamferPasses(phi, box);
+  const int nx = box.Dimensions[0], ny = box.Dimensions[1];
+  vtkSMPTools::For(0, box.Dimensions[2], [&](vtkIdType k0, vtkIdType k1) {
+    openvdb::FloatGrid::ConstAccessor acc = band.getConstAccessor();
+    for (vtkIdType k = k0; k < k1; ++k)
+    {
+      for (int j = 0; j < ny; ++j)
+      {
+        float* row = phi + (static_cast<vtkIdType>(k) * ny + j) * nx;
+        for (int i = 0; i < nx; ++i)
+        {
+          row[i] = acc.getValue(openvdb::Coord(i, j, static_cast<int>(k))) < 0 ? -row[i] : row[i];
+        }
+      }
     }
   });
 }
@@ -523,7 +592,7 @@ bool MakeDistanceBox(const double bounds[6], double voxelSize, int voxelsAlongLo
 
 //------------------------------------------------------------------------------
 bool MeshToDistance(const DistanceMesh& mesh, const DistanceBox& box, float* phi,
-  const Progress& progress, std::string& error)
+  const Progress& progress, std::string& error, FarField farField)
 {
   static std::once_flag initialized;
   std::call_once(initialized, [] { openvdb::initialize(); });
@@ -552,6 +621,15 @@ bool MeshToDistance(const DistanceMesh& mesh, const DistanceBox& box, float* phi
         return false;
       }
       WindingDistance(*grid, signs, box, phi);
+      if (progress)
+      {
+        progress(1.0);
+      }
+      return true;
+    }
+    if (!interrupter.Interrupted && grid && farField == FarField::Chamfer)
+    {
+      ChamferDistance(*grid, box, phi);
       if (progress)
       {
         progress(1.0);

@@ -53,20 +53,36 @@ CRYSTALMESHCORE_EXPORT bool MakeDistanceBox(const double bounds[6], double voxel
   std::string& error);
 
 /**
+ * How a distance reaches the voxels beyond its exact band. Fast sweeping
+ * (OpenVDB's, first order) is the closer far away (within 6% on a sphere);
+ * two chamfer passes are never low and up to 12% high there, and about ten
+ * times faster (Testing/Core/TestDistanceField.cxx). The materials' level
+ * sets take the chamfer: only their sign and their values near the
+ * interfaces decide anything, and they are computed once per material.
+ */
+enum class FarField
+{
+  FastSweeping,
+  Chamfer
+};
+
+/**
  * The signed distance to `mesh` (negative inside) at every voxel of `box`,
  * into `phi` (box.NumberOfPoints() floats, x fastest): exact within three
- * voxels of the surface, extended to the whole box by fast sweeping (a
- * first-order estimate, a few percent high far away, never +-background).
+ * voxels of the surface, extended to the whole box by `farField` (never
+ * +-background).
  * Self-intersecting and non-manifold closed meshes are fine. With
- * mesh.SignByWindingNumber the distance's magnitude is the same (exact near
- * the triangles) and its sign comes from the generalized winding number w:
+ * mesh.SignByWindingNumber the distance's magnitude is exact near the
+ * triangles, chamfered beyond, and its sign comes from the generalized
+ * winding number w:
  * negative where |w| > 1/2 (LevelSet/WindingNumber.h), so open surfaces,
  * soups and overlapping or flipped parts have an inside; false with a
  * message when nothing is inside. `progress` may abort: then this returns
  * false with `error` set.
  */
 CRYSTALMESHCORE_EXPORT bool MeshToDistance(const DistanceMesh& mesh, const DistanceBox& box,
-  float* phi, const Progress& progress, std::string& error);
+  float* phi, const Progress& progress, std::string& error,
+  FarField farField = FarField::FastSweeping);
 }
 
 #endif

@@ -2,7 +2,7 @@
 # Unit tests of Core: each links CrystalMesh::Core directly (the algorithm,
 # without VTK's pipeline) and returns non-zero on failure.
 foreach (test IN ITEMS TestTetQuality TestSurfaceProjector TestMend TestPhysicsCompression TestDeformation
-    TestWindingNumber)
+    TestWindingNumber TestDistanceField)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE CrystalMesh::Core)
   target_compile_options(${test} PRIVATE ${crystalmesh_warning_flags})

@@ -7,10 +7,58 @@
 
 #include <Eigen/Core>
 
+#include <array>
+#include <cmath>
+#include <cstdint>
 #include <iostream>
+#include <vector>
 
 namespace crystalmesh_test
 {
+using SurfacePoints = std::vector<std::array<float, 3>>;
+using SurfaceTriangles = std::vector<std::array<uint32_t, 3>>;
+
+// A UV sphere, outward (or inward when flipped); only the upper part
+// (z > cut x radius) when cut > -1, leaving a hole below.
+inline void Sphere(const double centre[3], double radius, bool flip, double cut, SurfacePoints& points,
+  SurfaceTriangles& triangles)
+{
+  const int nu = 48, nv = 24;
+  const uint32_t base = static_cast<uint32_t>(points.size());
+  for (int j = 0; j <= nv; ++j)
+  {
+    const double theta = 3.14159265358979 * j / nv;
+    for (int i = 0; i < nu; ++i)
+    {
+      const double phi = 2 * 3.14159265358979 * i / nu;
+      points.push_back({ static_cast<float>(centre[0] + radius * std::sin(theta) * std::cos(phi)),
+        static_cast<float>(centre[1] + radius * std::sin(theta) * std::sin(phi)),
+        static_cast<float>(centre[2] + radius * std::cos(theta)) });
+    }
+  }
+  for (int j = 0; j < nv; ++j)
+  {
+    if (std::cos(3.14159265358979 * (j + 1) / nv) < cut)
+    {
+      continue; // below the cut: the hole
+    }
+    for (int i = 0; i < nu; ++i)
+    {
+      const uint32_t a = base + j * nu + i, b = base + j * nu + (i + 1) % nu;
+      const uint32_t c = a + nu, d = b + nu;
+      // Outward: seen from outside, counter-clockwise.
+      std::array<uint32_t, 3> t1{ a, c, d }, t2{ a, d, b };
+      if (flip)
+      {
+        std::swap(t1[1], t1[2]);
+        std::swap(t2[1], t2[2]);
+      }
+      triangles.push_back(t1);
+      triangles.push_back(t2);
+    }
+  }
+}
+
 /**
  * A box of nx x ny x nz unit cubes from the origin, each split into the six
  * Kuhn tets (the same split in every cube, so the mesh is conforming).
