@@ -98,6 +98,11 @@ void AddOptions(ArgumentParser& cli, Options& o, vtkDeformationSimulation* t)
   cli.Text("--fibre-array", "NAME",
     "cell or point vectors: fibre directions (default: the mesh's principal axis)",
     [t](const std::string& v) { t->SetFibreArrayName(v.c_str()); });
+  cli.Text("--tissues", "TABLE",
+    "tissues by the Material label, ';' between entries: \"2 stiffness=10 activation=0\" "
+    "(a tendon: C1, C2, C3 x 10, never active); unlisted labels are muscle",
+    [t](const std::string& v) { t->SetMaterialParameters(v.c_str()); });
+  cli.Names("MaterialParameters", "--tissues");
   cli.Number("--max-active-stress", "S", "contraction: peak active fibre stress",
     Show(t->GetMaxActiveStress()), [t](double v) { t->SetMaxActiveStress(v); }, NotNegative());
   cli.Number("--c1", "C", "Mooney-Rivlin matrix C1", Show(t->GetMatrixC1()),
@@ -262,6 +267,7 @@ int main(int argc, char* argv[])
   Watch watch;
   watch.Line = &line;
   watch.CatchWarnings = true;
+  watch.Flags = &cli;
   watch.Attach(test);
   line.Begin("simulate");
   test->UpdateInformation();

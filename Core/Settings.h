@@ -228,6 +228,18 @@ struct MuscleMaterial
   double ShearModulus() const { return 2 * (this->C1 + this->C2); }
 };
 
+/**
+ * One tet's tissue, relative to the muscle: Stiffness scales its matrix and
+ * passive fibre moduli (C1, C2, C3; the bulk modulus stays, so every tissue
+ * is as nearly incompressible), Activation its active stress (0: never
+ * active, as tendon and fat). Muscle is { 1, 1 }, tendon { TendonStiffness, 0 }.
+ */
+struct Tissue
+{
+  double Stiffness = 1;
+  double Activation = 1;
+};
+
 /** The deformation simulation's scenario and integrator. */
 struct DeformationSettings
 {

@@ -73,6 +73,12 @@
       <StringVectorProperty name="TendonArrayName" command="SetTendonArrayName" number_of_elements="1" default_values="Tendon" panel_visibility="advanced">
         <Documentation>A cell array: non-zero cells are tendon (never active, Tendon Stiffness times stiffer). Absent: all muscle.</Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="MaterialParameters" command="SetMaterialParameters" number_of_elements="1" default_values="">
+        <Documentation>Tissues by material label, entries separated by ';': "2 stiffness=10 activation=0; 3 stiffness=0.1 activation=0" makes label 2 a tendon (10 times stiffer, never active) and 3 a soft, passive fat. Stiffness scales C1, C2 and C3; activation (0 to 1) the active stress. Unlisted labels are muscle; empty: every cell is.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="MaterialArrayName" command="SetMaterialArrayName" number_of_elements="1" default_values="Material" panel_visibility="advanced">
+        <Documentation>The cell array of labels that Material Parameters refers to (the mesher's Material).</Documentation>
+      </StringVectorProperty>
       <DoubleVectorProperty name="MaxActiveStress" command="SetMaxActiveStress" number_of_elements="1" default_values="10000.0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Contraction: the peak active fibre stress (at activation 1 and the optimal fibre stretch).</Documentation>
@@ -132,9 +138,11 @@
         <Property name="EndFraction"/>
         <Property name="TimestepValues"/>
       </PropertyGroup>
-      <PropertyGroup label="Fibres and tendons">
+      <PropertyGroup label="Fibres and tissues">
         <Property name="FibreArrayName"/>
         <Property name="TendonArrayName"/>
+        <Property name="MaterialParameters"/>
+        <Property name="MaterialArrayName"/>
       </PropertyGroup>
       <PropertyGroup label="Material">
         <Property name="MaxActiveStress"/>

@@ -30,7 +30,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <cstdlib>
 #include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
 
 vtkStandardNewMacro(vtkDeformationSimulation);
 
@@ -50,12 +55,15 @@ vtkDeformationSimulation::vtkDeformationSimulation()
   this->SetNumberOfOutputPorts(3);
   this->SetFibreArrayName("None"); // ParaView's no-array entry: the principal axis
   this->SetTendonArrayName("Tendon");
+  this->SetMaterialArrayName("Material");
 }
 
 vtkDeformationSimulation::~vtkDeformationSimulation()
 {
   this->SetFibreArrayName(nullptr);
   this->SetTendonArrayName(nullptr);
+  this->SetMaterialParameters(nullptr);
+  this->SetMaterialArrayName(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -238,6 +246,130 @@ bool vtkDeformationSimulation::UsesFibreArray() const
 }
 
 //------------------------------------------------------------------------------
+bool vtkDeformationSimulation::Tissues(
+  vtkUnstructuredGrid* input, std::vector<crystalmesh::Tissue>& tissues, std::string& error) const
+{
+  const vtkIdType numCells = input->GetNumberOfCells();
+  tissues.clear();
+  vtkDataArray* tendonArray = this->TendonArrayName && *this->TendonArrayName
+    ? input->GetCellData()->GetArray(this->TendonArrayName)
+    : nullptr;
+  if (tendonArray)
+  {
+    tissues.resize(numCells);
+    for (vtkIdType c = 0; c < numCells; ++c)
+    {
+      if (tendonArray->GetComponent(c, 0) != 0)
+      {
+        tissues[c] = { this->Settings.Material.TendonStiffness, 0 };
+      }
+    }
+  }
+  const std::string table = this->MaterialParameters ? this->MaterialParameters : "";
+  if (table.find_first_not_of(" \t;") == std::string::npos)
+  {
+    return true;
+  }
+  const std::string form = "; write entries as \"LABEL stiffness=S activation=A\" separated by "
+                           "';' (S between 1e-6 and 1e6, A between 0 and 1)";
+  std::map<long, crystalmesh::Tissue> byLabel;
+  std::istringstream entries(table);
+  std::string entry;
+  while (std::getline(entries, entry, ';'))
+  {
+    std::istringstream words(entry);
+    std::string word;
+    if (!(words >> word))
+    {
+      continue;
+    }
+    char* end = nullptr;
+    const long label = std::strtol(word.c_str(), &end, 10);
+    if (end == word.c_str() || *end)
+    {
+      error = "MaterialParameters: '" + word + "' is not a material label" + form;
+      return false;
+    }
+    if (byLabel.count(label))
+    {
+      error = "MaterialParameters gives label " + word + " twice" + form;
+      return false;
+    }
+    crystalmesh::Tissue tissue;
+    while (words >> word)
+    {
+      const size_t eq = word.find('=');
+      const std::string key = word.substr(0, eq);
+      const char* text = eq == std::string::npos ? "" : word.c_str() + eq + 1;
+      const double value = std::strtod(text, &end);
+      const bool number = end != text && !*end && std::isfinite(value);
+      if (key == "stiffness" && number && value >= 1e-6 && value <= 1e6)
+      {
+        tissue.Stiffness = value;
+      }
+      else if (key == "activation" && number && value >= 0 && value <= 1)
+      {
+        tissue.Activation = value;
+      }
+      else
+      {
+        error = "MaterialParameters: '" + word + "' (label " + std::to_string(label) +
+          ") is not stiffness=S or activation=A in range" + form;
+        return false;
+      }
+    }
+    byLabel[label] = tissue;
+  }
+  vtkDataArray* labels = this->MaterialArrayName && *this->MaterialArrayName
+    ? input->GetCellData()->GetArray(this->MaterialArrayName)
+    : nullptr;
+  if (!labels)
+  {
+    std::ostringstream msg;
+    msg << "MaterialParameters gives tissues by label, but the mesh has no cell array '"
+        << (this->MaterialArrayName ? this->MaterialArrayName : "") << "' (its cell arrays:";
+    vtkCellData* cd = input->GetCellData();
+    for (int a = 0; a < cd->GetNumberOfArrays(); ++a)
+    {
+      msg << " '" << (cd->GetArrayName(a) ? cd->GetArrayName(a) : "") << "'";
+    }
+    msg << "). Mesh several materials (a label image, or several surfaces) or set MaterialArrayName";
+    error = msg.str();
+    return false;
+  }
+  std::set<long> present;
+  for (vtkIdType c = 0; c < numCells; ++c)
+  {
+    present.insert(std::lround(labels->GetComponent(c, 0)));
+  }
+  for (const auto& given : byLabel)
+  {
+    if (!present.count(given.first))
+    {
+      std::ostringstream msg;
+      msg << "MaterialParameters gives label " << given.first << ", which no cell of '"
+          << this->MaterialArrayName << "' has; the mesh's labels are";
+      for (long l : present)
+      {
+        msg << " " << l;
+      }
+      error = msg.str();
+      return false;
+    }
+  }
+  tissues.resize(numCells);
+  for (vtkIdType c = 0; c < numCells; ++c)
+  {
+    const auto it = byLabel.find(std::lround(labels->GetComponent(c, 0)));
+    if (it != byLabel.end())
+    {
+      tissues[c] = it->second;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 bool vtkDeformationSimulation::Simulate(vtkUnstructuredGrid* input)
 {
   this->Run.reset();
@@ -260,22 +392,16 @@ bool vtkDeformationSimulation::Simulate(vtkUnstructuredGrid* input)
     vtkErrorMacro(<< error);
     return false;
   }
-  std::vector<char> tendon;
-  vtkDataArray* tendonArray = this->TendonArrayName && *this->TendonArrayName
-    ? input->GetCellData()->GetArray(this->TendonArrayName)
-    : nullptr;
-  if (tendonArray)
+  std::vector<crystalmesh::Tissue> tissues;
+  if (!this->Tissues(input, tissues, error))
   {
-    tendon.resize(numCells);
-    for (vtkIdType c = 0; c < numCells; ++c)
-    {
-      tendon[c] = tendonArray->GetComponent(c, 0) != 0 ? 1 : 0;
-    }
+    vtkErrorMacro(<< error);
+    return false;
   }
 
   auto run = std::make_unique<Cache>();
   run->Fibres = fibres;
-  if (!crystalmesh::SimulateDeformation(mesh, this->Settings, std::move(fibres), tendon,
+  if (!crystalmesh::SimulateDeformation(mesh, this->Settings, std::move(fibres), tissues,
         crystalmesh::AlgorithmProgress(this, 0.0, 0.95), run->Result, error))
   {
     vtkErrorMacro(<< (error == "aborted" ? "deformation simulation aborted" : error));
@@ -419,6 +545,8 @@ void vtkDeformationSimulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EndFraction: " << s.EndFraction << "\n";
   os << indent << "FibreArrayName: " << (this->FibreArrayName ? this->FibreArrayName : "(none)") << "\n";
   os << indent << "TendonArrayName: " << (this->TendonArrayName ? this->TendonArrayName : "(none)") << "\n";
+  os << indent << "MaterialParameters: " << (this->MaterialParameters ? this->MaterialParameters : "(none)") << "\n";
+  os << indent << "MaterialArrayName: " << (this->MaterialArrayName ? this->MaterialArrayName : "(none)") << "\n";
   os << indent << "MatrixC1: " << m.C1 << "\n";
   os << indent << "MatrixC2: " << m.C2 << "\n";
   os << indent << "BulkModulus: " << m.BulkModulus << "\n";

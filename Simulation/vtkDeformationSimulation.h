@@ -14,6 +14,10 @@
  * FibreArrayName, or by default the mesh's principal axis (PCA of its
  * points). Cells whose TendonArrayName value is non-zero are tendon: never
  * active, matrix and passive fibre TendonStiffness times stiffer.
+ * MaterialParameters gives tissues by label, read from the cell array
+ * MaterialArrayName (the mesher's `Material`): "2 stiffness=10
+ * activation=0; 3 stiffness=0.1 activation=0" makes label 2 a tendon and
+ * 3 a soft fat; other labels stay muscle (crystalmesh::Tissue).
  *
  * Scenarios (nodes within EndFraction x the length of each end along the
  * axis are the ends, held fixed in all three components):
@@ -53,6 +57,8 @@
 #include "Settings.h" // for DeformationSettings
 
 #include <memory>
+#include <string>
+#include <vector>
 
 class vtkTable;
 
@@ -113,6 +119,22 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Tissues by material label: entries separated by ';', each a label and
+   * `stiffness=S` (C1, C2, C3 times S, default 1) and `activation=A` (the
+   * active stress times A, 0..1, default 1), e.g. "2 stiffness=10
+   * activation=0" for a tendon. Empty (default): every cell is muscle (or
+   * tendon by TendonArrayName). The labels are those of the cell array
+   * MaterialArrayName (default `Material`); a listed label must be one of
+   * them. Applied after the tendon marker, so a listed label wins.
+   */
+  vtkSetStringMacro(MaterialParameters);
+  vtkGetStringMacro(MaterialParameters);
+  vtkSetStringMacro(MaterialArrayName);
+  vtkGetStringMacro(MaterialArrayName);
+  ///@}
+
+  ///@{
   /** Material (defaults: C1 1000, C2 0, K 1e5, C3 50, C4 10, sigma_max 1e4 Pa, optimal stretch 1, 1000 kg/m^3). */
   vtkCrystalMeshClampedSettingMacro(MatrixC1, double, Material.C1, 0, VTK_DOUBLE_MAX);
   vtkCrystalMeshClampedSettingMacro(MatrixC2, double, Material.C2, 0, VTK_DOUBLE_MAX);
@@ -145,11 +167,17 @@ protected:
   // FibreArrayName names an array (not empty, not "None").
   bool UsesFibreArray() const;
   char* TendonArrayName = nullptr;
+  char* MaterialParameters = nullptr;
+  char* MaterialArrayName = nullptr;
 
 private:
   vtkDeformationSimulation(const vtkDeformationSimulation&) = delete;
   void operator=(const vtkDeformationSimulation&) = delete;
 
+  // Each cell's tissue from the tendon marker and MaterialParameters
+  // (empty: all muscle); false with `error` for a bad table.
+  bool Tissues(vtkUnstructuredGrid* input, std::vector<crystalmesh::Tissue>& tissues,
+    std::string& error) const;
   // Run the simulation on `input` into Run; false after an error.
   bool Simulate(vtkUnstructuredGrid* input);
   // The frame of the run for `time` (the first when not `timed`).

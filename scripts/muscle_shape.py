@@ -5,6 +5,7 @@ stand-in): a spindle belly with a tendon at each end, from implicit
 functions, along x.
 
     pvpython scripts/muscle_shape.py surface     # (re)writes Data/muscle.ply
+    pvpython scripts/muscle_shape.py labels      # (re)writes Data/muscle_labels.mha
     pvpython scripts/muscle_shape.py mesh METHOD OUT.vtu [crystalmesh args]
 
 The belly is an ellipsoid (semi-axes BELLY_HALF_LENGTH, BELLY_RADIUS,
@@ -13,7 +14,12 @@ BELLY_RADIUS), each tendon a capsule of TENDON_RADIUS out to
 flying edges. `mesh` runs crystalmesh on Data/muscle.ply with --compression
 METHOD and marks the tendon cells: the cell array `Tendon` is 1 for cells
 whose centroid is beyond +-TENDON_FROM along x (where the belly has thinned
-to the tendon), which vtkDeformationSimulation reads (never active, stiffer)."""
+to the tendon), which vtkDeformationSimulation reads (never active, stiffer).
+`labels` writes the same shape as a label image (0.01 voxels, 8-bit,
+compressed): label 1 the belly, label 2 the tendons beyond +-TENDON_FROM,
+0 outside. Meshed with `--labels all`, the tendons are a material of
+their own, sharing an interface with the belly, and the simulation's
+MaterialParameters (crystalmesh-deform --tissues) makes label 2 tendon."""
 import os
 import subprocess
 import sys
@@ -28,6 +34,9 @@ from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader, vtkXMLUnstructured
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SURFACE = os.path.join(ROOT, "Data", "muscle.ply")
+LABELS = os.path.join(ROOT, "Data", "muscle_labels.mha")
+# The tendon's tissue, as the Tendon marker makes it (10 x stiffer, never active).
+TENDON_TISSUE = "2 stiffness=10 activation=0"
 BELLY_HALF_LENGTH = 0.5
 BELLY_RADIUS = 0.2
 TENDON_RADIUS = 0.075
@@ -50,10 +59,7 @@ def implicit(x, y, z):
 
 
 def write_surface(path=SURFACE, spacing=0.02):
-    lo = np.array([-TENDON_END - 0.15, -BELLY_RADIUS - 0.1, -BELLY_RADIUS - 0.1])
-    dims = np.ceil(-2 * lo / spacing).astype(int) + 1
-    xs, ys, zs = (lo[k] + spacing * np.arange(dims[k]) for k in range(3))
-    z, y, x = np.meshgrid(zs, ys, xs, indexing="ij")
+    lo, dims, x, y, z = grid(spacing)
     image = vtkImageData()
     image.SetDimensions(*dims)
     image.SetOrigin(*lo)
@@ -77,6 +83,35 @@ def write_surface(path=SURFACE, spacing=0.02):
     writer.SetFileTypeToBinary()
     writer.Write()
     return clean.GetOutput().GetNumberOfCells()
+
+
+def grid(spacing):
+    """The sample points of a box around the shape, z slowest."""
+    lo = np.array([-TENDON_END - 0.15, -BELLY_RADIUS - 0.1, -BELLY_RADIUS - 0.1])
+    dims = np.ceil(-2 * lo / spacing).astype(int) + 1
+    xs, ys, zs = (lo[k] + spacing * np.arange(dims[k]) for k in range(3))
+    z, y, x = np.meshgrid(zs, ys, xs, indexing="ij")
+    return lo, dims, x, y, z
+
+
+def write_labels(path=LABELS, spacing=0.01):
+    from vtkmodules.vtkIOImage import vtkMetaImageWriter
+    lo, dims, x, y, z = grid(spacing)
+    inside = implicit(x, y, z) < 0
+    labels = np.where(inside, np.where(np.abs(x) > TENDON_FROM, 2, 1), 0).astype(np.uint8)
+    image = vtkImageData()
+    image.SetDimensions(*dims)
+    image.SetOrigin(*lo)
+    image.SetSpacing(spacing, spacing, spacing)
+    values = numpy_to_vtk(labels.ravel(), deep=True)
+    values.SetName("labels")
+    image.GetPointData().SetScalars(values)
+    writer = vtkMetaImageWriter()
+    writer.SetInputData(image)
+    writer.SetFileName(path)
+    writer.SetCompression(True)
+    writer.Write()
+    return int((labels == 1).sum()), int((labels == 2).sum())
 
 
 def mark_tendons(vtu_in, vtu_out):
@@ -114,6 +149,9 @@ def mesh(method, out, *extra, binary=None):
 if __name__ == "__main__":
     if len(sys.argv) >= 2 and sys.argv[1] == "surface":
         print(f"wrote {SURFACE}: {write_surface()} triangles")
+    elif len(sys.argv) >= 2 and sys.argv[1] == "labels":
+        belly, tendon = write_labels()
+        print(f"wrote {LABELS}: {belly} belly voxels (label 1), {tendon} tendon voxels (label 2)")
     elif len(sys.argv) >= 4 and sys.argv[1] == "mesh":
         tendons, cells = mesh(sys.argv[2], sys.argv[3], *sys.argv[4:])
         print(f"wrote {sys.argv[3]}: {cells} tets, {tendons} tendon tets")

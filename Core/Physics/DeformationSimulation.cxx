@@ -199,16 +199,25 @@ struct Scenario
 
 // The fibre direction of every tet, of unit length (the axis when none are given).
 bool UnitFibres(std::vector<Point>& fibres, const double axis[3], size_t numTets,
-  const std::vector<char>& tendon, std::string& error)
+  const std::vector<Tissue>& tissues, std::string& error)
 {
   if (fibres.empty())
   {
     fibres.assign(numTets, { axis[0], axis[1], axis[2] });
   }
-  if (fibres.size() != numTets || (!tendon.empty() && tendon.size() != numTets))
+  if (fibres.size() != numTets || (!tissues.empty() && tissues.size() != numTets))
   {
-    error = "one fibre direction (and tendon flag) per tet is needed";
+    error = "one fibre direction (and tissue) per tet is needed";
     return false;
+  }
+  for (const Tissue& s : tissues)
+  {
+    if (!(s.Stiffness >= 1e-6 && s.Stiffness <= 1e6) || !(s.Activation >= 0 && s.Activation <= 1))
+    {
+      error = "a tissue's stiffness must be between 1e-6 and 1e6 times the muscle's, and its "
+              "activation between 0 and 1";
+      return false;
+    }
   }
   for (auto& f : fibres)
   {
@@ -227,7 +236,7 @@ bool UnitFibres(std::vector<Point>& fibres, const double axis[3], size_t numTets
 
 //------------------------------------------------------------------------------
 bool SimulateDeformation(const CompressionMesh& mesh, const DeformationSettings& settings,
-  std::vector<Point> fibres, const std::vector<char>& tendon, const Progress& progress,
+  std::vector<Point> fibres, const std::vector<Tissue>& tissues, const Progress& progress,
   DeformationResult& result, std::string& error)
 {
   const auto start = std::chrono::steady_clock::now();
@@ -239,11 +248,11 @@ bool SimulateDeformation(const CompressionMesh& mesh, const DeformationSettings&
   }
   const vtkIdType n = mesh.NumberOfNodes();
   const Scenario scenario(mesh, settings);
-  if (!UnitFibres(fibres, scenario.Axis, mesh.Tets.size(), tendon, error))
+  if (!UnitFibres(fibres, scenario.Axis, mesh.Tets.size(), tissues, error))
   {
     return false;
   }
-  MuscleModel model(mesh, settings.Material, std::move(fibres), tendon);
+  MuscleModel model(mesh, settings.Material, std::move(fibres), tissues);
   const auto& mass = model.Masses();
   const double dt = model.StableTimeStep(settings.TimeStepFraction);
   result.TimeStep = dt;

@@ -46,7 +46,8 @@ struct DeformationResult
 
 /**
  * Run a scenario on the mesh (tets positive) with the muscle material
- * (fibres per tet; empty: along the axis; tendon per tet, may be empty).
+ * (fibres per tet; empty: along the axis; a tissue per tet, may be empty:
+ * all muscle).
  * Nodes within EndFraction x the length of each end along the axis are held
  * fully. Frames every StepsPerFrame steps (more when a held node would
  * travel over MaxHeldTravel shortest edges in a step). Inverted tets do not
@@ -55,7 +56,7 @@ struct DeformationResult
  * settings or an abort.
  */
 CRYSTALMESHCORE_EXPORT bool SimulateDeformation(const CompressionMesh& mesh,
-  const DeformationSettings& settings, std::vector<Point> fibres, const std::vector<char>& tendon,
+  const DeformationSettings& settings, std::vector<Point> fibres, const std::vector<Tissue>& tissues,
   const Progress& progress, DeformationResult& result, std::string& error);
 }
 

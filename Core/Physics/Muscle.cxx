@@ -67,11 +67,11 @@ PhysicsMaterial EquivalentMaterial(const MuscleMaterial& m)
 
 //------------------------------------------------------------------------------
 MuscleModel::MuscleModel(const CompressionMesh& mesh, const MuscleMaterial& material,
-  std::vector<std::array<double, 3>> fibres, std::vector<char> tendon)
+  std::vector<std::array<double, 3>> fibres, std::vector<Tissue> tissues)
   : HyperelasticModel(mesh, EquivalentMaterial(material), 0, 0)
   , Muscle(material)
   , Fibres(std::move(fibres))
-  , Tendon(std::move(tendon))
+  , Tissues(std::move(tissues))
 {
   // Damping stress alpha tr(nu) I + 2 beta nu: each modulus times Damping x
   // the time its own wave takes to cross the body (shear for beta, pressure
@@ -90,9 +90,10 @@ double MuscleModel::FibreStress(vtkIdType t, double stretch) const
 {
   const MuscleMaterial& m = this->Muscle;
   double T = stretch > 1 ? this->Scale(t) * m.FibreC3 * (std::exp(m.FibreC4 * (stretch - 1)) - 1) : 0;
-  if (this->Tendon.empty() || !this->Tendon[t])
+  const double active = this->ActiveScale(t);
+  if (active != 0)
   {
-    T += this->Activation * m.MaxActiveStress * ForceLength(stretch / m.OptimalStretch);
+    T += active * this->Activation * m.MaxActiveStress * ForceLength(stretch / m.OptimalStretch);
   }
   return T;
 }

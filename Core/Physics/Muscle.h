@@ -30,11 +30,11 @@ class CRYSTALMESHCORE_EXPORT MuscleModel : public HyperelasticModel
 {
 public:
   /**
-   * fibres: a unit rest direction per tet; tendon: per tet, non-zero for
-   * tendon cells (may be empty: all muscle).
+   * fibres: a unit rest direction per tet; tissues: one per tet (may be
+   * empty: all muscle).
    */
   MuscleModel(const CompressionMesh& mesh, const MuscleMaterial& material,
-    std::vector<std::array<double, 3>> fibres, std::vector<char> tendon = {});
+    std::vector<std::array<double, 3>> fibres, std::vector<Tissue> tissues = {});
 
   /** The activation (0..1) of every muscle cell from now on. */
   void SetActivation(double a) { this->Activation = a; }
@@ -49,12 +49,13 @@ public:
   const MuscleMaterial& Material() const { return this->Muscle; }
 
 private:
-  double Scale(vtkIdType t) const { return !this->Tendon.empty() && this->Tendon[t] ? this->Muscle.TendonStiffness : 1.0; }
+  double Scale(vtkIdType t) const { return this->Tissues.empty() ? 1.0 : this->Tissues[t].Stiffness; }
+  double ActiveScale(vtkIdType t) const { return this->Tissues.empty() ? 1.0 : this->Tissues[t].Activation; }
   double FibreEnergy(vtkIdType t, double stretch) const;
 
   MuscleMaterial Muscle;
   std::vector<std::array<double, 3>> Fibres;
-  std::vector<char> Tendon;
+  std::vector<Tissue> Tissues;
   double Activation = 0;
 };
 

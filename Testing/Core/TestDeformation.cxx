@@ -117,18 +117,19 @@ void TestForcesAreEnergyGradients()
   const CompressionMesh bar = KuhnBox(3);
   std::mt19937 random(11);
   std::uniform_real_distribution<double> u(-1, 1);
+  MuscleMaterial material;
+  material.C2 = 300;
   std::vector<std::array<double, 3>> fibres(bar.Tets.size());
-  std::vector<char> tendon(bar.Tets.size());
+  // Muscle, tendon (stiffer, never active) and a soft, half-active tissue.
+  std::vector<Tissue> tissues(bar.Tets.size());
   for (size_t t = 0; t < fibres.size(); ++t)
   {
     Eigen::Vector3d d(1 + 0.3 * u(random), 0.3 * u(random), 0.3 * u(random));
     d.normalize();
     fibres[t] = { d[0], d[1], d[2] };
-    tendon[t] = t < 6 ? 1 : 0;
+    tissues[t] = t < 6 ? Tissue{ material.TendonStiffness, 0 } : t < 9 ? Tissue{ 0.3, 0.5 } : Tissue();
   }
-  MuscleMaterial material;
-  material.C2 = 300;
-  MuscleModel model(bar, material, fibres, tendon);
+  MuscleModel model(bar, material, fibres, tissues);
   model.SetActivation(0.7);
   Eigen::VectorXd x = Positions(bar);
   for (int k = 0; k < x.size(); ++k)

@@ -5,7 +5,8 @@ mass-spring, fem), runs every scenario (contraction, compression, twist)
 through crystalmesh-deform to its end with no inverted tet, and the .pvd,
 its frames and the quality table are written and agree; so does the
 shipped muscle shape (tendon cells marked), every scenario on every
-method. Through the filter:
+method; and the label-image muscle with its tendons given by label
+(MaterialParameters, --tissues). Through the filter:
 the output is temporal, scrubbing time reuses the cached run, the held ends
 stay put, and bad input is refused. Short runs (--frames 6
 --steps-per-frame 15) keep it fast; the full-length figures are
@@ -158,6 +159,66 @@ def case_fibre_array():
     return "cell fibre array used; a missing one refused"
 
 
+def case_tissues():
+    """Tissues by label: the label-image muscle (Data/muscle_labels.mha, belly
+    1, tendons 2) with MaterialParameters "2 stiffness=10 activation=0" runs
+    bit for bit as the same mesh with label 2 marked by the Tendon array, and
+    otherwise than with label 2 active; the CLI's --tissues is the same; a
+    bad table is refused, saying what is wrong."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    out = "muscle_labels.vtu"
+    if not os.path.exists(out):
+        p = cmtest.run_cli(cmtest.data("muscle_labels.mha"), "--cells", 12, "--levels", 0, "-o", out, "--quiet")
+        require(p.returncode == 0, f"crystalmesh failed: {p.stderr.strip()[-400:]}")
+    rest = cmtest.read_vtu(out)
+    labels = vtk_to_numpy(rest.GetCellData().GetArray("Material"))
+    require(set(labels.tolist()) == {1, 2}, f"labels {sorted(set(labels.tolist()))}")
+
+    def run(mesh, table=None):
+        test = vtkDeformationSimulation()
+        test.SetInputData(mesh)
+        test.SetNumberOfFrames(4)
+        test.SetStepsPerFrame(15)
+        if table is not None:
+            test.SetMaterialParameters(table)
+        errors = []
+        test.AddObserver(vtkCommand.ErrorEvent, lambda o, e: errors.append(o.GetClassName()))
+        test.GetExecutive().AddObserver(vtkCommand.ErrorEvent, lambda o, e: None)
+        test.UpdateTimeStep(0.5)
+        points = test.GetOutput().GetPoints()
+        return test, None if points is None else vtk_to_numpy(points.GetData()).copy(), errors
+
+    marked = vtkUnstructuredGrid()
+    marked.ShallowCopy(rest)
+    tendon = numpy_to_vtk((labels == 2).astype(np.int8), deep=True)
+    tendon.SetName("Tendon")
+    marked.GetCellData().AddArray(tendon)
+    _, by_marker, _ = run(marked)
+    _, by_table, _ = run(rest, "2 stiffness=10 activation=0")
+    _, all_muscle, _ = run(rest)
+    require((by_table == by_marker).all(), "the table's tendon is the Tendon marker's, bit for bit")
+    require(not (by_table == all_muscle).all(), "a passive, stiffer label 2 changes the contraction")
+    p = subprocess.run([DEFORM, out, "--tissues", "2 stiffness=10 activation=0", "--frames", "3",
+                        "--steps-per-frame", "10", "-o", "tissues.pvd", "--quiet"], capture_output=True, text=True)
+    require(p.returncode == 0, f"--tissues failed: {p.stderr.strip()[-300:]}")
+    said = []
+    for table, words in (("7 stiffness=2", "no cell"), ("2 stiffness=-1", "stiffness=s"),
+                         ("2 stiff=10", "stiffness=s"), ("x stiffness=2", "not a material label"),
+                         ("2 activation=0; 2 stiffness=3", "twice")):
+        p = subprocess.run([DEFORM, out, "--tissues", table, "-o", "bad.pvd", "--quiet"],
+                           capture_output=True, text=True, timeout=60)
+        require(p.returncode != 0, f"--tissues {table!r} accepted")
+        require(words in p.stderr.lower() and "--tissues" in p.stderr, f"{table!r}: {p.stderr.strip()!r}")
+        said.append(p.stderr.strip().splitlines()[-1])
+    bunny_mesh = cmtest.read_vtu(bunny("fem"))
+    _, points, errors = run(bunny_mesh, "1 stiffness=2")
+    require(errors and points is None, "a table on a mesh without Material is refused")
+    moved = np.abs(by_table - vtk_to_numpy(rest.GetPoints().GetData())).max()
+    return (f"{len(labels)} tets ({int((labels == 2).sum())} of label 2), tendon by table = by marker, "
+            f"max move {moved:.3g}; refused: {said[0][:90]}")
+
+
 def case_bad_input():
     test = vtkDeformationSimulation()
     test.SetInputData(vtkUnstructuredGrid())
@@ -205,6 +266,7 @@ for method in METHODS:
         run_case(f"muscle {method}: {scenario}", scenario_case(method, scenario, "muscle"))
 run_case("filter: temporal output, cached run", case_filter_temporal)
 run_case("fibre directions from a cell array", case_fibre_array)
+run_case("tissues by material label", case_tissues)
 run_case("bad input refused", case_bad_input)
 run_case("plugin proxy: time steps and the table port", case_plugin_proxy)
 cmtest.finish()
