@@ -50,6 +50,9 @@ foreach (script IN LISTS crystalmesh_python_tests)
   string(REGEX REPLACE "^test_" "" name "${name}")
   crystalmesh_python_test("${name}" "${script}")
 endforeach ()
+# Several materials compressed by the physics methods, beside Python.materials.
+crystalmesh_python_test("materials_physics" "test_materials.py" nested_mass_spring nested_fem
+  halves_mass_spring halves_fem)
 # Every kind of surface a user brings, made procedurally: two halves.
 crystalmesh_python_test("open_surfaces_a" "test_open_surfaces.py" bunny_holes cup overlapping
   flipped_part nested_hollow scaled newell_teapot sheet_refused)

@@ -54,12 +54,6 @@ bool Compress(CompressionMesh& mesh, const TargetShape& shape, const Compression
     case CompressionSettings::MASS_SPRING:
     case CompressionSettings::FINITE_ELEMENT:
     {
-      if (shape.HasMaterials())
-      {
-        error = "the physics methods do not compress several materials yet: use Method "
-                "Optimization for a mesh of several materials";
-        return false;
-      }
       // The physics ends where forces balance, not where every tet is good:
       // the final polish takes the few bad tets it leaves (issue 12).
       const bool polish = settings.Physics.FinalPolish;

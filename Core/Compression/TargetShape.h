@@ -43,6 +43,13 @@ public:
   bool HasMaterials() const { return this->Materials != nullptr; }
   static constexpr int Outside = OutsideRegion;
 
+  /** Whether node i's shape is the union's surface (always with one material). */
+  bool OnOuterSurface(vtkIdType i) const
+  {
+    int a, b;
+    return !this->Materials || (this->Pair(i, a, b) <= 2 && a < 0);
+  }
+
   /**
    * Node i's level: phi with one material, the union's phi or
    * (phi_a - phi_b) / 2 on a surface between two regions, 0 at a junction.

@@ -154,10 +154,11 @@ openvdb::FloatGrid::Ptr ExactBand(const IndexSpaceMesh& mesh, const openvdb::mat
   return grid;
 }
 
-// Copy the grid's values over the whole box, scaled back to world units.
-void CopyOut(const openvdb::FloatGrid& grid, const DistanceBox& box, float* out)
+// out[v] = f(the grid's value at voxel v, out[v]) for every voxel of the
+// box, in parallel over z slabs (each with its own accessor).
+template <typename F>
+void MapGridOverBox(const openvdb::FloatGrid& grid, const DistanceBox& box, float* out, F f)
 {
-  const float scale = static_cast<float>(box.VoxelSize);
   const int nx = box.Dimensions[0], ny = box.Dimensions[1];
   vtkSMPTools::For(0, box.Dimensions[2], [&](vtkIdType k0, vtkIdType k1) {
     openvdb::FloatGrid::ConstAccessor acc = grid.getConstAccessor();
@@ -168,11 +169,18 @@ void CopyOut(const openvdb::FloatGrid& grid, const DistanceBox& box, float* out)
         float* row = out + (static_cast<vtkIdType>(k) * ny + j) * nx;
         for (int i = 0; i < nx; ++i)
         {
-          row[i] = scale * acc.getValue(openvdb::Coord(i, j, static_cast<int>(k)));
+          row[i] = f(acc.getValue(openvdb::Coord(i, j, static_cast<int>(k))), row[i]);
         }
       }
     }
   });
+}
+
+// Copy the grid's values over the whole box, scaled back to world units.
+void CopyOut(const openvdb::FloatGrid& grid, const DistanceBox& box, float* out)
+{
+  const float scale = static_cast<float>(box.VoxelSize);
+  MapGridOverBox(grid, box, out, [scale](float value, float) { return scale * value; });
 }
 
 // Inside (-1) or outside (+1) for every voxel of the box, x fastest, from
@@ -507,21 +515,7 @@ void ChamferDistance(const openvdb::FloatGrid& band, const DistanceBox& box, flo
 {
   SeedFromBand(band, box, phi);
   ChamferPasses(phi, box);
-  const int nx = box.Dimensions[0], ny = box.Dimensions[1];
-  vtkSMPTools::For(0, box.Dimensions[2], [&](vtkIdType k0, vtkIdType k1) {
-    openvdb::FloatGrid::ConstAccessor acc = band.getConstAccessor();
-    for (vtkIdType k = k0; k < k1; ++k)
-    {
-      for (int j = 0; j < ny; ++j)
-      {
-        float* row = phi + (static_cast<vtkIdType>(k) * ny + j) * nx;
-        for (int i = 0; i < nx; ++i)
-        {
-          row[i] = acc.getValue(openvdb::Coord(i, j, static_cast<int>(k))) < 0 ? -row[i] : row[i];
-        }
-      }
-    }
-  });
+  MapGridOverBox(band, box, phi, [](float value, float d) { return value < 0 ? -d : d; });
 }
 }
 

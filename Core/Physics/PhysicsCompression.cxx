@@ -22,7 +22,10 @@ namespace
 // normal n, by phi. Velocity phase: along the direction u to the shape (to
 // the surface's closest point c when the surface is given, else down the
 // gradient of phi), by the distance to the plane through c normal to u; c and
-// u are refreshed every few steps, the plane in between.
+// u are refreshed every few steps, the plane in between. Several materials:
+// a node on the outer surface goes so onto the union's; a node on an
+// interface or a junction, in both phases, towards where TargetShape::Land
+// puts it, by how far that is.
 struct BoundaryTargets
 {
   const CompressionMesh& Mesh;
@@ -90,6 +93,34 @@ struct BoundaryTargets
     return surface && !refresh ? std::abs(this->Distance[k]) : (c - xi).norm();
   }
 
+  // Several materials: node k's landing point, refreshed every step (an
+  // interface node has no one level set to follow down); returns the
+  // distance to it. The force phase pulls along the same direction (Pull
+  // goes against Normals).
+  double LandingTarget(vtkIdType k)
+  {
+    const vtkIdType i = this->Nodes[k];
+    const double* p = this->Mesh.X[i].data();
+    const Eigen::Map<const Eigen::Vector3d> xi(p);
+    Eigen::Map<Eigen::Vector3d> u(this->Directions[i].data()), c(this->Closest[k].data()),
+      normal(this->Normals[i].data());
+    double y[3] = { p[0], p[1], p[2] };
+    this->Shape.Land(i, y, 0, 1e-3 * this->FinestEdge);
+    c = Eigen::Map<const Eigen::Vector3d>(y);
+    const double d = (c - xi).norm();
+    if (d > 1e-9 * this->FinestEdge)
+    {
+      u = (c - xi) / d;
+    }
+    else if (u.squaredNorm() == 0)
+    {
+      u = -normal;
+    }
+    normal = -u;
+    this->Distance[k] = d;
+    return d;
+  }
+
   // Traction stiffness per boundary node: `stiffness` x its mass x
   // (omega_max / 2)^2, about the stiffness the tets around it resist with.
   void SetTraction(const DeformableModel& model, double stiffness)
@@ -136,6 +167,11 @@ struct BoundaryTargets
       {
         const vtkIdType i = this->Nodes[k];
         this->Mesh.BoundaryNormal(i, this->Normals[i].data());
+        if (!this->Shape.OnOuterSurface(i))
+        {
+          offShape[k] = this->LandingTarget(k);
+          continue;
+        }
         const double phi = this->Shape.LevelSet().EvaluatePhi(this->Mesh.X[i].data());
         if (!velocityPhase)
         {

@@ -23,6 +23,10 @@ for the Material cell array it checks):
   quality limits (dihedral angles 17-135 degrees, aspect ratio at most 5)
   hold (the three- and four-material ones are reported, not held: their
   junctions are not fitted yet);
+- the nested spheres and the halves compressed by mass-springs and by
+  finite elements (`nested_mass_spring`, ..., `halves_fem`: not run by
+  default; ctest runs them as Python.materials_physics) pass the same
+  checks;
 - at --levels 1 every tet at an interface is refined (the interfaces are
   refined as the outer surface is) and the rules and limits hold;
 - the CLI meshes a label image with --labels all (or no flag: the same
@@ -64,6 +68,9 @@ CELLS = 16
 # patch (the repair finds no move that mends it); at 24 it holds.
 PHANTOM_CELLS = {"four": 24}
 TWO = ("nested", "halves", "skin")  # the phantoms the quality limits hold on
+# The phantoms the physics methods are checked on (the three- and
+# four-material ones and the thin skin take them minutes: not in the test run).
+PHYSICS = ("nested", "halves")
 
 
 def phis_of(img):
@@ -116,10 +123,13 @@ def require_valid(rep, tag, labels):
     require(rep["interface_nodes_2"] > 0, f"{tag}: no node where two materials meet")
 
 
-def phantom_case(name):
+def phantom_case(name, method=0):
+    """The checks above on phantom `name`, compressed by `method` (0
+    optimization, 2 mass-spring, 3 finite elements: the physics drive each
+    interface node to where TargetShape lands it)."""
     def case():
         img = phantoms.image(name)
-        g = mesh(img, PHANTOM_CELLS.get(name, CELLS))
+        g = mesh(img, PHANTOM_CELLS.get(name, CELLS), CompressionMethod=method)
         require(g.GetNumberOfCells() > 1000, f"{name}: only {g.GetNumberOfCells()} tets")
         labels = phantoms.labels(name)
         require(field_ints(g, "MaterialLabels") == labels,
@@ -526,11 +536,16 @@ def multiblock_surfaces():
 
 
 CASES = {name: phantom_case(name) for name in phantoms.PHANTOMS}
+CASES.update({f"{name}_{tag}": phantom_case(name, method) for name in PHYSICS
+              for method, tag in ((2, "mass_spring"), (3, "fem"))})
 CASES.update(mesher_label_image=mesher_label_image, cli_labels_all=cli_labels_all, refined_interfaces=refined_interfaces, cli_labels_subset=cli_labels_subset,
              cli_refusals=cli_refusals, one_label_is_single_material=one_label_is_single_material,
              writers_round_trip=writers_round_trip, vanishing_label=vanishing_label,
              several_surfaces=several_surfaces, multiblock_surfaces=multiblock_surfaces)
 
-for name in sys.argv[1:] or CASES:
+# The physics cases run as a ctest of their own (Python.materials_physics),
+# beside this one.
+DEFAULT = [name for name in CASES if not name.endswith(("_mass_spring", "_fem"))]
+for name in sys.argv[1:] or DEFAULT:
     cmtest.run_case(name, CASES[name])
 cmtest.finish()
