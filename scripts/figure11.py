@@ -3,7 +3,11 @@
 """README's figure after the paper's figure 11, headless: the relative change
 of the max aspect ratio against time during an isometric contraction of the
 muscle shape (Data/muscle.ply, tendon cells marked by
-scripts/muscle_shape.py), one curve per compression method.
+scripts/muscle_shape.py), one curve per compression method; and, dashed,
+the same for the shape as a label image (Data/muscle_labels.mha: belly 1,
+tendons 2), meshed as two materials sharing their interface and simulated
+with the tendons given by label (MaterialParameters "2 stiffness=10
+activation=0", the tissue the Tendon marker gives).
 
     pvpython scripts/figure11.py [--cells 16] [--levels 1] [--steps-per-frame 40]
                                  [-o Documentation/deformation_figure11.png]
@@ -12,6 +16,7 @@ Prints a markdown table of each method's initial and worst max aspect ratio
 and its peak relative change (the figures README quotes)."""
 import argparse
 import os
+import subprocess
 import sys
 import tempfile
 import time
@@ -20,6 +25,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -28,15 +34,19 @@ sys.path.insert(0, os.path.join(ROOT, "scripts"))
 from crystalmesh import vtkDeformationSimulation  # noqa: E402
 import muscle_shape  # noqa: E402
 
+BIN = os.environ.get("CRYSTALMESH_BIN", os.path.join(ROOT, "build", "bin", "crystalmesh"))
+
 METHODS = [("optimization", "optimization (paper 8)"), ("mass-spring", "mass-spring (7.1)"),
            ("fem", "finite elements (7.2)")]
 
 
-def contraction(vtu, steps_per_frame, frames):
+def contraction(vtu, steps_per_frame, frames, tissues=None):
     reader = vtkXMLUnstructuredGridReader()
     reader.SetFileName(vtu)
     test = vtkDeformationSimulation()
     test.SetInputConnection(reader.GetOutputPort())
+    if tissues:
+        test.SetMaterialParameters(tissues)
     test.SetScenarioToContraction()
     test.SetStepsPerFrame(steps_per_frame)
     test.SetNumberOfFrames(frames)
@@ -56,16 +66,37 @@ def main():
     ap.add_argument("--frames", type=int, default=21)
     ap.add_argument("-o", "--output", default=os.path.join(ROOT, "Documentation", "deformation_figure11.png"))
     args = ap.parse_args()
-    fig, ax = plt.subplots(figsize=(6.4, 3.6), dpi=100)
+    fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=100)
     rows = []
+    colours = {}
     with tempfile.TemporaryDirectory() as tmp:
         for method, label in METHODS:
             vtu = os.path.join(tmp, f"muscle_{method}.vtu")
             tendons, cells = muscle_shape.mesh(method, vtu, "--cells", args.cells, "--levels", args.levels)
             t, change, aspect, inverted, seconds = contraction(vtu, args.steps_per_frame, args.frames)
-            ax.plot(t, [100 * c for c in change], label=label, marker="o", markersize=3)
+            line, = ax.plot(t, [100 * c for c in change], label=label, marker="o", markersize=3)
+            colours[method] = line.get_color()
             peak = max(change)
             rows.append(f"| {method} | {cells} ({tendons} tendon) | {aspect[0]:.2f} | {max(aspect):.2f} | "
+                        f"{100 * peak:+.1f}% at t = {t[change.index(peak)]:.2f} | {100 * change[-1]:+.1f}% | "
+                        f"{max(inverted):.0f} | {seconds:.1f} |")
+        # The label image: the tendons are label 2, a material of the mesh.
+        for method, label in METHODS:
+            vtu = os.path.join(tmp, f"muscle_labels_{method}.vtu")
+            subprocess.run([BIN, muscle_shape.LABELS, "--compression", method, "-o", vtu, "--quiet",
+                            "--cells", args.cells, "--levels", args.levels], check=True,
+                           stderr=subprocess.DEVNULL)
+            reader = vtkXMLUnstructuredGridReader()
+            reader.SetFileName(vtu)
+            reader.Update()
+            material = vtk_to_numpy(reader.GetOutput().GetCellData().GetArray("Material"))
+            cells, tendons = len(material), int((material == 2).sum())
+            t, change, aspect, inverted, seconds = contraction(vtu, args.steps_per_frame, args.frames,
+                                                               muscle_shape.TENDON_TISSUE)
+            ax.plot(t, [100 * c for c in change], label=f"{label}, labels", marker="s", markersize=3,
+                    linestyle="--", color=colours[method])
+            peak = max(change)
+            rows.append(f"| {method}, labels | {cells} ({tendons} label 2) | {aspect[0]:.2f} | {max(aspect):.2f} | "
                         f"{100 * peak:+.1f}% at t = {t[change.index(peak)]:.2f} | {100 * change[-1]:+.1f}% | "
                         f"{max(inverted):.0f} | {seconds:.1f} |")
     ax.set_xlabel("time (activation sin²(πt): 0 → 1 at t = 0.5 → 0)")
@@ -73,7 +104,7 @@ def main():
     ax.set_title(f"Isometric contraction of the muscle shape (--cells {args.cells} --levels {args.levels})",
                  fontsize=10)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7, ncol=2)
     fig.tight_layout()
     os.makedirs(os.path.dirname(args.output), exist_ok=True)
     fig.savefig(args.output)
