@@ -178,14 +178,7 @@ def main():
                             f"max dihedral {'yes' if better[1] else 'NO'}, max aspect {'yes' if better[2] else 'NO'}")
     head = ("setting", "mesher", "material", "tets", "min dihedral", "max dihedral", "max aspect",
             "volume vs voxels", "manifold", "mesh tets", "inverted", "wall, peak", "run")
-    if args.markdown:
-        print("| " + " | ".join(head) + " |")
-        print("|" + "---|" * len(head))
-        for r in rows:
-            print("| " + " | ".join(str(v) for v in r) + " |")
-    else:
-        for r in rows:
-            print("; ".join(f"{h}: {v}" for h, v in zip(head, r)))
+    bm.print_table(head, rows, args.markdown)
     print()
     print("CrystalMesh at least as good as CGAL, per material:")
     for v in verdicts:

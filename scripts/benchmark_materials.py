@@ -48,6 +48,18 @@ def run(args):
     return time.time() - start, usage.ru_maxrss / 1024.0
 
 
+def print_table(head, rows, markdown):
+    """The rows under `head`: a markdown table, or one line per row."""
+    if markdown:
+        print("| " + " | ".join(head) + " |")
+        print("|" + "---|" * len(head))
+        for r in rows:
+            print("| " + " | ".join(str(v) for v in r) + " |")
+    else:
+        for r in rows:
+            print("; ".join(f"{h}: {v}" for h, v in zip(head, r)))
+
+
 def voxel_volumes(image=LIVER):
     """Each label's voxel count x voxel volume, background 0 left out."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
@@ -95,14 +107,7 @@ def main():
     head = ("setting", "tets", "dihedral (deg)", "max aspect", "inverted", "rules hold",
             "volume vs voxels", "interface fit max / mean (finest edges)", "all labels", "label 255",
             "time ratio")
-    if args.markdown:
-        print("| " + " | ".join(head) + " |")
-        print("|" + "---|" * len(head))
-        for r in rows:
-            print("| " + " | ".join(str(v) for v in r) + " |")
-    else:
-        for r in rows:
-            print("; ".join(f"{h}: {v}" for h, v in zip(head, r)))
+    print_table(head, rows, args.markdown)
     print(f"(meshes in {work})")
 
 
