@@ -459,7 +459,7 @@ void RunMesher(vtkCrystallineMesher* mesher, const ArgumentParser& cli, Progress
   if (lines.Open)
     line.End();
   if (!watch.Errors.empty())
-    Fail(cli.InFlags(watch.Errors));
+    Fail(watch.Errors); // (Watch named the flags already)
 }
 
 // Write the mesh in the format its extension names.
