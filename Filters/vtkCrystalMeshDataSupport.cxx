@@ -375,6 +375,17 @@ void AddFieldString(vtkFieldData* data, const char* name, const char* value)
 }
 
 //------------------------------------------------------------------------------
+std::string ArrayNames(vtkFieldData* data)
+{
+  std::string names;
+  for (int a = 0; a < data->GetNumberOfArrays(); ++a)
+  {
+    names += (a ? ", '" : "'") + std::string(data->GetArrayName(a) ? data->GetArrayName(a) : "") + "'";
+  }
+  return names.empty() ? "(none)" : names;
+}
+
+//------------------------------------------------------------------------------
 const char* RequestedArrayName(vtkAlgorithm* algorithm)
 {
   vtkInformation* info = algorithm->GetInputArrayInformation(0);

@@ -87,6 +87,9 @@ CRYSTALMESHFILTERS_EXPORT void AddFieldInt(vtkFieldData* data, const char* name,
 CRYSTALMESHFILTERS_EXPORT void AddFieldCount(vtkFieldData* data, const char* name, vtkIdType value);
 CRYSTALMESHFILTERS_EXPORT void AddFieldString(vtkFieldData* data, const char* name, const char* value);
 
+/** The names of `data`'s arrays for a message: "'a', 'b'", or "(none)". */
+CRYSTALMESHFILTERS_EXPORT std::string ArrayNames(vtkFieldData* data);
+
 /** The array name `algorithm`'s input array 0 asks for, or null when none is set. */
 CRYSTALMESHFILTERS_EXPORT const char* RequestedArrayName(vtkAlgorithm* algorithm);
 

@@ -259,17 +259,10 @@ bool vtkLabelsToSignedDistance::ComputeRegion(vtkInformationVector** inputVector
     const char* wanted = arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME())
       ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
       : nullptr;
-    std::ostringstream names;
-    vtkPointData* pd = input->GetPointData();
-    for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
-    {
-      names << (a ? ", '" : "'") << (pd->GetArrayName(a) ? pd->GetArrayName(a) : "") << "'";
-    }
     std::ostringstream msg;
     msg << "the label image has no point array "
       << (wanted ? std::string("named '") + wanted + "'" : std::string("of scalars"))
-      << "; its point arrays are: "
-      << (pd->GetNumberOfArrays() ? names.str() : std::string("(none)"))
+      << "; its point arrays are: " << crystalmesh::ArrayNames(input->GetPointData())
       << ". Choose the label array (SetInputArrayToProcess)";
     error = msg.str();
     return false;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLevelSetSampler.h"
 
+#include "vtkCrystalMeshDataSupport.h"
+
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -37,18 +39,9 @@ std::string vtkLevelSetSampler::Validate(vtkImageData* image, const char* name)
   vtkDataArray* array = name ? image->GetPointData()->GetArray(name) : nullptr;
   if (!array)
   {
-    msg << "the level set image has no point array named '" << (name ? name : "(none)")
-        << "'; its point arrays are:";
     vtkPointData* pd = image->GetPointData();
-    for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
-    {
-      msg << (a ? ", " : " ") << "'" << (pd->GetArrayName(a) ? pd->GetArrayName(a) : "") << "'";
-    }
-    if (pd->GetNumberOfArrays() == 0)
-    {
-      msg << " (none)";
-    }
-    msg << ". Choose the signed distance array (SetInputArrayToProcess)";
+    msg << "the level set image has no point array named '" << (name ? name : "(none)")
+        << "'; its point arrays are: " << crystalmesh::ArrayNames(pd) << ". Choose the signed distance array (SetInputArrayToProcess)";
     // Only never-negative arrays (labels, masks): none of them is a distance.
     bool allLabels = pd->GetNumberOfArrays() > 0;
     for (int a = 0; a < pd->GetNumberOfArrays(); ++a)

@@ -327,13 +327,8 @@ bool vtkDeformationSimulation::Tissues(
   {
     std::ostringstream msg;
     msg << "MaterialParameters gives tissues by label, but the mesh has no cell array '"
-        << (this->MaterialArrayName ? this->MaterialArrayName : "") << "' (its cell arrays:";
-    vtkCellData* cd = input->GetCellData();
-    for (int a = 0; a < cd->GetNumberOfArrays(); ++a)
-    {
-      msg << " '" << (cd->GetArrayName(a) ? cd->GetArrayName(a) : "") << "'";
-    }
-    msg << "). Mesh several materials (a label image, or several surfaces) or set MaterialArrayName";
+        << (this->MaterialArrayName ? this->MaterialArrayName : "")
+        << "' (its cell arrays: " << crystalmesh::ArrayNames(input->GetCellData()) << "). Mesh several materials (a label image, or several surfaces) or set MaterialArrayName";
     error = msg.str();
     return false;
   }
