@@ -70,16 +70,20 @@ def main():
     rows = []
     colours = {}
     with tempfile.TemporaryDirectory() as tmp:
+        def add(name, vtu, cells, tendons, tissues=None, **style):
+            """Contract the mesh `vtu`: its curve on the axes, its row in the table."""
+            t, change, aspect, inverted, seconds = contraction(vtu, args.steps_per_frame, args.frames, tissues)
+            line, = ax.plot(t, [100 * c for c in change], markersize=3, **style)
+            peak = max(change)
+            rows.append(f"| {name} | {cells} ({tendons}) | {aspect[0]:.2f} | {max(aspect):.2f} | "
+                        f"{100 * peak:+.1f}% at t = {t[change.index(peak)]:.2f} | {100 * change[-1]:+.1f}% | "
+                        f"{max(inverted):.0f} | {seconds:.1f} |")
+            return line.get_color()
+
         for method, label in METHODS:
             vtu = os.path.join(tmp, f"muscle_{method}.vtu")
             tendons, cells = muscle_shape.mesh(method, vtu, "--cells", args.cells, "--levels", args.levels)
-            t, change, aspect, inverted, seconds = contraction(vtu, args.steps_per_frame, args.frames)
-            line, = ax.plot(t, [100 * c for c in change], label=label, marker="o", markersize=3)
-            colours[method] = line.get_color()
-            peak = max(change)
-            rows.append(f"| {method} | {cells} ({tendons} tendon) | {aspect[0]:.2f} | {max(aspect):.2f} | "
-                        f"{100 * peak:+.1f}% at t = {t[change.index(peak)]:.2f} | {100 * change[-1]:+.1f}% | "
-                        f"{max(inverted):.0f} | {seconds:.1f} |")
+            colours[method] = add(method, vtu, cells, f"{tendons} tendon", label=label, marker="o")
         # The label image: the tendons are label 2, a material of the mesh.
         for method, label in METHODS:
             vtu = os.path.join(tmp, f"muscle_labels_{method}.vtu")
@@ -90,15 +94,9 @@ def main():
             reader.SetFileName(vtu)
             reader.Update()
             material = vtk_to_numpy(reader.GetOutput().GetCellData().GetArray("Material"))
-            cells, tendons = len(material), int((material == 2).sum())
-            t, change, aspect, inverted, seconds = contraction(vtu, args.steps_per_frame, args.frames,
-                                                               muscle_shape.TENDON_TISSUE)
-            ax.plot(t, [100 * c for c in change], label=f"{label}, labels", marker="s", markersize=3,
-                    linestyle="--", color=colours[method])
-            peak = max(change)
-            rows.append(f"| {method}, labels | {cells} ({tendons} label 2) | {aspect[0]:.2f} | {max(aspect):.2f} | "
-                        f"{100 * peak:+.1f}% at t = {t[change.index(peak)]:.2f} | {100 * change[-1]:+.1f}% | "
-                        f"{max(inverted):.0f} | {seconds:.1f} |")
+            add(f"{method}, labels", vtu, len(material), f"{int((material == 2).sum())} label 2",
+                muscle_shape.TENDON_TISSUE, label=f"{label}, labels", marker="s", linestyle="--",
+                color=colours[method])
     ax.set_xlabel("time (activation sin²(πt): 0 → 1 at t = 0.5 → 0)")
     ax.set_ylabel("max aspect ratio change (%)")
     ax.set_title(f"Isometric contraction of the muscle shape (--cells {args.cells} --levels {args.levels})",

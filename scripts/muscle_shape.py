@@ -58,15 +58,26 @@ def implicit(x, y, z):
     return tendon * (1 - h) + belly * h - BLEND * h * (1 - h)
 
 
-def write_surface(path=SURFACE, spacing=0.02):
-    lo, dims, x, y, z = grid(spacing)
+def sampled_image(spacing, values_at, name):
+    """A box around the shape sampled every `spacing`: the vtkImageData of
+    the point scalars `name` = values_at(x, y, z) (z slowest), and those values."""
+    lo = np.array([-TENDON_END - 0.15, -BELLY_RADIUS - 0.1, -BELLY_RADIUS - 0.1])
+    dims = np.ceil(-2 * lo / spacing).astype(int) + 1
+    xs, ys, zs = (lo[k] + spacing * np.arange(dims[k]) for k in range(3))
+    z, y, x = np.meshgrid(zs, ys, xs, indexing="ij")
+    values = values_at(x, y, z)
     image = vtkImageData()
     image.SetDimensions(*dims)
     image.SetOrigin(*lo)
     image.SetSpacing(spacing, spacing, spacing)
-    values = numpy_to_vtk(implicit(x, y, z).ravel().astype(np.float64), deep=True)
-    values.SetName("phi")
-    image.GetPointData().SetScalars(values)
+    array = numpy_to_vtk(values.ravel(), deep=True)
+    array.SetName(name)
+    image.GetPointData().SetScalars(array)
+    return image, values
+
+
+def write_surface(path=SURFACE, spacing=0.02):
+    image, _ = sampled_image(spacing, lambda x, y, z: implicit(x, y, z).astype(np.float64), "phi")
     contour = vtkFlyingEdges3D()
     contour.SetInputData(image)
     contour.SetValue(0, 0.0)
@@ -85,27 +96,14 @@ def write_surface(path=SURFACE, spacing=0.02):
     return clean.GetOutput().GetNumberOfCells()
 
 
-def grid(spacing):
-    """The sample points of a box around the shape, z slowest."""
-    lo = np.array([-TENDON_END - 0.15, -BELLY_RADIUS - 0.1, -BELLY_RADIUS - 0.1])
-    dims = np.ceil(-2 * lo / spacing).astype(int) + 1
-    xs, ys, zs = (lo[k] + spacing * np.arange(dims[k]) for k in range(3))
-    z, y, x = np.meshgrid(zs, ys, xs, indexing="ij")
-    return lo, dims, x, y, z
-
-
 def write_labels(path=LABELS, spacing=0.01):
     from vtkmodules.vtkIOImage import vtkMetaImageWriter
-    lo, dims, x, y, z = grid(spacing)
-    inside = implicit(x, y, z) < 0
-    labels = np.where(inside, np.where(np.abs(x) > TENDON_FROM, 2, 1), 0).astype(np.uint8)
-    image = vtkImageData()
-    image.SetDimensions(*dims)
-    image.SetOrigin(*lo)
-    image.SetSpacing(spacing, spacing, spacing)
-    values = numpy_to_vtk(labels.ravel(), deep=True)
-    values.SetName("labels")
-    image.GetPointData().SetScalars(values)
+
+    def labels_at(x, y, z):
+        inside = implicit(x, y, z) < 0
+        return np.where(inside, np.where(np.abs(x) > TENDON_FROM, 2, 1), 0).astype(np.uint8)
+
+    image, labels = sampled_image(spacing, labels_at, "labels")
     writer = vtkMetaImageWriter()
     writer.SetInputData(image)
     writer.SetFileName(path)

@@ -2,8 +2,8 @@
 // The signed distance to a closed sphere of radius 1 over a box three times
 // its size, with either far field: the sign is right wherever the sphere's
 // facets cannot blur it; near the surface both give the exact distance; far
-// away fast sweeping stays within 3% and the chamfer never below the true
-// distance (it is a path length) and at most 15% above it (12.2% measured;
+// away fast sweeping stays within 8% (6.2% measured) and the chamfer never
+// below the true distance (it is a path length) and at most 15% above it (12.2% measured;
 // its worst direction, (2, 1, 1) voxels, is 11.5% long); and the two agree
 // in sign at every voxel.
 #include "LevelSet/DistanceField.h"
