@@ -130,8 +130,14 @@ void CompressionMesh::BuildAdjacency()
     }
   }
   this->Regions.clear();
+  this->Interface.clear();
   if (!this->Material.empty())
   {
+    this->Interface.resize(boundary.size());
+    for (size_t k = 0; k < boundary.size(); ++k)
+    {
+      this->Interface[k] = !boundary[k].second;
+    }
     this->Regions.assign(n, 0);
     for (size_t c = 0; c < this->Tets.size(); ++c)
     {
@@ -142,7 +148,7 @@ void CompressionMesh::BuildAdjacency()
     }
     for (size_t k = 0; k < boundary.size(); ++k)
     {
-      if (boundary[k].second)
+      if (!this->Interface[k])
       {
         for (vtkIdType v : this->Faces[k])
         {

@@ -30,6 +30,7 @@ struct CRYSTALMESHCORE_EXPORT CompressionMesh
   // marks their nodes. Empty with one material.
   std::vector<int> Material;
   std::vector<uint64_t> Regions;
+  std::vector<char> Interface; // per entry of Faces: between two materials (empty with one)
   Adjacency NodeTets, NodeFaces, NodeNodes;
   // The input's index of each node and tet: the identity, until edge
   // collapses (Compression/Mend.h) remove some.
@@ -42,6 +43,9 @@ struct CRYSTALMESHCORE_EXPORT CompressionMesh
    */
   bool Build(std::vector<Point> points, std::vector<Tet> tets, std::string& error,
     std::vector<int> material = std::vector<int>());
+
+  /** Whether boundary triangle f is on the outside (not an interface). */
+  bool OnOutside(size_t f) const { return this->Interface.empty() || !this->Interface[f]; }
 
   vtkIdType NumberOfNodes() const { return static_cast<vtkIdType>(this->X.size()); }
 

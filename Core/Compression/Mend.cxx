@@ -2,6 +2,7 @@
 #include "Compression/Mend.h"
 
 #include "Common/TetQuality.h"
+#include "LevelSet/MaterialLevelSets.h"
 
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
@@ -809,6 +810,38 @@ public:
     return change;
   }
 
+  // Whether a change keeps every material as it is. With several materials
+  // it may only replace tets of one material whose nodes are inside it or
+  // on the outer surface, away from every interface: there the mesh is one
+  // material's, and the rules above keep it as they keep a one-material
+  // mesh (an interface face between two tets would otherwise be flipped
+  // away, or an interface node collapsed off its interface).
+  bool KeepsMaterials(const Change& change) const
+  {
+    const CompressionMesh& m = this->Mesh;
+    if (m.Material.empty() || change.Removed.empty())
+    {
+      return true;
+    }
+    const int material = m.Material[change.Removed[0]];
+    const uint64_t allowed = (uint64_t(1) << material) | (uint64_t(1) << OutsideRegion);
+    for (vtkIdType r : change.Removed)
+    {
+      if (m.Material[r] != material)
+      {
+        return false;
+      }
+      for (vtkIdType v : m.Tets[r])
+      {
+        if (m.Regions[v] & ~allowed)
+        {
+          return false;
+        }
+      }
+    }
+    return true; // (a change's added tets and moved nodes are among the removed tets' nodes)
+  }
+
   // Collapse of a onto b as a change, if it is better than `floor` too (the
   // shape test, which is costly, is left out otherwise).
   Change Collapse(vtkIdType a, vtkIdType b, double floor) const
@@ -841,6 +874,10 @@ double WorstDeviation(const CompressionMesh& mesh, const ShapeDistance& distance
     double& worst = deviation.Local();
     for (vtkIdType f = b; f < e; ++f)
     {
+      if (!mesh.OnOutside(f))
+      {
+        continue; // an interface: no change may touch it (nor is the shape its distance)
+      }
       const auto& t = mesh.Faces[f];
       worst = std::max(worst,
         Deviation(distance, mesh.X[t[0]].data(), mesh.X[t[1]].data(), mesh.X[t[2]].data()));
@@ -863,8 +900,8 @@ Change BestChange(const Mender& mender, const CompressionMesh& mesh, vtkIdType c
 {
   const Tet t = mesh.Tets[c];
   Change best;
-  auto consider = [&best](Change change) {
-    if (change.Quality > best.Quality)
+  auto consider = [&best, &mender](Change change) {
+    if (change.Quality > best.Quality && mender.KeepsMaterials(change))
     {
       best = std::move(change);
     }
@@ -929,24 +966,34 @@ Change BestChange(const Mender& mender, const CompressionMesh& mesh, vtkIdType c
 
 // The mesh without the dead tets and the nodes no tet uses any more, with
 // the added tets and the added nodes (numbered from the mesh's count on,
-// each taking the input node of its `like` node); InputNode and InputTet
-// follow. Returns each old node's new index (-1: removed).
+// each taking the input node of its `like` node); InputNode, InputTet and
+// Material (the added tets' in `addedMaterial`) follow. Returns each old node's new index (-1: removed).
 std::vector<vtkIdType> Rebuild(CompressionMesh& mesh, const std::vector<char>& dead,
   const std::vector<Tet>& added, const std::vector<vtkIdType>& addedInput,
-  const std::vector<Point>& addedPoints, const std::vector<vtkIdType>& addedLike)
+  const std::vector<Point>& addedPoints, const std::vector<vtkIdType>& addedLike,
+  const std::vector<int>& addedMaterial)
 {
   std::vector<Tet> tets;
   std::vector<vtkIdType> inputTet;
+  std::vector<int> material; // (empty with one material)
   for (size_t c = 0; c < mesh.Tets.size(); ++c)
   {
     if (!dead[c])
     {
       tets.push_back(mesh.Tets[c]);
       inputTet.push_back(mesh.InputTet[c]);
+      if (!mesh.Material.empty())
+      {
+        material.push_back(mesh.Material[c]);
+      }
     }
   }
   tets.insert(tets.end(), added.begin(), added.end());
   inputTet.insert(inputTet.end(), addedInput.begin(), addedInput.end());
+  if (!mesh.Material.empty())
+  {
+    material.insert(material.end(), addedMaterial.begin(), addedMaterial.end());
+  }
   const vtkIdType oldNodes = mesh.NumberOfNodes();
   std::vector<vtkIdType> newId(oldNodes + addedPoints.size(), -1);
   for (const Tet& u : tets)
@@ -979,7 +1026,8 @@ std::vector<vtkIdType> Rebuild(CompressionMesh& mesh, const std::vector<char>& d
   mesh.ReleaseAdjacency();
   std::vector<Tet>().swap(mesh.Tets);
   std::string error;
-  mesh.Build(std::move(points), std::move(tets), error); // every tet was checked positive
+  // (Every tet was checked positive; a change keeps each material's region.)
+  mesh.Build(std::move(points), std::move(tets), error, std::move(material));
   mesh.InputNode = std::move(inputNode);
   mesh.InputTet = std::move(inputTet);
   return newId;
@@ -1045,6 +1093,7 @@ MendReport MendBadTets(CompressionMesh& mesh, double minQuality, const QualityMe
   std::vector<char> locked(mesh.NumberOfNodes(), 0), dead(mesh.Tets.size(), 0);
   std::vector<Tet> added;
   std::vector<vtkIdType> addedInput, waiting, addedLike;
+  std::vector<int> addedMaterial;
   std::vector<Point> addedPoints;
   auto aroundFree = [&](vtkIdType v) {
     for (const vtkIdType* c = mesh.NodeTets.Begin(v); c != mesh.NodeTets.End(v); ++c)
@@ -1114,6 +1163,10 @@ MendReport MendBadTets(CompressionMesh& mesh, double minQuality, const QualityMe
       std::replace(u.begin(), u.end(), NewNode, addedNode);
       added.push_back(u);
       addedInput.push_back(mesh.InputTet[change.Removed[0]]);
+      if (!mesh.Material.empty())
+      {
+        addedMaterial.push_back(mesh.Material[change.Removed[0]]);
+      }
     }
     ++(change.RemovedNode >= 0 ? report.Collapses
                                : change.AddedLike >= 0 ? report.Splits : report.Flips);
@@ -1121,7 +1174,7 @@ MendReport MendBadTets(CompressionMesh& mesh, double minQuality, const QualityMe
   if (report.Collapses + report.Flips + report.Splits > 0)
   {
     const std::vector<vtkIdType> newId =
-      Rebuild(mesh, dead, added, addedInput, addedPoints, addedLike);
+      Rebuild(mesh, dead, added, addedInput, addedPoints, addedLike, addedMaterial);
     // The added tets are the last ones: their nodes are where to polish.
     std::vector<char> touched(mesh.NumberOfNodes(), 0);
     for (vtkIdType v : waiting)

@@ -37,7 +37,7 @@ struct MendReport
 };
 
 /**
- * The boundary triangles' worst deviation from the shape (by `distance` at
+ * The outer boundary triangles' worst deviation from the shape (by `distance` at
  * their centroids and edge midpoints, in parallel), or `tolerance` if that
  * is more: the most a mend may let a boundary triangle stray.
  */
@@ -80,7 +80,10 @@ CRYSTALMESHCORE_EXPORT std::vector<vtkIdType> BadTets(const CompressionMesh& mes
  *   of the tets it changes gets worse.
  * None may invert a tet, make a new tet with four boundary nodes or make an
  * interior edge join two boundary nodes (the selection's rules, paper
- * section 7). With `changed` (per node), only the bad tets with a changed
+ * section 7). With several materials (mesh.Material), a change may only
+ * replace tets of one material whose nodes are inside it or on the outer
+ * surface: the interfaces and their nodes stay as they are, and each
+ * material keeps its region. With `changed` (per node), only the bad tets with a changed
  * node are tried: the others were tried in the last round, and had no
  * change or are among its Waiting. Each bad tet's best change is found in parallel; changes are
  * then taken worst tet first where their neighbourhoods are still

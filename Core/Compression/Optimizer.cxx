@@ -336,8 +336,7 @@ bool Sweeps::Polish(
 //------------------------------------------------------------------------------
 bool Sweeps::Mend(CompressionReport& report)
 {
-  // (The mend's collapses and flips do not keep materials yet.)
-  if (this->Settings.MendQuality <= 0 || !this->Mesh.Material.empty())
+  if (this->Settings.MendQuality <= 0)
   {
     return true;
   }

@@ -3,14 +3,17 @@
 // pushed out of shape, the edge collapses and flips remove the bad tets,
 // keep the box whole (volume, boundary) and every rule of the selection, and
 // keep the surviving nodes where they were (an edge split may move interior
-// ones, never a boundary node).
+// ones, never a boundary node). With two materials, they mend a material's
+// tets away from the interface and leave the interface as it is.
 #include "TestHarness.h"
 #include "TestMeshes.h"
 #include "Common/TetQuality.h"
 #include "Compression/Mend.h"
+#include "LevelSet/MaterialLevelSets.h"
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 namespace
@@ -156,6 +159,162 @@ void PushAndMend(const char* what, vtkIdType node, const std::array<double, 3>& 
   const auto none = crystalmesh::MendBadTets(mesh, after.WorstShape, metric, box, maxDeviation);
   CHECK(none.Collapses + none.Flips + none.Splits == 0, what << ": changes with no tet below the limit");
 }
+
+// Per material, its volume; and the interface triangles (between tets of
+// two materials), named by their input nodes.
+void Materials(const CompressionMesh& mesh, std::vector<double>& volumes,
+  std::set<std::array<vtkIdType, 3>>& interface)
+{
+  volumes.assign(2, 0.0);
+  std::map<std::array<vtkIdType, 3>, std::set<int>> faceMaterials;
+  for (size_t c = 0; c < mesh.Tets.size(); ++c)
+  {
+    const auto& t = mesh.Tets[c];
+    volumes[mesh.Material[c]] += crystalmesh::ComputeTetQuality(
+      mesh.X[t[0]].data(), mesh.X[t[1]].data(), mesh.X[t[2]].data(), mesh.X[t[3]].data())
+                                   .Volume;
+    for (int k = 0; k < 4; ++k)
+    {
+      std::array<vtkIdType, 3> f;
+      for (int j = 0, n = 0; j < 4; ++j)
+      {
+        if (j != k)
+        {
+          f[n++] = mesh.InputNode[t[j]];
+        }
+      }
+      std::sort(f.begin(), f.end());
+      faceMaterials[f].insert(mesh.Material[c]);
+    }
+  }
+  interface.clear();
+  for (const auto& fm : faceMaterials)
+  {
+    if (fm.second.size() == 2)
+    {
+      interface.insert(fm.first);
+    }
+  }
+}
+
+// The worst shape quality of the tets with no node on an interface (their
+// nodes inside their material or on the outer boundary).
+double WorstAwayFromInterface(const CompressionMesh& mesh)
+{
+  double worst = 1e300;
+  for (size_t c = 0; c < mesh.Tets.size(); ++c)
+  {
+    const auto& t = mesh.Tets[c];
+    const uint64_t own = (uint64_t(1) << mesh.Material[c]) | (uint64_t(1) << crystalmesh::OutsideRegion);
+    if (std::none_of(t.begin(), t.end(), [&](vtkIdType v) { return mesh.Regions[v] & ~own; }))
+    {
+      worst = std::min(worst, crystalmesh::TetOptimizationQuality(mesh.X[t[0]].data(),
+        mesh.X[t[1]].data(), mesh.X[t[2]].data(), mesh.X[t[3]].data(), Shape));
+    }
+  }
+  return worst;
+}
+
+// Two materials in a 5x3x3 Kuhn box, x < 4 and x > 4, with `shift` applied
+// to its nodes, mended below shape quality 0.5: each material keeps its
+// volume, the interface its triangles, and Material follows the tets. (A
+// change at the interface would flip an interface face away, or give the
+// tets on one side the material of those on the other.) Returns the mesh.
+CompressionMesh MendTwoMaterials(
+  const std::string& what, const std::function<void(std::vector<crystalmesh::Point>&)>& shift)
+{
+  const CompressionMesh box = crystalmesh_test::KuhnBox(5, 3, 3);
+  std::vector<int> material;
+  for (const auto& t : box.Tets)
+  {
+    const double x = (box.X[t[0]][0] + box.X[t[1]][0] + box.X[t[2]][0] + box.X[t[3]][0]) / 4;
+    material.push_back(x < 4 ? 0 : 1);
+  }
+  std::vector<crystalmesh::Point> points = box.X;
+  shift(points);
+  CompressionMesh mesh;
+  std::string error;
+  CHECK(mesh.Build(points, box.Tets, error, material), what << ": " << error);
+  std::vector<double> volumesBefore, volumesAfter;
+  std::set<std::array<vtkIdType, 3>> interfaceBefore, interfaceAfter;
+  Materials(mesh, volumesBefore, interfaceBefore);
+  if (Measure(mesh).Inverted > 0 || std::abs(volumesBefore[0] + volumesBefore[1] - 45) > 1e-9)
+  {
+    return CompressionMesh(); // the shift folded the box: no input the mend is for
+  }
+  const crystalmesh::ShapeDistance distance = [](const double* x) {
+    double inside = 1e300;
+    for (int k = 0; k < 3; ++k)
+    {
+      inside = std::min({ inside, x[k], (k == 0 ? 5 : 3) - x[k] });
+    }
+    return std::abs(inside);
+  };
+  const double maxDeviation = crystalmesh::WorstDeviation(mesh, distance, 1e-9);
+  for (int round = 0; round < 8; ++round)
+  {
+    crystalmesh::MendBadTets(mesh, 0.5, Shape, distance, maxDeviation, nullptr, nullptr, round >= 4);
+  }
+  CHECK(mesh.Material.size() == mesh.Tets.size() && mesh.Regions.size() == mesh.X.size(),
+    what << ": Material or Regions no longer follow the tets and nodes");
+  Materials(mesh, volumesAfter, interfaceAfter);
+  CHECK(Measure(mesh).Inverted == 0, what << ": inverted tets");
+  for (int m = 0; m < 2; ++m)
+  {
+    CHECK(std::abs(volumesAfter[m] - volumesBefore[m]) < 1e-9,
+      what << ": material " << m << "'s volume " << volumesBefore[m] << " -> " << volumesAfter[m]);
+  }
+  CHECK(interfaceAfter == interfaceBefore, what << ": the interface's triangles changed ("
+                                                << interfaceBefore.size() << " -> "
+                                                << interfaceAfter.size() << ")");
+  return mesh;
+}
+
+void MendWithMaterials()
+{
+  auto id = [](int i, int j, int k) { return static_cast<vtkIdType>(i + 6 * (j + 4 * k)); };
+  // A node crowding its neighbour inside material 0 is mended as with one
+  // material; an interface node crowding its neighbour is left as it is.
+  double worstAwayBefore = 0;
+  const CompressionMesh mesh = MendTwoMaterials("two materials", [&](std::vector<crystalmesh::Point>& x) {
+    x[id(1, 1, 1)][0] += 0.8;
+    x[id(4, 1, 1)][0] -= 0.8;
+    CompressionMesh pushed;
+    std::string error;
+    pushed.Build(x, crystalmesh_test::KuhnBox(5, 3, 3).Tets, error);
+    worstAwayBefore = Measure(pushed).WorstShape; // the (1,1,1) pair's tets are the worst
+  });
+  CHECK(mesh.NumberOfNodes() > 0, "two materials: the pushed box is folded");
+  const double worstAway = WorstAwayFromInterface(mesh), worst = Measure(mesh).WorstShape;
+  std::cout << "two materials: worst shape quality away from the interface " << worstAwayBefore
+            << " -> " << worstAway << ", at the interface " << worst << "\n";
+  CHECK(worstAway > worstAwayBefore && worstAway > worst,
+    "two materials: away from the interface the worst shape quality went "
+      << worstAwayBefore << " -> " << worstAway << " (at the interface " << worst << ")");
+  // The interface and the nodes beside it jittered (a fixed sequence):
+  // without the rule that a change keeps to one material's inside, a
+  // quarter of these lose volume from one material to the other.
+  uint64_t state = 12345;
+  auto jitter = [&state]() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return 0.9 * (static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5);
+  };
+  int unfolded = 0;
+  for (int n = 0; n < 40; ++n)
+  {
+    const CompressionMesh jittered =
+      MendTwoMaterials("jittered box " + std::to_string(n), [&](std::vector<crystalmesh::Point>& x) {
+        for (int k = 1; k < 3; ++k)
+          for (int j = 1; j < 3; ++j)
+            for (int i = 3; i < 5; ++i)
+              for (int c = 0; c < 3; ++c)
+                x[id(i, j, k)][c] += jitter();
+      });
+    unfolded += jittered.NumberOfNodes() > 0 ? 1 : 0;
+  }
+  std::cout << "two materials: " << unfolded << " of 40 jittered boxes (the others folded) mended, none changing a material\n";
+  CHECK(unfolded >= 20, "two materials: only " << unfolded << " of 40 jittered boxes were not folded");
+}
 }
 
 int main()
@@ -168,5 +327,6 @@ int main()
   PushAndMend("boundary node crowding its neighbour", onFace, { 0.8, 0, 0 }, 0.5);
   // Node (1,1,1) pressed towards the bottom face: flat tets under it.
   PushAndMend("interior node pressed flat", interior, { 0.1, 0.25, -0.7 }, 0.5);
+  MendWithMaterials();
   return TEST_RESULT();
 }
