@@ -811,11 +811,13 @@ public:
   }
 
   // Whether a change keeps every material as it is. With several materials
-  // it may only replace tets of one material whose nodes are inside it or
-  // on the outer surface, away from every interface: there the mesh is one
-  // material's, and the rules above keep it as they keep a one-material
-  // mesh (an interface face between two tets would otherwise be flipped
-  // away, or an interface node collapsed off its interface).
+  // it may only replace tets of one material: then the region they fill
+  // keeps its outer faces, so every interface stays as it is (a flip across
+  // an interface face would move it, and a change of tets of two materials
+  // would hand tets from one to the other), and a new edge joins no two
+  // interface nodes through a material (the rules above take interface
+  // nodes as boundary nodes). A collapse also may not take an interface
+  // node off its interface, and no new tet may lie flat on a junction.
   bool KeepsMaterials(const Change& change) const
   {
     const CompressionMesh& m = this->Mesh;
@@ -824,22 +826,34 @@ public:
       return true;
     }
     const int material = m.Material[change.Removed[0]];
-    const uint64_t allowed = (uint64_t(1) << material) | (uint64_t(1) << OutsideRegion);
     for (vtkIdType r : change.Removed)
     {
       if (m.Material[r] != material)
       {
         return false;
       }
-      for (vtkIdType v : m.Tets[r])
+    }
+    const uint64_t own = (uint64_t(1) << material) | (uint64_t(1) << OutsideRegion);
+    if (change.RemovedNode >= 0 && (m.Regions[change.RemovedNode] & ~own))
+    {
+      return false;
+    }
+    // The selection's junction rule (Documentation/materials.md): no new tet
+    // flat on a junction, which compression would crush. (A split's new
+    // node is inside the material.)
+    for (const Tet& t : change.Added)
+    {
+      uint64_t regions[4];
+      for (int k = 0; k < 4; ++k)
       {
-        if (m.Regions[v] & ~allowed)
-        {
-          return false;
-        }
+        regions[k] = t[k] == NewNode ? uint64_t(1) << material : m.Regions[t[k]];
+      }
+      if (JunctionFaults(regions) > 0)
+      {
+        return false;
       }
     }
-    return true; // (a change's added tets and moved nodes are among the removed tets' nodes)
+    return true;
   }
 
   // Collapse of a onto b as a change, if it is better than `floor` too (the

@@ -81,9 +81,9 @@ CRYSTALMESHCORE_EXPORT std::vector<vtkIdType> BadTets(const CompressionMesh& mes
  * None may invert a tet, make a new tet with four boundary nodes or make an
  * interior edge join two boundary nodes (the selection's rules, paper
  * section 7). With several materials (mesh.Material), a change may only
- * replace tets of one material whose nodes are inside it or on the outer
- * surface: the interfaces and their nodes stay as they are, and each
- * material keeps its region. With `changed` (per node), only the bad tets with a changed
+ * replace tets of one material, and a collapse may not remove a node on an
+ * interface: the interfaces stay as they are, and each material keeps its
+ * region (interface nodes count as boundary nodes for the rules above). With `changed` (per node), only the bad tets with a changed
  * node are tried: the others were tried in the last round, and had no
  * change or are among its Waiting. Each bad tet's best change is found in parallel; changes are
  * then taken worst tet first where their neighbourhoods are still

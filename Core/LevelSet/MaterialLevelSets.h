@@ -33,6 +33,31 @@ inline int CountRegions(uint64_t regions)
   return n;
 }
 
+/**
+ * The junction rule on one tet, from its four nodes' regions: how many of
+ * its faces have their three nodes on one junction curve (three regions or
+ * more in common: compression would put them on one line) and of its edges
+ * their two ends on one junction point (four or more). The selection
+ * repairs these; the mend makes none.
+ */
+inline int JunctionFaults(const uint64_t regions[4])
+{
+  int n = 0;
+  for (int f = 0; f < 4; ++f)
+  {
+    const int a = (f + 1) % 4, b = (f + 2) % 4, d = (f + 3) % 4;
+    n += CountRegions(regions[a] & regions[b] & regions[d]) >= 3 ? 1 : 0;
+  }
+  for (int a = 0; a < 4; ++a)
+  {
+    for (int b = a + 1; b < 4; ++b)
+    {
+      n += CountRegions(regions[a] & regions[b]) >= 4 ? 1 : 0;
+    }
+  }
+  return n;
+}
+
 struct MaterialLevelSets
 {
   std::vector<int> Labels;               // each material's label value

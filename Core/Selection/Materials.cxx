@@ -391,26 +391,13 @@ struct Repair
   }
 
 
-  // The faces of tet c whose three nodes lie on one junction curve (three
-  // regions or more in common: compression would put them on one line), and
-  // its edges whose two ends lie on one junction point (four or more), as a
-  // count.
+  // Tet c's faults by the junction rule (JunctionFaults).
   int Junctions(vtkIdType c) const
   {
     const Tet& t = this->Tets[c];
     const uint64_t r[4] = { this->Regions(t[0]), this->Regions(t[1]), this->Regions(t[2]),
       this->Regions(t[3]) };
-    int n = 0;
-    for (int f = 0; f < 4; ++f)
-    {
-      const int a = (f + 1) % 4, b = (f + 2) % 4, d = (f + 3) % 4;
-      n += CountRegions(r[a] & r[b] & r[d]) >= 3 ? 1 : 0;
-    }
-    for (const auto& e : TetEdges)
-    {
-      n += CountRegions(r[e[0]] & r[e[1]]) >= 4 ? 1 : 0;
-    }
-    return n;
+    return JunctionFaults(r);
   }
 
   // The faults that the materials of the tets at `nodes` decide.

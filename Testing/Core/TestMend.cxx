@@ -3,8 +3,8 @@
 // pushed out of shape, the edge collapses and flips remove the bad tets,
 // keep the box whole (volume, boundary) and every rule of the selection, and
 // keep the surviving nodes where they were (an edge split may move interior
-// ones, never a boundary node). With two materials, they mend a material's
-// tets away from the interface and leave the interface as it is.
+// ones, never a boundary node). With two materials, they mend within one
+// material and leave the interface as it is.
 #include "TestHarness.h"
 #include "TestMeshes.h"
 #include "Common/TetQuality.h"
