@@ -981,7 +981,8 @@ Change BestChange(const Mender& mender, const CompressionMesh& mesh, vtkIdType c
 // The mesh without the dead tets and the nodes no tet uses any more, with
 // the added tets and the added nodes (numbered from the mesh's count on,
 // each taking the input node of its `like` node); InputNode, InputTet and
-// Material (the added tets' in `addedMaterial`) follow. Returns each old node's new index (-1: removed).
+// Material (the added tets' in `addedMaterial`) follow. Returns each old
+// node's new index (-1: removed).
 std::vector<vtkIdType> Rebuild(CompressionMesh& mesh, const std::vector<char>& dead,
   const std::vector<Tet>& added, const std::vector<vtkIdType>& addedInput,
   const std::vector<Point>& addedPoints, const std::vector<vtkIdType>& addedLike,

@@ -81,16 +81,18 @@ CRYSTALMESHCORE_EXPORT std::vector<vtkIdType> BadTets(const CompressionMesh& mes
  * None may invert a tet, make a new tet with four boundary nodes or make an
  * interior edge join two boundary nodes (the selection's rules, paper
  * section 7). With several materials (mesh.Material), a change may only
- * replace tets of one material, and a collapse may not remove a node on an
- * interface: the interfaces stay as they are, and each material keeps its
- * region (interface nodes count as boundary nodes for the rules above). With `changed` (per node), only the bad tets with a changed
- * node are tried: the others were tried in the last round, and had no
- * change or are among its Waiting. Each bad tet's best change is found in parallel; changes are
- * then taken worst tet first where their neighbourhoods are still
- * untouched, so the result does not depend on the thread count. With
- * `floors`, the tets BadTets leaves out are left alone. The mesh is
- * rebuilt without the removed nodes and tets; its InputNode and InputTet
- * still name the input's indices (a new tet names one it replaced).
+ * replace tets of one material, a collapse may not remove a node on an
+ * interface, and no new tet may lie flat on a junction (JunctionFaults): the
+ * interfaces stay as they are, and each material keeps its region (interface
+ * nodes count as boundary nodes for the rules above). With `changed` (per
+ * node), only the bad tets with a changed node are tried: the others were
+ * tried in the last round, and had no change or are among its Waiting. Each
+ * bad tet's best change is found in parallel; changes are then taken worst
+ * tet first where their neighbourhoods are still untouched, so the result
+ * does not depend on the thread count. With `floors`, the tets BadTets
+ * leaves out are left alone. The mesh is rebuilt without the removed nodes
+ * and tets; its InputNode and InputTet still name the input's indices (a new
+ * tet names one it replaced).
  */
 CRYSTALMESHCORE_EXPORT MendReport MendBadTets(CompressionMesh& mesh, double minQuality,
   const QualityMetric& metric, const ShapeDistance& distance, double maxDeviation,

@@ -204,9 +204,9 @@ double NodeSearch::LatticeQuality() const
 // The full move lands on the shape itself (closest surface point, or along
 // grad phi onto phi = 0) and is taken whenever it inverts nothing: the
 // pattern search then repairs the quality, and the mend what is left. With
-// several materials (where the mend keeps off the interfaces) it is taken
-// only above MaterialLandingFloor; below, the node goes part way, and a
-// later sweep on.
+// several materials (where the mend collapses no interface node) it is
+// taken only above MaterialLandingFloor; below, the node goes part way, and
+// a later sweep on.
 void NodeSearch::MoveBoundaryNode(vtkIdType i, double fraction) const
 {
   auto& x = this->Mesh.X[i];
@@ -220,10 +220,10 @@ void NodeSearch::MoveBoundaryNode(vtkIdType i, double fraction) const
     this->Shape.Land(i, landed.data(), this->Slack, this->Tolerance);
     const double now = this->MinTetQuality(i);
     const double floor = std::min(now, 0.0);
-    // With several materials the mend cannot repair what a landing crushes
-    // at an interface: a landing keeps every tet above a share of the
-    // lattice tet's quality (or above its worst tet now, if that is lower
-    // already).
+    // With several materials the mend repairs less of what a landing
+    // crushes (it collapses no interface node): a landing keeps every tet
+    // above a share of the lattice tet's quality (or above its worst tet
+    // now, if that is lower already).
     const double full =
       this->Shape.HasMaterials() ? std::min(now, MaterialLandingFloor * this->LatticeQuality()) : -Infinity;
     for (const double t : { 1.0, 0.5, 0.25 })
