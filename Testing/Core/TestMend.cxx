@@ -13,8 +13,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
+#include <string>
 
 namespace
 {
@@ -219,9 +221,12 @@ double WorstAwayFromInterface(const CompressionMesh& mesh)
 // to its nodes, mended below shape quality 0.5: each material keeps its
 // volume, the interface its triangles, and Material follows the tets. (A
 // change at the interface would flip an interface face away, or give the
-// tets on one side the material of those on the other.) Returns the mesh.
-CompressionMesh MendTwoMaterials(
-  const std::string& what, const std::function<void(std::vector<crystalmesh::Point>&)>& shift)
+// tets on one side the material of those on the other.) Returns the mesh
+// (empty if the shift folded the box), and in `worstAwayBefore`, if given,
+// WorstAwayFromInterface before the mend.
+CompressionMesh MendTwoMaterials(const std::string& what,
+  const std::function<void(std::vector<crystalmesh::Point>&)>& shift,
+  double* worstAwayBefore = nullptr)
 {
   const CompressionMesh box = crystalmesh_test::KuhnBox(5, 3, 3);
   std::vector<int> material;
@@ -241,6 +246,10 @@ CompressionMesh MendTwoMaterials(
   if (Measure(mesh).Inverted > 0 || std::abs(volumesBefore[0] + volumesBefore[1] - 45) > 1e-9)
   {
     return CompressionMesh(); // the shift folded the box: no input the mend is for
+  }
+  if (worstAwayBefore)
+  {
+    *worstAwayBefore = WorstAwayFromInterface(mesh);
   }
   const crystalmesh::ShapeDistance distance = [](const double* x) {
     double inside = 1e300;
@@ -276,14 +285,13 @@ void MendWithMaterials()
   // A node crowding its neighbour inside material 0 is mended as with one
   // material; an interface node crowding its neighbour is left as it is.
   double worstAwayBefore = 0;
-  const CompressionMesh mesh = MendTwoMaterials("two materials", [&](std::vector<crystalmesh::Point>& x) {
-    x[id(1, 1, 1)][0] += 0.8;
-    x[id(4, 1, 1)][0] -= 0.8;
-    CompressionMesh pushed;
-    std::string error;
-    pushed.Build(x, crystalmesh_test::KuhnBox(5, 3, 3).Tets, error);
-    worstAwayBefore = Measure(pushed).WorstShape; // the (1,1,1) pair's tets are the worst
-  });
+  const CompressionMesh mesh = MendTwoMaterials(
+    "two materials",
+    [&](std::vector<crystalmesh::Point>& x) {
+      x[id(1, 1, 1)][0] += 0.8;
+      x[id(4, 1, 1)][0] -= 0.8;
+    },
+    &worstAwayBefore);
   CHECK(mesh.NumberOfNodes() > 0, "two materials: the pushed box is folded");
   const double worstAway = WorstAwayFromInterface(mesh), worst = Measure(mesh).WorstShape;
   std::cout << "two materials: worst shape quality away from the interface " << worstAwayBefore
