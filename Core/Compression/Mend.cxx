@@ -60,6 +60,12 @@ struct Figures
     this->MinDihedral = std::min(this->MinDihedral, q.MinDihedral);
     this->MaxDihedral = std::max(this->MaxDihedral, q.MaxDihedral);
   }
+  void Add(const Figures& o)
+  {
+    this->MaxAspect = std::max(this->MaxAspect, o.MaxAspect);
+    this->MinDihedral = std::min(this->MinDihedral, o.MinDihedral);
+    this->MaxDihedral = std::max(this->MaxDihedral, o.MaxDihedral);
+  }
   bool NoWorseThan(const Figures& o) const
   {
     return this->MaxAspect <= o.MaxAspect && this->MinDihedral >= o.MinDihedral &&
@@ -90,11 +96,12 @@ class Mender
 {
 public:
   Mender(CompressionMesh& mesh, const QualityMetric& metric, const ShapeDistance& distance,
-    double maxDeviation)
+    double maxDeviation, const Figures& leftAlone)
     : Mesh(mesh)
     , Metric(metric)
     , Distance(distance)
     , MaxDeviation(maxDeviation)
+    , LeftAlone(leftAlone)
   {
   }
 
@@ -639,10 +646,9 @@ public:
   // crease) or a tet stretched along an interior edge, the split of the edge
   // opposite the angle, or of the long edge, gives it more tets. Halves are
   // worse than the whole until the nodes around them move, so the split is
-  // scored after a pattern search of m (from the midpoint) and of the
-  // interior nodes of the tets around pq, for the worst of every tet they
-  // are in. m is interior, so no new tet has four boundary nodes and no new
-  // edge joins two.
+  // scored after Settle places m (from the midpoint) and moves the interior
+  // nodes of the tets around pq. m is interior, so no new tet has four
+  // boundary nodes and no new edge joins two.
   Change SplitEdge(vtkIdType p, vtkIdType q) const
   {
     Change change;
@@ -672,6 +678,84 @@ public:
         }
       }
     }
+    const auto& x = m.X;
+    Point mid;
+    double length2 = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      mid[k] = 0.5 * (x[p][k] + x[q][k]);
+      length2 += (x[p][k] - x[q][k]) * (x[p][k] - x[q][k]);
+    }
+    const double step = 0.25 * std::sqrt(length2);
+    this->Settle(change, movable, mid, step, 0.25 * step);
+    if (change.Quality > -Infinity)
+    {
+      change.AddedLike = m.Boundary[p] ? q : p;
+    }
+    return change;
+  }
+
+  // The collapse of a onto b that the rules allow, unscored, and the worst
+  // quality around b after it before any node moves (-infinity: not allowed).
+  Change AllowedCollapse(vtkIdType a, vtkIdType b, double& after) const
+  {
+    Change change;
+    after = this->Evaluate(a, b, change);
+    if (after == -Infinity || (this->Mesh.Boundary[a] && !this->KeepsShape(a, b)))
+    {
+      after = -Infinity;
+      return Change();
+    }
+    change.RemovedNode = a;
+    return change;
+  }
+
+  // An allowed collapse, scored after Settle moves the interior nodes of
+  // the tets that remain: where the plain collapse leaves tets no better
+  // than the bad one (on the dragon, a tet on a long thin boundary triangle
+  // whose short edge it collapses), the collapse with its neighbours moved
+  // may not.
+  void SettleCollapse(Change& change, vtkIdType a, vtkIdType b) const
+  {
+    const CompressionMesh& m = this->Mesh;
+    std::vector<vtkIdType> movable;
+    for (const Tet& t : change.Added)
+    {
+      for (vtkIdType v : t)
+      {
+        if (!m.Boundary[v] && std::find(movable.begin(), movable.end(), v) == movable.end())
+        {
+          movable.push_back(v);
+        }
+      }
+    }
+    double length2 = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      length2 += (m.X[a][k] - m.X[b][k]) * (m.X[a][k] - m.X[b][k]);
+    }
+    this->Settle(change, movable, Point{ { 0, 0, 0 } }, 0, 0.25 * std::sqrt(length2));
+  }
+
+  // Scores a change whose nodes `movable` (the split's NewNode first, from
+  // `start`, by steps from `newStep`; the others, interior nodes of the
+  // tets it adds, from where they are, by steps from `step`) a pattern
+  // search places, for the worst metric of every tet they are in: its Quality,
+  // the moves and the new node's place are set only if that raises the
+  // worst metric of the tets it replaces or moves, and makes none of the
+  // three figures of these tets worse than both their own and those of the
+  // tets the round leaves alone (LeftAlone). The shape quality weighs
+  // aspect against dihedral angles, and the moves have the room to trade
+  // one for the other: a split, on the bunny at --cells 8 --levels 3, took
+  // the max aspect ratio from 3.20 to 3.59 when it could trade up to the
+  // bad tets' figures. Held to their own figures alone, a split on the
+  // dragon that took a tet from 125.0 to 116.7 degrees was refused for
+  // making a min dihedral angle of 36.5 degrees 36.0.
+  void Settle(Change& change, const std::vector<vtkIdType>& movable, const Point& start,
+    double newStep, double step) const
+  {
+    const CompressionMesh& m = this->Mesh;
+    const auto& x = m.X;
     // The tets the moves change: the added ones, then the others around the
     // movable nodes; per movable node, the tets it is in.
     std::vector<Tet> tets = change.Added;
@@ -681,32 +765,25 @@ public:
       before = std::min(before, this->Quality(m.Tets[c]));
     }
     std::vector<vtkIdType> seen;
-    for (size_t k = 1; k < movable.size(); ++k)
+    const size_t first = !movable.empty() && movable[0] == NewNode ? 1 : 0;
+    for (size_t k = first; k < movable.size(); ++k)
     {
       const vtkIdType v = movable[k];
       for (const vtkIdType* c = m.NodeTets.Begin(v); c != m.NodeTets.End(v); ++c)
       {
-        const Tet& t = m.Tets[*c];
-        if (!(Has(t, p) && Has(t, q)) && std::find(seen.begin(), seen.end(), *c) == seen.end())
+        if (std::find(change.Removed.begin(), change.Removed.end(), *c) == change.Removed.end() &&
+          std::find(seen.begin(), seen.end(), *c) == seen.end())
         {
           seen.push_back(*c);
-          tets.push_back(t);
-          before = std::min(before, this->Quality(t));
+          tets.push_back(m.Tets[*c]);
+          before = std::min(before, this->Quality(m.Tets[*c]));
         }
       }
     }
     std::vector<Point> at(movable.size());
-    const auto& x = m.X;
-    double step = 0;
-    for (int k = 0; k < 3; ++k)
+    for (size_t k = 0; k < movable.size(); ++k)
     {
-      at[0][k] = 0.5 * (x[p][k] + x[q][k]);
-      step += (x[p][k] - x[q][k]) * (x[p][k] - x[q][k]);
-    }
-    step = 0.25 * std::sqrt(step);
-    for (size_t k = 1; k < movable.size(); ++k)
-    {
-      at[k] = x[movable[k]];
+      at[k] = k < first ? start : x[movable[k]];
     }
     std::vector<std::vector<size_t>> around(movable.size());
     for (size_t c = 0; c < tets.size(); ++c)
@@ -749,7 +826,7 @@ public:
       for (size_t k = 0; k < movable.size(); ++k)
       {
         double best = worst(k, -Infinity);
-        double h = k == 0 && pass == 0 ? step : 0.25 * step;
+        double h = k < first && pass == 0 ? newStep : step;
         for (int level = 0; level < 5; ++level, h *= 0.5)
         {
           for (int moves = 0, improved = 1; improved && moves < 4; ++moves)
@@ -774,11 +851,6 @@ public:
         }
       }
     }
-    // Taken only if it raises the worst quality and makes none of the three
-    // figures of these tets worse: the shape quality weighs aspect against
-    // dihedral angles, and a split, with its moves, has the room to trade
-    // one for the other (which, on the bunny at --cells 8 --levels 3, took
-    // the max aspect ratio from 3.20 to 3.59).
     double after = Infinity;
     Figures was, is;
     for (size_t c = 0; c < tets.size(); ++c)
@@ -797,17 +869,19 @@ public:
       const Tet& t = m.Tets[c];
       was.Add(ComputeTetQuality(x[t[0]].data(), x[t[1]].data(), x[t[2]].data(), x[t[3]].data()));
     }
+    was.Add(this->LeftAlone);
     if (after > before && is.NoWorseThan(was))
     {
       change.Quality = after;
-      change.AddedPoint = at[0];
-      change.AddedLike = m.Boundary[p] ? q : p;
-      for (size_t k = 1; k < movable.size(); ++k)
+      if (first)
+      {
+        change.AddedPoint = at[0];
+      }
+      for (size_t k = first; k < movable.size(); ++k)
       {
         change.Moves.emplace_back(movable[k], at[k]);
       }
     }
-    return change;
   }
 
   // Whether a change keeps every material as it is. With several materials
@@ -876,6 +950,7 @@ private:
   const QualityMetric& Metric;
   const ShapeDistance& Distance;
   double MaxDeviation;
+  Figures LeftAlone;
 };
 
 }
@@ -969,6 +1044,30 @@ Change BestChange(const Mender& mender, const CompressionMesh& mesh, vtkIdType c
       longestSquared = Dot(ij, ij);
       longest = e;
     }
+  }
+  // Of the collapses the rules allow, the one that leaves the best tets is
+  // settled (one search, not twelve: the others start from worse).
+  Change collapse;
+  double collapseAfter = -Infinity;
+  vtkIdType onto = -1;
+  for (vtkIdType a : t)
+  {
+    for (vtkIdType b : t)
+    {
+      double after = -Infinity;
+      Change allowed = a != b ? mender.AllowedCollapse(a, b, after) : Change();
+      if (after > collapseAfter)
+      {
+        collapseAfter = after;
+        collapse = std::move(allowed);
+        onto = b;
+      }
+    }
+  }
+  if (onto >= 0)
+  {
+    mender.SettleCollapse(collapse, collapse.RemovedNode, onto);
+    consider(std::move(collapse));
   }
   consider(mender.SplitEdge(t[TetEdges[widest][0]], t[TetEdges[widest][1]]));
   if (longest != widest)
@@ -1076,6 +1175,35 @@ MendReport MendBadTets(CompressionMesh& mesh, double minQuality, const QualityMe
 {
   MendReport report;
   std::vector<vtkIdType> bad = BadTets(mesh, metric, minQuality, floors);
+  // The worst figures of the tets the round leaves alone: a change that
+  // moves nodes (in the split rounds) may trade one figure for another, but
+  // not beyond these.
+  Figures leftAlone;
+  if (split)
+  {
+    std::vector<char> isBad(mesh.Tets.size(), 0);
+    for (vtkIdType c : bad)
+    {
+      isBad[c] = 1;
+    }
+    vtkSMPThreadLocal<Figures> localFigures;
+    vtkSMPTools::For(0, static_cast<vtkIdType>(mesh.Tets.size()), [&](vtkIdType b, vtkIdType e) {
+      Figures& f = localFigures.Local();
+      const auto& x = mesh.X;
+      for (vtkIdType c = b; c < e; ++c)
+      {
+        const Tet& t = mesh.Tets[c];
+        if (!isBad[c])
+        {
+          f.Add(ComputeTetQuality(x[t[0]].data(), x[t[1]].data(), x[t[2]].data(), x[t[3]].data()));
+        }
+      }
+    });
+    for (const Figures& f : localFigures)
+    {
+      leftAlone.Add(f);
+    }
+  }
   if (changed)
   {
     // A tet none of whose nodes changed has the same best change as in the
@@ -1092,7 +1220,7 @@ MendReport MendBadTets(CompressionMesh& mesh, double minQuality, const QualityMe
   {
     return report;
   }
-  const Mender mender(mesh, metric, distance, maxDeviation);
+  const Mender mender(mesh, metric, distance, maxDeviation, leftAlone);
   // Every bad tet's best change, in parallel: the mesh does not change
   // during a round, so each is what the serial pass below would find.
   std::vector<Change> best(bad.size());
@@ -1183,6 +1311,7 @@ MendReport MendBadTets(CompressionMesh& mesh, double minQuality, const QualityMe
         addedMaterial.push_back(mesh.Material[change.Removed[0]]);
       }
     }
+    report.SettledCollapses += change.RemovedNode >= 0 && !change.Moves.empty();
     ++(change.RemovedNode >= 0 ? report.Collapses
                                : change.AddedLike >= 0 ? report.Splits : report.Flips);
   }

@@ -10,7 +10,9 @@
 // edge; a flip of a face or the removal of an edge (and with it a flip of
 // the boundary triangulation) replaces those tets by good ones. Along a
 // concave crease, two tets sharing a boundary edge split its wide angle
-// between them; splitting the edge opposite gives it a third.
+// between them; splitting the edge opposite gives it a third. Where a
+// collapse alone leaves tets as bad, it may still be the way once the
+// interior nodes beside it move.
 #ifndef crystalmesh_Mend_h
 #define crystalmesh_Mend_h
 
@@ -30,6 +32,7 @@ using ShapeDistance = std::function<double(const double* x)>;
 struct MendReport
 {
   vtkIdType Collapses = 0; // edges collapsed
+  vtkIdType SettledCollapses = 0; // of those, the ones whose neighbours moved
   vtkIdType Flips = 0;     // 2-3 flips and edge removals (3-2, 4-4, ..., boundary flips)
   vtkIdType Splits = 0;    // edges split at a new interior node
   std::vector<vtkIdType> Touched; // the nodes of the new tets, in the rebuilt mesh
@@ -76,8 +79,11 @@ CRYSTALMESHCORE_EXPORT std::vector<vtkIdType> BadTets(const CompressionMesh& mes
  *   edge opposite its widest dihedral angle, or of its longest edge, if an
  *   interior node ends it: a new interior node, placed (with the interior
  *   nodes of the tets around the edge, which move too) by a pattern
- *   search, and taken only if no figure (max aspect, min and max dihedral)
- *   of the tets it changes gets worse.
+ *   search; and the best of its allowed collapses, with the interior nodes
+ *   of the tets that remain moved by the same search. Either is taken only
+ *   if no figure (max aspect, min and max dihedral) of the tets it changes
+ *   gets worse than both their own and those of the tets the round leaves
+ *   alone (the ones not below `minQuality`, or at their floor).
  * None may invert a tet, make a new tet with four boundary nodes or make an
  * interior edge join two boundary nodes (the selection's rules, paper
  * section 7). With several materials (mesh.Material), a change may only

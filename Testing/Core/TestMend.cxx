@@ -2,9 +2,10 @@
 // Unit tests of the mend (Core/Compression/Mend.h): on a Kuhn box with one node
 // pushed out of shape, the edge collapses and flips remove the bad tets,
 // keep the box whole (volume, boundary) and every rule of the selection, and
-// keep the surviving nodes where they were (an edge split may move interior
-// ones, never a boundary node). With two materials, they mend within one
-// material and leave the interface as it is.
+// keep the surviving nodes where they were (an edge split, and a collapse
+// with moves, may move interior ones, never a boundary node). Jittered boxes
+// take collapses with moves too, and keep every rule. With two materials,
+// they mend within one material and leave the interface as it is.
 #include "TestHarness.h"
 #include "TestMeshes.h"
 #include "Common/TetQuality.h"
@@ -75,23 +76,32 @@ Figures Measure(const CompressionMesh& mesh)
   return f;
 }
 
-// Push node `node` of a 3x3x3 Kuhn box by `shift` and mend what is below
-// shape quality `limit`.
-void PushAndMend(const char* what, vtkIdType node, const std::array<double, 3>& shift, double limit)
+// Move the nodes of a 3x3x3 Kuhn box by `shift` and mend what is below
+// shape quality `limit`; the totals of the rounds. `pushed`: the shift made a
+// bad tet, which the mend must better; otherwise (a jitter) a box the shift
+// folded is left out, and the mend must only keep every rule.
+crystalmesh::MendReport ShiftAndMend(const std::string& what,
+  const std::function<void(std::vector<crystalmesh::Point>&)>& shift, double limit, bool pushed)
 {
-  CompressionMesh mesh = crystalmesh_test::KuhnBox(3, 3, 3);
-  for (int k = 0; k < 3; ++k)
-  {
-    mesh.X[node][k] += shift[k];
-  }
+  const CompressionMesh box = crystalmesh_test::KuhnBox(3, 3, 3);
+  std::vector<crystalmesh::Point> points = box.X;
+  shift(points);
+  CompressionMesh mesh;
+  std::string error;
+  CHECK(mesh.Build(points, box.Tets, error), what << ": " << error);
   const CompressionMesh input = mesh;
   const Figures before = Measure(mesh);
-  CHECK(before.Inverted == 0 && before.WorstShape < limit,
-    what << ": the pushed box has no inverted tet and a tet below " << limit << " (worst "
+  crystalmesh::MendReport total;
+  if (!pushed && (before.Inverted > 0 || std::abs(before.Volume - 27) > 1e-9))
+  {
+    return total; // folded: no input the mend is for
+  }
+  CHECK(before.Inverted == 0 && (!pushed || before.WorstShape < limit),
+    what << ": the shifted box has no inverted tet and a tet below " << limit << " (worst "
          << before.WorstShape << ")");
   const auto metric = Shape;
   // The shape is the box [0, 3]^3: distance to its surface.
-  const crystalmesh::ShapeDistance box = [](const double* x) {
+  const crystalmesh::ShapeDistance distance = [](const double* x) {
     double inside = 3, outside = 0;
     for (int k = 0; k < 3; ++k)
     {
@@ -101,37 +111,45 @@ void PushAndMend(const char* what, vtkIdType node, const std::array<double, 3>& 
     }
     return outside > 0 ? std::sqrt(outside) : std::abs(inside);
   };
-  const double maxDeviation = crystalmesh::WorstDeviation(mesh, box, 1e-9);
-  crystalmesh::MendReport total;
+  const double maxDeviation = crystalmesh::WorstDeviation(mesh, distance, 1e-9);
   for (int round = 0; round < 8; ++round)
   {
     // As the optimizer does: four rounds of collapses and flips, then four
     // that may split too.
     const Figures was = Measure(mesh);
     const auto r = crystalmesh::MendBadTets(
-      mesh, limit, metric, box, maxDeviation, nullptr, nullptr, round >= 4);
+      mesh, limit, metric, distance, maxDeviation, nullptr, nullptr, round >= 4);
     total.Collapses += r.Collapses;
     total.Flips += r.Flips;
     total.Splits += r.Splits;
-    // A split makes no figure of the tets it changes worse than they were,
-    // so a round of splits alone cannot make the mesh's worst figures worse.
-    if (r.Splits > 0 && r.Collapses + r.Flips == 0)
+    // A split (and a collapse that moves nodes) makes no figure of the tets
+    // it changes worse than they were or than the worst of the tets the
+    // round leaves alone, so a round of them cannot make the mesh's worst
+    // figures worse.
+    total.SettledCollapses += r.SettledCollapses;
+    if (r.Splits + r.SettledCollapses > 0 && r.Collapses == r.SettledCollapses && r.Flips == 0)
     {
       const Figures is = Measure(mesh);
       CHECK(is.WorstAspect <= was.WorstAspect && is.WorstShape >= was.WorstShape &&
           is.MinDihedral >= was.MinDihedral && is.MaxDihedral <= was.MaxDihedral,
-        what << ": a round of splits made the worst figures worse");
-      std::cout << what << ": a round of " << r.Splits << " splits, worst shape quality "
+        what << ": a round of splits and settled collapses made the worst figures worse");
+      std::cout << what << ": a round of " << r.Splits << " splits and " << r.SettledCollapses
+                << " settled collapses, worst shape quality "
                 << was.WorstShape << " -> " << is.WorstShape << "\n";
     }
   }
   const Figures after = Measure(mesh);
   std::cout << what << ": worst aspect " << before.WorstAspect << " -> " << after.WorstAspect
-            << ", shape quality " << before.WorstShape << " -> " << after.WorstShape << " by " << total.Collapses << " collapses, " << total.Flips << " flips and " << total.Splits
+            << ", shape quality " << before.WorstShape << " -> " << after.WorstShape << " by " << total.Collapses << " collapses (" << total.SettledCollapses << " settled), " << total.Flips << " flips and " << total.Splits
             << " splits\n";
-  CHECK(total.Collapses + total.Flips + total.Splits > 0, what << ": nothing was mended");
-  CHECK(after.WorstAspect < before.WorstAspect, what << ": the worst aspect ratio did not fall");
-  CHECK(after.WorstShape > before.WorstShape, what << ": the worst shape quality did not rise");
+  if (pushed)
+  {
+    CHECK(total.Collapses + total.Flips + total.Splits > 0, what << ": nothing was mended");
+    CHECK(after.WorstAspect < before.WorstAspect, what << ": the worst aspect ratio did not fall");
+    CHECK(after.WorstShape > before.WorstShape, what << ": the worst shape quality did not rise");
+  }
+  // Every change replaces tets by better ones than the worst it replaces.
+  CHECK(after.WorstShape >= before.WorstShape, what << ": the worst shape quality fell");
   CHECK(after.Inverted == 0, what << ": " << after.Inverted << " inverted tets");
   CHECK(std::abs(after.Volume - 27) < 1e-9, what << ": the box's volume is " << after.Volume);
   CHECK(after.FourBoundary <= before.FourBoundary,
@@ -143,14 +161,14 @@ void PushAndMend(const char* what, vtkIdType node, const std::array<double, 3>& 
   CHECK(after.BoundaryFaces <= before.BoundaryFaces, what << ": boundary triangles were added");
   CHECK(input.NumberOfNodes() - mesh.NumberOfNodes() == total.Collapses - total.Splits,
     what << ": each collapse removes one node, each split adds one");
-  // Collapses and flips move no node; a split moves only interior ones
-  // (and its new node takes an interior node's arrays).
+  // Flips move no node; a split and a collapse move only interior ones (in
+  // the split rounds), and a split's new node takes an interior node's arrays.
   bool kept = mesh.InputNode.size() == mesh.X.size() && mesh.InputTet.size() == mesh.Tets.size();
   for (vtkIdType i = 0; kept && i < mesh.NumberOfNodes(); ++i)
   {
     const vtkIdType from = mesh.InputNode[i];
     kept = from >= 0 && from < input.NumberOfNodes() &&
-      (mesh.X[i] == input.X[from] || (total.Splits > 0 && !mesh.Boundary[i] && !input.Boundary[from]));
+      (mesh.X[i] == input.X[from] || (!mesh.Boundary[i] && !input.Boundary[from]));
   }
   CHECK(kept, what << ": a surviving node moved, or InputNode does not name it");
   for (vtkIdType t : mesh.InputTet)
@@ -158,8 +176,65 @@ void PushAndMend(const char* what, vtkIdType node, const std::array<double, 3>& 
     CHECK(t >= 0 && t < static_cast<vtkIdType>(input.Tets.size()), what << ": InputTet out of range");
   }
   // A limit below the worst tet changes nothing.
-  const auto none = crystalmesh::MendBadTets(mesh, after.WorstShape, metric, box, maxDeviation);
+  const auto none = crystalmesh::MendBadTets(mesh, after.WorstShape, metric, distance, maxDeviation);
   CHECK(none.Collapses + none.Flips + none.Splits == 0, what << ": changes with no tet below the limit");
+  return total;
+}
+
+// Push node `node` of the box by `shift`.
+void PushAndMend(const char* what, vtkIdType node, const std::array<double, 3>& shift, double limit)
+{
+  ShiftAndMend(
+    what,
+    [&](std::vector<crystalmesh::Point>& x) {
+      for (int k = 0; k < 3; ++k)
+      {
+        x[node][k] += shift[k];
+      }
+    },
+    limit, true);
+}
+
+// Boxes whose inside nodes, and the nodes inside their faces (within the
+// face), are jittered (a fixed sequence): crowded nodes of every kind, as
+// compression leaves them, for the collapses with moves too.
+void JitteredBoxes()
+{
+  uint64_t state = 2024;
+  auto jitter = [&state]() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return 0.6 * (static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5);
+  };
+  crystalmesh::MendReport all;
+  int mended = 0;
+  for (int n = 0; n < 40; ++n)
+  {
+    const auto r = ShiftAndMend("jittered one-material box " + std::to_string(n),
+      [&](std::vector<crystalmesh::Point>& x) {
+        for (auto& p : x)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            if (p[c] > 0 && p[c] < 3 && (p[(c + 1) % 3] > 0 && p[(c + 1) % 3] < 3 ? 1 : 0) +
+                  (p[(c + 2) % 3] > 0 && p[(c + 2) % 3] < 3 ? 1 : 0) >= 1)
+            {
+              p[c] += jitter(); // inside the box, or within a face
+            }
+          }
+        }
+      },
+      0.5, false);
+    mended += r.Collapses + r.Flips + r.Splits > 0 ? 1 : 0;
+    all.Collapses += r.Collapses;
+    all.SettledCollapses += r.SettledCollapses;
+    all.Flips += r.Flips;
+    all.Splits += r.Splits;
+  }
+  std::cout << "jittered boxes: " << mended << " of 40 mended, by " << all.Collapses
+            << " collapses (" << all.SettledCollapses << " settled), " << all.Flips
+            << " flips and " << all.Splits << " splits\n";
+  CHECK(mended >= 20, "jittered boxes: only " << mended << " of 40 were mended");
+  CHECK(all.SettledCollapses > 0, "jittered boxes: no collapse with moves was taken");
 }
 
 // Per material, its volume; and the interface triangles (between tets of
@@ -335,6 +410,7 @@ int main()
   PushAndMend("boundary node crowding its neighbour", onFace, { 0.8, 0, 0 }, 0.5);
   // Node (1,1,1) pressed towards the bottom face: flat tets under it.
   PushAndMend("interior node pressed flat", interior, { 0.1, 0.25, -0.7 }, 0.5);
+  JitteredBoxes();
   MendWithMaterials();
   return TEST_RESULT();
 }
