@@ -44,12 +44,15 @@ endfunction()
 file(GLOB crystalmesh_python_tests RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}/Python"
   "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_*.py")
 list(REMOVE_ITEM crystalmesh_python_tests "test_refine.py" "test_fuzz_soups.py" "test_open_surfaces.py"
-  "test_stress_shapes.py")
+  "test_stress_shapes.py" "test_materials.py")
 foreach (script IN LISTS crystalmesh_python_tests)
   get_filename_component(name "${script}" NAME_WE)
   string(REGEX REPLACE "^test_" "" name "${name}")
   crystalmesh_python_test("${name}" "${script}")
 endforeach ()
+# Several materials: the phantoms, and the other cases, side by side.
+crystalmesh_python_test("materials_phantoms" "test_materials.py" phantoms)
+crystalmesh_python_test("materials" "test_materials.py" others)
 # Several materials compressed by the physics methods, beside Python.materials.
 crystalmesh_python_test("materials_physics" "test_materials.py" nested_mass_spring nested_fem
   halves_mass_spring halves_fem)

@@ -546,6 +546,10 @@ CASES.update(mesher_label_image=mesher_label_image, cli_labels_all=cli_labels_al
 # The physics cases run as a ctest of their own (Python.materials_physics),
 # beside this one.
 DEFAULT = [name for name in CASES if not name.endswith(("_mass_spring", "_fem"))]
-for name in sys.argv[1:] or DEFAULT:
+# Two halves that ctest runs side by side (Python.materials_phantoms and
+# Python.materials): the phantoms, and every other default case.
+GROUPS = {"phantoms": list(phantoms.PHANTOMS),
+          "others": [name for name in DEFAULT if name not in phantoms.PHANTOMS]}
+for name in [case for arg in sys.argv[1:] or DEFAULT for case in GROUPS.get(arg, [arg])]:
     cmtest.run_case(name, CASES[name])
 cmtest.finish()
