@@ -22,8 +22,9 @@ the same build differs in their last bits between runs. Their values are
 recorded and must agree to 1e-12 relative; their minima and maxima exactly.
 
 scripts/identical_outputs.json holds the digests of the meshes made with
-the mend's edge splits of issue 17 (recorded with the build of 22d1892,
-which added them; before, it held those of the shape-quality polish and
+the mend's settled collapses of issue 17 (recorded with the build of the
+commit that added them; before, those made with its edge splits, recorded
+with the build of 22d1892, and before that those of the shape-quality polish and
 mend of issue 12, and before that those made before the restructure of
 issue 9, commit a7f4fd4, which every commit up to 9193d26 reproduced bit
 for bit), on this project's Debian 12 toolchain (the same compiler and flags
