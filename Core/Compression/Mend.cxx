@@ -747,10 +747,10 @@ public:
   // tets the round leaves alone (LeftAlone). The shape quality weighs
   // aspect against dihedral angles, and the moves have the room to trade
   // one for the other: a split, on the bunny at --cells 8 --levels 3, took
-  // the max aspect ratio from 3.20 to 3.59 when it could trade up to the
-  // bad tets' figures. Held to their own figures alone, a split on the
-  // dragon that took a tet from 125.0 to 116.7 degrees was refused for
-  // making a min dihedral angle of 36.5 degrees 36.0.
+  // the max aspect ratio from 3.20 to 3.59 when nothing held its figures.
+  // Held to their own figures alone, a split on the dragon that took a tet
+  // from 125.0 to 116.7 degrees was refused for making a min dihedral angle
+  // of 36.5 degrees 36.0.
   void Settle(Change& change, const std::vector<vtkIdType>& movable, const Point& start,
     double newStep, double step) const
   {
