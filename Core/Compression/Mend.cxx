@@ -90,6 +90,15 @@ struct Change
   double Quality = -Infinity; // worst metric of the tets around it afterwards
 };
 
+// What one collapse's evaluation learnt: the worst quality around its
+// target before any node moves (-infinity: the rules forbid it), and
+// whether it keeps the shape (-1: not asked yet).
+struct CollapseTrial
+{
+  double After = -Infinity;
+  int KeepsShape = -1;
+};
+
 // Change queries on a mesh whose adjacency is valid for every node that no
 // collapse of this round has touched (the caller's locks ensure it).
 class Mender
@@ -639,6 +648,18 @@ public:
     return change;
   }
 
+  // Adds t's interior nodes that `movable` lacks (those Settle may move).
+  void AddInterior(const Tet& t, std::vector<vtkIdType>& movable) const
+  {
+    for (vtkIdType v : t)
+    {
+      if (!this->Mesh.Boundary[v] && std::find(movable.begin(), movable.end(), v) == movable.end())
+      {
+        movable.push_back(v);
+      }
+    }
+  }
+
   // Split of edge pq, which an interior node ends, at a new interior node m:
   // each tet (p, q, x, y) around pq becomes (p, m, x, y) and (m, q, x, y).
   // Where no collapse or flip has anything to offer, as for a wide dihedral
@@ -669,24 +690,16 @@ public:
         std::replace(far.begin(), far.end(), p, NewNode);
         change.Added.push_back(near);
         change.Added.push_back(far);
-        for (vtkIdType v : t)
-        {
-          if (!m.Boundary[v] && std::find(movable.begin(), movable.end(), v) == movable.end())
-          {
-            movable.push_back(v);
-          }
-        }
+        this->AddInterior(t, movable);
       }
     }
     const auto& x = m.X;
     Point mid;
-    double length2 = 0;
     for (int k = 0; k < 3; ++k)
     {
       mid[k] = 0.5 * (x[p][k] + x[q][k]);
-      length2 += (x[p][k] - x[q][k]) * (x[p][k] - x[q][k]);
     }
-    const double step = 0.25 * std::sqrt(length2);
+    const double step = 0.25 * std::sqrt(Distance2(x[p].data(), x[q].data()));
     this->Settle(change, movable, mid, step, 0.25 * step);
     if (change.Quality > -Infinity)
     {
@@ -695,46 +708,20 @@ public:
     return change;
   }
 
-  // The collapse of a onto b that the rules allow, unscored, and the worst
-  // quality around b after it before any node moves (-infinity: not allowed).
-  Change AllowedCollapse(vtkIdType a, vtkIdType b, double& after) const
-  {
-    Change change;
-    after = this->Evaluate(a, b, change);
-    if (after == -Infinity || (this->Mesh.Boundary[a] && !this->KeepsShape(a, b)))
-    {
-      after = -Infinity;
-      return Change();
-    }
-    change.RemovedNode = a;
-    return change;
-  }
-
   // An allowed collapse, scored after Settle moves the interior nodes of
   // the tets that remain: where the plain collapse leaves tets no better
   // than the bad one (on the dragon, a tet on a long thin boundary triangle
   // whose short edge it collapses), the collapse with its neighbours moved
   // may not.
-  void SettleCollapse(Change& change, vtkIdType a, vtkIdType b) const
+  void SettleCollapse(Change& change, vtkIdType onto) const
   {
-    const CompressionMesh& m = this->Mesh;
     std::vector<vtkIdType> movable;
     for (const Tet& t : change.Added)
     {
-      for (vtkIdType v : t)
-      {
-        if (!m.Boundary[v] && std::find(movable.begin(), movable.end(), v) == movable.end())
-        {
-          movable.push_back(v);
-        }
-      }
+      this->AddInterior(t, movable);
     }
-    double length2 = 0;
-    for (int k = 0; k < 3; ++k)
-    {
-      length2 += (m.X[a][k] - m.X[b][k]) * (m.X[a][k] - m.X[b][k]);
-    }
-    this->Settle(change, movable, Point{ { 0, 0, 0 } }, 0, 0.25 * std::sqrt(length2));
+    this->Settle(change, movable, Point{ { 0, 0, 0 } }, 0,
+      0.25 * std::sqrt(Distance2(this->Mesh.X[change.RemovedNode].data(), this->Mesh.X[onto].data())));
   }
 
   // Scores a change whose nodes `movable` (the split's NewNode first, from
@@ -931,18 +918,33 @@ public:
   }
 
   // Collapse of a onto b as a change, if it is better than `floor` too (the
-  // shape test, which is costly, is left out otherwise).
-  Change Collapse(vtkIdType a, vtkIdType b, double floor) const
+  // shape test, which is costly, is left out otherwise). `trial` keeps what
+  // it learnt for the split round's settled collapse.
+  Change Collapse(vtkIdType a, vtkIdType b, double floor, CollapseTrial& trial) const
   {
     Change change;
     const double before = this->WorstAround(a, b);
-    const double after = this->Evaluate(a, b, change);
-    if (after > before && after > floor && (!this->Mesh.Boundary[a] || this->KeepsShape(a, b)))
+    trial.After = this->Evaluate(a, b, change);
+    if (trial.After > before && trial.After > floor && this->Shapely(a, b, trial))
     {
       change.RemovedNode = a;
-      change.Quality = after;
+      change.Quality = trial.After;
     }
     return change;
+  }
+
+  // Whether collapsing a onto b keeps the shape (KeepsShape, asked once).
+  bool Shapely(vtkIdType a, vtkIdType b, CollapseTrial& trial) const
+  {
+    if (!this->Mesh.Boundary[a])
+    {
+      return true;
+    }
+    if (trial.KeepsShape < 0)
+    {
+      trial.KeepsShape = this->KeepsShape(a, b);
+    }
+    return trial.KeepsShape == 1;
   }
 
 private:
@@ -995,13 +997,14 @@ Change BestChange(const Mender& mender, const CompressionMesh& mesh, vtkIdType c
       best = std::move(change);
     }
   };
-  for (vtkIdType a : t)
+  CollapseTrial trials[4][4];
+  for (int i = 0; i < 4; ++i)
   {
-    for (vtkIdType b : t)
+    for (int j = 0; j < 4; ++j)
     {
-      if (a != b)
+      if (i != j)
       {
-        consider(mender.Collapse(a, b, best.Quality));
+        consider(mender.Collapse(t[i], t[j], best.Quality, trials[i][j]));
       }
     }
   }
@@ -1047,26 +1050,26 @@ Change BestChange(const Mender& mender, const CompressionMesh& mesh, vtkIdType c
   }
   // Of the collapses the rules allow, the one that leaves the best tets is
   // settled (one search, not twelve: the others start from worse).
-  Change collapse;
+  int from = -1, onto = -1;
   double collapseAfter = -Infinity;
-  vtkIdType onto = -1;
-  for (vtkIdType a : t)
+  for (int i = 0; i < 4; ++i)
   {
-    for (vtkIdType b : t)
+    for (int j = 0; j < 4; ++j)
     {
-      double after = -Infinity;
-      Change allowed = a != b ? mender.AllowedCollapse(a, b, after) : Change();
-      if (after > collapseAfter)
+      if (trials[i][j].After > collapseAfter && mender.Shapely(t[i], t[j], trials[i][j]))
       {
-        collapseAfter = after;
-        collapse = std::move(allowed);
-        onto = b;
+        collapseAfter = trials[i][j].After;
+        from = i;
+        onto = j;
       }
     }
   }
-  if (onto >= 0)
+  if (from >= 0)
   {
-    mender.SettleCollapse(collapse, collapse.RemovedNode, onto);
+    Change collapse;
+    mender.Evaluate(t[from], t[onto], collapse);
+    collapse.RemovedNode = t[from];
+    mender.SettleCollapse(collapse, t[onto]);
     consider(std::move(collapse));
   }
   consider(mender.SplitEdge(t[TetEdges[widest][0]], t[TetEdges[widest][1]]));
