@@ -793,17 +793,26 @@ public:
       }
       return x[v].data();
     };
-    // The worst of node k's tets, given up on as soon as one is at or below `floor`.
+    // Node k's tets with k's corner free (the others stay put while k
+    // moves), and the worst of them at k's place, given up on as soon as one
+    // is at or below `floor`: the last tet to give up goes first.
+    std::vector<TetWithMovingCorner> moving;
+    size_t lead = 0;
     auto worst = [&](size_t k, double floor) {
-      double w = Infinity;
-      for (size_t c : around[k])
+      if (moving.empty())
       {
-        const Tet& t = tets[c];
-        w = std::min(w, TetOptimizationQuality(
-                          position(t[0]), position(t[1]), position(t[2]), position(t[3]), this->Metric));
-        if (w <= floor)
+        return Infinity;
+      }
+      double w = moving[lead].Quality(at[k].data(), this->Metric);
+      for (size_t j = 0; j < moving.size() && w > floor; ++j)
+      {
+        if (j != lead)
         {
-          break;
+          w = std::min(w, moving[j].Quality(at[k].data(), this->Metric));
+          if (w <= floor)
+          {
+            lead = j;
+          }
         }
       }
       return w;
@@ -812,6 +821,14 @@ public:
     {
       for (size_t k = 0; k < movable.size(); ++k)
       {
+        moving.clear();
+        lead = 0;
+        for (size_t c : around[k])
+        {
+          const Tet& t = tets[c];
+          moving.emplace_back(position(t[0]), position(t[1]), position(t[2]), position(t[3]),
+            static_cast<int>(std::find(t.begin(), t.end(), movable[k]) - t.begin()));
+        }
         double best = worst(k, -Infinity);
         double h = k < first && pass == 0 ? newStep : step;
         for (int level = 0; level < 5; ++level, h *= 0.5)
@@ -839,13 +856,20 @@ public:
       }
     }
     double after = Infinity;
+    for (const Tet& t : tets)
+    {
+      after = std::min(after, TetOptimizationQuality(
+                                position(t[0]), position(t[1]), position(t[2]), position(t[3]), this->Metric));
+    }
+    if (!(after > before))
+    {
+      return; // (most searches: the figures below are not needed then)
+    }
     Figures was, is;
     for (size_t c = 0; c < tets.size(); ++c)
     {
       const Tet& t = tets[c];
-      const double* v[4] = { position(t[0]), position(t[1]), position(t[2]), position(t[3]) };
-      after = std::min(after, TetOptimizationQuality(v[0], v[1], v[2], v[3], this->Metric));
-      is.Add(ComputeTetQuality(v[0], v[1], v[2], v[3]));
+      is.Add(ComputeTetQuality(position(t[0]), position(t[1]), position(t[2]), position(t[3])));
       if (c >= change.Added.size())
       {
         was.Add(ComputeTetQuality(x[t[0]].data(), x[t[1]].data(), x[t[2]].data(), x[t[3]].data()));
@@ -857,7 +881,7 @@ public:
       was.Add(ComputeTetQuality(x[t[0]].data(), x[t[1]].data(), x[t[2]].data(), x[t[3]].data()));
     }
     was.Add(this->LeftAlone);
-    if (after > before && is.NoWorseThan(was))
+    if (is.NoWorseThan(was))
     {
       change.Quality = after;
       if (first)
