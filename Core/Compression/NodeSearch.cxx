@@ -99,27 +99,54 @@ double NodeSearch::MinTriangleQuality(vtkIdType i) const
 
 //------------------------------------------------------------------------------
 // Soft minimum of the node's tet metrics: smooth where the plain minimum has
-// ridges that a pattern search cannot climb.
-double NodeSearch::SoftTetQuality(vtkIdType i, const Star* star) const
+// ridges that a pattern search cannot climb. Never above the plain minimum
+// (the sum below is at least 1), so a trial is sure to lose as soon as one
+// tet's metric plus `offset` is at or below `floor`: it gives up then
+// (-Infinity), starting with the tet that gave up last (`lead`). Only the
+// order the tets are scored in changes; the sum keeps its order, and so its
+// bits.
+double NodeSearch::SoftTetQuality(
+  vtkIdType i, const Star* star, double floor, double offset, int* lead) const
 {
+  const int n = static_cast<int>(this->Mesh.NodeTets.End(i) - this->Mesh.NodeTets.Begin(i));
+  const int first = lead && *lead < n ? *lead : 0;
+  auto loses = [&](double q) { return q == -Infinity || q + offset <= floor; };
   const double p = this->Settings.SoftMinSharpness;
   if (p <= 0)
   {
-    return this->MinTetQuality(i, star);
+    double m = Infinity;
+    for (int j = 0; j < n; ++j)
+    {
+      const int k = j == 0 ? first : (j <= first ? j - 1 : j);
+      m = std::min(m, this->TetQuality(i, k, star));
+      if (loses(m))
+      {
+        if (lead)
+        {
+          *lead = k;
+        }
+        return -Infinity;
+      }
+    }
+    return m;
   }
   // Every tet counts: refined meshes have nodes with more than 64 tets (up
   // to 96 in the adaptive bunny), whose tets past the 64th the search once
   // left out.
-  const int n = static_cast<int>(this->Mesh.NodeTets.End(i) - this->Mesh.NodeTets.Begin(i));
   double buffer[64];
   std::vector<double> more(n > 64 ? n : 0);
   double* qs = n > 64 ? more.data() : buffer;
   double m = Infinity;
-  for (int k = 0; k < n; ++k)
+  for (int j = 0; j < n; ++j)
   {
+    const int k = j == 0 ? first : (j <= first ? j - 1 : j);
     qs[k] = this->TetQuality(i, k, star);
-    if (qs[k] == -Infinity)
+    if (loses(qs[k]))
     {
+      if (lead)
+      {
+        *lead = k;
+      }
       return -Infinity;
     }
     m = std::min(m, qs[k]);
@@ -133,18 +160,21 @@ double NodeSearch::SoftTetQuality(vtkIdType i, const Star* star) const
 }
 
 //------------------------------------------------------------------------------
-// The node's objective at its current position.
-double NodeSearch::Objective(vtkIdType i, const Star* star) const
+// The node's objective at its current position; -Infinity as soon as it is
+// sure to be at or below `floor` (see SoftTetQuality).
+double NodeSearch::Objective(vtkIdType i, const Star* star, double floor, int* lead) const
 {
   // The sweeps add the paper's boundary-triangle term; the shape quality's
   // searches (polish, mend, relax) leave it out, as it could trade a tet's
   // shape for its boundary triangle's.
-  const double q = this->SoftTetQuality(i, star);
-  if (q == -Infinity || !this->Mesh.Boundary[i] || this->Metric.Shape)
+  if (!this->Mesh.Boundary[i] || this->Metric.Shape)
   {
-    return q;
+    return this->SoftTetQuality(i, star, floor, 0, lead);
   }
-  return q + this->MinTriangleQuality(i);
+  // (Rounding is monotone: soft <= q implies soft + t <= q + t.)
+  const double t = this->MinTriangleQuality(i);
+  const double q = this->SoftTetQuality(i, star, floor, t, lead);
+  return q == -Infinity ? q : q + t;
 }
 
 //------------------------------------------------------------------------------
@@ -390,7 +420,7 @@ bool NodeSearch::TryLaplacian(
     x[k] = c[k] / n;
   }
   this->Constrain(i, x.data(), onShape, level);
-  const double q = this->Objective(i, star);
+  const double q = this->Objective(i, star, best);
   if (q > best)
   {
     best = q;
@@ -418,7 +448,7 @@ bool NodeSearch::Search(vtkIdType i, int sweep, double threshold, bool onShape, 
   const bool movedByLaplacian =
     this->Settings.Laplacian && this->TryLaplacian(i, onShape, level, best, &star);
   double step = this->Settings.InitialStepFraction * this->SmallestAltitude(i);
-  int strikes = 0, moves = 0, next = 0;
+  int strikes = 0, moves = 0, next = 0, lead = 0;
   while (strikes < this->Settings.Strikes && moves < scale * this->Settings.MaxMovesPerNode && step > 0)
   {
     const Point from = x;
@@ -432,7 +462,7 @@ bool NodeSearch::Search(vtkIdType i, int sweep, double threshold, bool onShape, 
         x[c] = from[c] + step * d[c];
       }
       this->Constrain(i, x.data(), onShape, level);
-      const double q = this->Objective(i, &star);
+      const double q = this->Objective(i, &star, best, &lead);
       if (q > best)
       {
         best = q;

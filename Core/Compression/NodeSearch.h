@@ -11,6 +11,7 @@
 #include "Settings.h"
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace crystalmesh
@@ -66,8 +67,10 @@ private:
   // The metric of node i's k-th tet (from `star`, if given).
   double TetQuality(vtkIdType i, int k, const Star* star) const;
   double MinTriangleQuality(vtkIdType i) const;
-  double SoftTetQuality(vtkIdType i, const Star* star) const;
-  double Objective(vtkIdType i, const Star* star = nullptr) const;
+  double SoftTetQuality(vtkIdType i, const Star* star, double floor, double offset, int* lead) const;
+  // Node i's objective, or -Infinity once it is sure to be at most `floor`.
+  double Objective(vtkIdType i, const Star* star = nullptr,
+    double floor = -std::numeric_limits<double>::infinity(), int* lead = nullptr) const;
   double SmallestAltitude(vtkIdType i) const;
   void Constrain(vtkIdType i, double x[3], bool onShape, double level) const;
   int Directions(vtkIdType i, uint64_t& seed, int scale, double dirs[32][3]) const;
