@@ -99,81 +99,87 @@ double NodeSearch::MinTriangleQuality(vtkIdType i) const
 
 //------------------------------------------------------------------------------
 // Soft minimum of the node's tet metrics: smooth where the plain minimum has
-// ridges that a pattern search cannot climb. Never above the plain minimum
-// (the sum below is at least 1), so a trial is sure to lose as soon as one
-// tet's metric plus `offset` is at or below `floor`: it gives up then
-// (-Infinity), starting with the tet that gave up last (`lead`). Only the
-// order the tets are scored in changes; the sum keeps its order, and so its
-// bits.
+// ridges that a pattern search cannot climb.
+//
+// A search only asks whether a trial beats `floor` (its best so far), and
+// most trials do not: the soft minimum plus `offset` is above floor only if
+// the sum over the tets of exp(-p (q + offset - floor)) is below 1, and a
+// trial gives up (-Infinity) as soon as the tets scored so far take that
+// sum past 1 by a margin far above rounding (so no trial that would win
+// gives up). The tets go in `order`, the worst at the node's last winning
+// position first: they take the sum past 1 soonest. Only the order the
+// tets are scored in changes; the soft minimum's own sum keeps its order,
+// and so its bits.
 double NodeSearch::SoftTetQuality(
-  vtkIdType i, const Star* star, double floor, double offset, int* lead) const
+  vtkIdType i, const Star* star, double floor, double offset, Order* order) const
 {
+  constexpr double Sure = 1 + 1e-6;
   const int n = static_cast<int>(this->Mesh.NodeTets.End(i) - this->Mesh.NodeTets.Begin(i));
-  const int first = lead && *lead < n ? *lead : 0;
-  auto loses = [&](double q) { return q == -Infinity || q + offset <= floor; };
+  const bool ordered = order && static_cast<int>(order->size()) == n;
   const double p = this->Settings.SoftMinSharpness;
-  if (p <= 0)
-  {
-    double m = Infinity;
-    for (int j = 0; j < n; ++j)
-    {
-      const int k = j == 0 ? first : (j <= first ? j - 1 : j);
-      m = std::min(m, this->TetQuality(i, k, star));
-      if (loses(m))
-      {
-        if (lead)
-        {
-          *lead = k;
-        }
-        return -Infinity;
-      }
-    }
-    return m;
-  }
   // Every tet counts: refined meshes have nodes with more than 64 tets (up
   // to 96 in the adaptive bunny), whose tets past the 64th the search once
   // left out.
   double buffer[64];
   std::vector<double> more(n > 64 ? n : 0);
   double* qs = n > 64 ? more.data() : buffer;
-  double m = Infinity;
+  double m = Infinity, losing = 0;
   for (int j = 0; j < n; ++j)
   {
-    const int k = j == 0 ? first : (j <= first ? j - 1 : j);
+    const int k = ordered ? (*order)[j] : j;
     qs[k] = this->TetQuality(i, k, star);
-    if (loses(qs[k]))
+    if (qs[k] == -Infinity || qs[k] + offset <= floor)
     {
-      if (lead)
-      {
-        *lead = k;
-      }
       return -Infinity;
     }
     m = std::min(m, qs[k]);
+    if (p > 0 && floor > -Infinity)
+    {
+      losing += std::exp(-p * (qs[k] + offset - floor));
+      if (losing >= Sure)
+      {
+        return -Infinity;
+      }
+    }
   }
-  double sum = 0;
-  for (int k = 0; k < n; ++k)
+  double soft = m;
+  if (p > 0)
   {
-    sum += std::exp(-p * (qs[k] - m));
+    double sum = 0;
+    for (int k = 0; k < n; ++k)
+    {
+      sum += std::exp(-p * (qs[k] - m));
+    }
+    soft = m - std::log(sum) / p;
   }
-  return m - std::log(sum) / p;
+  if (order && soft + offset > floor)
+  {
+    // A winning trial (or the first score): its worst tets go first next.
+    order->resize(n);
+    for (int k = 0; k < n; ++k)
+    {
+      (*order)[k] = k;
+    }
+    std::sort(order->begin(), order->end(), [qs](int a, int b) { return qs[a] < qs[b]; });
+  }
+  return soft;
 }
 
 //------------------------------------------------------------------------------
 // The node's objective at its current position; -Infinity as soon as it is
 // sure to be at or below `floor` (see SoftTetQuality).
-double NodeSearch::Objective(vtkIdType i, const Star* star, double floor, int* lead) const
+double NodeSearch::Objective(vtkIdType i, const Star* star, double floor, Order* order) const
 {
   // The sweeps add the paper's boundary-triangle term; the shape quality's
   // searches (polish, mend, relax) leave it out, as it could trade a tet's
   // shape for its boundary triangle's.
   if (!this->Mesh.Boundary[i] || this->Metric.Shape)
   {
-    return this->SoftTetQuality(i, star, floor, 0, lead);
+    return this->SoftTetQuality(i, star, floor, 0, order);
   }
   // (Rounding is monotone: soft <= q implies soft + t <= q + t.)
   const double t = this->MinTriangleQuality(i);
-  const double q = this->SoftTetQuality(i, star, floor, t, lead);
+  const double q = this->SoftTetQuality(i, star, floor, t, order);
   return q == -Infinity ? q : q + t;
 }
 
@@ -393,7 +399,7 @@ int NodeSearch::Directions(vtkIdType i, uint64_t& seed, int scale, double dirs[3
 // better than `best`. It makes the long moves that small pattern steps would
 // take many sweeps for.
 bool NodeSearch::TryLaplacian(
-  vtkIdType i, bool onShape, double level, double& best, const Star* star) const
+  vtkIdType i, bool onShape, double level, double& best, const Star* star, Order* order) const
 {
   const bool boundary = this->Mesh.Boundary[i] != 0;
   auto& x = this->Mesh.X[i];
@@ -420,7 +426,7 @@ bool NodeSearch::TryLaplacian(
     x[k] = c[k] / n;
   }
   this->Constrain(i, x.data(), onShape, level);
-  const double q = this->Objective(i, star, best);
+  const double q = this->Objective(i, star, best, order);
   if (q > best)
   {
     best = q;
@@ -444,11 +450,12 @@ bool NodeSearch::Search(vtkIdType i, int sweep, double threshold, bool onShape, 
   const double level = this->Mesh.Boundary[i] ? this->Shape.Level(i, x.data()) : 0;
 
   const Star star = this->MakeStar(i);
-  double best = this->Objective(i, &star);
+  Order order;
+  double best = this->Objective(i, &star, -Infinity, &order);
   const bool movedByLaplacian =
-    this->Settings.Laplacian && this->TryLaplacian(i, onShape, level, best, &star);
+    this->Settings.Laplacian && this->TryLaplacian(i, onShape, level, best, &star, &order);
   double step = this->Settings.InitialStepFraction * this->SmallestAltitude(i);
-  int strikes = 0, moves = 0, next = 0, lead = 0;
+  int strikes = 0, moves = 0, next = 0;
   while (strikes < this->Settings.Strikes && moves < scale * this->Settings.MaxMovesPerNode && step > 0)
   {
     const Point from = x;
@@ -462,7 +469,7 @@ bool NodeSearch::Search(vtkIdType i, int sweep, double threshold, bool onShape, 
         x[c] = from[c] + step * d[c];
       }
       this->Constrain(i, x.data(), onShape, level);
-      const double q = this->Objective(i, &star, best, &lead);
+      const double q = this->Objective(i, &star, best, &order);
       if (q > best)
       {
         best = q;

@@ -67,14 +67,17 @@ private:
   // The metric of node i's k-th tet (from `star`, if given).
   double TetQuality(vtkIdType i, int k, const Star* star) const;
   double MinTriangleQuality(vtkIdType i) const;
-  double SoftTetQuality(vtkIdType i, const Star* star, double floor, double offset, int* lead) const;
+  // The order a search scores node i's tets in (see SoftTetQuality).
+  using Order = std::vector<int>;
+  double SoftTetQuality(vtkIdType i, const Star* star, double floor, double offset, Order* order) const;
   // Node i's objective, or -Infinity once it is sure to be at most `floor`.
   double Objective(vtkIdType i, const Star* star = nullptr,
-    double floor = -std::numeric_limits<double>::infinity(), int* lead = nullptr) const;
+    double floor = -std::numeric_limits<double>::infinity(), Order* order = nullptr) const;
   double SmallestAltitude(vtkIdType i) const;
   void Constrain(vtkIdType i, double x[3], bool onShape, double level) const;
   int Directions(vtkIdType i, uint64_t& seed, int scale, double dirs[32][3]) const;
-  bool TryLaplacian(vtkIdType i, bool onShape, double level, double& best, const Star* star) const;
+  bool TryLaplacian(
+    vtkIdType i, bool onShape, double level, double& best, const Star* star, Order* order) const;
 };
 }
 
