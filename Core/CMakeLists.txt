@@ -80,3 +80,9 @@ vtk_module_link(CrystalMesh::Core
   PUBLIC Eigen3::Eigen
   PRIVATE OpenVDB::openvdb TBB::tbb)
 crystalmesh_warnings(CrystalMesh::Core)
+# No errno from the math functions: sqrt then compiles to one instruction
+# that the quality metric's hot loops can inline, with the same results
+# (nothing here reads errno).
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  vtk_module_compile_options(CrystalMesh::Core PRIVATE -fno-math-errno)
+endif ()
