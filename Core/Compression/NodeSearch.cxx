@@ -155,12 +155,26 @@ double NodeSearch::SoftTetQuality(
   if (order && soft + offset > floor)
   {
     // A winning trial (or the first score): its worst tets go first next.
-    order->resize(n);
-    for (int k = 0; k < n; ++k)
+    // An insertion sort, as a small step leaves the order nearly sorted.
+    if (!ordered)
     {
-      (*order)[k] = k;
+      order->resize(n);
+      for (int k = 0; k < n; ++k)
+      {
+        (*order)[k] = k;
+      }
     }
-    std::sort(order->begin(), order->end(), [qs](int a, int b) { return qs[a] < qs[b]; });
+    int* o = order->data();
+    for (int j = 1; j < n; ++j)
+    {
+      const int k = o[j];
+      int h = j;
+      for (; h > 0 && qs[o[h - 1]] > qs[k]; --h)
+      {
+        o[h] = o[h - 1];
+      }
+      o[h] = k;
+    }
   }
   return soft;
 }
