@@ -795,25 +795,33 @@ public:
     };
     // Node k's tets with k's corner free (the others stay put while k
     // moves), and the worst of them at k's place, given up on as soon as one
-    // is at or below `floor`: the last tet to give up goes first.
+    // is at or below `floor`. The tets go worst first (at k's last winning
+    // place), after the one that last gave up: they give up soonest.
     std::vector<TetWithMovingCorner> moving;
-    size_t lead = 0;
+    std::vector<size_t> order;
+    std::vector<double> scores;
     auto worst = [&](size_t k, double floor) {
-      if (moving.empty())
+      double w = Infinity;
+      for (size_t j = 0; j < order.size(); ++j)
       {
-        return Infinity;
-      }
-      double w = moving[lead].Quality(at[k].data(), this->Metric);
-      for (size_t j = 0; j < moving.size() && w > floor; ++j)
-      {
-        if (j != lead)
+        scores[order[j]] = moving[order[j]].Quality(at[k].data(), this->Metric);
+        w = std::min(w, scores[order[j]]);
+        if (w <= floor)
         {
-          w = std::min(w, moving[j].Quality(at[k].data(), this->Metric));
-          if (w <= floor)
-          {
-            lead = j;
-          }
+          std::rotate(order.begin(), order.begin() + j, order.begin() + j + 1);
+          return w;
         }
+      }
+      // A win (or the first score): sort the order by the new scores.
+      for (size_t j = 1; j < order.size(); ++j)
+      {
+        const size_t c = order[j];
+        size_t h = j;
+        for (; h > 0 && scores[order[h - 1]] > scores[c]; --h)
+        {
+          order[h] = order[h - 1];
+        }
+        order[h] = c;
       }
       return w;
     };
@@ -822,12 +830,17 @@ public:
       for (size_t k = 0; k < movable.size(); ++k)
       {
         moving.clear();
-        lead = 0;
         for (size_t c : around[k])
         {
           const Tet& t = tets[c];
           moving.emplace_back(position(t[0]), position(t[1]), position(t[2]), position(t[3]),
             static_cast<int>(std::find(t.begin(), t.end(), movable[k]) - t.begin()));
+        }
+        order.resize(moving.size());
+        scores.resize(moving.size());
+        for (size_t j = 0; j < order.size(); ++j)
+        {
+          order[j] = j;
         }
         double best = worst(k, -Infinity);
         double h = k < first && pass == 0 ? newStep : step;
