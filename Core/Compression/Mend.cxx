@@ -812,17 +812,7 @@ public:
           return w;
         }
       }
-      // A win (or the first score): sort the order by the new scores.
-      for (size_t j = 1; j < order.size(); ++j)
-      {
-        const size_t c = order[j];
-        size_t h = j;
-        for (; h > 0 && scores[order[h - 1]] > scores[c]; --h)
-        {
-          order[h] = order[h - 1];
-        }
-        order[h] = c;
-      }
+      SortWorstFirst(order, scores.data()); // a win (or the first score)
       return w;
     };
     for (int pass = 0; pass < 2; ++pass)

@@ -113,6 +113,8 @@ double NodeSearch::MinTriangleQuality(vtkIdType i) const
 double NodeSearch::SoftTetQuality(
   vtkIdType i, const Star* star, double floor, double offset, Order* order) const
 {
+  // A sum of 1 + 1e-6 puts the soft minimum ln(1 + 1e-6) / p (5e-8 at
+  // p = 20) below floor: far more than its sums and logarithm round by.
   constexpr double Sure = 1 + 1e-6;
   const int n = static_cast<int>(this->Mesh.NodeTets.End(i) - this->Mesh.NodeTets.Begin(i));
   const bool ordered = order && static_cast<int>(order->size()) == n;
@@ -155,7 +157,6 @@ double NodeSearch::SoftTetQuality(
   if (order && soft + offset > floor)
   {
     // A winning trial (or the first score): its worst tets go first next.
-    // An insertion sort, as a small step leaves the order nearly sorted.
     if (!ordered)
     {
       order->resize(n);
@@ -164,17 +165,7 @@ double NodeSearch::SoftTetQuality(
         (*order)[k] = k;
       }
     }
-    int* o = order->data();
-    for (int j = 1; j < n; ++j)
-    {
-      const int k = o[j];
-      int h = j;
-      for (; h > 0 && qs[o[h - 1]] > qs[k]; --h)
-      {
-        o[h] = o[h - 1];
-      }
-      o[h] = k;
-    }
+    SortWorstFirst(*order, qs);
   }
   return soft;
 }

@@ -88,6 +88,26 @@ CRYSTALMESHCORE_EXPORT double ReferenceQuality(const QualityMetric& metric);
 /** a_t/L_t + 1/psi_M of a triangle (psi_M its largest angle, radians). */
 CRYSTALMESHCORE_EXPORT double TriangleOptimizationQuality(
   const double* p0, const double* p1, const double* p2);
+
+/**
+ * Sorts `order`, indices into `scores`, worst score first: the order the
+ * searches score a node's tets in, so that a losing trial gives up soonest.
+ * An insertion sort, as one search step leaves the last order nearly sorted.
+ */
+template <typename Index>
+void SortWorstFirst(std::vector<Index>& order, const double* scores)
+{
+  for (size_t j = 1; j < order.size(); ++j)
+  {
+    const Index c = order[j];
+    size_t h = j;
+    for (; h > 0 && scores[order[h - 1]] > scores[c]; --h)
+    {
+      order[h] = order[h - 1];
+    }
+    order[h] = c;
+  }
+}
 }
 
 #endif
