@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace crystalmesh
 {
@@ -828,10 +829,7 @@ public:
         }
         order.resize(moving.size());
         scores.resize(moving.size());
-        for (size_t j = 0; j < order.size(); ++j)
-        {
-          order[j] = j;
-        }
+        std::iota(order.begin(), order.end(), 0);
         double best = worst(k, -Infinity);
         double h = k < first && pass == 0 ? newStep : step;
         for (int level = 0; level < 5; ++level, h *= 0.5)

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace crystalmesh
 {
@@ -72,13 +73,13 @@ double NodeSearch::TetQuality(vtkIdType i, int k, const Star* star) const
 }
 
 //------------------------------------------------------------------------------
-double NodeSearch::MinTetQuality(vtkIdType i, const Star* star) const
+double NodeSearch::MinTetQuality(vtkIdType i) const
 {
   double q = Infinity;
   const int n = static_cast<int>(this->Mesh.NodeTets.End(i) - this->Mesh.NodeTets.Begin(i));
   for (int k = 0; k < n && q != -Infinity; ++k)
   {
-    q = std::min(q, this->TetQuality(i, k, star));
+    q = std::min(q, this->TetQuality(i, k, nullptr));
   }
   return q;
 }
@@ -160,10 +161,7 @@ double NodeSearch::SoftTetQuality(
     if (!ordered)
     {
       order->resize(n);
-      for (int k = 0; k < n; ++k)
-      {
-        (*order)[k] = k;
-      }
+      std::iota(order->begin(), order->end(), 0);
     }
     SortWorstFirst(*order, qs);
   }

@@ -57,8 +57,8 @@ struct NodeSearch
   using Star = std::vector<TetWithMovingCorner>;
   Star MakeStar(vtkIdType i) const;
 
-  /** The worst metric of node i's tets (from `star`, Star(i), if given). */
-  double MinTetQuality(vtkIdType i, const Star* star = nullptr) const;
+  /** The worst metric of node i's tets. */
+  double MinTetQuality(vtkIdType i) const;
   /** The quality of the BCC lattice's tet under Metric. */
   double LatticeQuality() const;
 
