@@ -14,6 +14,10 @@ namespace crystalmesh
 {
 namespace
 {
+// The metric's pieces are inlined into every caller (GCC otherwise leaves
+// some of them calls): they run in every trial of the searches.
+#define CRYSTALMESH_INLINE [[gnu::always_inline]] inline
+
 constexpr double Infinity = std::numeric_limits<double>::infinity();
 
 // The shape quality's constants (see the header): the regular tet's
@@ -27,7 +31,7 @@ const double LatticeAOverL = std::sqrt(0.5);
 // acos to within 2e-8 radians (Abramowitz and Stegun 4.4.46), several times
 // faster than std::acos: the shape quality runs in every trial of the
 // polish and the mend.
-double FastAcos(double x)
+CRYSTALMESH_INLINE double FastAcos(double x)
 {
   const double a = std::min(std::abs(x), 1.0);
   const double p = 1.5707963050 +
@@ -57,13 +61,13 @@ struct TetParts
   double NormalLength[4];
 };
 
-void ComputeEdge(const double* const p[4], int e, TetParts& t)
+CRYSTALMESH_INLINE void ComputeEdge(const double* const p[4], int e, TetParts& t)
 {
   Sub(p[TetEdges[e][1]], p[TetEdges[e][0]], t.Edge[e]);
   t.Edge2[e] = Dot(t.Edge[e], t.Edge[e]);
 }
 
-void ComputeNormal(int f, TetParts& t)
+CRYSTALMESH_INLINE void ComputeNormal(int f, TetParts& t)
 {
   Cross(t.Edge[NormalEdges[f][0]], t.Edge[NormalEdges[f][1]], t.Normal[f]);
   t.NormalLength[f] = std::sqrt(Dot(t.Normal[f], t.Normal[f]));
@@ -71,7 +75,7 @@ void ComputeNormal(int f, TetParts& t)
 
 // The metric from the parts (the same operations, in the same order,
 // whichever parts were computed once for many trials).
-double Quality(const TetParts& t, const QualityMetric& metric)
+CRYSTALMESH_INLINE double Quality(const TetParts& t, const QualityMetric& metric)
 {
   const double vol6 = -Dot(t.Normal[3], t.Edge[2]);
   if (!(vol6 > 0))
