@@ -85,6 +85,25 @@ double NodeSearch::MinTetQuality(vtkIdType i) const
 }
 
 //------------------------------------------------------------------------------
+double NodeSearch::MinTetQuality(vtkIdType i, std::vector<double>& scores) const
+{
+  const int n = static_cast<int>(this->Mesh.NodeTets.End(i) - this->Mesh.NodeTets.Begin(i));
+  scores.resize(n);
+  double q = Infinity;
+  for (int k = 0; k < n; ++k)
+  {
+    scores[k] = this->TetQuality(i, k, nullptr);
+    q = std::min(q, scores[k]);
+    if (q == -Infinity)
+    {
+      scores.clear();
+      break;
+    }
+  }
+  return q;
+}
+
+//------------------------------------------------------------------------------
 double NodeSearch::MinTriangleQuality(vtkIdType i) const
 {
   double q = Infinity;
@@ -111,8 +130,8 @@ double NodeSearch::MinTriangleQuality(vtkIdType i) const
 // position first: they take the sum past 1 soonest. Only the order the
 // tets are scored in changes; the soft minimum's own sum keeps its order,
 // and so its bits.
-double NodeSearch::SoftTetQuality(
-  vtkIdType i, const Star* star, double floor, double offset, Order* order) const
+double NodeSearch::SoftTetQuality(vtkIdType i, const Star* star, double floor, double offset,
+  Order* order, const std::vector<double>* scores) const
 {
   // A sum of 1 + 1e-6 puts the soft minimum ln(1 + 1e-6) / p (5e-8 at
   // p = 20) below floor: far more than its sums and logarithm round by.
@@ -130,7 +149,7 @@ double NodeSearch::SoftTetQuality(
   for (int j = 0; j < n; ++j)
   {
     const int k = ordered ? (*order)[j] : j;
-    qs[k] = this->TetQuality(i, k, star);
+    qs[k] = scores ? (*scores)[k] : this->TetQuality(i, k, star);
     if (qs[k] == -Infinity || qs[k] + offset <= floor)
     {
       return -Infinity;
@@ -171,18 +190,23 @@ double NodeSearch::SoftTetQuality(
 //------------------------------------------------------------------------------
 // The node's objective at its current position; -Infinity as soon as it is
 // sure to be at or below `floor` (see SoftTetQuality).
-double NodeSearch::Objective(vtkIdType i, const Star* star, double floor, Order* order) const
+double NodeSearch::Objective(vtkIdType i, const Star* star, double floor, Order* order,
+  const std::vector<double>* scores) const
 {
+  if (scores && scores->empty())
+  {
+    scores = nullptr; // (an inverted tet: MinTetQuality kept none)
+  }
   // The sweeps add the paper's boundary-triangle term; the shape quality's
   // searches (polish, mend, relax) leave it out, as it could trade a tet's
   // shape for its boundary triangle's.
   if (!this->Mesh.Boundary[i] || this->Metric.Shape)
   {
-    return this->SoftTetQuality(i, star, floor, 0, order);
+    return this->SoftTetQuality(i, star, floor, 0, order, scores);
   }
   // (Rounding is monotone: soft <= q implies soft + t <= q + t.)
   const double t = this->MinTriangleQuality(i);
-  const double q = this->SoftTetQuality(i, star, floor, t, order);
+  const double q = this->SoftTetQuality(i, star, floor, t, order, scores);
   return q == -Infinity ? q : q + t;
 }
 
@@ -442,7 +466,10 @@ bool NodeSearch::TryLaplacian(
 //------------------------------------------------------------------------------
 bool NodeSearch::Search(vtkIdType i, int sweep, double threshold, bool onShape, int scale) const
 {
-  if (!this->Unsettled(i) || this->MinTetQuality(i) >= threshold)
+  // (The star's metrics are TetOptimizationQuality's bit for bit, so the
+  // first objective reuses the threshold test's.)
+  std::vector<double> scores;
+  if (!this->Unsettled(i) || this->MinTetQuality(i, scores) >= threshold)
   {
     return false;
   }
@@ -454,7 +481,7 @@ bool NodeSearch::Search(vtkIdType i, int sweep, double threshold, bool onShape, 
 
   const Star star = this->MakeStar(i);
   Order order;
-  double best = this->Objective(i, &star, -Infinity, &order);
+  double best = this->Objective(i, &star, -Infinity, &order, &scores);
   const bool movedByLaplacian =
     this->Settings.Laplacian && this->TryLaplacian(i, onShape, level, best, &star, &order);
   double step = this->Settings.InitialStepFraction * this->SmallestAltitude(i);

@@ -59,6 +59,11 @@ struct NodeSearch
 
   /** The worst metric of node i's tets. */
   double MinTetQuality(vtkIdType i) const;
+  /**
+   * The same, with every tet's metric in `scores` (in NodeTets order; left
+   * empty if a tet is inverted).
+   */
+  double MinTetQuality(vtkIdType i, std::vector<double>& scores) const;
   /** The quality of the BCC lattice's tet under Metric. */
   double LatticeQuality() const;
 
@@ -69,10 +74,13 @@ private:
   double MinTriangleQuality(vtkIdType i) const;
   // The order a search scores node i's tets in (see SoftTetQuality).
   using Order = std::vector<int>;
-  double SoftTetQuality(vtkIdType i, const Star* star, double floor, double offset, Order* order) const;
-  // Node i's objective, or -Infinity once it is sure to be at most `floor`.
+  double SoftTetQuality(vtkIdType i, const Star* star, double floor, double offset, Order* order,
+    const std::vector<double>* scores) const;
+  // Node i's objective, or -Infinity once it is sure to be at most `floor`
+  // (with `scores`, its tets' metrics where it is, known already).
   double Objective(vtkIdType i, const Star* star = nullptr,
-    double floor = -std::numeric_limits<double>::infinity(), Order* order = nullptr) const;
+    double floor = -std::numeric_limits<double>::infinity(), Order* order = nullptr,
+    const std::vector<double>* scores = nullptr) const;
   double SmallestAltitude(vtkIdType i) const;
   void Constrain(vtkIdType i, double x[3], bool onShape, double level) const;
   int Directions(vtkIdType i, uint64_t& seed, int scale, double dirs[32][3]) const;
