@@ -1249,16 +1249,6 @@ MendReport MendBadTets(CompressionMesh& mesh, double minQuality, const QualityMe
     return report;
   }
   const Mender mender(mesh, metric, distance, maxDeviation, leftAlone);
-  // Every bad tet's best change, in parallel: the mesh does not change
-  // during a round, so each is what the serial pass below would find.
-  std::vector<Change> best(bad.size());
-  vtkSMPTools::For(0, static_cast<vtkIdType>(bad.size()), [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType k = b; k < e; ++k)
-    {
-      best[k] = BestChange(mender, mesh, bad[k], split);
-    }
-  });
-
   // A change locks every node of the tets around its nodes: their adjacency
   // is stale for the rest of the round. Worst tet first.
   std::vector<char> locked(mesh.NumberOfNodes(), 0), dead(mesh.Tets.size(), 0);
@@ -1279,69 +1269,102 @@ MendReport MendBadTets(CompressionMesh& mesh, double minQuality, const QualityMe
     }
     return true;
   };
-  for (size_t k = 0; k < bad.size(); ++k)
+  auto open = [&](vtkIdType c) {
+    const Tet& t = mesh.Tets[c];
+    return !dead[c] && aroundFree(t[0]) && aroundFree(t[1]) && aroundFree(t[2]) && aroundFree(t[3]);
+  };
+  // The bad tets' best changes are found a batch at a time, in parallel,
+  // and taken in order. A tet a change has locked waits for the next round
+  // and is not searched (on the adaptive bunny, three quarters of the split
+  // rounds' search time went to such tets when all were). A change locks
+  // all that an open tet's search reads (the nodes of the tets around its
+  // nodes' neighbours, and their adjacency), so an open tet's best change is
+  // the one it has at the start of the round: the batch size changes only
+  // how many searches are skipped, never the mesh.
+  constexpr size_t Batch = 64;
+  std::vector<Change> best(Batch);
+  for (size_t first = 0; first < bad.size(); first += Batch)
   {
-    const vtkIdType c = bad[k];
-    const Tet t = mesh.Tets[c];
-    if (best[k].Quality == -Infinity || dead[c])
+    const size_t count = std::min(Batch, bad.size() - first);
+    std::vector<char> search(count);
+    for (size_t k = 0; k < count; ++k)
     {
-      continue;
+      search[k] = open(bad[first + k]);
     }
-    if (!aroundFree(t[0]) || !aroundFree(t[1]) || !aroundFree(t[2]) || !aroundFree(t[3]))
-    {
-      waiting.insert(waiting.end(), t.begin(), t.end()); // for the next round
-      continue;
-    }
-    const Change& change = best[k];
-    bool free = true; // a split's moves change the tets around the nodes it moves too
-    for (const auto& move : change.Moves)
-    {
-      free = free && aroundFree(move.first);
-    }
-    if (!free)
-    {
-      waiting.insert(waiting.end(), t.begin(), t.end());
-      continue;
-    }
-    // (The nodes it moves are nodes of the tets it removes, so the locks
-    // below cover the tets around them.)
-    for (const auto& move : change.Moves)
-    {
-      mesh.X[move.first] = move.second;
-    }
-    for (vtkIdType r : change.Removed)
-    {
-      for (vtkIdType w : mesh.Tets[r])
+    vtkSMPTools::For(0, static_cast<vtkIdType>(count), 1, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType k = b; k < e; ++k)
       {
-        for (const vtkIdType* n = mesh.NodeTets.Begin(w); n != mesh.NodeTets.End(w); ++n)
+        best[k] = search[k] ? BestChange(mender, mesh, bad[first + k], split) : Change();
+      }
+    });
+    for (size_t k = 0; k < count; ++k)
+    {
+      const vtkIdType c = bad[first + k];
+      const Tet t = mesh.Tets[c];
+      if (dead[c])
+      {
+        continue;
+      }
+      if (!open(c))
+      {
+        waiting.insert(waiting.end(), t.begin(), t.end()); // for the next round
+        continue;
+      }
+      const Change& change = best[k];
+      if (change.Quality == -Infinity)
+      {
+        continue;
+      }
+      bool free = true; // a split's moves change the tets around the nodes it moves too
+      for (const auto& move : change.Moves)
+      {
+        free = free && aroundFree(move.first);
+      }
+      if (!free)
+      {
+        waiting.insert(waiting.end(), t.begin(), t.end());
+        continue;
+      }
+      // (The nodes it moves are nodes of the tets it removes, so the locks
+      // below cover the tets around them.)
+      for (const auto& move : change.Moves)
+      {
+        mesh.X[move.first] = move.second;
+      }
+      for (vtkIdType r : change.Removed)
+      {
+        for (vtkIdType w : mesh.Tets[r])
         {
-          for (vtkIdType x : mesh.Tets[*n])
+          for (const vtkIdType* n = mesh.NodeTets.Begin(w); n != mesh.NodeTets.End(w); ++n)
           {
-            locked[x] = 1;
+            for (vtkIdType x : mesh.Tets[*n])
+            {
+              locked[x] = 1;
+            }
           }
         }
+        dead[r] = 1;
       }
-      dead[r] = 1;
-    }
-    const vtkIdType addedNode = mesh.NumberOfNodes() + static_cast<vtkIdType>(addedPoints.size());
-    if (change.AddedLike >= 0)
-    {
-      addedPoints.push_back(change.AddedPoint);
-      addedLike.push_back(change.AddedLike);
-    }
-    for (Tet u : change.Added)
-    {
-      std::replace(u.begin(), u.end(), NewNode, addedNode);
-      added.push_back(u);
-      addedInput.push_back(mesh.InputTet[change.Removed[0]]);
-      if (!mesh.Material.empty())
+      const vtkIdType addedNode = mesh.NumberOfNodes() + static_cast<vtkIdType>(addedPoints.size());
+      if (change.AddedLike >= 0)
       {
-        addedMaterial.push_back(mesh.Material[change.Removed[0]]);
+        addedPoints.push_back(change.AddedPoint);
+        addedLike.push_back(change.AddedLike);
       }
+      for (Tet u : change.Added)
+      {
+        std::replace(u.begin(), u.end(), NewNode, addedNode);
+        added.push_back(u);
+        addedInput.push_back(mesh.InputTet[change.Removed[0]]);
+        if (!mesh.Material.empty())
+        {
+          addedMaterial.push_back(mesh.Material[change.Removed[0]]);
+        }
+      }
+      report.SettledCollapses += change.RemovedNode >= 0 && !change.Moves.empty();
+      ++(change.RemovedNode >= 0 ? report.Collapses
+                                 : change.AddedLike >= 0 ? report.Splits : report.Flips);
     }
-    report.SettledCollapses += change.RemovedNode >= 0 && !change.Moves.empty();
-    ++(change.RemovedNode >= 0 ? report.Collapses
-                               : change.AddedLike >= 0 ? report.Splits : report.Flips);
   }
   if (report.Collapses + report.Flips + report.Splits > 0)
   {

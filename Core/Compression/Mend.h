@@ -92,10 +92,11 @@ CRYSTALMESHCORE_EXPORT std::vector<vtkIdType> BadTets(const CompressionMesh& mes
  * interfaces stay as they are, and each material keeps its region (interface
  * nodes count as boundary nodes for the rules above). With `changed` (per
  * node), only the bad tets with a changed node are tried: the others were
- * tried in the last round, and had no change or are among its Waiting. Each
- * bad tet's best change is found in parallel; changes are then taken worst
- * tet first where their neighbourhoods are still untouched, so the result
- * does not depend on the thread count. With `floors`, the tets BadTets
+ * tried in the last round, and had no change or are among its Waiting. The
+ * bad tets' best changes are found in parallel and taken worst tet first
+ * where their neighbourhoods are still untouched (a tet whose neighbourhood
+ * a change touched is not searched, and waits for the next round), so the
+ * result does not depend on the thread count. With `floors`, the tets BadTets
  * leaves out are left alone. The mesh is rebuilt without the removed nodes
  * and tets; its InputNode and InputTet still name the input's indices (a new
  * tet names one it replaced).
