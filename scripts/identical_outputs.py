@@ -22,8 +22,11 @@ the same build differs in their last bits between runs. Their values are
 recorded and must agree to 1e-12 relative; their minima and maxima exactly.
 
 scripts/identical_outputs.json holds the digests of the meshes made with
-the mend's settled collapses of issue 17 (recorded with the build of the
-commit that added them; before, those made with its edge splits, recorded
+the mend that skips the searches of locked tets (recorded with the build of
+1f3461a, which changed two: the bunny's at 8/3 and its FEM mesh at 8/2;
+before, those of the
+mend's settled collapses of issue 17, recorded with the build of the commit
+that added them; before that, those made with its edge splits, recorded
 with the build of 22d1892, and before that those of the shape-quality polish and
 mend of issue 12, and before that those made before the restructure of
 issue 9, commit a7f4fd4, which every commit up to 9193d26 reproduced bit
