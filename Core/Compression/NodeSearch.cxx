@@ -193,10 +193,6 @@ double NodeSearch::SoftTetQuality(vtkIdType i, const Star* star, double floor, d
 double NodeSearch::Objective(vtkIdType i, const Star* star, double floor, Order* order,
   const std::vector<double>* scores) const
 {
-  if (scores && scores->empty())
-  {
-    scores = nullptr; // (an inverted tet: MinTetQuality kept none)
-  }
   // The sweeps add the paper's boundary-triangle term; the shape quality's
   // searches (polish, mend, relax) leave it out, as it could trade a tet's
   // shape for its boundary triangle's.
@@ -481,7 +477,8 @@ bool NodeSearch::Search(vtkIdType i, int sweep, double threshold, bool onShape, 
 
   const Star star = this->MakeStar(i);
   Order order;
-  double best = this->Objective(i, &star, -Infinity, &order, &scores);
+  // (MinTetQuality keeps no scores when a tet is inverted.)
+  double best = this->Objective(i, &star, -Infinity, &order, scores.empty() ? nullptr : &scores);
   const bool movedByLaplacian =
     this->Settings.Laplacian && this->TryLaplacian(i, onShape, level, best, &star, &order);
   double step = this->Settings.InitialStepFraction * this->SmallestAltitude(i);
