@@ -9,7 +9,11 @@ volume off the winding number's by more than 3%), crashes or hangs, and the
 worst quality seen. Failing seeds go to fuzz_soups_failures.json; rerun one with
 `pvpython Testing/Python/test_fuzz_soups.py --seeds S`.
 
-usage: pvpython scripts/fuzz_soups.py [--first 0] [--count 5000] [--batch 50] [--cells 32]
+With --no-limits only validity and topology are checked (the quality and
+volume limits are issue 15's at --cells 32; the ctest fuzz runs this way at
+--cells 10), and the quality is still printed and summarized.
+
+usage: pvpython scripts/fuzz_soups.py [--first 0] [--count 5000] [--batch 50] [--cells 32] [--no-limits]
 """
 import argparse
 import json
@@ -22,7 +26,7 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TEST = os.path.join(ROOT, "Testing", "Python", "test_fuzz_soups.py")
 LINE = re.compile(r"^(PASS|FAIL) seed (\d+): (.*)$")
-QUALITY = re.compile(r"(\d+) tets, dihedral ([\d.]+)-([\d.]+), aspect ([\d.]+), volume ([-+\d.]+)%")
+QUALITY = re.compile(r"(\d+) tets, dihedral ([\d.]+)-([\d.]+), aspect ([\d.]+)(?:, volume ([-+\d.]+)%)?")
 
 
 def environment():
@@ -36,9 +40,10 @@ def environment():
     return env
 
 
-def run_batch(seeds, cells, env, workdir):
+def run_batch(seeds, cells, limits, env, workdir):
     """The seeds' outcome: {seed: (PASS|FAIL|CRASH, text)}."""
-    proc = subprocess.run(["pvpython", TEST, "--cells", str(cells), "--limits", "--seeds", *map(str, seeds)],
+    proc = subprocess.run(["pvpython", TEST, "--cells", str(cells), *(["--limits"] if limits else []),
+                           "--seeds", *map(str, seeds)],
                           cwd=workdir, env=env,
                           capture_output=True, text=True, timeout=150 * len(seeds))
     seen = {}
@@ -50,7 +55,7 @@ def run_batch(seeds, cells, env, workdir):
     if missing:  # the child died (crash or watchdog) at the first missing seed
         seen[missing[0]] = ("CRASH", (proc.stderr.strip().splitlines() or ["no output"])[-1][:200])
         if len(missing) > 1:
-            seen.update(run_batch(missing[1:], cells, env, workdir))
+            seen.update(run_batch(missing[1:], cells, limits, env, workdir))
     return seen
 
 
@@ -60,13 +65,15 @@ def main():
     ap.add_argument("--count", type=int, default=5000)
     ap.add_argument("--batch", type=int, default=50)
     ap.add_argument("--cells", type=int, default=32, help="lattice cells (issue 15's limits are at 32)")
+    ap.add_argument("--no-limits", dest="limits", action="store_false",
+                    help="check validity and topology only, not issue 15's quality and volume limits")
     args = ap.parse_args()
     env, workdir = environment(), os.path.abspath("fuzz_soups_work")
     os.makedirs(workdir, exist_ok=True)
     outcome, start = {}, time.time()
     seeds = list(range(args.first, args.first + args.count))
     for b in range(0, len(seeds), args.batch):
-        batch = run_batch(seeds[b:b + args.batch], args.cells, env, workdir)
+        batch = run_batch(seeds[b:b + args.batch], args.cells, args.limits, env, workdir)
         for seed in sorted(batch):
             print(f"{batch[seed][0]} seed {seed}: {batch[seed][1]}", flush=True)
         outcome.update(batch)
@@ -80,15 +87,16 @@ def main():
              "volume": sum(1 for s in failed if "volume outside" in outcome[s][1])}
     kinds["topology"] = len(failed) - kinds["quality"] - kinds["volume"]
     crashed = sorted(s for s, (k, _) in outcome.items() if k == "CRASH")
-    print(f"{len(seeds)} soups (seeds {seeds[0]}-{seeds[-1]}, --cells {args.cells}) in {time.time() - start:.0f} s: "
+    print(f"{len(seeds)} soups (seeds {seeds[0]}-{seeds[-1]}, --cells {args.cells}{'' if args.limits else ', --no-limits'}) in {time.time() - start:.0f} s: "
           f"{valid} valid meshes, {errors} clear errors, {len(failed)} failures ({kinds['topology']} topology, "
           f"{kinds['quality']} quality, {kinds['volume']} volume), {len(crashed)} crashes or hangs")
     if meshes:
         low = min(float(m.group(2)) for m in meshes)
         high = max(float(m.group(3)) for m in meshes)
         worst = max(float(m.group(4)) for m in meshes)
-        off = max(abs(float(m.group(5))) for m in meshes)
-        print(f"worst: {low:.1f}-{high:.1f} degrees, aspect {worst:.2f}, volume off by {off:.2f}%")
+        volumes = [abs(float(m.group(5))) for m in meshes if m.group(5)]
+        off = f", volume off by {max(volumes):.2f}%" if volumes else ""
+        print(f"worst: {low:.1f}-{high:.1f} degrees, aspect {worst:.2f}{off}")
     with open("fuzz_soups_failures.json", "w") as f:
         json.dump({"failed": failed, "crashed": crashed,
                    "messages": {s: outcome[s][1] for s in failed + crashed}}, f, indent=1)
