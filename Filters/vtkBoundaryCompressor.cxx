@@ -24,6 +24,8 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 vtkStandardNewMacro(vtkBoundaryCompressor);
 
@@ -209,7 +211,14 @@ void vtkBoundaryCompressor::AddFigures(const crystalmesh::CompressionReport& rep
   crystalmesh::AddFieldValue(fd, "MendSplits", static_cast<double>(report.SplitEdges));
   crystalmesh::AddFieldValue(fd, "BoundaryDistanceMax", report.MaxBoundaryDistance);
   const double tolerance = this->Settings.FitTolerance * finestEdge;
-  const bool fits = report.MaxBoundaryDistance <= tolerance * (1 + 1e-9);
+  // The landing leaves nodes at the tolerance itself; far from the origin the
+  // coordinates' rounding adds a few of their ulps to that distance.
+  double bounds[6];
+  output->GetBounds(bounds);
+  const double magnitude = std::abs(*std::max_element(bounds, bounds + 6,
+    [](double x, double y) { return std::abs(x) < std::abs(y); }));
+  const bool fits = report.MaxBoundaryDistance <=
+    tolerance * (1 + 1e-9) + 64 * std::numeric_limits<double>::epsilon() * magnitude;
   crystalmesh::AddFieldInt(fd, "BoundaryFits", fits ? 1 : 0);
   const int method = this->Settings.Method;
   if (method == MASS_SPRING || method == FINITE_ELEMENT)

@@ -230,8 +230,7 @@ bool WeldEqualPoints(vtkPolyData* input, DistanceMesh& mesh, std::string& error)
         id = used++;
         double x[3];
         input->GetPoint(pts[k], x);
-        mesh.Points.push_back({ static_cast<float>(x[0]), static_cast<float>(x[1]),
-          static_cast<float>(x[2]) });
+        mesh.Points.push_back({ x[0], x[1], x[2] });
       }
       if (corners.empty() || id != corners.back())
       {

@@ -61,7 +61,7 @@ crystalmesh_python_test("open_surfaces_a" "test_open_surfaces.py" bunny_holes cu
   flipped_part nested_hollow scaled newell_teapot sheet_refused)
 crystalmesh_python_test("open_surfaces_b" "test_open_surfaces.py" misoriented
   duplicated_degenerate_nonmanifold soup_welded soup_gaps many_pieces teapot_open_shells
-  spot_uv_seams)
+  spot_uv_seams scaled_bunny)
 # 200 random soups, in two halves that run side by side.
 crystalmesh_python_test("fuzz_soups_a" "test_fuzz_soups.py" 0 100)
 crystalmesh_python_test("fuzz_soups_b" "test_fuzz_soups.py" 100 100)

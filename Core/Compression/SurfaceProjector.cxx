@@ -15,6 +15,34 @@ namespace crystalmesh
 namespace
 {
 constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+// OpenVDB's closest point on triangle abc to x (the level set uses it too).
+// OpenVDB takes two corners within 1e-7 of each other, absolute or
+// relative, for one point, and then returns the closest point of a segment
+// or a corner: so every triangle of a surface a few micrometres across, or
+// of a small part far from the origin, would be one. Such a triangle is
+// measured in its own frame instead: moved to a and scaled by a power of
+// two (exact) to a size near 1. Others go as they are, to the same result.
+openvdb::Vec3d ClosestOnTriangle(
+  const openvdb::Vec3d& a, const openvdb::Vec3d& b, const openvdb::Vec3d& c, const openvdb::Vec3d& x)
+{
+  openvdb::Vec3d uvw;
+  using openvdb::math::isApproxEqual;
+  if (!isApproxEqual(a, b) && !isApproxEqual(a, c) && !isApproxEqual(b, c))
+  {
+    return openvdb::math::closestPointOnTriangleToPoint(a, b, c, x, uvw);
+  }
+  const openvdb::Vec3d ab = b - a, ac = c - a, bc = c - b;
+  const double size = std::max({ ab.lengthSqr(), ac.lengthSqr(), bc.lengthSqr() });
+  if (!(size > 0))
+  {
+    return a; // one point
+  }
+  const double scale = std::exp2(-std::ilogb(std::sqrt(size)));
+  const openvdb::Vec3d q = openvdb::math::closestPointOnTriangleToPoint(
+    openvdb::Vec3d(0, 0, 0), ab * scale, ac * scale, (x - a) * scale, uvw);
+  return a + q / scale;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -137,11 +165,9 @@ double SurfaceProjector::Closest(const double x[3], double c[3]) const
         continue;
       }
       const auto& t = this->Triangles[this->Items[n]];
-      // OpenVDB's closest point on a triangle (the level set uses it too).
-      openvdb::Vec3d uvw;
-      const openvdb::Vec3d qv = openvdb::math::closestPointOnTriangleToPoint(
-        openvdb::Vec3d(this->Points[t[0]].data()), openvdb::Vec3d(this->Points[t[1]].data()),
-        openvdb::Vec3d(this->Points[t[2]].data()), openvdb::Vec3d(x), uvw);
+      const openvdb::Vec3d qv = ClosestOnTriangle(openvdb::Vec3d(this->Points[t[0]].data()),
+        openvdb::Vec3d(this->Points[t[1]].data()), openvdb::Vec3d(this->Points[t[2]].data()),
+        openvdb::Vec3d(x));
       const double q[3] = { qv[0], qv[1], qv[2] };
       double d[3];
       Sub(q, x, d);

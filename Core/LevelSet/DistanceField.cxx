@@ -287,7 +287,7 @@ private:
   // The tree is built and queried in the box's index space, where the same
   // shape at any scale has the same coordinates.
   static std::vector<std::array<float, 3>> IndexSpace(
-    const std::vector<std::array<float, 3>>& points, const DistanceBox& box)
+    const std::vector<std::array<double, 3>>& points, const DistanceBox& box)
   {
     std::vector<std::array<float, 3>> index(points.size());
     for (size_t p = 0; p < points.size(); ++p)

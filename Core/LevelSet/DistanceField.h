@@ -18,7 +18,7 @@ namespace crystalmesh
 /** Triangles and quads over shared points: the shape a distance is measured to. */
 struct DistanceMesh
 {
-  std::vector<std::array<float, 3>> Points;
+  std::vector<std::array<double, 3>> Points; // double: a part far from the origin keeps its detail
   std::vector<std::array<uint32_t, 3>> Triangles;
   std::vector<std::array<uint32_t, 4>> Quads;
   // False: a closed, consistently oriented surface, signed by OpenVDB. True:

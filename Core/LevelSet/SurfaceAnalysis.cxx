@@ -105,7 +105,7 @@ std::vector<uint32_t> CrackPoints(
       open[e.first >> 32] = open[e.first & 0xffffffffu] = 1;
     }
   }
-  auto cell = [tolerance](float x) { return static_cast<int64_t>(std::floor(x / tolerance)); };
+  auto cell = [tolerance](double x) { return static_cast<int64_t>(std::floor(x / tolerance)); };
   auto key = [](int64_t i, int64_t j, int64_t k) {
     return (static_cast<uint64_t>(i) * 73856093u) ^ (static_cast<uint64_t>(j) * 19349663u) ^
       (static_cast<uint64_t>(k) * 83492791u);

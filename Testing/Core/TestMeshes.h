@@ -19,8 +19,10 @@ using SurfacePoints = std::vector<std::array<float, 3>>;
 using SurfaceTriangles = std::vector<std::array<uint32_t, 3>>;
 
 // A UV sphere, outward (or inward when flipped); only the upper part
-// (z > cut x radius) when cut > -1, leaving a hole below.
-inline void Sphere(const double centre[3], double radius, bool flip, double cut, SurfacePoints& points,
+// (z > cut x radius) when cut > -1, leaving a hole below. Its points are
+// floats (the winding number's type) in either point type.
+template <typename Points>
+inline void Sphere(const double centre[3], double radius, bool flip, double cut, Points& points,
   SurfaceTriangles& triangles)
 {
   const int nu = 48, nv = 24;

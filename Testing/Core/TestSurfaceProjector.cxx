@@ -2,7 +2,9 @@
 // Unit test of SurfaceProjector (Core/Compression/SurfaceProjector.h), which lands
 // boundary nodes on the input surface: its binned, culled search must find
 // the same closest distance as VTK's cell locator, near the surface, inside
-// it, far outside it and beside a small second component.
+// it, far outside it and beside a small second component; and the same
+// surface scaled by 1e-6 or moved 1e6 from the origin, the same distances
+// scaled (OpenVDB's closest point takes corners within 1e-7 for one).
 #include "TestHarness.h"
 #include "Compression/SurfaceProjector.h"
 
@@ -14,6 +16,7 @@
 #include <vtkStaticCellLocator.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -118,5 +121,40 @@ int main()
   std::cout << checked << " queries, worst difference from vtkStaticCellLocator " << worst
             << std::endl;
   CHECK(wrong == 0, wrong << " of " << checked << " closest distances differ from the locator's");
+
+  // The same surface and queries, tiny or far away.
+  for (const auto& frame : { std::array<double, 2>{ 1e-6, 0 }, std::array<double, 2>{ 1, 1e6 } })
+  {
+    auto moved = [&](const double x[3], double y[3]) {
+      for (int k = 0; k < 3; ++k)
+      {
+        y[k] = x[k] * frame[0] + frame[1];
+      }
+    };
+    std::vector<std::array<double, 3>> other(points.size());
+    for (size_t i = 0; i < points.size(); ++i)
+    {
+      moved(points[i].data(), other[i].data());
+    }
+    crystalmesh::SurfaceProjector there;
+    CHECK(there.Build(other, triangles, 0.05 * frame[0]), "Build, moved");
+    std::mt19937 again(11);
+    int off = 0;
+    double worstThere = 0;
+    for (int n = 0; n < 3000; ++n)
+    {
+      const double x[3] = { 1.5 * unit(again), 1.5 * unit(again), 1.5 * unit(again) };
+      double y[3], c[3], cy[3];
+      moved(x, y);
+      const double d = projector.Closest(x, c), dy = there.Closest(y, cy);
+      const double error = std::abs(dy / frame[0] - d);
+      worstThere = std::max(worstThere, error);
+      off += error > 1e-9 ? 1 : 0;
+    }
+    std::cout << "scaled by " << frame[0] << ", moved by " << frame[1]
+              << ": worst difference, in the first frame's units, " << worstThere << std::endl;
+    CHECK(off == 0, off << " of 3000 closest distances at scale " << frame[0] << " and offset "
+                        << frame[1] << " differ from the first frame's");
+  }
   return TEST_RESULT();
 }

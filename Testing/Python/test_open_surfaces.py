@@ -20,7 +20,8 @@ lib/soups.py, or the shipped bunny with holes cut), meshed by the CLI at
 - the public Newell teapot (open lid, body, spout) and Spot (split at its
   UV seams; welded by position it is closed), as people download them;
 - the cup scaled by 1e-6 and 1e6 gives the same mesh, scaled, to a tolerance
-  (see scaled());
+  (see scaled()); so does the closed bunny, scaled and far from the origin
+  (scaled_bunny());
 - a single open sheet, which has no inside, is refused with a message that
   says so, and nothing is written.
 
@@ -247,6 +248,37 @@ def scaled():
             f"nodes of the same connectivity within {100 * worst:.2f}% of the size, volume and quality equal")
 
 
+def scaled_bunny():
+    """The shipped bunny (closed, 70 thousand small triangles) scaled by 1e-6
+    and 1e6, and moved 1e6 from the origin, gives the mesh it gives where it
+    is: every figure within rounding of it (the float level set and the
+    optimizer's near-ties: tet counts within 0.5%, angles within 1 degree),
+    and the boundary fits. Until stop 39 OpenVDB's closest point on a
+    triangle, which treats corners within 1e-7 (absolute or relative) as
+    one, took every triangle at 1e-6 or 1e6 away for a point or a segment,
+    and the surface's points were floats, which round the far bunny to
+    1/16: 2.6 and 1.4 degrees, aspect 36 and 70, and no fit."""
+    pts, tris = bunny_part()
+    size = np.ptp(pts, axis=0).max()
+    runs = {}
+    for label, forward, back in (("1", 1.0, 0.0), ("1e-06", 1e-6, 0.0), ("1e+06", 1e6, 0.0), ("far", 1.0, 1e6)):
+        name = f"bunny_scaled_{label}"
+        r, field, _, grid = mesh(write((pts * forward + back, tris), name), name, 16)
+        judge(r, r["volume"])
+        require(field.get("BoundaryFits") == 1, f"at {label} the boundary does not fit the surface")
+        runs[label] = (r, field, forward)
+    r1 = runs["1"][0]
+    for label in ("1e-06", "1e+06", "far"):
+        r, field, forward = runs[label]
+        require(abs(r["tets"] / r1["tets"] - 1) <= 0.005, f"at {label}: {r['tets']} tets, at 1: {r1['tets']}")
+        volume = r["volume"] / forward ** 3 / r1["volume"] - 1
+        require(abs(volume) < 1e-3, f"at {label} the volume differs by {100 * volume:+.3f}%")
+        for key, tolerance in (("min_dihedral", 1.0), ("max_dihedral", 1.0), ("max_aspect", 0.1)):
+            require(abs(r[key] - r1[key]) <= tolerance, f"at {label} {key} is {r[key]:.2f}, at 1 {r1[key]:.2f}")
+    return "; ".join(f"{k}: {v[0]['tets']} tets, {v[0]['min_dihedral']:.1f}-{v[0]['max_dihedral']:.1f}, "
+                     f"aspect {v[0]['max_aspect']:.2f}" for k, v in runs.items()) + f" (size {size:.2f})"
+
+
 def cases():
     rng = np.random.default_rng(11)
     one = soups.sphere(radius=0.5)
@@ -287,6 +319,7 @@ def cases():
     yield "newell_teapot", public_model("teapot.obj", 6, 3)
     yield "spot_uv_seams", public_model("spot.obj", 0, 1)
     yield "scaled", scaled
+    yield "scaled_bunny", scaled_bunny
     yield "sheet_refused", sheet
 
 
