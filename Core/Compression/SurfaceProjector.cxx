@@ -16,22 +16,21 @@ namespace
 {
 constexpr double Infinity = std::numeric_limits<double>::infinity();
 
-// OpenVDB's closest point on triangle abc to x (the level set uses it too).
-// OpenVDB takes two corners within 1e-7 of each other, absolute or
-// relative, for one point, and then returns the closest point of a segment
-// or a corner: so every triangle of a surface a few micrometres across, or
-// of a small part far from the origin, would be one. Such a triangle is
-// measured in its own frame instead: moved to a and scaled by a power of
-// two (exact) to a size near 1. Others go as they are, to the same result.
-openvdb::Vec3d ClosestOnTriangle(
+// OpenVDB's closest point on a triangle treats two corners within 1e-7 of
+// each other, absolute or relative, as one point, and then returns the
+// closest point of a segment or a corner: so every triangle of a surface a
+// few micrometres across, or of a small part far from the origin, would be
+// one. Such a triangle is measured in its own frame instead: moved to its
+// first corner and scaled by a power of two (exact) to a size near 1.
+bool NeedsOwnFrame(const openvdb::Vec3d& a, const openvdb::Vec3d& b, const openvdb::Vec3d& c)
+{
+  using openvdb::math::isApproxEqual;
+  return isApproxEqual(a, b) || isApproxEqual(a, c) || isApproxEqual(b, c);
+}
+
+openvdb::Vec3d ClosestInOwnFrame(
   const openvdb::Vec3d& a, const openvdb::Vec3d& b, const openvdb::Vec3d& c, const openvdb::Vec3d& x)
 {
-  openvdb::Vec3d uvw;
-  using openvdb::math::isApproxEqual;
-  if (!isApproxEqual(a, b) && !isApproxEqual(a, c) && !isApproxEqual(b, c))
-  {
-    return openvdb::math::closestPointOnTriangleToPoint(a, b, c, x, uvw);
-  }
   const openvdb::Vec3d ab = b - a, ac = c - a, bc = c - b;
   const double size = std::max({ ab.lengthSqr(), ac.lengthSqr(), bc.lengthSqr() });
   if (!(size > 0))
@@ -39,6 +38,7 @@ openvdb::Vec3d ClosestOnTriangle(
     return a; // one point
   }
   const double scale = std::exp2(-std::ilogb(std::sqrt(size)));
+  openvdb::Vec3d uvw;
   const openvdb::Vec3d q = openvdb::math::closestPointOnTriangleToPoint(
     openvdb::Vec3d(0, 0, 0), ab * scale, ac * scale, (x - a) * scale, uvw);
   return a + q / scale;
@@ -74,8 +74,12 @@ bool SurfaceProjector::Build(const std::vector<std::array<double, 3>>& points,
   }
   meanEdge /= static_cast<double>(triangles.size());
   this->Spheres.resize(triangles.size());
+  this->OwnFrame.resize(triangles.size());
   for (size_t t = 0; t < triangles.size(); ++t)
   {
+    this->OwnFrame[t] = NeedsOwnFrame(openvdb::Vec3d(this->Points[triangles[t][0]].data()),
+      openvdb::Vec3d(this->Points[triangles[t][1]].data()),
+      openvdb::Vec3d(this->Points[triangles[t][2]].data()));
     auto& s = this->Spheres[t];
     for (int k = 0; k < 3; ++k)
     {
@@ -165,9 +169,12 @@ double SurfaceProjector::Closest(const double x[3], double c[3]) const
         continue;
       }
       const auto& t = this->Triangles[this->Items[n]];
-      const openvdb::Vec3d qv = ClosestOnTriangle(openvdb::Vec3d(this->Points[t[0]].data()),
-        openvdb::Vec3d(this->Points[t[1]].data()), openvdb::Vec3d(this->Points[t[2]].data()),
-        openvdb::Vec3d(x));
+      const openvdb::Vec3d p0(this->Points[t[0]].data()), p1(this->Points[t[1]].data()),
+        p2(this->Points[t[2]].data()), xv(x);
+      openvdb::Vec3d uvw;
+      const openvdb::Vec3d qv = this->OwnFrame[this->Items[n]]
+        ? ClosestInOwnFrame(p0, p1, p2, xv)
+        : openvdb::math::closestPointOnTriangleToPoint(p0, p1, p2, xv, uvw);
       const double q[3] = { qv[0], qv[1], qv[2] };
       double d[3];
       Sub(q, x, d);

@@ -33,6 +33,9 @@ private:
   // triangles that cannot be closer than its best so far without the exact
   // point-triangle test, which dominated the boundary's landing.
   std::vector<std::array<double, 4>> Spheres;
+  // Triangles measured in their own frame (see the .cxx): decided once here,
+  // not at every query.
+  std::vector<char> OwnFrame;
   double Origin[3] = { 0, 0, 0 };
   double Bin = 1;
   int Dims[3] = { 0, 0, 0 };
