@@ -22,9 +22,11 @@ the same build differs in their last bits between runs. Their values are
 recorded and must agree to 1e-12 relative; their minima and maxima exactly.
 
 scripts/identical_outputs.json holds the digests of the meshes made with
-the mend that skips the searches of locked tets (recorded with the build of
-1f3461a, which changed two: the bunny's at 8/3 and its FEM mesh at 8/2;
-before, those of the
+the surface's points in double (recorded with the build of 23a1961, which
+changed the nine of the OFF shapes, read as doubles, at rounding level;
+before, those of the mend that skips the searches of locked tets, recorded
+with the build of 1f3461a, which changed two: the bunny's at 8/3 and its
+FEM mesh at 8/2; before, those of the
 mend's settled collapses of issue 17, recorded with the build of the commit
 that added them; before that, those made with its edge splits, recorded
 with the build of 22d1892, and before that those of the shape-quality polish and
