@@ -66,6 +66,10 @@ crystalmesh_python_test("open_surfaces_b" "test_open_surfaces.py" misoriented
 crystalmesh_python_test("fuzz_soups_a" "test_fuzz_soups.py" 0 100)
 crystalmesh_python_test("fuzz_soups_b" "test_fuzz_soups.py" 100 100)
 set_tests_properties(Python.fuzz_soups_a Python.fuzz_soups_b PROPERTIES TIMEOUT 1200)
+# Three soups of the 200-soup run at --cells 32 whose creases and slits, finer
+# than the lattice, left the fit unfinished there and tets above aspect 4
+# (4.01, 4.03, 4.40) until the relax let such nodes move: issue 15's limits.
+crystalmesh_python_test("fuzz_soups_sharp" "test_fuzz_soups.py" --cells 32 --limits --seeds 93 140 159)
 # 100 random procedural shapes at random resolutions held to issue 17's
 # quality limits, in two halves; none may miss them.
 crystalmesh_python_test("stress_shapes_a" "test_stress_shapes.py" 0 50)

@@ -332,12 +332,12 @@ void NodeSearch::Constrain(vtkIdType i, double x[3], bool onShape, double level)
   {
     return;
   }
-  if (this->Band > 0)
+  if (!this->Band.empty())
   {
     const double phi = this->Shape.Level(i, x);
-    if (std::abs(phi) > this->Band)
+    if (std::abs(phi) > this->Band[i])
     {
-      this->Shape.ProjectToLevel(i, x, std::copysign(this->Band, phi), this->Tolerance, 2);
+      this->Shape.ProjectToLevel(i, x, std::copysign(this->Band[i], phi), this->Tolerance, 2);
     }
     return;
   }
@@ -357,7 +357,7 @@ void NodeSearch::Constrain(vtkIdType i, double x[3], bool onShape, double level)
 // of points on the sphere under a random rotation. Returns how many.
 int NodeSearch::Directions(vtkIdType i, uint64_t& seed, int scale, double dirs[32][3]) const
 {
-  if (this->Mesh.Boundary[i] && this->Band <= 0)
+  if (this->Mesh.Boundary[i] && this->Band.empty())
   {
     double n[3], t1[3], t2[3];
     this->Mesh.BoundaryNormal(i, n);

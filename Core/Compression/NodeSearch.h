@@ -34,9 +34,9 @@ struct NodeSearch
   // Each stamp is written only by its node's thread.
   mutable std::vector<int64_t> Moved, Settled;
   int64_t Clock = 0;
-  // > 0 in the relax: boundary nodes search in 3D and may stand off the
-  // shape by up to this distance instead of landing on it.
-  double Band = 0;
+  // Set in the relax: boundary node i searches in 3D and may stand off the
+  // shape by up to Band[i] instead of landing on it.
+  std::vector<double> Band = {};
 
   /** Move boundary node i by `fraction` of phi along the mesh normal (see the .cxx). */
   void MoveBoundaryNode(vtkIdType i, double fraction) const;

@@ -140,7 +140,7 @@ struct Sweeps
     double threshold = std::numeric_limits<double>::infinity()) const;
   // A search for the shape quality that has seen no sweep yet (every node
   // unsettled), as the mend's and the relax's polish start.
-  NodeSearch FreshSearch() const;
+  NodeSearch FreshSearch(const OptimizationSettings* settings = nullptr) const;
   // (With several processes, all stop when one is aborted.)
   bool Aborted(double fraction) const
   {
@@ -289,9 +289,10 @@ void Sweeps::SearchAround(NodeSearch& search, const std::vector<char>& mark,
 }
 
 //------------------------------------------------------------------------------
-NodeSearch Sweeps::FreshSearch() const
+NodeSearch Sweeps::FreshSearch(const OptimizationSettings* settings) const
 {
-  NodeSearch search{ this->Mesh, this->Shape, this->Settings, this->PolishMetric, this->Tolerance,
+  NodeSearch search{ this->Mesh, this->Shape, settings ? *settings : this->Settings,
+    this->PolishMetric, this->Tolerance,
     this->Slack, std::vector<int64_t>(this->Mesh.NumberOfNodes(), 0),
     std::vector<int64_t>(this->Mesh.NumberOfNodes(), -1) };
   search.Clock = 1;
@@ -430,28 +431,48 @@ bool Sweeps::Relax(double band)
   {
     return true;
   }
-  NodeSearch relax = this->FreshSearch();
-  relax.Band = band;
+  // First the boundary stands off by up to `band`: a node the fit left
+  // farther off (a part thinner or sharper than the lattice) is pulled back
+  // to the band by any move, so in effect pinned where it is. Then, from
+  // there, such a node may keep its distance but not go farther, so its tets
+  // improve too. That second pass raises the plain minimum of each node's
+  // tets, not the soft one (free to move that far, a node could trade its
+  // worst tet for the others'), so the worst tet never gets worse than the
+  // first pass left it.
   this->Band = band;
   const auto groups = this->Mesh.SweepGroups();
-  for (int p = 0; p < this->Settings.PolishSweeps; ++p)
+  OptimizationSettings plain = this->Settings;
+  plain.SoftMinSharpness = 0;
+  for (int pass = 0; pass < 2; ++pass)
   {
-    const std::vector<double> floors = this->StartFloors();
-    const std::vector<vtkIdType> bad =
-      BadTets(this->Mesh, this->PolishMetric, this->Settings.MendQuality, &floors);
-    if (bad.empty())
+    NodeSearch relax = this->FreshSearch(pass == 0 ? nullptr : &plain);
+    relax.Band.assign(this->Mesh.NumberOfNodes(), band);
+    for (vtkIdType i = 0; pass == 1 && i < this->Mesh.NumberOfNodes(); ++i)
     {
-      break;
-    }
-    std::vector<char> mark(this->Mesh.NumberOfNodes(), 0);
-    for (vtkIdType c : bad)
-    {
-      for (vtkIdType v : this->Mesh.Tets[c])
+      if (this->Mesh.Boundary[i])
       {
-        mark[v] = 1;
+        relax.Band[i] = std::max(band, std::abs(this->Shape.Level(i, this->Mesh.X[i].data())));
       }
     }
-    this->SearchAround(relax, mark, groups, p, 1000 + p);
+    for (int p = 0; p < this->Settings.PolishSweeps; ++p)
+    {
+      const std::vector<double> floors = this->StartFloors();
+      const std::vector<vtkIdType> bad =
+        BadTets(this->Mesh, this->PolishMetric, this->Settings.MendQuality, &floors);
+      if (bad.empty())
+      {
+        break;
+      }
+      std::vector<char> mark(this->Mesh.NumberOfNodes(), 0);
+      for (vtkIdType c : bad)
+      {
+        for (vtkIdType v : this->Mesh.Tets[c])
+        {
+          mark[v] = 1;
+        }
+      }
+      this->SearchAround(relax, mark, groups, p, 1000 * (pass + 1) + p);
+    }
   }
   return !this->Aborted(1.0);
 }

@@ -28,7 +28,8 @@ namespace crystalmesh
  * each followed by PolishSweeps around the new tets;
  * then, when the shape has no surface (a level set's zero), the relax: the
  * nodes of the tets still below it searched again with the boundary free to
- * stand off the shape by up to RelaxDistance x `finestEdge`. The polish, the
+ * stand off the shape by up to RelaxDistance x `finestEdge`, and then those
+ * the fit left farther off free to keep their distance. The polish, the
  * mend and the relax leave alone the tets at least as good as in the
  * candidate mesh (the red-green lattice's own shapes). Never inverts a
  * tet. Deterministic for any thread count (groups are independent sets).
