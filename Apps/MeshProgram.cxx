@@ -192,7 +192,8 @@ void AddOptions(ArgumentParser& cli, Options& o, vtkCrystallineMesher* m, vtkLab
   cli.Number("--relax-distance", "D",
     "optimization, for a level set or an open surface (no exact surface to fit): then let the "
     "boundary of tets still above the mend's aspect ratio stand off the shape by up to D finest "
-    "edges to improve them (0 keeps the boundary on the shape)",
+    "edges to improve them (a node the fit left farther off may keep its distance; 0 keeps the "
+    "boundary on the shape)",
     Show(m->GetRelaxDistance()), [m](double v) { m->SetRelaxDistance(v); }, Between(0, 10));
   cli.Number("--envelope-fraction", "F",
     "select: how far inside, as a fraction of each incident edge, a node must be to be enveloped",

@@ -164,7 +164,9 @@ public:
    * them: where the shape has features finer than the lattice (a sharp
    * concave crease where parts meet, a slit), a boundary pinned to it can
    * only squash its tets, and the level set is itself only as exact as its
-   * voxels. A Surface input is always fitted exactly. 0 keeps every boundary
+   * voxels. A node the fit left farther off (the fit's warning says how
+   * far) may keep its distance, but not go farther, so its tets improve too.
+   * A Surface input is always fitted exactly. 0 keeps every boundary
    * node on the shape (default 0.5). The fit figures say how far the
    * boundary ended from the shape.
    */

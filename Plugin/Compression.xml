@@ -75,7 +75,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RelaxDistance" command="SetRelaxDistance" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="2"/>
-        <Documentation>Optimization, when the shape is the level set's zero (no surface to fit): then the boundary of tets still below Mend Quality may stand off the shape by up to this many finest lattice edges where that improves them (sharp concave creases, slits finer than the lattice); 0 keeps the boundary on the shape. The fit figures say how far it ended.</Documentation>
+        <Documentation>Optimization, when the shape is the level set's zero (no surface to fit): then the boundary of tets still below Mend Quality may stand off the shape by up to this many finest lattice edges where that improves them (sharp concave creases, slits finer than the lattice); a node the fit left farther off may keep its distance. 0 keeps the boundary on the shape. The fit figures say how far it ended.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MaxMovesPerNode" command="SetMaxMovesPerNode" number_of_elements="1" default_values="30" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="100"/>

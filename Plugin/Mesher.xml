@@ -114,7 +114,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RelaxDistance" command="SetRelaxDistance" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="2"/>
-        <Documentation>Optimization, when the shape is the level set's zero (a label image, a .vdb, a surface the winding number signed): then the boundary of tets still below Mend Quality may stand off the shape by up to this many finest lattice edges where that improves them (sharp concave creases, slits finer than the lattice); 0 keeps the boundary on the shape. The fit figures say how far it ended.</Documentation>
+        <Documentation>Optimization, when the shape is the level set's zero (a label image, a .vdb, a surface the winding number signed): then the boundary of tets still below Mend Quality may stand off the shape by up to this many finest lattice edges where that improves them (sharp concave creases, slits finer than the lattice); a node the fit left farther off may keep its distance. 0 keeps the boundary on the shape. The fit figures say how far it ended.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CompressionMethod" values="0"/></Hints>
       </DoubleVectorProperty>
 
