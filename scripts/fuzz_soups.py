@@ -13,11 +13,16 @@ With --no-limits only validity and topology are checked (the quality and
 volume limits are issue 15's at --cells 32; the ctest fuzz runs this way at
 --cells 10), and the quality is still printed and summarized.
 
-usage: pvpython scripts/fuzz_soups.py [--first 0] [--count 5000] [--batch 50] [--cells 32] [--no-limits]
+Batches run side by side, one child per core (--jobs; each child on one
+thread), so the run uses the whole machine.
+
+usage: pvpython scripts/fuzz_soups.py [--first 0] [--count 5000] [--batch 50] [--cells 32] [--no-limits] [--jobs N]
 """
 import argparse
+import concurrent.futures
 import json
 import os
+import queue
 import re
 import subprocess
 import sys
@@ -67,18 +72,35 @@ def main():
     ap.add_argument("--cells", type=int, default=32, help="lattice cells (issue 15's limits are at 32)")
     ap.add_argument("--no-limits", dest="limits", action="store_false",
                     help="check validity and topology only, not issue 15's quality and volume limits")
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
+                    help="batches run at once, each child on one thread (default: the number of cores)")
     args = ap.parse_args()
-    env, workdir = environment(), os.path.abspath("fuzz_soups_work")
-    os.makedirs(workdir, exist_ok=True)
+    env = environment()
     outcome, start = {}, time.time()
     seeds = list(range(args.first, args.first + args.count))
-    for b in range(0, len(seeds), args.batch):
-        batch = run_batch(seeds[b:b + args.batch], args.cells, args.limits, env, workdir)
-        for seed in sorted(batch):
-            print(f"{batch[seed][0]} seed {seed}: {batch[seed][1]}", flush=True)
-        outcome.update(batch)
-        done = min(b + args.batch, len(seeds))
-        print(f"fuzz: {done}/{len(seeds)} seeds, {time.time() - start:.0f} s", file=sys.stderr, flush=True)
+    batches = [seeds[b:b + args.batch] for b in range(0, len(seeds), args.batch)]
+
+    # Each running child has a directory of its own (it writes its meshes and
+    # fuzz_failures.json there): a batch takes a free one and gives it back.
+    free = queue.Queue()
+    for j in range(max(1, args.jobs)):
+        workdir = os.path.abspath(os.path.join("fuzz_soups_work", str(j)))
+        os.makedirs(workdir, exist_ok=True)
+        free.put(workdir)
+
+    def run(k):
+        workdir = free.get()
+        try:
+            return run_batch(batches[k], args.cells, args.limits, env, workdir)
+        finally:
+            free.put(workdir)
+
+    with concurrent.futures.ThreadPoolExecutor(max(1, args.jobs)) as pool:
+        for batch in pool.map(run, range(len(batches))):
+            for seed in sorted(batch):
+                print(f"{batch[seed][0]} seed {seed}: {batch[seed][1]}", flush=True)
+            outcome.update(batch)
+            print(f"fuzz: {len(outcome)}/{len(seeds)} seeds, {time.time() - start:.0f} s", file=sys.stderr, flush=True)
     meshes = [QUALITY.search(t) for k, t in outcome.values() if k != "CRASH" and QUALITY.search(t)]
     errors = sum(1 for k, t in outcome.values() if k == "PASS" and t.startswith("error"))
     valid = sum(1 for k, t in outcome.values() if k == "PASS" and not t.startswith("error"))
