@@ -13,7 +13,7 @@ namespace crystalmesh
 namespace
 {
 constexpr double Infinity = std::numeric_limits<double>::infinity();
-// Several materials: the least quality a full landing may leave, as a share
+// Several materials, near a junction: the least quality a full landing may leave, as a share
 // of the lattice tet's. Chosen from 0.3, 0.4 and 0.5 on the phantoms and the
 // liver (0.3 and 0.4 alike; 0.5 leaves more nodes part way, and worse tets).
 constexpr double MaterialLandingFloor = 0.4;
@@ -258,14 +258,55 @@ double NodeSearch::LatticeQuality() const
 }
 
 //------------------------------------------------------------------------------
+// Two edges: a landing of node i deforms its tets, whose corners are its
+// neighbours, and the mend's change of such a tet replaces the tets around
+// its corners. Within that reach of a junction the mend's rules leave it
+// little to change (one edge was not enough: the three balls' phantom then
+// reached aspect 41.6).
+bool NodeSearch::NearJunction(vtkIdType i) const
+{
+  if (this->Mesh.Regions.empty())
+  {
+    return false;
+  }
+  auto junction = [this](vtkIdType v) {
+    int regions = 0;
+    for (uint64_t bits = this->Mesh.Regions[v]; bits; bits &= bits - 1)
+    {
+      ++regions;
+    }
+    return regions >= 3;
+  };
+  if (junction(i))
+  {
+    return true;
+  }
+  for (const vtkIdType* j = this->Mesh.NodeNodes.Begin(i); j != this->Mesh.NodeNodes.End(i); ++j)
+  {
+    if (junction(*j))
+    {
+      return true;
+    }
+    for (const vtkIdType* k = this->Mesh.NodeNodes.Begin(*j); k != this->Mesh.NodeNodes.End(*j); ++k)
+    {
+      if (junction(*k))
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
 // Move boundary node i by `fraction` of phi along the mesh normal, halving
 // the move while it would invert a tet or push one below the quality floor.
 // The full move lands on the shape itself (closest surface point, or along
 // grad phi onto phi = 0) and is taken whenever it inverts nothing: the
 // pattern search then repairs the quality, and the mend what is left. With
-// several materials (where the mend collapses no interface node) it is
-// taken only above MaterialLandingFloor; below, the node goes part way, and
-// a later sweep on.
+// several materials, near a junction (where the mend can change little) it
+// is taken only above MaterialLandingFloor; below, the node goes part way,
+// and a later sweep on.
 void NodeSearch::MoveBoundaryNode(vtkIdType i, double fraction) const
 {
   auto& x = this->Mesh.X[i];
@@ -279,12 +320,16 @@ void NodeSearch::MoveBoundaryNode(vtkIdType i, double fraction) const
     this->Shape.Land(i, landed.data(), this->Slack, this->Tolerance);
     const double now = this->MinTetQuality(i);
     const double floor = std::min(now, 0.0);
-    // With several materials the mend repairs less of what a landing
-    // crushes (it collapses no interface node): a landing keeps every tet
-    // above a share of the lattice tet's quality (or above its worst tet
-    // now, if that is lower already).
-    const double full =
-      this->Shape.HasMaterials() ? std::min(now, MaterialLandingFloor * this->LatticeQuality()) : -Infinity;
+    // Near a junction the mend repairs little of what a landing crushes (it
+    // collapses no interface node and changes the tets of one material
+    // only): there a landing keeps every tet above a share of the lattice
+    // tet's quality (or above its worst tet now, if that is lower already).
+    // Elsewhere, on an interface of two regions, it lands as on one
+    // material: with the floor everywhere, nodes between two materials
+    // stayed up to 0.93 finest edge off their interface.
+    const double full = this->Shape.HasMaterials() && this->NearJunction(i)
+      ? std::min(now, MaterialLandingFloor * this->LatticeQuality())
+      : -Infinity;
     for (const double t : { 1.0, 0.5, 0.25 })
     {
       for (int c = 0; c < 3; ++c)

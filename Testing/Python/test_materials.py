@@ -19,8 +19,9 @@ for the Material cell array it checks):
   scalars (ParaView colours the mesh by it);
 - each material's volume within 6% of the phantom's (counted on a fine
   grid); on the two-material phantoms every interface node lies within one
-  finest edge of its interface and their mean within a tenth, and the
-  quality limits (dihedral angles 17-135 degrees, aspect ratio at most 5)
+  finest edge of its interface (within a tenth on the nested spheres and
+  the skin, which have no junction) and their mean within a tenth, and the
+  quality limits (dihedral angles 18-135 degrees, aspect ratio at most 5)
   hold (the three- and four-material ones are reported, not held: their
   junctions are not fitted yet);
 - the nested spheres and the halves compressed by mass-springs and by
@@ -68,6 +69,10 @@ CELLS = 16
 # patch (the repair finds no move that mends it); at 24 it holds.
 PHANTOM_CELLS = {"four": 24}
 TWO = ("nested", "halves", "skin")  # the phantoms the quality limits hold on
+# The phantoms without a junction (no node where three regions meet, the
+# outside counted): there every interface node lands, so they are held to
+# the issue's fit of 0.1 finest edge. (The halves' rim is a junction.)
+NO_JUNCTION = ("nested", "skin")
 # The phantoms the physics methods are checked on (the three- and
 # four-material ones and the thin skin take them minutes: not in the test run).
 PHYSICS = ("nested", "halves")
@@ -149,9 +154,11 @@ def phantom_case(name, method=0):
         fit = rep["interface_max_distance"] / finest
         mean = rep["interface_mean_distance"] / finest
         if name in TWO:
-            require(fit < 1 and mean < 0.1, f"{name}: interface nodes up to {fit:.3f} (mean "
-                                            f"{mean:.3f}) finest edges off their interface")
-            require(rep["min_dihedral"] >= 17 and rep["max_dihedral"] <= 135,
+            bound = 0.1 if name in NO_JUNCTION else 1
+            require(fit <= bound and mean < 0.1, f"{name}: interface nodes up to {fit:.3f} (mean "
+                                                 f"{mean:.3f}) finest edges off their interface, "
+                                                 f"want at most {bound}")
+            require(rep["min_dihedral"] >= 18 and rep["max_dihedral"] <= 135,
                     f"{name}: dihedral angles {rep['min_dihedral']:.1f}-{rep['max_dihedral']:.1f}")
             require(rep["max_aspect"] <= 5, f"{name}: max aspect ratio {rep['max_aspect']:.2f}")
         return (f"{rep['tets']} tets, dihedral {rep['min_dihedral']:.1f}-{rep['max_dihedral']:.1f}, "
