@@ -21,7 +21,10 @@ sums its own share of the tets, in whatever order the threads ran, so even
 the same build differs in their last bits between runs. Their values are
 recorded and must agree to 1e-12 relative; their minima and maxima exactly.
 
-scripts/identical_outputs.json holds the digests of the meshes made with
+scripts/identical_outputs.json holds the digests recorded at stop 41 (main
+at b282d59: the liver's meshes at 16/1 and 8/3, level-set fits, had
+changed with the relax's second pass, 7cbc97b; the other 18 were
+bit-identical to the record before), before that those of the meshes made with
 the surface's points in double (recorded with the build of 23a1961, which
 changed the nine of the OFF shapes, read as doubles, at rounding level;
 before, those of the mend that skips the searches of locked tets, recorded
