@@ -265,31 +265,19 @@ double NodeSearch::LatticeQuality() const
 // reached aspect 41.6).
 bool NodeSearch::NearJunction(vtkIdType i) const
 {
-  if (this->Mesh.Regions.empty())
-  {
-    return false;
-  }
-  auto junction = [this](vtkIdType v) {
-    int regions = 0;
-    for (uint64_t bits = this->Mesh.Regions[v]; bits; bits &= bits - 1)
-    {
-      ++regions;
-    }
-    return regions >= 3;
-  };
-  if (junction(i))
+  if (this->Shape.OnJunction(i))
   {
     return true;
   }
   for (const vtkIdType* j = this->Mesh.NodeNodes.Begin(i); j != this->Mesh.NodeNodes.End(i); ++j)
   {
-    if (junction(*j))
+    if (this->Shape.OnJunction(*j))
     {
       return true;
     }
     for (const vtkIdType* k = this->Mesh.NodeNodes.Begin(*j); k != this->Mesh.NodeNodes.End(*j); ++k)
     {
-      if (junction(*k))
+      if (this->Shape.OnJunction(*k))
       {
         return true;
       }

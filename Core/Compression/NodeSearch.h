@@ -69,8 +69,8 @@ struct NodeSearch
 
 private:
   bool Unsettled(vtkIdType i) const;
-  // Whether node i or a node within two edges of it is on a junction (three
-  // or more regions, the outside counted, meet there).
+  // Whether node i or a node within two edges of it is on a junction
+  // (TargetShape::OnJunction: three or more regions, the outside counted).
   bool NearJunction(vtkIdType i) const;
   // The metric of node i's k-th tet (from `star`, if given).
   double TetQuality(vtkIdType i, int k, const Star* star) const;

@@ -49,6 +49,12 @@ public:
     int a, b;
     return !this->Materials || (this->Pair(i, a, b) <= 2 && a < 0);
   }
+  /** Whether three or more regions meet at node i (Land puts it on their junction). */
+  bool OnJunction(vtkIdType i) const
+  {
+    int a, b;
+    return this->Materials && this->Pair(i, a, b) > 2;
+  }
 
   /**
    * Node i's level: phi with one material, the union's phi or
