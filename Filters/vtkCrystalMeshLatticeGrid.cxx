@@ -46,8 +46,8 @@ void BuildLatticeGrid(const std::vector<EmittedTet>& tets, const LatticeFrame& f
   const LatticeMesh mesh(tets);
   const vtkIdType numPoints = mesh.NumberOfNodes();
   const vtkIdType numTets = static_cast<vtkIdType>(tets.size());
-  const std::vector<float> phiValues =
-    levelSet ? mesh.SamplePhi(frame, *levelSet) : std::vector<float>(numPoints, 0.0f);
+  const std::vector<double> phiValues =
+    levelSet ? mesh.SamplePhi(frame, *levelSet) : std::vector<double>(numPoints, 0.0);
 
   auto points = NewPoints(numPoints);
   auto coords = NewArray<vtkIntArray>("LatticeCoordinates", numPoints, 3);
@@ -61,7 +61,7 @@ void BuildLatticeGrid(const std::vector<EmittedTet>& tets, const LatticeFrame& f
       frame.Position(lp, x);
       points->SetPoint(p, x);
       coords->SetTypedTuple(p, c);
-      phi->SetValue(p, phiValues[p]);
+      phi->SetValue(p, static_cast<float>(phiValues[p]));
     }
   });
 

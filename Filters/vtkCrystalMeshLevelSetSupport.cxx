@@ -10,7 +10,7 @@
 #include "vtkCrystalMeshDataSupport.h"
 #include "vtkDataObject.h"
 #include "vtkFieldData.h"
-#include "vtkFloatArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkImageData.h"
 #include "vtkLevelSetSampler.h"
 #include "vtkInformation.h"
@@ -51,14 +51,14 @@ void PublishBox(vtkInformation* outInfo, const DistanceBox& box)
   outInfo->Set(vtkDataObject::ORIGIN(), box.Origin, 3);
   const double spacing[3] = { box.VoxelSize, box.VoxelSize, box.VoxelSize };
   outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
-  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 1);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_DOUBLE, 1);
 }
 
 //------------------------------------------------------------------------------
 bool DistanceImage(const DistanceMesh& mesh, const DistanceBox& box, const char* arrayName,
   vtkImageData* output, const Progress& progress, std::string& error, FarField farField)
 {
-  auto phi = NewArray<vtkFloatArray>(arrayName, static_cast<vtkIdType>(box.NumberOfPoints()));
+  auto phi = NewArray<vtkDoubleArray>(arrayName, static_cast<vtkIdType>(box.NumberOfPoints()));
   if (!MeshToDistance(mesh, box, phi->GetPointer(0), progress, error, farField))
   {
     return false;

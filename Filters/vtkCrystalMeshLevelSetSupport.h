@@ -37,14 +37,14 @@ CRYSTALMESHFILTERS_EXPORT void UpdateInputData(vtkAlgorithm* algorithm);
 
 /**
  * Tell the pipeline the image `box` will fill (whole extent, origin,
- * spacing, one float scalar), from a level-set source's RequestInformation.
+ * spacing, one double scalar), from a level-set source's RequestInformation.
  */
 CRYSTALMESHFILTERS_EXPORT void PublishBox(vtkInformation* outInfo, const DistanceBox& box);
 
 /**
  * Fill `output` with the signed distance to `mesh` over `box`
  * (Core/LevelSet/DistanceField.h, extended beyond its band by `farField`)
- * as the float point array `arrayName`, the active scalars. False with
+ * as the double point array `arrayName`, the active scalars. False with
  * `error` on abort or an OpenVDB failure.
  */
 CRYSTALMESHFILTERS_EXPORT bool DistanceImage(const DistanceMesh& mesh, const DistanceBox& box,
@@ -88,7 +88,7 @@ CRYSTALMESHFILTERS_EXPORT void AddSurfaceReport(vtkFieldData* fd, const SurfaceR
 /**
  * A level set of several materials (Documentation/materials.md) carries the
  * integer field array `MaterialLabels` (each material's label value) and,
- * beside the body's signed distance, one float point array per material
+ * beside the body's signed distance, one double point array per material
  * named MaterialArrayName(label).
  */
 inline constexpr const char* MaterialLabelsArray = "MaterialLabels";

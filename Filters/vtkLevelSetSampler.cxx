@@ -4,7 +4,7 @@
 #include "vtkCrystalMeshDataSupport.h"
 
 #include "vtkDataArray.h"
-#include "vtkFloatArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
 #include "vtkObjectFactory.h"
@@ -173,25 +173,25 @@ bool vtkLevelSetSampler::SetLevelSet(vtkImageData* image, vtkDataArray* values)
     }
   }
   const vtkIdType n = values->GetNumberOfTuples();
-  if (auto floats = vtkFloatArray::SafeDownCast(values))
+  if (auto doubles = vtkDoubleArray::SafeDownCast(values))
   {
-    if (floats->GetNumberOfComponents() == 1)
+    if (doubles->GetNumberOfComponents() == 1)
     {
-      // Read the image's own floats (the usual level set) rather than a copy:
-      // a stage then holds the level set once, not twice.
-      floats->Register(nullptr);
+      // Read the image's own doubles (the level sets this project makes)
+      // rather than a copy: a stage then holds the level set once, not twice.
+      doubles->Register(nullptr);
       std::shared_ptr<const void> owner(
-        floats, [](const void* a) { static_cast<vtkFloatArray*>(const_cast<void*>(a))->UnRegister(nullptr); });
-      this->Grid.Set(dimensions, origin, spacing, floats->GetPointer(0), std::move(owner));
+        doubles, [](const void* a) { static_cast<vtkDoubleArray*>(const_cast<void*>(a))->UnRegister(nullptr); });
+      this->Grid.Set(dimensions, origin, spacing, doubles->GetPointer(0), std::move(owner));
       this->Modified();
       return true;
     }
   }
-  std::vector<float> phi(n);
+  std::vector<double> phi(n);
   vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType i = b; i < e; ++i)
     {
-      phi[i] = static_cast<float>(values->GetComponent(i, 0));
+      phi[i] = values->GetComponent(i, 0);
     }
   });
   this->Grid.Set(dimensions, origin, spacing, std::move(phi));

@@ -13,7 +13,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkAlgorithmOutput.h"
-#include "vtkFloatArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
@@ -139,7 +139,7 @@ int vtkSurfaceToSignedDistance::RequestData(
   // they overlap the later one wins: material i is inside surface i and
   // outside every later one, phi_i' = max(phi_i, -min over k > i of phi_k);
   // the body is their union, min phi_i.
-  std::vector<vtkSmartPointer<vtkFloatArray>> phis(n);
+  std::vector<vtkSmartPointer<vtkDoubleArray>> phis(n);
   for (int i = 0; i < n; ++i)
   {
     vtkNew<vtkImageData> one;
@@ -154,18 +154,18 @@ int vtkSurfaceToSignedDistance::RequestData(
     {
       output->CopyStructure(one);
     }
-    phis[i] = vtkFloatArray::SafeDownCast(one->GetPointData()->GetArray(name.c_str()));
+    phis[i] = vtkDoubleArray::SafeDownCast(one->GetPointData()->GetArray(name.c_str()));
   }
   const vtkIdType points = output->GetNumberOfPoints();
-  auto body = crystalmesh::NewArray<vtkFloatArray>(this->OutputArrayName, points);
+  auto body = crystalmesh::NewArray<vtkDoubleArray>(this->OutputArrayName, points);
   vtkSMPTools::For(0, points, [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType v = b; v < e; ++v)
     {
-      float later = std::numeric_limits<float>::max(); // min phi of the surfaces after i
+      double later = std::numeric_limits<double>::max(); // min phi of the surfaces after i
       for (int i = n - 1; i >= 0; --i)
       {
-        float* phi = phis[i]->GetPointer(0);
-        const float own = phi[v];
+        double* phi = phis[i]->GetPointer(0);
+        const double own = phi[v];
         phi[v] = std::max(own, -later);
         later = std::min(later, own);
       }
@@ -176,7 +176,7 @@ int vtkSurfaceToSignedDistance::RequestData(
   std::vector<vtkDataArray*> kept;
   for (int i = 0; i < n; ++i)
   {
-    const float* phi = phis[i]->GetPointer(0);
+    const double* phi = phis[i]->GetPointer(0);
     if (*std::min_element(phi, phi + points) >= 0)
     {
       vtkWarningMacro("surface " << i + 1 << " lies inside later surfaces everywhere: they win "

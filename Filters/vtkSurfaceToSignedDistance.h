@@ -17,7 +17,7 @@
  * Distances are exact within three voxels of the surface and a fast-sweeping
  * (first-order) estimate beyond, a few percent high far from the surface.
  *
- * Output: vtkImageData with the float point array `OutputArrayName`
+ * Output: vtkImageData with the double point array `OutputArrayName`
  * (default "SignedDistance").
  *
  * Several input connections (several surfaces, AddInputConnection) are

@@ -134,7 +134,7 @@ struct NodeIndex
 // The four tets between the centres of cube c and of its neighbour along
 // `axis` and the corners of their shared face (none past the box), in a
 // fixed order, without those the discard removes.
-void TetsAcross(const NodeIndex& index, const int c[3], int axis, const std::vector<float>& phi,
+void TetsAcross(const NodeIndex& index, const int c[3], int axis, const std::vector<double>& phi,
   double discardAbove, bool discard, std::vector<EmittedTet>& tets)
 {
   int n[3] = { c[0], c[1], c[2] };
@@ -198,13 +198,13 @@ bool BuildBCCLattice(const LevelSetGrid& levelSet, const LatticeSettings& settin
   frame.CoarseCellSize = H;
 
   // Phi at every node of the box.
-  std::vector<float> phi(index.NumberOfNodes());
+  std::vector<double> phi(index.NumberOfNodes());
   vtkSMPTools::For(0, index.NumberOfNodes(), [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType id = b; id < e; ++id)
     {
       double x[3];
       frame.Position(index.Coordinates(id), x);
-      phi[id] = static_cast<float>(levelSet.EvaluatePhi(x));
+      phi[id] = levelSet.EvaluatePhi(x);
     }
   });
   if (progress && progress(0.3))

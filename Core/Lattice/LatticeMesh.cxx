@@ -49,15 +49,15 @@ LatticeMesh::LatticeMesh(const std::vector<EmittedTet>& tets)
 }
 
 //------------------------------------------------------------------------------
-std::vector<float> LatticeMesh::SamplePhi(const LatticeFrame& frame, const LevelSetGrid& levelSet) const
+std::vector<double> LatticeMesh::SamplePhi(const LatticeFrame& frame, const LevelSetGrid& levelSet) const
 {
-  std::vector<float> phi(this->Keys.size());
+  std::vector<double> phi(this->Keys.size());
   vtkSMPTools::For(0, this->NumberOfNodes(), [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType p = b; p < e; ++p)
     {
       double x[3];
       frame.Position(this->Node(p), x);
-      phi[p] = static_cast<float>(levelSet.EvaluatePhi(x));
+      phi[p] = levelSet.EvaluatePhi(x);
     }
   });
   return phi;

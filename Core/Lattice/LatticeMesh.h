@@ -26,8 +26,12 @@ struct CRYSTALMESHCORE_EXPORT LatticeMesh
   explicit LatticeMesh(const std::vector<EmittedTet>& tets);
   vtkIdType NumberOfNodes() const { return static_cast<vtkIdType>(this->Keys.size()); }
   LatticePoint Node(vtkIdType i) const { return RedGreenHierarchy::Unkey(this->Keys[i]); }
-  /** Phi at every node (the level set's value, as float, at its position). */
-  std::vector<float> SamplePhi(const LatticeFrame& frame, const LevelSetGrid& levelSet) const;
+  /**
+   * Phi at every node (the level set's value at its position), in double: a
+   * float rounds differently at each scale, and the selection's comparisons
+   * of phi would then part the meshes of one shape at two scales.
+   */
+  std::vector<double> SamplePhi(const LatticeFrame& frame, const LevelSetGrid& levelSet) const;
 };
 
 /** A stage's tets as read back from its arrays (LatticeCoordinates, RefinementLevel, RedGreen, GreenParent). */

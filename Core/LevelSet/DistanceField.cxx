@@ -56,8 +56,8 @@ void BoxSize(const double bounds[6], double voxelSize, int padding, double dims[
     const double length = bounds[2 * a + 1] - bounds[2 * a];
     dims[a] = std::max(1.0, StepsToCover(length, voxelSize)) + 1.0 + 2.0 * padding;
   }
-  // The float image, OpenVDB's tree and the mask fast sweeping builds.
-  bytes = dims[0] * dims[1] * dims[2] * (4.0 + 8.0 + 4.0);
+  // The double image, OpenVDB's tree and the float mask or scratch distances.
+  bytes = dims[0] * dims[1] * dims[2] * (8.0 + 8.0 + 4.0);
 }
 
 // The polygons in the box's index space (voxel (i, j, k) of the grid is
@@ -156,8 +156,8 @@ openvdb::FloatGrid::Ptr ExactBand(const IndexSpaceMesh& mesh, const openvdb::mat
 
 // out[v] = f(the grid's value at voxel v, out[v]) for every voxel of the
 // box, in parallel over z slabs (each with its own accessor).
-template <typename F>
-void MapGridOverBox(const openvdb::FloatGrid& grid, const DistanceBox& box, float* out, F f)
+template <typename T, typename F>
+void MapGridOverBox(const openvdb::FloatGrid& grid, const DistanceBox& box, T* out, F f)
 {
   const int nx = box.Dimensions[0], ny = box.Dimensions[1];
   vtkSMPTools::For(0, box.Dimensions[2], [&](vtkIdType k0, vtkIdType k1) {
@@ -166,7 +166,7 @@ void MapGridOverBox(const openvdb::FloatGrid& grid, const DistanceBox& box, floa
     {
       for (int j = 0; j < ny; ++j)
       {
-        float* row = out + (static_cast<vtkIdType>(k) * ny + j) * nx;
+        T* row = out + (static_cast<vtkIdType>(k) * ny + j) * nx;
         for (int i = 0; i < nx; ++i)
         {
           row[i] = f(acc.getValue(openvdb::Coord(i, j, static_cast<int>(k))), row[i]);
@@ -176,11 +176,26 @@ void MapGridOverBox(const openvdb::FloatGrid& grid, const DistanceBox& box, floa
   });
 }
 
-// Copy the grid's values over the whole box, scaled back to world units.
-void CopyOut(const openvdb::FloatGrid& grid, const DistanceBox& box, float* out)
+// Copy the grid's values (voxels) over the whole box in world units. The
+// scaling is the last step and in double, so that a shape scaled by any
+// factor gets exactly its distances scaled (floats in world units round
+// differently at each scale, and the meshes then part).
+void CopyOut(const openvdb::FloatGrid& grid, const DistanceBox& box, double* out)
 {
-  const float scale = static_cast<float>(box.VoxelSize);
-  MapGridOverBox(grid, box, out, [scale](float value, float) { return scale * value; });
+  const double h = box.VoxelSize;
+  MapGridOverBox(grid, box, out, [h](float value, double) { return h * value; });
+}
+
+// Signed distances in voxels to world units, as CopyOut.
+void ToWorld(const std::vector<float>& voxels, const DistanceBox& box, double* phi)
+{
+  const double h = box.VoxelSize;
+  vtkSMPTools::For(0, static_cast<vtkIdType>(voxels.size()), [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      phi[i] = h * voxels[i];
+    }
+  });
 }
 
 // Inside (-1) or outside (+1) for every voxel of the box, x fastest, from
@@ -371,33 +386,31 @@ private:
   std::vector<float> Values;
 };
 
-// |band| (world units) at the band's voxels, the float maximum elsewhere:
-// the seeds the chamfer passes extend.
+// |band| (voxels) at the band's voxels, the float maximum elsewhere: the
+// seeds the chamfer passes extend.
 void SeedFromBand(const openvdb::FloatGrid& band, const DistanceBox& box, float* d)
 {
   const int nx = box.Dimensions[0], ny = box.Dimensions[1], nz = box.Dimensions[2];
-  const float h = static_cast<float>(box.VoxelSize);
   std::fill_n(d, box.NumberOfPoints(), std::numeric_limits<float>::max());
   for (auto v = band.cbeginValueOn(); v; ++v)
   {
     const openvdb::Coord c = v.getCoord();
     if (c[0] >= 0 && c[1] >= 0 && c[2] >= 0 && c[0] < nx && c[1] < ny && c[2] < nz)
     {
-      d[c[0] + static_cast<size_t>(nx) * (c[1] + static_cast<size_t>(ny) * c[2])] = h * std::abs(*v);
+      d[c[0] + static_cast<size_t>(nx) * (c[1] + static_cast<size_t>(ny) * c[2])] = std::abs(*v);
     }
   }
 }
 
 // Two chamfer passes over the box's 3 x 3 x 3 neighbourhoods (weights 1,
-// sqrt 2, sqrt 3 voxels) extend the unsigned distances `d` to every voxel:
+// sqrt 2, sqrt 3 voxels) extend the unsigned distances `d` (voxels) to every voxel:
 // never below the distance (a path's length), up to 12% above it far from
 // the seeds, exact at them. Voxels off the
 // box's faces take the offsets straight; the faces check their neighbours.
 void ChamferPasses(float* d, const DistanceBox& box)
 {
   const int nx = box.Dimensions[0], ny = box.Dimensions[1], nz = box.Dimensions[2];
-  const float h = static_cast<float>(box.VoxelSize);
-  const float weight[4] = { 0, h, std::sqrt(2.0f) * h, std::sqrt(3.0f) * h };
+  const float weight[4] = { 0, 1, std::sqrt(2.0f), std::sqrt(3.0f) };
   const ptrdiff_t sy = nx, sz = static_cast<ptrdiff_t>(nx) * ny;
   for (int pass = 0; pass < 2; ++pass)
   {
@@ -467,12 +480,11 @@ void ChamferPasses(float* d, const DistanceBox& box)
 // gets about 0, whichever side rounding puts it); and elsewhere the distance
 // to those, by the chamfer passes. The sign is the winding number's.
 void WindingDistance(
-  const openvdb::FloatGrid& band, const WindingSigns& signs, const DistanceBox& box, float* phi)
+  const openvdb::FloatGrid& band, const WindingSigns& signs, const DistanceBox& box, double* phi)
 {
   const int nx = box.Dimensions[0], ny = box.Dimensions[1], nz = box.Dimensions[2];
-  const float h = static_cast<float>(box.VoxelSize);
-  const size_t n = box.NumberOfPoints();
-  float* d = phi; // the unsigned distance first, signed at the end
+  std::vector<float> distance(box.NumberOfPoints()); // voxels, unsigned until the end
+  float* d = distance.data();
   SeedFromBand(band, box, d);
   const auto& w = signs.GetValues();
   const size_t stride[3] = { 1, static_cast<size_t>(nx), static_cast<size_t>(nx) * ny };
@@ -488,34 +500,35 @@ void WindingDistance(
         {
           const size_t next = at + stride[a];
           // A change of side with no triangle near: the hole's 1/2 isosurface.
-          if (index[a] + 1 < box.Dimensions[a] && signs.Inside(at) != signs.Inside(next) && d[at] > h &&
-            d[next] > h)
+          if (index[a] + 1 < box.Dimensions[a] && signs.Inside(at) != signs.Inside(next) && d[at] > 1 &&
+            d[next] > 1)
           {
             const float t = std::clamp((WindingSigns::Threshold - w[at]) / (w[next] - w[at]), 0.0f, 1.0f);
-            d[at] = std::min(d[at], t * h);
-            d[next] = std::min(d[next], (1 - t) * h);
+            d[at] = std::min(d[at], t);
+            d[next] = std::min(d[next], 1 - t);
           }
         }
       }
     }
   }
   ChamferPasses(d, box);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType i = b; i < e; ++i)
-    {
-      phi[i] = signs.Inside(static_cast<size_t>(i)) ? -d[i] : d[i];
-    }
-  });
+  for (size_t i = 0; i < distance.size(); ++i)
+  {
+    d[i] = signs.Inside(i) ? -d[i] : d[i];
+  }
+  ToWorld(distance, box, phi);
 }
 
 // The closed path's chamfered distance, into `phi` (world units): the band's
 // distances extended by the chamfer passes, with the band's sign (OpenVDB's
 // flood fill carries it to every voxel of the grid, inside the band or not).
-void ChamferDistance(const openvdb::FloatGrid& band, const DistanceBox& box, float* phi)
+void ChamferDistance(const openvdb::FloatGrid& band, const DistanceBox& box, double* phi)
 {
-  SeedFromBand(band, box, phi);
-  ChamferPasses(phi, box);
-  MapGridOverBox(band, box, phi, [](float value, float d) { return value < 0 ? -d : d; });
+  std::vector<float> d(box.NumberOfPoints()); // voxels
+  SeedFromBand(band, box, d.data());
+  ChamferPasses(d.data(), box);
+  MapGridOverBox(band, box, d.data(), [](float value, float u) { return value < 0 ? -u : u; });
+  ToWorld(d, box, phi);
 }
 }
 
@@ -585,7 +598,7 @@ bool MakeDistanceBox(const double bounds[6], double voxelSize, int voxelsAlongLo
 }
 
 //------------------------------------------------------------------------------
-bool MeshToDistance(const DistanceMesh& mesh, const DistanceBox& box, float* phi,
+bool MeshToDistance(const DistanceMesh& mesh, const DistanceBox& box, double* phi,
   const Progress& progress, std::string& error, FarField farField)
 {
   static std::once_flag initialized;

@@ -68,9 +68,11 @@ enum class FarField
 
 /**
  * The signed distance to `mesh` (negative inside) at every voxel of `box`,
- * into `phi` (box.NumberOfPoints() floats, x fastest): exact within three
+ * into `phi` (box.NumberOfPoints() doubles, x fastest): exact within three
  * voxels of the surface, extended to the whole box by `farField` (never
- * +-background).
+ * +-background). It is computed in voxels and scaled to world units last,
+ * in double, so that the same shape at another scale gets the same
+ * distances, scaled, to double rounding (and so the same mesh, scaled).
  * Self-intersecting and non-manifold closed meshes are fine. With
  * mesh.SignByWindingNumber the distance's magnitude is exact near the
  * triangles, chamfered beyond, and its sign comes from the generalized
@@ -81,7 +83,7 @@ enum class FarField
  * false with `error` set.
  */
 CRYSTALMESHCORE_EXPORT bool MeshToDistance(const DistanceMesh& mesh, const DistanceBox& box,
-  float* phi, const Progress& progress, std::string& error,
+  double* phi, const Progress& progress, std::string& error,
   FarField farField = FarField::FastSweeping);
 }
 

@@ -28,7 +28,7 @@ void ForEachCorner(const double t[3], Visit visit)
 
 //------------------------------------------------------------------------------
 void LevelSetGrid::Set(const int dimensions[3], const double origin[3], const double spacing[3],
-  std::vector<float> phi)
+  std::vector<double> phi)
 {
   this->Phi = std::move(phi);
   this->Owner.reset();
@@ -37,7 +37,7 @@ void LevelSetGrid::Set(const int dimensions[3], const double origin[3], const do
 
 //------------------------------------------------------------------------------
 void LevelSetGrid::Set(const int dimensions[3], const double origin[3], const double spacing[3],
-  const float* phi, std::shared_ptr<const void> owner)
+  const double* phi, std::shared_ptr<const void> owner)
 {
   if (owner)
   {

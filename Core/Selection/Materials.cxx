@@ -23,7 +23,7 @@ struct Partition
   vtkIdType N = 0;
   int M = 0;
   const std::vector<Tet>& Tets;
-  std::vector<float> Phi;             // Phi[m * N + v]
+  std::vector<double> Phi;            // Phi[m * N + v]
   std::vector<int> Label;             // the winner at each node
   Adjacency Neighbours;               // each node's neighbours
   std::vector<int> Owner;             // enveloping material, or -1
@@ -649,7 +649,7 @@ std::vector<int> PartitionMaterials(const std::vector<Point>& points, const std:
     {
       for (int m = 0; m < p.M; ++m)
       {
-        p.Phi[m * p.N + v] = static_cast<float>(materials.Phi[m]->EvaluatePhi(points[v].data()));
+        p.Phi[m * p.N + v] = materials.Phi[m]->EvaluatePhi(points[v].data());
       }
     }
   });

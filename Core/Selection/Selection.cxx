@@ -35,7 +35,7 @@ struct Selector
   std::vector<EmittedTet> Emitted;
   std::vector<Tet> Tets;
   std::vector<uint64_t> Keys;
-  std::vector<float> Phi;
+  std::vector<double> Phi;
   std::unordered_set<uint64_t> Added;
   // The kept tets of the last pass, their index in Emitted, and their topology.
   std::vector<Tet> Kept;
@@ -53,7 +53,7 @@ struct Selector
     std::vector<Tet>().swap(this->Tets);
     std::vector<Tet>().swap(this->Kept);
     std::vector<size_t>().swap(this->KeptFrom);
-    std::vector<float>().swap(this->Phi);
+    std::vector<double>().swap(this->Phi);
   }
 
   void Rebuild()
@@ -318,7 +318,7 @@ bool SelectEnvelopedTets(RedGreenHierarchy& hierarchy, LatticeFrame& frame,
   // The kept tets, compacted in place (KeptFrom increases), not copied: this
   // was the selection's memory peak. The pass's own mesh goes first.
   std::vector<Tet>().swap(s.Tets);
-  std::vector<float>().swap(s.Phi);
+  std::vector<double>().swap(s.Phi);
   for (size_t k = 0; k < s.KeptFrom.size(); ++k)
   {
     s.Emitted[k] = s.Emitted[s.KeptFrom[k]];

@@ -24,7 +24,7 @@ int main()
   std::string error;
   CHECK(crystalmesh::MakeDistanceBox(bounds, 0.05, 0, 0, 0, box, error), error);
   const size_t n = box.NumberOfPoints();
-  std::vector<float> sweep(n), chamfer(n);
+  std::vector<double> sweep(n), chamfer(n);
   CHECK(crystalmesh::MeshToDistance(mesh, box, sweep.data(), crystalmesh::Progress(), error), error);
   CHECK(crystalmesh::MeshToDistance(mesh, box, chamfer.data(), crystalmesh::Progress(), error,
           crystalmesh::FarField::Chamfer),
