@@ -369,7 +369,7 @@ public:
       volumeAfter += this->Volume6(t);
       after = std::min(after, this->Quality(t)); // -infinity if flat
     }
-    if (std::abs(volumeAfter - volumeBefore) <= 1e-9 * volumeBefore && after > before)
+    if (std::abs(volumeAfter - volumeBefore) <= 1e-9 * volumeBefore && Better(after, before))
     {
       change.Quality = after;
     }
@@ -576,7 +576,7 @@ public:
           {
             const double q =
               std::min({ best[i][k], best[k][j], pairQuality(i, k, j, nullptr) });
-            if (q > best[i][j])
+            if (Better(q, best[i][j]))
             {
               best[i][j] = q;
               split[i][j] = k;
@@ -584,7 +584,7 @@ public:
           }
         }
       }
-      if (best[0][size - 1] <= bestQuality)
+      if (!Better(best[0][size - 1], bestQuality))
       {
         continue;
       }
@@ -842,7 +842,7 @@ public:
               const Point old = at[k];
               at[k][d / 2] += d % 2 ? -h : h;
               const double w = worst(k, best);
-              if (w > best)
+              if (Better(w, best))
               {
                 best = w;
                 improved = 1;
@@ -862,7 +862,7 @@ public:
       after = std::min(after, TetOptimizationQuality(
                                 position(t[0]), position(t[1]), position(t[2]), position(t[3]), this->Metric));
     }
-    if (!(after > before))
+    if (!Better(after, before))
     {
       return; // (most searches: the figures below are not needed then)
     }
@@ -950,7 +950,7 @@ public:
     Change change;
     const double before = this->WorstAround(a, b);
     trial.After = this->Evaluate(a, b, change);
-    if (trial.After > before && trial.After > floor && this->Shapely(a, b, trial))
+    if (Better(trial.After, before) && Better(trial.After, floor) && this->Shapely(a, b, trial))
     {
       change.RemovedNode = a;
       change.Quality = trial.After;
@@ -1017,7 +1017,7 @@ Change BestChange(const Mender& mender, const CompressionMesh& mesh, vtkIdType c
   const Tet t = mesh.Tets[c];
   Change best;
   auto consider = [&best, &mender](Change change) {
-    if (change.Quality > best.Quality && mender.KeepsMaterials(change))
+    if (Better(change.Quality, best.Quality) && mender.KeepsMaterials(change))
     {
       best = std::move(change);
     }

@@ -51,6 +51,19 @@ struct QualityMetric
   }
 };
 
+/**
+ * Whether quality `a` beats quality `b` by more than rounding. Qualities
+ * have no units, and two that are equal in exact arithmetic (symmetric
+ * lattice tets tie often) come out either way by the last bits, differently
+ * for the same shape at another scale; with this margin a tie keeps what is
+ * there, whatever the scale.
+ */
+inline bool Better(double a, double b)
+{
+  constexpr double Tie = 1e-12;
+  return a > b + Tie;
+}
+
 /** The metric of tet p0 p1 p2 p3; -infinity if it is not positive. */
 CRYSTALMESHCORE_EXPORT double TetOptimizationQuality(const double* p0, const double* p1,
   const double* p2, const double* p3, const QualityMetric& metric = QualityMetric());

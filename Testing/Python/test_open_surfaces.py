@@ -19,8 +19,8 @@ lib/soups.py, or the shipped bunny with holes cut), meshed by the CLI at
   tubes pushed into the body) is one body;
 - the public Newell teapot (open lid, body, spout) and Spot (split at its
   UV seams; welded by position it is closed), as people download them;
-- the cup scaled by 1e-6 and 1e6 gives the same mesh, scaled, to a tolerance
-  (see scaled()); so does the closed bunny, scaled and far from the origin
+- the cup scaled by 1e-6 and 1e6 gives the same mesh, scaled (scaled()); so
+  does the closed bunny, scaled, and far from the origin to a tolerance
   (scaled_bunny());
 - a single open sheet, which has no inside, is refused with a message that
   says so, and nothing is written.
@@ -199,65 +199,44 @@ def sheet():
 
 def scaled():
     """The cup scaled by 1e-6 and 1e6 gives the mesh at scale 1, scaled: the
-    same quality and volume, and the same tet count to within 2 tets. The
-    level set agrees to float rounding (about 1e-5 voxel), but the
-    optimizer's choices amplify rounding: node positions are compared to a
-    tolerance where the connectivity is the same, and the mend (below
-    MendQuality 0.5 since issue 12) can take one collapse more or less at
-    another scale (37,012 against 37,014 tets at 1e-6), so exact
-    connectivity is reported, not required: issue 10's "the same mesh,
-    scaled" holds only to this tolerance."""
+    same tets on the same nodes, each node where it is at scale 1 to within
+    1e-9 of the size (double rounding; the level set is computed in voxels
+    and kept in double, and the mend takes a change only if it is better by
+    more than rounding, so no choice depends on the scale)."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkCommonDataModel import vtkKdTreePointLocator
     cup = soups.cylinder_cup()
     runs = {}
     for scale in (1.0, 1e-6, 1e6):
         name = f"cup_scaled_{scale:g}"
         r, field, _, grid = mesh(write((cup[0] * scale, cup[1]), name), name, cells=16)
         runs[scale] = (r, vtk_to_numpy(grid.GetPoints().GetData()) / scale,
-                       vtk_to_numpy(grid.GetCells().GetConnectivityArray()), grid)
-    r1, p1, c1, _ = runs[1.0]
+                       vtk_to_numpy(grid.GetCells().GetConnectivityArray()))
+    r1, p1, c1 = runs[1.0]
     size = np.ptp(cup[0], axis=0).max()
-    worst, differ = 0.0, []
+    worst = 0.0
     for scale in (1e-6, 1e6):
-        r, p, c, _ = runs[scale]
-        same = p.shape == p1.shape and np.array_equal(c, c1)
-        require(abs(r["tets"] - r1["tets"]) <= 2,
-                f"at {scale:g}: {r['tets']} tets on {len(p)} nodes, at 1: {r1['tets']} on {len(p1)}")
-        volume = r["volume"] / scale ** 3 / r1["volume"] - 1
-        require(abs(volume) < 1e-3, f"at {scale:g} the volume differs by {100 * volume:+.3f}%")
-        for key, tolerance in (("min_dihedral", 1.0), ("max_dihedral", 1.0), ("max_aspect", 0.1)):
-            require(abs(r[key] - r1[key]) <= tolerance, f"at {scale:g} {key} is {r[key]:.2f}, at 1 {r1[key]:.2f}")
-        if same:
-            moved = np.linalg.norm(p - p1, axis=1) / size
-            require(moved.max() < 0.02, f"at {scale:g} a node is {100 * moved.max():.2f}% of the size away")
-            worst = max(worst, moved.max())
-        else:
-            # A different collapse and the polish after it move only a few
-            # nodes: all but 0.1% of them are within 2% of the size of a
-            # node of the mesh at scale 1.
-            locator = vtkKdTreePointLocator()
-            locator.SetDataSet(runs[1.0][3])
-            locator.BuildLocator()
-            far = sum(np.linalg.norm(p1[locator.FindClosestPoint(x.tolist())] - x) > 0.02 * size for x in p)
-            require(far <= 0.001 * len(p),
-                    f"at {scale:g}: {far} nodes farther than 2% of the size from any at scale 1")
-            differ.append(f"{scale:g} ({r['tets']} tets, {far} nodes off)")
-    return (f"{r1['tets']} tets at 1; " + (f"other connectivity at {', '.join(differ)}; " if differ else
-            "same connectivity at 1e-6 and 1e6; ") +
-            f"nodes of the same connectivity within {100 * worst:.2f}% of the size, volume and quality equal")
+        r, p, c = runs[scale]
+        require(p.shape == p1.shape and np.array_equal(c, c1),
+                f"at {scale:g}: {r['tets']} tets on {len(p)} nodes, at 1: {r1['tets']} on {len(p1)}"
+                + ("" if p.shape != p1.shape else ", not the same tets"))
+        moved = np.linalg.norm(p - p1, axis=1).max() / size
+        require(moved < 1e-9, f"at {scale:g} a node is {moved:.2e} of the size from where it is at 1")
+        worst = max(worst, moved)
+    return f"{r1['tets']} tets, the same at 1e-6 and 1e6, nodes within {worst:.1e} of the size"
 
 
 def scaled_bunny():
     """The shipped bunny (closed, 70 thousand small triangles) scaled by 1e-6
-    and 1e6, and moved 1e6 from the origin, gives the mesh it gives where it
-    is: every figure within rounding of it (the float level set and the
-    optimizer's near-ties: tet counts within 0.5%, angles within 1 degree),
-    and the boundary fits. Until stop 39 OpenVDB's closest point on a
+    and 1e6 gives the same tets on the same nodes as at 1, each node within
+    1e-9 of the size of where it is there; moved 1e6 from the origin, where
+    a coordinate keeps only about 1e-10 of the size, every figure is within
+    rounding of it (tet counts within 0.5%, angles within 1 degree), and the
+    boundary fits. Until stop 39 OpenVDB's closest point on a
     triangle, which treats corners within 1e-7 (absolute or relative) as
     one, took every triangle at 1e-6 or 1e6 away for a point or a segment,
     and the surface's points were floats, which round the far bunny to
     1/16: 2.6 and 1.4 degrees, aspect 36 and 70, and no fit."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
     pts, tris = bunny_part()
     size = np.ptp(pts, axis=0).max()
     runs = {}
@@ -266,10 +245,17 @@ def scaled_bunny():
         r, field, _, grid = mesh(write((pts * forward + back, tris), name), name, 16)
         judge(r, r["volume"])
         require(field.get("BoundaryFits") == 1, f"at {label} the boundary does not fit the surface")
-        runs[label] = (r, field, forward)
-    r1 = runs["1"][0]
-    for label in ("1e-06", "1e+06", "far"):
-        r, field, forward = runs[label]
+        runs[label] = (r, field, forward, (vtk_to_numpy(grid.GetPoints().GetData()) - back) / forward,
+                       vtk_to_numpy(grid.GetCells().GetConnectivityArray()))
+    r1, _, _, p1, c1 = runs["1"]
+    for label in ("1e-06", "1e+06"):
+        r, _, _, p, c = runs[label]
+        require(p.shape == p1.shape and np.array_equal(c, c1),
+                f"at {label}: {r['tets']} tets on {len(p)} nodes, at 1: {r1['tets']} on {len(p1)}")
+        moved = np.linalg.norm(p - p1, axis=1).max() / size
+        require(moved < 1e-9, f"at {label} a node is {moved:.2e} of the size from where it is at 1")
+    for label in ("far",):
+        r, field, forward, _, _ = runs[label]
         require(abs(r["tets"] / r1["tets"] - 1) <= 0.005, f"at {label}: {r['tets']} tets, at 1: {r1['tets']}")
         volume = r["volume"] / forward ** 3 / r1["volume"] - 1
         require(abs(volume) < 1e-3, f"at {label} the volume differs by {100 * volume:+.3f}%")
