@@ -33,47 +33,8 @@ from crystalmesh.CrystalMeshFilters import vtkCrystallineMesher
 LIMITS = {"min_dihedral": 20.0, "max_dihedral": 135.0, "max_aspect": 4.0, "volume": 0.03}
 
 
-def random_soup(seed):
-    """A random union of 1 to 4 primitives with holes, flips, duplicates and
-    noise; and the same soup as meant, without the repeated and misoriented
-    triangles (its winding number is the volume to compare with: they are
-    defects the mesher repairs, not shape)."""
-    rng = np.random.default_rng(seed)
-    parts = []
-    for _ in range(rng.integers(1, 5)):
-        centre = rng.uniform(-0.5, 0.5, 3)
-        if rng.random() < 0.6:
-            part = soups.sphere(centre, rng.uniform(0.2, 0.6), nu=int(rng.integers(12, 40)),
-                                nv=int(rng.integers(8, 20)))
-        else:
-            half = rng.uniform(0.15, 0.5, 3)
-            part = soups.box(centre - half, centre + half)
-        if rng.random() < 0.4:  # holes
-            p = part[0]
-            centres = p[rng.choice(len(p), int(rng.integers(1, 4)))]
-            cut = soups.cut_holes(part, centres, rng.uniform(0.02, 0.25))
-            part = cut if len(cut[1]) else part
-        if rng.random() < 0.25:
-            part = soups.flip(part)
-        parts.append(part)
-    pts, tris = soups.join(*parts)
-    meant = len(tris)
-    if rng.random() < 0.3:  # duplicated triangles
-        tris = np.vstack([tris, tris[rng.choice(len(tris), max(1, len(tris) // 20))]])
-    flip = np.zeros(len(tris), bool)
-    if rng.random() < 0.3:  # some triangles misoriented
-        flip = rng.random(len(tris)) < 0.1
-        tris[flip] = tris[flip][:, [0, 2, 1]]
-    if rng.random() < 0.3:  # an unwelded soup, jittered (triangle i keeps row i)
-        pts, tris = soups.unweld((pts, tris), rng.uniform(0, 1e-3), rng)
-    elif rng.random() < 0.5:  # noise on shared points
-        pts = pts + rng.normal(0, rng.uniform(0, 3e-3), pts.shape)
-    as_meant = np.where(flip[:, None], tris[:, [0, 2, 1]], tris)[:meant]
-    return (pts, tris), (pts, as_meant)
-
-
 def run_seed(seed, cells, limits):
-    part, meant = random_soup(seed)
+    part, meant = soups.random_soup(seed)
     mesher = vtkCrystallineMesher()
     mesher.SetInputData(soups.polydata(part))
     mesher.SetNumberOfCells(cells)

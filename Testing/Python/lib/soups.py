@@ -208,3 +208,42 @@ def winding_volume_beside(part, grid, n=20, seed=0):
     cell_volume = np.prod(hi - lo) / len(q)
     differ = in_winding.astype(float) - in_mesh
     return mesh_volume + differ.sum() * cell_volume, np.sqrt(np.count_nonzero(differ)) * cell_volume
+
+
+def random_soup(seed):
+    """A random union of 1 to 4 primitives with holes, flips, duplicates and
+    noise; and the same soup as meant, without the repeated and misoriented
+    triangles (its winding number is the volume to compare with: they are
+    defects the mesher repairs, not shape)."""
+    rng = np.random.default_rng(seed)
+    parts = []
+    for _ in range(rng.integers(1, 5)):
+        centre = rng.uniform(-0.5, 0.5, 3)
+        if rng.random() < 0.6:
+            part = sphere(centre, rng.uniform(0.2, 0.6), nu=int(rng.integers(12, 40)),
+                          nv=int(rng.integers(8, 20)))
+        else:
+            half = rng.uniform(0.15, 0.5, 3)
+            part = box(centre - half, centre + half)
+        if rng.random() < 0.4:  # holes
+            p = part[0]
+            centres = p[rng.choice(len(p), int(rng.integers(1, 4)))]
+            cut = cut_holes(part, centres, rng.uniform(0.02, 0.25))
+            part = cut if len(cut[1]) else part
+        if rng.random() < 0.25:
+            part = flip(part)
+        parts.append(part)
+    pts, tris = join(*parts)
+    meant = len(tris)
+    if rng.random() < 0.3:  # duplicated triangles
+        tris = np.vstack([tris, tris[rng.choice(len(tris), max(1, len(tris) // 20))]])
+    misoriented = np.zeros(len(tris), bool)
+    if rng.random() < 0.3:  # some triangles misoriented
+        misoriented = rng.random(len(tris)) < 0.1
+        tris[misoriented] = tris[misoriented][:, [0, 2, 1]]
+    if rng.random() < 0.3:  # an unwelded soup, jittered (triangle i keeps row i)
+        pts, tris = unweld((pts, tris), rng.uniform(0, 1e-3), rng)
+    elif rng.random() < 0.5:  # noise on shared points
+        pts = pts + rng.normal(0, rng.uniform(0, 3e-3), pts.shape)
+    as_meant = np.where(misoriented[:, None], tris[:, [0, 2, 1]], tris)[:meant]
+    return (pts, tris), (pts, as_meant)
