@@ -9,6 +9,7 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 #include <unordered_set>
@@ -195,7 +196,11 @@ struct Selector
       }
       for (const Edge& e : topo.BadEdges)
       {
-        addNode(this->Phi[e.first] <= this->Phi[e.second] ? e.first : e.second);
+        // The deeper end; on a tie (two nodes beside a flat face), the
+        // first, whatever rounding (and so the scale) says.
+        const double pa = this->Phi[e.first], pb = this->Phi[e.second];
+        const bool tie = std::abs(pa - pb) <= 1e-12 * this->Frame.CoarseCellSize;
+        addNode(tie ? std::min(e.first, e.second) : pa < pb ? e.first : e.second);
       }
     }
     if (this->Settings.AddDegreeThreeNodes)
