@@ -26,6 +26,22 @@ inline double StepsToCover(double length, double step)
 }
 
 /**
+ * Whether `x` is above (Exceeds) or below (FallsShort) a positive `limit` by
+ * more than rounding (1e-9 relative). A distance that equals its limit in
+ * exact arithmetic is common (a chamfered distance is a whole number of
+ * voxels, and so is a lattice edge) and comes out a hair either side at
+ * another scale: with the margin it is on one side at every scale.
+ */
+inline bool Exceeds(double x, double limit)
+{
+  return x > limit * (1 + 1e-9);
+}
+inline bool FallsShort(double x, double limit)
+{
+  return x < limit * (1 - 1e-9);
+}
+
+/**
  * A tetrahedron's six edges (corner pairs). Edge e and edge OppositeEdge[e]
  * share no corner.
  */

@@ -160,8 +160,8 @@ void TetsAcross(const NodeIndex& index, const int c[3], int axis, const std::vec
   for (int r = 0; r < 4; ++r)
   {
     const NodeTet t = { c0, c1, corner[r], corner[(r + 1) % 4] };
-    if (discard && phi[t[0]] > discardAbove && phi[t[1]] > discardAbove &&
-      phi[t[2]] > discardAbove && phi[t[3]] > discardAbove)
+    if (discard && Exceeds(phi[t[0]], discardAbove) && Exceeds(phi[t[1]], discardAbove) &&
+      Exceeds(phi[t[2]], discardAbove) && Exceeds(phi[t[3]], discardAbove))
     {
       continue;
     }

@@ -73,7 +73,7 @@ struct InterfaceProbe
     }
     const double lo = *std::min_element(phi, phi + 4), hi = *std::max_element(phi, phi + 4);
     const double nearest = std::min(std::abs(lo), std::abs(hi));
-    if ((lo > 0 || hi < 0) && nearest > longest)
+    if ((lo > 0 || hi < 0) && Exceeds(nearest, longest))
     {
       return false; // no node is within an edge of the surface
     }
@@ -89,7 +89,7 @@ struct InterfaceProbe
   bool Sample(const LevelSetGrid& grid, const double x[4][3], double longest, double* curvature,
     bool meets) const
   {
-    const int n = std::clamp(static_cast<int>(std::ceil(longest / this->Voxel)), 1, 16);
+    const int n = std::clamp(static_cast<int>(StepsToCover(longest, this->Voxel)), 1, 16);
     double kmax = 0;
     for (int i = 0; i <= n; ++i)
     {
@@ -103,7 +103,7 @@ struct InterfaceProbe
           {
             s[a] = (i * x[0][a] + j * x[1][a] + k * x[2][a] + l * x[3][a]) / n;
           }
-          if (std::abs(grid.EvaluatePhi(s)) < this->Voxel)
+          if (FallsShort(std::abs(grid.EvaluatePhi(s)), this->Voxel))
           {
             meets = true;
             if (!curvature)
