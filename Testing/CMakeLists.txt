@@ -58,7 +58,7 @@ crystalmesh_python_test("materials_physics" "test_materials.py" nested_mass_spri
   halves_mass_spring halves_fem)
 # Every kind of surface a user brings, made procedurally: two halves.
 crystalmesh_python_test("open_surfaces_a" "test_open_surfaces.py" bunny_holes cup overlapping
-  flipped_part nested_hollow scaled newell_teapot sheet_refused)
+  flipped_part nested_hollow scaled scaled_soup newell_teapot sheet_refused)
 crystalmesh_python_test("open_surfaces_b" "test_open_surfaces.py" misoriented
   duplicated_degenerate_nonmanifold soup_welded soup_gaps many_pieces teapot_open_shells
   spot_uv_seams scaled_bunny)

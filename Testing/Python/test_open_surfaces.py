@@ -19,9 +19,9 @@ lib/soups.py, or the shipped bunny with holes cut), meshed by the CLI at
   tubes pushed into the body) is one body;
 - the public Newell teapot (open lid, body, spout) and Spot (split at its
   UV seams; welded by position it is closed), as people download them;
-- the cup scaled by 1e-6 and 1e6 gives the same mesh, scaled (scaled()); so
-  does the closed bunny, scaled, and far from the origin to a tolerance
-  (scaled_bunny());
+- the cup and a random soup of boxes and spheres scaled by 1e-6 and 1e6
+  give the same mesh, scaled (scaled(), scaled_soup()); so does the closed
+  bunny, scaled, and far from the origin to a tolerance (scaled_bunny());
 - a single open sheet, which has no inside, is refused with a message that
   says so, and nothing is written.
 
@@ -197,22 +197,19 @@ def sheet():
     return proc.stderr.strip().splitlines()[-1][:160]
 
 
-def scaled():
-    """The cup scaled by 1e-6 and 1e6 gives the mesh at scale 1, scaled: the
-    same tets on the same nodes, each node where it is at scale 1 to within
-    1e-9 of the size (double rounding; the level set is computed in voxels
-    and kept in double, and the mend takes a change only if it is better by
-    more than rounding, so no choice depends on the scale)."""
+def same_mesh_scaled(part, name, cells):
+    """`part` at 1e-6 and 1e6 gives the mesh it gives at 1, scaled: the same
+    tets on the same nodes, each node where it is at scale 1 to within 1e-9
+    of the size (double rounding)."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
-    cup = soups.cylinder_cup()
     runs = {}
     for scale in (1.0, 1e-6, 1e6):
-        name = f"cup_scaled_{scale:g}"
-        r, field, _, grid = mesh(write((cup[0] * scale, cup[1]), name), name, cells=16)
+        label = f"{name}_scaled_{scale:g}"
+        r, field, _, grid = mesh(write((part[0] * scale, part[1]), label), label, cells=cells)
         runs[scale] = (r, vtk_to_numpy(grid.GetPoints().GetData()) / scale,
                        vtk_to_numpy(grid.GetCells().GetConnectivityArray()))
     r1, p1, c1 = runs[1.0]
-    size = np.ptp(cup[0], axis=0).max()
+    size = np.ptp(part[0], axis=0).max()
     worst = 0.0
     for scale in (1e-6, 1e6):
         r, p, c = runs[scale]
@@ -223,6 +220,23 @@ def scaled():
         require(moved < 1e-9, f"at {scale:g} a node is {moved:.2e} of the size from where it is at 1")
         worst = max(worst, moved)
     return f"{r1['tets']} tets, the same at 1e-6 and 1e6, nodes within {worst:.1e} of the size"
+
+
+def scaled():
+    """The cup (open: signed by the winding number, fitted with the relax)
+    at 1e-6 and 1e6 gives the mesh at scale 1, scaled. The level set is
+    computed in voxels and kept in double, and the mend takes a change only
+    if it is better by more than rounding, so no choice depends on the
+    scale."""
+    return same_mesh_scaled(soups.cylinder_cup(), "cup", 16)
+
+
+def scaled_soup():
+    """So does random soup 9 of the fuzz test (boxes and spheres, two
+    parts), at --cells 32: nodes beside a box's flat face tie in depth, and
+    the selection used to break the tie by rounding (130,102 tets selected
+    at 1, 130,113 at 3)."""
+    return same_mesh_scaled(soups.random_soup(9)[0], "soup9", 32)
 
 
 def scaled_bunny():
@@ -305,6 +319,7 @@ def cases():
     yield "newell_teapot", public_model("teapot.obj", 6, 3)
     yield "spot_uv_seams", public_model("spot.obj", 0, 1)
     yield "scaled", scaled
+    yield "scaled_soup", scaled_soup
     yield "scaled_bunny", scaled_bunny
     yield "sheet_refused", sheet
 
