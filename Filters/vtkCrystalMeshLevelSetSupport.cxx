@@ -11,6 +11,7 @@
 #include "vtkDataObject.h"
 #include "vtkFieldData.h"
 #include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkLevelSetSampler.h"
 #include "vtkInformation.h"
@@ -45,23 +46,39 @@ void UpdateInputData(vtkAlgorithm* algorithm)
 }
 
 //------------------------------------------------------------------------------
-void PublishBox(vtkInformation* outInfo, const DistanceBox& box)
+void PublishBox(vtkInformation* outInfo, const DistanceBox& box, int dataType)
 {
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), box.Extent, 6);
   outInfo->Set(vtkDataObject::ORIGIN(), box.Origin, 3);
   const double spacing[3] = { box.VoxelSize, box.VoxelSize, box.VoxelSize };
   outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
-  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_DOUBLE, 1);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, dataType, 1);
 }
 
 //------------------------------------------------------------------------------
 bool DistanceImage(const DistanceMesh& mesh, const DistanceBox& box, const char* arrayName,
-  vtkImageData* output, const Progress& progress, std::string& error, FarField farField)
+  vtkImageData* output, const Progress& progress, std::string& error, FarField farField,
+  int dataType)
 {
-  auto phi = NewArray<vtkDoubleArray>(arrayName, static_cast<vtkIdType>(box.NumberOfPoints()));
-  if (!MeshToDistance(mesh, box, phi->GetPointer(0), progress, error, farField))
+  const vtkIdType n = static_cast<vtkIdType>(box.NumberOfPoints());
+  vtkSmartPointer<vtkDataArray> phi;
+  if (dataType == VTK_FLOAT)
   {
-    return false;
+    auto floats = NewArray<vtkFloatArray>(arrayName, n);
+    if (!MeshToDistance(mesh, box, floats->GetPointer(0), progress, error, farField))
+    {
+      return false;
+    }
+    phi = floats;
+  }
+  else
+  {
+    auto doubles = NewArray<vtkDoubleArray>(arrayName, n);
+    if (!MeshToDistance(mesh, box, doubles->GetPointer(0), progress, error, farField))
+    {
+      return false;
+    }
+    phi = doubles;
   }
   output->SetOrigin(box.Origin);
   output->SetSpacing(box.VoxelSize, box.VoxelSize, box.VoxelSize);

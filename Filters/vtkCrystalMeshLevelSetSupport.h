@@ -12,6 +12,7 @@
 
 #include "LevelSet/MaterialLevelSets.h"
 #include "vtkSmartPointer.h"
+#include "vtkType.h"
 
 #include <string>
 #include <vector>
@@ -37,19 +38,23 @@ CRYSTALMESHFILTERS_EXPORT void UpdateInputData(vtkAlgorithm* algorithm);
 
 /**
  * Tell the pipeline the image `box` will fill (whole extent, origin,
- * spacing, one double scalar), from a level-set source's RequestInformation.
+ * spacing, one scalar of `dataType`), from a level-set source's
+ * RequestInformation.
  */
-CRYSTALMESHFILTERS_EXPORT void PublishBox(vtkInformation* outInfo, const DistanceBox& box);
+CRYSTALMESHFILTERS_EXPORT void PublishBox(
+  vtkInformation* outInfo, const DistanceBox& box, int dataType = VTK_DOUBLE);
 
 /**
  * Fill `output` with the signed distance to `mesh` over `box`
  * (Core/LevelSet/DistanceField.h, extended beyond its band by `farField`)
- * as the double point array `arrayName`, the active scalars. False with
+ * as the point array `arrayName` of `dataType` (VTK_DOUBLE, so that a shape
+ * at another scale gets the same mesh, scaled; or VTK_FLOAT, half the
+ * memory, for a label image's several level sets), the active scalars. False with
  * `error` on abort or an OpenVDB failure.
  */
 CRYSTALMESHFILTERS_EXPORT bool DistanceImage(const DistanceMesh& mesh, const DistanceBox& box,
   const char* arrayName, vtkImageData* output, const Progress& progress, std::string& error,
-  FarField farField = FarField::FastSweeping);
+  FarField farField = FarField::FastSweeping, int dataType = VTK_DOUBLE);
 
 /**
  * The surfaces of every connection of `inputs`, in order: a polydata is one

@@ -331,7 +331,8 @@ int vtkLabelsToSignedDistance::RequestInformation(
     vtkImageData::GetData(outputVector)->Initialize(); // no stale image
     return 1;
   }
-  crystalmesh::PublishBox(outputVector->GetInformationObject(0), box);
+  // Float: a label image gives several level sets, and is not rescaled.
+  crystalmesh::PublishBox(outputVector->GetInformationObject(0), box, VTK_FLOAT);
   return 1;
 }
 
@@ -518,7 +519,7 @@ bool vtkLabelsToSignedDistance::SignedDistance(vtkImageData* input, vtkDataArray
     return false;
   }
   return crystalmesh::DistanceImage(mesh, box, name, target,
-    crystalmesh::AlgorithmProgress(this, from + 0.25 * (to - from), to), error, farField);
+    crystalmesh::AlgorithmProgress(this, from + 0.25 * (to - from), to), error, farField, VTK_FLOAT);
 }
 
 //------------------------------------------------------------------------------

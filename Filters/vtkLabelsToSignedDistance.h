@@ -120,7 +120,7 @@ private:
   // The signed distance to the 0.5 isosurface of the smoothed mask of the
   // voxels for which `inside(value)` holds, which all lie in the index box
   // lo..hi, over the output `box` and extended beyond its band by
-  // `farField`, as the double point array `name` of `target`. `vanished` (if
+  // `farField`, as the float point array `name` of `target`. `vanished` (if
   // given) is set when it fails because smoothing erased the region.
   template <typename Inside>
   bool SignedDistance(vtkImageData* input, vtkDataArray* labels, const int lo[3], const int hi[3],

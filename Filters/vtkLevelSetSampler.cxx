@@ -5,6 +5,7 @@
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
 #include "vtkObjectFactory.h"
@@ -177,12 +178,25 @@ bool vtkLevelSetSampler::SetLevelSet(vtkImageData* image, vtkDataArray* values)
   {
     if (doubles->GetNumberOfComponents() == 1)
     {
-      // Read the image's own doubles (the level sets this project makes)
-      // rather than a copy: a stage then holds the level set once, not twice.
+      // Read the image's own doubles or floats (the level sets this project
+      // makes) rather than a copy: a stage then holds the level set once,
+      // not twice.
       doubles->Register(nullptr);
       std::shared_ptr<const void> owner(
         doubles, [](const void* a) { static_cast<vtkDoubleArray*>(const_cast<void*>(a))->UnRegister(nullptr); });
       this->Grid.Set(dimensions, origin, spacing, doubles->GetPointer(0), std::move(owner));
+      this->Modified();
+      return true;
+    }
+  }
+  if (auto floats = vtkFloatArray::SafeDownCast(values))
+  {
+    if (floats->GetNumberOfComponents() == 1)
+    {
+      floats->Register(nullptr);
+      std::shared_ptr<const void> owner(
+        floats, [](const void* a) { static_cast<vtkFloatArray*>(const_cast<void*>(a))->UnRegister(nullptr); });
+      this->Grid.Set(dimensions, origin, spacing, floats->GetPointer(0), std::move(owner));
       this->Modified();
       return true;
     }

@@ -180,20 +180,22 @@ void MapGridOverBox(const openvdb::FloatGrid& grid, const DistanceBox& box, T* o
 // scaling is the last step and in double, so that a shape scaled by any
 // factor gets exactly its distances scaled (floats in world units round
 // differently at each scale, and the meshes then part).
-void CopyOut(const openvdb::FloatGrid& grid, const DistanceBox& box, double* out)
+template <typename T>
+void CopyOut(const openvdb::FloatGrid& grid, const DistanceBox& box, T* out)
 {
   const double h = box.VoxelSize;
-  MapGridOverBox(grid, box, out, [h](float value, double) { return h * value; });
+  MapGridOverBox(grid, box, out, [h](float value, T) { return static_cast<T>(h * value); });
 }
 
 // Signed distances in voxels to world units, as CopyOut.
-void ToWorld(const std::vector<float>& voxels, const DistanceBox& box, double* phi)
+template <typename T>
+void ToWorld(const std::vector<float>& voxels, const DistanceBox& box, T* phi)
 {
   const double h = box.VoxelSize;
   vtkSMPTools::For(0, static_cast<vtkIdType>(voxels.size()), [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType i = b; i < e; ++i)
     {
-      phi[i] = h * voxels[i];
+      phi[i] = static_cast<T>(h * voxels[i]);
     }
   });
 }
@@ -479,8 +481,9 @@ void ChamferPasses(float* d, const DistanceBox& box)
 // between the two voxels, linearly interpolated (so a voxel on that surface
 // gets about 0, whichever side rounding puts it); and elsewhere the distance
 // to those, by the chamfer passes. The sign is the winding number's.
+template <typename T>
 void WindingDistance(
-  const openvdb::FloatGrid& band, const WindingSigns& signs, const DistanceBox& box, double* phi)
+  const openvdb::FloatGrid& band, const WindingSigns& signs, const DistanceBox& box, T* phi)
 {
   const int nx = box.Dimensions[0], ny = box.Dimensions[1], nz = box.Dimensions[2];
   std::vector<float> distance(box.NumberOfPoints()); // voxels, unsigned until the end
@@ -522,7 +525,8 @@ void WindingDistance(
 // The closed path's chamfered distance, into `phi` (world units): the band's
 // distances extended by the chamfer passes, with the band's sign (OpenVDB's
 // flood fill carries it to every voxel of the grid, inside the band or not).
-void ChamferDistance(const openvdb::FloatGrid& band, const DistanceBox& box, double* phi)
+template <typename T>
+void ChamferDistance(const openvdb::FloatGrid& band, const DistanceBox& box, T* phi)
 {
   std::vector<float> d(box.NumberOfPoints()); // voxels
   SeedFromBand(band, box, d.data());
@@ -598,7 +602,10 @@ bool MakeDistanceBox(const double bounds[6], double voxelSize, int voxelsAlongLo
 }
 
 //------------------------------------------------------------------------------
-bool MeshToDistance(const DistanceMesh& mesh, const DistanceBox& box, double* phi,
+namespace
+{
+template <typename T>
+bool MeshToDistanceAs(const DistanceMesh& mesh, const DistanceBox& box, T* phi,
   const Progress& progress, std::string& error, FarField farField)
 {
   static std::once_flag initialized;
@@ -679,5 +686,20 @@ bool MeshToDistance(const DistanceMesh& mesh, const DistanceBox& box, double* ph
     progress(1.0);
   }
   return true;
+}
+}
+
+//------------------------------------------------------------------------------
+bool MeshToDistance(const DistanceMesh& mesh, const DistanceBox& box, double* phi,
+  const Progress& progress, std::string& error, FarField farField)
+{
+  return MeshToDistanceAs(mesh, box, phi, progress, error, farField);
+}
+
+//------------------------------------------------------------------------------
+bool MeshToDistance(const DistanceMesh& mesh, const DistanceBox& box, float* phi,
+  const Progress& progress, std::string& error, FarField farField)
+{
+  return MeshToDistanceAs(mesh, box, phi, progress, error, farField);
 }
 }

@@ -85,6 +85,15 @@ enum class FarField
 CRYSTALMESHCORE_EXPORT bool MeshToDistance(const DistanceMesh& mesh, const DistanceBox& box,
   double* phi, const Progress& progress, std::string& error,
   FarField farField = FarField::FastSweeping);
+/**
+ * The same into floats (the same voxel distances, rounded once to float in
+ * world units): half the memory, for level sets a mesh holds several of (a
+ * label image's materials), where the same mesh at another scale is not
+ * asked for.
+ */
+CRYSTALMESHCORE_EXPORT bool MeshToDistance(const DistanceMesh& mesh, const DistanceBox& box,
+  float* phi, const Progress& progress, std::string& error,
+  FarField farField = FarField::FastSweeping);
 }
 
 #endif

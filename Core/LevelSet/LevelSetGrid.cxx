@@ -39,20 +39,46 @@ void LevelSetGrid::Set(const int dimensions[3], const double origin[3], const do
 void LevelSetGrid::Set(const int dimensions[3], const double origin[3], const double spacing[3],
   const double* phi, std::shared_ptr<const void> owner)
 {
+  this->Values = phi;
+  this->FloatValues = nullptr;
+  this->Adopt(dimensions, origin, spacing, std::move(owner));
+}
+
+//------------------------------------------------------------------------------
+void LevelSetGrid::Set(const int dimensions[3], const double origin[3], const double spacing[3],
+  const float* phi, std::shared_ptr<const void> owner)
+{
+  this->Values = nullptr;
+  this->FloatValues = phi;
+  this->Adopt(dimensions, origin, spacing, std::move(owner));
+}
+
+//------------------------------------------------------------------------------
+void LevelSetGrid::Adopt(const int dimensions[3], const double origin[3], const double spacing[3],
+  std::shared_ptr<const void> owner)
+{
   if (owner)
   {
     this->Phi.clear();
     this->Phi.shrink_to_fit();
     this->Owner = std::move(owner);
   }
-  this->Values = phi;
   std::copy(dimensions, dimensions + 3, this->Dimensions);
   std::copy(origin, origin + 3, this->Origin);
   std::copy(spacing, spacing + 3, this->Spacing);
   const size_t n = static_cast<size_t>(dimensions[0]) * dimensions[1] * dimensions[2];
-  auto mm = std::minmax_element(this->Values, this->Values + n);
-  this->MinPhi = *mm.first;
-  this->MaxPhi = *mm.second;
+  if (this->Values)
+  {
+    auto mm = std::minmax_element(this->Values, this->Values + n);
+    this->MinPhi = *mm.first;
+    this->MaxPhi = *mm.second;
+  }
+  else
+  {
+    auto mm = std::minmax_element(this->FloatValues, this->FloatValues + n);
+    this->MinPhi = *mm.first;
+    this->MaxPhi = *mm.second;
+  }
 
   int lo[3] = { this->Dimensions[0], this->Dimensions[1], this->Dimensions[2] };
   int hi[3] = { -1, -1, -1 };
@@ -87,8 +113,9 @@ double LevelSetGrid::Value(int i, int j, int k) const
   i = std::clamp(i, 0, this->Dimensions[0] - 1);
   j = std::clamp(j, 0, this->Dimensions[1] - 1);
   k = std::clamp(k, 0, this->Dimensions[2] - 1);
-  return this->Values[i + static_cast<size_t>(this->Dimensions[0]) *
-      (j + static_cast<size_t>(this->Dimensions[1]) * k)];
+  const size_t at =
+    i + static_cast<size_t>(this->Dimensions[0]) * (j + static_cast<size_t>(this->Dimensions[1]) * k);
+  return this->Values ? this->Values[at] : this->FloatValues[at];
 }
 
 //------------------------------------------------------------------------------

@@ -35,12 +35,14 @@ public:
   void Set(const int dimensions[3], const double origin[3], const double spacing[3],
     std::vector<double> phi);
   /**
-   * The same, reading phi where it already is (an image's double array)
-   * instead of a copy: `owner` keeps that memory alive as long as the grid
-   * uses it. A big level set is then held once, not once more per stage.
+   * The same, reading phi where it already is (an image's double or float
+   * array) instead of a copy: `owner` keeps that memory alive as long as the
+   * grid uses it. A big level set is then held once, not once more per stage.
    */
   void Set(const int dimensions[3], const double origin[3], const double spacing[3],
     const double* phi, std::shared_ptr<const void> owner);
+  void Set(const int dimensions[3], const double origin[3], const double spacing[3],
+    const float* phi, std::shared_ptr<const void> owner);
 
   double EvaluatePhi(const double x[3]) const;
   void EvaluateGradient(const double x[3], double gradient[3]) const;
@@ -72,10 +74,15 @@ private:
   // Cell index and local coordinates of a clamped point; returns |x - clamp(x)|.
   double Locate(const double x[3], int ijk[3], double t[3]) const;
 
-  // Double, not float: a float in world units rounds differently at each
-  // scale, so the same shape scaled would give a different mesh.
+  void Adopt(const int dimensions[3], const double origin[3], const double spacing[3],
+    std::shared_ptr<const void> owner);
+
+  // A surface's level set is double: a float in world units rounds
+  // differently at each scale, so the same shape scaled would give another
+  // mesh. Label images' (several per mesh) stay float, for their memory.
   std::vector<double> Phi;           // phi when the grid holds its own copy
-  const double* Values = nullptr;    // phi, in Phi or in the owner's memory
+  const double* Values = nullptr;    // phi, in Phi or in the owner's memory...
+  const float* FloatValues = nullptr; // ...or there, as floats
   std::shared_ptr<const void> Owner; // keeps borrowed values alive
   int Dimensions[3] = { 0, 0, 0 };
   double Origin[3] = { 0, 0, 0 };
