@@ -15,7 +15,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <memory>
 #include <sstream>
+#include <type_traits>
 #include <vector>
 
 vtkStandardNewMacro(vtkLevelSetSampler);
@@ -174,31 +176,27 @@ bool vtkLevelSetSampler::SetLevelSet(vtkImageData* image, vtkDataArray* values)
     }
   }
   const vtkIdType n = values->GetNumberOfTuples();
-  if (auto doubles = vtkDoubleArray::SafeDownCast(values))
+  // Read the image's own doubles or floats (the level sets this project
+  // makes) rather than a copy: a stage then holds the level set once, not
+  // twice.
+  auto borrow = [&](auto* typed) {
+    using Array = std::remove_pointer_t<decltype(typed)>;
+    typed->Register(nullptr);
+    std::shared_ptr<const void> owner(
+      typed, [](const void* a) { static_cast<Array*>(const_cast<void*>(a))->UnRegister(nullptr); });
+    this->Grid.Set(dimensions, origin, spacing, typed->GetPointer(0), std::move(owner));
+    this->Modified();
+    return true;
+  };
+  if (values->GetNumberOfComponents() == 1)
   {
-    if (doubles->GetNumberOfComponents() == 1)
+    if (auto doubles = vtkDoubleArray::SafeDownCast(values))
     {
-      // Read the image's own doubles or floats (the level sets this project
-      // makes) rather than a copy: a stage then holds the level set once,
-      // not twice.
-      doubles->Register(nullptr);
-      std::shared_ptr<const void> owner(
-        doubles, [](const void* a) { static_cast<vtkDoubleArray*>(const_cast<void*>(a))->UnRegister(nullptr); });
-      this->Grid.Set(dimensions, origin, spacing, doubles->GetPointer(0), std::move(owner));
-      this->Modified();
-      return true;
+      return borrow(doubles);
     }
-  }
-  if (auto floats = vtkFloatArray::SafeDownCast(values))
-  {
-    if (floats->GetNumberOfComponents() == 1)
+    if (auto floats = vtkFloatArray::SafeDownCast(values))
     {
-      floats->Register(nullptr);
-      std::shared_ptr<const void> owner(
-        floats, [](const void* a) { static_cast<vtkFloatArray*>(const_cast<void*>(a))->UnRegister(nullptr); });
-      this->Grid.Set(dimensions, origin, spacing, floats->GetPointer(0), std::move(owner));
-      this->Modified();
-      return true;
+      return borrow(floats);
     }
   }
   std::vector<double> phi(n);

@@ -22,6 +22,7 @@ BUILD = os.environ.get("CRYSTALMESH_BUILD", os.path.join(ROOT, "build"))
 sys.path.insert(0, os.path.join(ROOT, "Testing", "Python", "lib"))
 sys.path.insert(0, os.path.join(BUILD, "lib", "python3", "dist-packages"))
 
+import cmtest  # noqa: E402
 import numpy as np  # noqa: E402
 import soups  # noqa: E402
 from crystalmesh import vtkOFFSurfaceReader  # noqa: E402
@@ -55,10 +56,7 @@ def scaled(surface, points, scale):
 
 
 def mesh(surface, cells, levels):
-    m = vtkCrystallineMesher()
-    m.SetInputData(surface)
-    m.SetNumberOfCells(cells)
-    m.SetLevels(levels)
+    m = cmtest.configured(vtkCrystallineMesher(), surface, NumberOfCells=cells, Levels=levels)
     m.Update()
     g = m.GetOutput()
     if g.GetNumberOfCells() == 0:
