@@ -21,7 +21,12 @@ sums its own share of the tets, in whatever order the threads ran, so even
 the same build differs in their last bits between runs. Their values are
 recorded and must agree to 1e-12 relative; their minima and maxima exactly.
 
-scripts/identical_outputs.json holds the digests recorded at stop 41 (main
+scripts/identical_outputs.json holds the digests recorded at stop 42 (main
+at 8b2d539: a surface's level set in double, computed in voxels, and the
+mend's and selection's ties broken the same way at every scale; 9 of the
+20 meshes, the elephant's, the fandisk's and the liver's label 255 (a label
+image's level set stays float), were bit-identical to the record before;
+the others changed at rounding level), before that at stop 41 (main
 at b282d59: the liver's meshes at 16/1 and 8/3, level-set fits, had
 changed with the relax's second pass, 7cbc97b; the other 18 were
 bit-identical to the record before), before that those of the meshes made with
