@@ -25,21 +25,14 @@ sys.path.insert(0, os.path.join(BUILD, "lib", "python3", "dist-packages"))
 import cmtest  # noqa: E402
 import numpy as np  # noqa: E402
 import soups  # noqa: E402
-from crystalmesh import vtkOFFSurfaceReader  # noqa: E402
 from crystalmesh.CrystalMeshFilters import vtkCrystallineMesher  # noqa: E402
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy  # noqa: E402
 from vtkmodules.vtkCommonCore import vtkPoints  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkPolyData  # noqa: E402
-from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader  # noqa: E402
-from vtkmodules.vtkIOPLY import vtkPLYReader  # noqa: E402
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader  # noqa: E402
 
 
 def read(path):
-    ext = os.path.splitext(path)[1].lower()
-    reader = {".off": vtkOFFSurfaceReader, ".obj": vtkOBJReader, ".stl": vtkSTLReader,
-              ".vtp": vtkXMLPolyDataReader}.get(ext, vtkPLYReader)()
-    reader.SetFileName(path)
+    reader = cmtest.surface_reader(os.path.abspath(path))
     reader.Update()
     return reader.GetOutput()
 

@@ -187,15 +187,16 @@ void CopyOut(const openvdb::FloatGrid& grid, const DistanceBox& box, T* out)
   MapGridOverBox(grid, box, out, [h](float value, T) { return static_cast<T>(h * value); });
 }
 
-// Signed distances in voxels to world units, as CopyOut.
-template <typename T>
-void ToWorld(const std::vector<float>& voxels, const DistanceBox& box, T* phi)
+// Distances in voxels to world units, as CopyOut, negated where
+// `negate(voxel)` (the inside, when the sign is not in the voxels yet).
+template <typename T, typename Negate>
+void ToWorld(const std::vector<float>& voxels, const DistanceBox& box, T* phi, Negate negate)
 {
   const double h = box.VoxelSize;
   vtkSMPTools::For(0, static_cast<vtkIdType>(voxels.size()), [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType i = b; i < e; ++i)
     {
-      phi[i] = static_cast<T>(h * voxels[i]);
+      phi[i] = static_cast<T>(negate(i) ? -h * voxels[i] : h * voxels[i]);
     }
   });
 }
@@ -515,11 +516,7 @@ void WindingDistance(
     }
   }
   ChamferPasses(d, box);
-  for (size_t i = 0; i < distance.size(); ++i)
-  {
-    d[i] = signs.Inside(i) ? -d[i] : d[i];
-  }
-  ToWorld(distance, box, phi);
+  ToWorld(distance, box, phi, [&](vtkIdType i) { return signs.Inside(static_cast<size_t>(i)); });
 }
 
 // The closed path's chamfered distance, into `phi` (world units): the band's
@@ -532,7 +529,7 @@ void ChamferDistance(const openvdb::FloatGrid& band, const DistanceBox& box, T* 
   SeedFromBand(band, box, d.data());
   ChamferPasses(d.data(), box);
   MapGridOverBox(band, box, d.data(), [](float value, float u) { return value < 0 ? -u : u; });
-  ToWorld(d, box, phi);
+  ToWorld(d, box, phi, [](vtkIdType) { return false; });
 }
 }
 

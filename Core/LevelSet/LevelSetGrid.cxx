@@ -67,18 +67,12 @@ void LevelSetGrid::Adopt(const int dimensions[3], const double origin[3], const 
   std::copy(origin, origin + 3, this->Origin);
   std::copy(spacing, spacing + 3, this->Spacing);
   const size_t n = static_cast<size_t>(dimensions[0]) * dimensions[1] * dimensions[2];
-  if (this->Values)
-  {
-    auto mm = std::minmax_element(this->Values, this->Values + n);
+  auto range = [&](const auto* values) {
+    auto mm = std::minmax_element(values, values + n);
     this->MinPhi = *mm.first;
     this->MaxPhi = *mm.second;
-  }
-  else
-  {
-    auto mm = std::minmax_element(this->FloatValues, this->FloatValues + n);
-    this->MinPhi = *mm.first;
-    this->MaxPhi = *mm.second;
-  }
+  };
+  this->Values ? range(this->Values) : range(this->FloatValues);
 
   int lo[3] = { this->Dimensions[0], this->Dimensions[1], this->Dimensions[2] };
   int hi[3] = { -1, -1, -1 };

@@ -197,6 +197,19 @@ def sheet():
     return proc.stderr.strip().splitlines()[-1][:160]
 
 
+def require_same_mesh(label, scaled, at_one, size):
+    """`scaled` = (report, points scaled back, connectivity) has the tets of
+    `at_one` on the same nodes, each within 1e-9 of `size` of where it is
+    there; returns how far the farthest is."""
+    (r, p, c), (r1, p1, c1) = scaled, at_one
+    require(p.shape == p1.shape and np.array_equal(c, c1),
+            f"at {label}: {r['tets']} tets on {len(p)} nodes, at 1: {r1['tets']} on {len(p1)}"
+            + ("" if p.shape != p1.shape else ", not the same tets"))
+    moved = np.linalg.norm(p - p1, axis=1).max() / size
+    require(moved < 1e-9, f"at {label} a node is {moved:.2e} of the size from where it is at 1")
+    return moved
+
+
 def same_mesh_scaled(part, name, cells):
     """`part` at 1e-6 and 1e6 gives the mesh it gives at 1, scaled: the same
     tets on the same nodes, each node where it is at scale 1 to within 1e-9
@@ -208,18 +221,9 @@ def same_mesh_scaled(part, name, cells):
         r, field, _, grid = mesh(write((part[0] * scale, part[1]), label), label, cells=cells)
         runs[scale] = (r, vtk_to_numpy(grid.GetPoints().GetData()) / scale,
                        vtk_to_numpy(grid.GetCells().GetConnectivityArray()))
-    r1, p1, c1 = runs[1.0]
     size = np.ptp(part[0], axis=0).max()
-    worst = 0.0
-    for scale in (1e-6, 1e6):
-        r, p, c = runs[scale]
-        require(p.shape == p1.shape and np.array_equal(c, c1),
-                f"at {scale:g}: {r['tets']} tets on {len(p)} nodes, at 1: {r1['tets']} on {len(p1)}"
-                + ("" if p.shape != p1.shape else ", not the same tets"))
-        moved = np.linalg.norm(p - p1, axis=1).max() / size
-        require(moved < 1e-9, f"at {scale:g} a node is {moved:.2e} of the size from where it is at 1")
-        worst = max(worst, moved)
-    return f"{r1['tets']} tets, the same at 1e-6 and 1e6, nodes within {worst:.1e} of the size"
+    worst = max(require_same_mesh(f"{scale:g}", runs[scale], runs[1.0], size) for scale in (1e-6, 1e6))
+    return f"{runs[1.0][0]['tets']} tets, the same at 1e-6 and 1e6, nodes within {worst:.1e} of the size"
 
 
 def scaled():
@@ -259,22 +263,16 @@ def scaled_bunny():
         r, field, _, grid = mesh(write((pts * forward + back, tris), name), name, 16)
         judge(r, r["volume"])
         require(field.get("BoundaryFits") == 1, f"at {label} the boundary does not fit the surface")
-        runs[label] = (r, field, forward, (vtk_to_numpy(grid.GetPoints().GetData()) - back) / forward,
+        runs[label] = (r, (vtk_to_numpy(grid.GetPoints().GetData()) - back) / forward,
                        vtk_to_numpy(grid.GetCells().GetConnectivityArray()))
-    r1, _, _, p1, c1 = runs["1"]
     for label in ("1e-06", "1e+06"):
-        r, _, _, p, c = runs[label]
-        require(p.shape == p1.shape and np.array_equal(c, c1),
-                f"at {label}: {r['tets']} tets on {len(p)} nodes, at 1: {r1['tets']} on {len(p1)}")
-        moved = np.linalg.norm(p - p1, axis=1).max() / size
-        require(moved < 1e-9, f"at {label} a node is {moved:.2e} of the size from where it is at 1")
-    for label in ("far",):
-        r, field, forward, _, _ = runs[label]
-        require(abs(r["tets"] / r1["tets"] - 1) <= 0.005, f"at {label}: {r['tets']} tets, at 1: {r1['tets']}")
-        volume = r["volume"] / forward ** 3 / r1["volume"] - 1
-        require(abs(volume) < 1e-3, f"at {label} the volume differs by {100 * volume:+.3f}%")
-        for key, tolerance in (("min_dihedral", 1.0), ("max_dihedral", 1.0), ("max_aspect", 0.1)):
-            require(abs(r[key] - r1[key]) <= tolerance, f"at {label} {key} is {r[key]:.2f}, at 1 {r1[key]:.2f}")
+        require_same_mesh(label, runs[label], runs["1"], size)
+    r1, r = runs["1"][0], runs["far"][0]
+    require(abs(r["tets"] / r1["tets"] - 1) <= 0.005, f"far: {r['tets']} tets, at 1: {r1['tets']}")
+    volume = r["volume"] / r1["volume"] - 1
+    require(abs(volume) < 1e-3, f"far: the volume differs by {100 * volume:+.3f}%")
+    for key, tolerance in (("min_dihedral", 1.0), ("max_dihedral", 1.0), ("max_aspect", 0.1)):
+        require(abs(r[key] - r1[key]) <= tolerance, f"far: {key} is {r[key]:.2f}, at 1 {r1[key]:.2f}")
     return "; ".join(f"{k}: {v[0]['tets']} tets, {v[0]['min_dihedral']:.1f}-{v[0]['max_dihedral']:.1f}, "
                      f"aspect {v[0]['max_aspect']:.2f}" for k, v in runs.items()) + f" (size {size:.2f})"
 

@@ -35,13 +35,16 @@ def plugin_xml():
 
 
 def surface_reader(shape):
-    """A reader of a shipped surface (.ply, .off or .obj), not yet updated."""
+    """A reader of a surface (.ply, .off, .obj, .stl or .vtp), not yet
+    updated: a shipped one by name, or any file by its path."""
     from crystalmesh import vtkOFFSurfaceReader
-    from vtkmodules.vtkIOGeometry import vtkOBJReader
+    from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
     from vtkmodules.vtkIOPLY import vtkPLYReader
-    reader = vtkOFFSurfaceReader() if shape.endswith(".off") else \
-        vtkOBJReader() if shape.endswith(".obj") else vtkPLYReader()
-    reader.SetFileName(data(shape))
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+    readers = {".off": vtkOFFSurfaceReader, ".obj": vtkOBJReader, ".stl": vtkSTLReader,
+               ".vtp": vtkXMLPolyDataReader}
+    reader = readers.get(os.path.splitext(shape)[1].lower(), vtkPLYReader)()
+    reader.SetFileName(data(shape))  # (data() keeps a path as it is)
     return reader
 
 
