@@ -208,15 +208,20 @@ struct Repair
   std::vector<uint64_t> Patches;       // node, material -> the patches there, as bits
   std::vector<uint64_t> Broken;        // node -> the materials not manifold there
   std::vector<std::pair<vtkIdType, vtkIdType>> Link; // (Scan's)
+  const Partition& Where;              // the materials' phi, for the misfit of a move
+  const std::vector<Point>& Points;    // for the reach of a move
+  bool Limited = false;                // only moves within reach (WithinReach)
 
-  Repair(const std::vector<Tet>& tets, std::vector<int>& material, const std::vector<char>& onBody,
-    int materials)
-    : Tets(tets)
+  Repair(const Partition& partition, const std::vector<Point>& points, std::vector<int>& material)
+    : Tets(partition.Tets)
     , Material(material)
-    , OnBody(onBody)
-    , N(static_cast<vtkIdType>(onBody.size()))
-    , M(materials)
+    , OnBody(partition.OnBody)
+    , N(partition.N)
+    , M(partition.M)
+    , Where(partition)
+    , Points(points)
   {
+    const std::vector<Tet>& tets = this->Tets;
     FillAdjacency(this->NodeTets, this->N, [&tets](auto emit) {
       for (size_t c = 0; c < tets.size(); ++c)
       {
@@ -485,6 +490,70 @@ struct Repair
     return gain;
   }
 
+  // How much m's phi exceeds the winner's at node v (0 where m wins).
+  double Excess(vtkIdType v, int m) const
+  {
+    return this->Where.PhiOf(m, v) - this->Where.PhiOf(this->Where.Label[v], v);
+  }
+
+  // How far tet c would sit outside material m: its nodes' Excess summed.
+  double Misfit(vtkIdType c, int m) const
+  {
+    double sum = 0;
+    for (vtkIdType v : this->Tets[c])
+    {
+      sum += this->Excess(v, m);
+    }
+    return sum;
+  }
+
+  // How much giving `tets` material m adds to their misfit.
+  double MisfitChange(const std::vector<vtkIdType>& tets, int m) const
+  {
+    double change = 0;
+    for (vtkIdType c : tets)
+    {
+      change += this->Misfit(c, m) - this->Misfit(c, this->Material[c]);
+    }
+    return change;
+  }
+
+  // Whether giving tet c material m keeps each node of c within reach of m:
+  // its Excess at most c's longest edge, so m's interface is about
+  // half an edge away at most, as far as compression can carry a node. (With
+  // half an edge the limited moves leave the three balls' junction unmended
+  // and the free ones carry it away again, as before.)
+  bool WithinReach(vtkIdType c, int m) const
+  {
+    const Tet& t = this->Tets[c];
+    double longest = 0;
+    for (const auto& e : TetEdges)
+    {
+      longest = std::max(longest, Distance2(this->Points[t[e[0]]].data(), this->Points[t[e[1]]].data()));
+    }
+    const double bound = std::sqrt(longest);
+    for (vtkIdType v : t)
+    {
+      if (this->Excess(v, m) > bound)
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  bool WithinReach(const std::vector<vtkIdType>& tets, int m) const
+  {
+    for (vtkIdType c : tets)
+    {
+      if (this->Material[c] != m && !this->WithinReach(c, m))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
   std::vector<vtkIdType> TetsAt(vtkIdType v) const
   {
     return std::vector<vtkIdType>(this->NodeTets.Begin(v), this->NodeTets.End(v));
@@ -511,18 +580,24 @@ struct Repair
         groups.push_back(std::move(both));
       }
     }
+    // Of the moves that lower the faults most, the one that moves tets least
+    // into another material's ground, so the interfaces stay where phi puts
+    // them (a purely topological choice can carry a junction cells away).
     int bestGain = 0, bestMaterial = -1;
+    double bestMisfit = Infinity;
     size_t bestGroup = 0;
     for (size_t g = 0; g < groups.size(); ++g)
     {
       for (int m = 0; m < this->M; ++m)
       {
-        if ((bits >> m) & 1)
+        if (((bits >> m) & 1) && (!this->Limited || this->WithinReach(groups[g], m)))
         {
           const int gain = this->TryMove(groups[g], m, false);
-          if (gain > bestGain)
+          const double misfit = gain > 0 && gain >= bestGain ? this->MisfitChange(groups[g], m) : Infinity;
+          if (gain > bestGain || (gain == bestGain && gain > 0 && misfit < bestMisfit))
           {
             bestGain = gain;
+            bestMisfit = misfit;
             bestGroup = g;
             bestMaterial = m;
           }
@@ -532,8 +607,21 @@ struct Repair
     return bestMaterial >= 0 && this->TryMove(groups[bestGroup], bestMaterial, true) > 0;
   }
 
-  // Passes over the faults until one changes nothing; returns the moves made.
+  // Passes over the faults until one changes nothing, first with the moves
+  // that keep each tet within reach of its new material, then with any (for
+  // what those could not mend); returns the moves made.
   size_t Run(int passes)
+  {
+    size_t moves = 0;
+    for (bool limited : { true, false })
+    {
+      this->Limited = limited;
+      moves += this->Passes(passes);
+    }
+    return moves;
+  }
+
+  size_t Passes(int passes)
   {
     size_t moves = 0;
     for (int pass = 0; pass < passes; ++pass)
@@ -688,7 +776,7 @@ std::vector<int> PartitionMaterials(const std::vector<Point>& points, const std:
   }
 
   std::vector<int> material = p.Assign();
-  Repair repair(tets, material, p.OnBody, p.M);
+  Repair repair(p, points, material);
   report.Moves = maxRounds > 0 ? repair.Run(maxRounds) : 0;
   report.Rounds = maxRounds;
   report.PerMaterial.assign(p.M, Topology());

@@ -74,7 +74,11 @@ struct MaterialPartitionReport
  * repair, for at most `maxRounds` passes, gives a tet, the tets around a
  * node or those around an edge another material where that lowers the
  * faults near them by the patch rule and the junction rule
- * (Documentation/materials.md). The faults left are counted in `report`,
+ * (Documentation/materials.md): first only moves that keep each tet's nodes
+ * within an edge of its new material by phi, then any, for what those left;
+ * of equal moves the one that moves tets least into another material's
+ * ground. (A choice by faults alone carried the three-ball phantom's
+ * junction three lattice spacings away.) The faults left are counted in `report`,
  * with FaultEdges for the selection to bisect before it partitions again;
  * `report.PerMaterial` has each material's topology by the literal rule.
  */

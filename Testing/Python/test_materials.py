@@ -20,10 +20,10 @@ for the Material cell array it checks):
 - each material's volume within 6% of the phantom's (counted on a fine
   grid); on the two-material phantoms every interface node lies within one
   finest edge of its interface (within a tenth on the nested spheres and
-  the skin, which have no junction) and their mean within a tenth, and the
-  quality limits (dihedral angles 18-135 degrees, aspect ratio at most 5)
-  hold (the three- and four-material ones are reported, not held: their
-  junctions are not fitted yet);
+  the skin, which have no junction) and their mean within a tenth (the
+  three- and four-material ones' fit is reported, not held: their
+  junctions are not fitted yet); on every phantom the quality limits
+  (dihedral angles 18-135 degrees, aspect ratio at most 5) hold;
 - the nested spheres and the halves compressed by mass-springs and by
   finite elements (`nested_mass_spring`, ..., `halves_fem`: not run by
   default; ctest runs them as Python.materials_physics) pass the same
@@ -68,7 +68,7 @@ CELLS = 16
 # At 16 cells the four-domain cube keeps one tet with its four nodes on one
 # patch (the repair finds no move that mends it); at 24 it holds.
 PHANTOM_CELLS = {"four": 24}
-TWO = ("nested", "halves", "skin")  # the phantoms the quality limits hold on
+TWO = ("nested", "halves", "skin")  # the phantoms their interface fit is held on
 # The phantoms without a junction (no node where three regions meet, the
 # outside counted): there every interface node lands, so they are held to
 # the issue's fit of 0.1 finest edge. (The halves' rim is a junction.)
@@ -158,9 +158,9 @@ def phantom_case(name, method=0):
             require(fit <= bound and mean < 0.1, f"{name}: interface nodes up to {fit:.3f} (mean "
                                                  f"{mean:.3f}) finest edges off their interface, "
                                                  f"want at most {bound}")
-            require(rep["min_dihedral"] >= 18 and rep["max_dihedral"] <= 135,
-                    f"{name}: dihedral angles {rep['min_dihedral']:.1f}-{rep['max_dihedral']:.1f}")
-            require(rep["max_aspect"] <= 5, f"{name}: max aspect ratio {rep['max_aspect']:.2f}")
+        require(rep["min_dihedral"] >= 18 and rep["max_dihedral"] <= 135,
+                f"{name}: dihedral angles {rep['min_dihedral']:.1f}-{rep['max_dihedral']:.1f}")
+        require(rep["max_aspect"] <= 5, f"{name}: max aspect ratio {rep['max_aspect']:.2f}")
         return (f"{rep['tets']} tets, dihedral {rep['min_dihedral']:.1f}-{rep['max_dihedral']:.1f}, "
                 f"aspect {rep['max_aspect']:.2f}, interface fit {fit:.3f} (mean {mean:.3f}) finest edges, "
                 f"junction nodes {rep['interface_nodes_3']}+{rep['interface_nodes_4']}")
