@@ -62,14 +62,16 @@ crystalmesh_python_test("open_surfaces_a" "test_open_surfaces.py" bunny_holes cu
 crystalmesh_python_test("open_surfaces_b" "test_open_surfaces.py" misoriented
   duplicated_degenerate_nonmanifold soup_welded soup_gaps many_pieces teapot_open_shells
   spot_uv_seams scaled_bunny)
-# 200 random soups, in two halves that run side by side.
-crystalmesh_python_test("fuzz_soups_a" "test_fuzz_soups.py" 0 100)
-crystalmesh_python_test("fuzz_soups_b" "test_fuzz_soups.py" 100 100)
-set_tests_properties(Python.fuzz_soups_a Python.fuzz_soups_b PROPERTIES TIMEOUT 1200)
-# Three soups of the 200-soup run at --cells 32 whose creases and slits, finer
-# than the lattice, left the fit unfinished there and tets above aspect 4
-# (4.01, 4.03, 4.40) until the relax let such nodes move: issue 15's limits.
-crystalmesh_python_test("fuzz_soups_sharp" "test_fuzz_soups.py" --cells 32 --limits --seeds 93 140 159)
+# 200 random soups held to issue 15's limits at --cells 32 (quality and the
+# winding number's volume), in four quarters that run side by side. Seeds 93,
+# 140 and 159 among them have creases and slits finer than the lattice: they
+# left tets above aspect 4 until the relax let such nodes move.
+crystalmesh_python_test("fuzz_soups_a" "test_fuzz_soups.py" --cells 32 --limits 0 50)
+crystalmesh_python_test("fuzz_soups_b" "test_fuzz_soups.py" --cells 32 --limits 50 50)
+crystalmesh_python_test("fuzz_soups_c" "test_fuzz_soups.py" --cells 32 --limits 100 50)
+crystalmesh_python_test("fuzz_soups_d" "test_fuzz_soups.py" --cells 32 --limits 150 50)
+set_tests_properties(Python.fuzz_soups_a Python.fuzz_soups_b Python.fuzz_soups_c Python.fuzz_soups_d
+  PROPERTIES TIMEOUT 1800)
 # 100 random procedural shapes at random resolutions held to issue 17's
 # quality limits, in two halves; none may miss them.
 crystalmesh_python_test("stress_shapes_a" "test_stress_shapes.py" 0 50)

@@ -10,8 +10,8 @@ worst quality seen. Failing seeds go to fuzz_soups_failures.json; rerun one with
 `pvpython Testing/Python/test_fuzz_soups.py --seeds S`.
 
 With --no-limits only validity and topology are checked (the quality and
-volume limits are issue 15's at --cells 32; the ctest fuzz runs this way at
---cells 10), and the quality is still printed and summarized.
+volume limits are issue 15's at --cells 32, where the ctest fuzz holds them
+on seeds 0-199), and the quality is still printed and summarized.
 
 Batches run side by side, one child per core (--jobs; each child on one
 thread), so the run uses the whole machine.

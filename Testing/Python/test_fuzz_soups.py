@@ -3,7 +3,7 @@
 and boxes with random holes cut, parts flipped, triangles duplicated and
 points jittered, meshed in-process by vtkCrystallineMesher (--levels 0).
 Every run must end in a valid mesh or in a clear error (a message, and no
-output); nothing may crash or hang (a watchdog ends a case after 120 s). A
+output); nothing may crash or hang (a watchdog ends a case after 300 s). A
 valid mesh has, by the independent meshcheck, no inverted tet, a manifold
 conforming boundary, no tet with four boundary nodes and no interior edge
 joining two boundary nodes. With --limits it must also meet what issue 15
@@ -14,7 +14,7 @@ repeated and misoriented triangles left out). Quality is printed either
 way, the volume with --limits. The seed of every failure is printed and written to
 fuzz_failures.json, so `test_fuzz_soups.py --seeds S` reruns it.
 
-usage: pvpython test_fuzz_soups.py [--cells 10] [--limits] FIRST COUNT | --seeds S [S ...]
+usage: pvpython test_fuzz_soups.py [--cells 32] [--limits] FIRST COUNT | --seeds S [S ...]
 (scripts/fuzz_soups.py runs thousands and summarizes them)"""
 import argparse
 import json
@@ -73,12 +73,12 @@ def run_seed(seed, cells, limits):
 
 def main(argv):
     ap = argparse.ArgumentParser(usage=__doc__.split("usage: ")[1].splitlines()[0])
-    ap.add_argument("--cells", type=int, default=10)
+    ap.add_argument("--cells", type=int, default=32)
     ap.add_argument("--limits", action="store_true", help="require issue 15's quality and volume")
     options, rest = ap.parse_known_args(argv)
     seeds = cmtest.seeds(rest)
     for seed in seeds:
-        cmtest.run_case(f"seed {seed}", lambda: run_seed(seed, options.cells, options.limits), watchdog_s=120)
+        cmtest.run_case(f"seed {seed}", lambda: run_seed(seed, options.cells, options.limits), watchdog_s=300)
     failed = [int(name.split()[1]) for name in cmtest._failures]
     with open("fuzz_failures.json", "w") as f:
         json.dump({"seeds": seeds[:1] + seeds[-1:], "failed": failed}, f)
