@@ -78,18 +78,6 @@ NO_JUNCTION = ("nested", "skin")
 PHYSICS = ("nested", "halves")
 
 
-def phis_of(img):
-    """label -> phi as a (z, y, x) grid, from a level-set image."""
-    n = img.GetDimensions()
-    out = {}
-    pd = img.GetPointData()
-    for i in range(pd.GetNumberOfArrays()):
-        name = pd.GetArrayName(i)
-        if name.startswith("MaterialPhi_"):
-            out[int(name[len("MaterialPhi_"):])] = vtk_to_numpy(pd.GetArray(i)).reshape(n[2], n[1], n[0])
-    return out
-
-
 def exact_volumes(name, n=200):
     """label -> volume of the phantom's material, counted on an n^3 grid."""
     h = 2 * phantoms.BOX / n
@@ -143,7 +131,7 @@ def phantom_case(name, method=0):
         require(active is not None and active.GetName() == "Material",
                 f"{name}: the active cell scalars (what ParaView colours by) are "
                 f"{active.GetName() if active else None}, not Material")
-        rep = mcm.check(g, levelset=(img.GetOrigin(), img.GetSpacing(), phis_of(img)))
+        rep = mcm.check(g, levelset=(img.GetOrigin(), img.GetSpacing(), phantoms.phis_of(img)))
         require_valid(rep, name, labels)
         exact = exact_volumes(name)
         for m in labels:

@@ -93,6 +93,19 @@ def skin(x, thickness=0.15):
 PHANTOMS = {"nested": nested, "halves": halves, "three": three, "four": four, "skin": skin}
 
 
+def random_split(seed):
+    """A random phantom: a random ball or box cut into the Voronoi cells of
+    2-5 random seeds (junction curves and points wherever they fall), as a
+    function like the phantoms above (scripts/random_phantoms.py)."""
+    rng = np.random.default_rng(seed)
+    seeds = rng.uniform(-0.5, 0.5, (int(rng.integers(2, 6)), 3))
+    if rng.random() < 0.5:
+        centre, radius = rng.uniform(-0.05, 0.05, 3), rng.uniform(0.6, 0.9)
+        return lambda x: _split(_ball(x, centre, radius), x, seeds)
+    half = rng.uniform(0.5, 0.85, 3)
+    return lambda x: _split(_box(x, half), x, seeds)
+
+
 def labels(name):
     return list(range(1, PHANTOMS[name](np.zeros((1, 3))).shape[1] + 1))
 
@@ -125,6 +138,18 @@ def image(name, n=96, **kwargs):
         lab.InsertNextValue(m + 1)
     img.GetFieldData().AddArray(lab)
     return img
+
+
+def phis_of(img):
+    """label -> phi as a (z, y, x) grid, from a level-set image's
+    MaterialPhi_<label> arrays."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    n, pd, out = img.GetDimensions(), img.GetPointData(), {}
+    for i in range(pd.GetNumberOfArrays()):
+        name = pd.GetArrayName(i)
+        if name.startswith("MaterialPhi_"):
+            out[int(name[len("MaterialPhi_"):])] = vtk_to_numpy(pd.GetArray(i)).reshape(n[2], n[1], n[0])
+    return out
 
 
 def write(name, path, n=96, **kwargs):
