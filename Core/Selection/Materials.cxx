@@ -16,6 +16,23 @@ namespace
 {
 constexpr double Infinity = std::numeric_limits<double>::infinity();
 
+// Tet t's longest edge, as an index into TetEdges (the first of equals).
+int LongestEdge(const std::vector<Point>& points, const Tet& t)
+{
+  int longest = 0;
+  double best = -1;
+  for (int k = 0; k < 6; ++k)
+  {
+    const double l = Distance2(points[t[TetEdges[k][0]]].data(), points[t[TetEdges[k][1]]].data());
+    if (l > best)
+    {
+      best = l;
+      longest = k;
+    }
+  }
+  return longest;
+}
+
 // The partition's state: phi of every material at every node, the node
 // graph, and which material (if any) envelopes each node.
 struct Partition
@@ -526,12 +543,8 @@ struct Repair
   bool WithinReach(vtkIdType c, int m) const
   {
     const Tet& t = this->Tets[c];
-    double longest = 0;
-    for (const auto& e : TetEdges)
-    {
-      longest = std::max(longest, Distance2(this->Points[t[e[0]]].data(), this->Points[t[e[1]]].data()));
-    }
-    const double bound = std::sqrt(longest);
+    const int* e = TetEdges[LongestEdge(this->Points, t)];
+    const double bound = std::sqrt(Distance2(this->Points[t[e[0]]].data(), this->Points[t[e[1]]].data()));
     for (vtkIdType v : t)
     {
       if (this->Excess(v, m) > bound)
@@ -797,17 +810,7 @@ std::vector<int> PartitionMaterials(const std::vector<Point>& points, const std:
     {
       // A tet on one patch or one junction may have no bad edge: bisect its
       // longest.
-      size_t longest = 0;
-      double best = -1;
-      for (size_t k = 0; k < 6; ++k)
-      {
-        const double l = Distance2(points[t[TetEdges[k][0]]].data(), points[t[TetEdges[k][1]]].data());
-        if (l > best)
-        {
-          best = l;
-          longest = k;
-        }
-      }
+      const int longest = LongestEdge(points, t);
       const vtkIdType u = t[TetEdges[longest][0]], w = t[TetEdges[longest][1]];
       report.FaultEdges.emplace_back(std::min(u, w), std::max(u, w));
     }
