@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <unordered_set>
@@ -239,13 +240,27 @@ struct Selector
       return false;
     }
     // The first pass bisects where the lattice straddles an interface, the
-    // next ones what the repair could not mend; the last one's repair stays.
+    // next ones what the repair could not mend, until no fault is left; the
+    // last one's repair stays. A fixed count of passes (four) left faults on
+    // 8 of 10 random phantoms (scripts/random_phantoms.py) that later passes
+    // mend, so the passes stop only when two in a row leave no fewer faults
+    // than the best before them (bisection is not mending them), or after
+    // MaxIterations.
     const int passes = 2 * std::max(1, this->Settings.BisectionPasses);
+    size_t fewest = std::numeric_limits<size_t>::max();
+    int stalled = 0;
     for (int pass = 0; this->Materials; ++pass)
     {
       this->Partition(pass == 0 ? 0 : this->Settings.MaxIterations);
       const Topology problems = this->MaterialReport.Problems(pass == 0);
-      if (pass > 0 && (pass >= passes || (problems.BadEdges.empty() && problems.NonManifold.empty())))
+      const size_t faults = problems.BadEdges.size() + problems.NonManifold.size();
+      if (pass > 0)
+      {
+        stalled = faults < fewest ? 0 : stalled + 1;
+        fewest = std::min(fewest, faults);
+      }
+      if (pass > 0 &&
+        (faults == 0 || pass >= this->Settings.MaxIterations || (pass >= passes && stalled >= 2)))
       {
         break;
       }

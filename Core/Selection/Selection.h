@@ -48,10 +48,12 @@ struct SelectionReport
  * topology holds is in `report.Final`.
  *
  * With `materials` (several, `levelSet` their union), the kept tets are then
- * shared out among them (PartitionMaterials, Selection/Materials.h); for
- * BisectionPasses passes the edges that straddle an interface and each
- * material's bad edges and non-manifold nodes are bisected the same way and
- * the selection made again. Each kept tet's material is in `report.Material`.
+ * shared out among them (PartitionMaterials, Selection/Materials.h); the
+ * edges that straddle an interface, then each material's bad edges and
+ * non-manifold nodes, are bisected the same way and the selection made
+ * again, until no fault is left, two passes in a row (after the first 2 x
+ * BisectionPasses) leave no fewer, or MaxIterations passes have run. Each
+ * kept tet's material is in `report.Material`.
  */
 CRYSTALMESHCORE_EXPORT bool SelectEnvelopedTets(RedGreenHierarchy& hierarchy, LatticeFrame& frame,
   const LevelSetGrid& levelSet, const SelectionSettings& settings, const Progress& progress,
