@@ -50,6 +50,7 @@ foreach (script IN LISTS crystalmesh_python_tests)
   string(REGEX REPLACE "^test_" "" name "${name}")
   crystalmesh_python_test("${name}" "${script}")
 endforeach ()
+set_tests_properties(Python.mpi PROPERTIES COST 200) # (COST: see the fuzz tests below)
 # Several materials: the phantoms, and the other cases, side by side.
 crystalmesh_python_test("materials_phantoms" "test_materials.py" phantoms)
 crystalmesh_python_test("materials" "test_materials.py" others)
@@ -70,13 +71,15 @@ crystalmesh_python_test("fuzz_soups_a" "test_fuzz_soups.py" --cells 32 --limits 
 crystalmesh_python_test("fuzz_soups_b" "test_fuzz_soups.py" --cells 32 --limits 50 50)
 crystalmesh_python_test("fuzz_soups_c" "test_fuzz_soups.py" --cells 32 --limits 100 50)
 crystalmesh_python_test("fuzz_soups_d" "test_fuzz_soups.py" --cells 32 --limits 150 50)
+# (COST: ctest -j starts the costliest tests first, so on a fresh build, with no
+# timings recorded yet, the long ones do not end the run alone.)
 set_tests_properties(Python.fuzz_soups_a Python.fuzz_soups_b Python.fuzz_soups_c Python.fuzz_soups_d
-  PROPERTIES TIMEOUT 1800)
+  PROPERTIES TIMEOUT 1800 COST 500)
 # 100 random procedural shapes at random resolutions held to issue 17's
 # quality limits, in two halves; none may miss them.
 crystalmesh_python_test("stress_shapes_a" "test_stress_shapes.py" 0 50)
 crystalmesh_python_test("stress_shapes_b" "test_stress_shapes.py" 50 50)
-set_tests_properties(Python.stress_shapes_a Python.stress_shapes_b PROPERTIES TIMEOUT 1200)
+set_tests_properties(Python.stress_shapes_a Python.stress_shapes_b PROPERTIES TIMEOUT 1200 COST 250)
 # Refinement at --cells 16 --levels 3 makes 1-2 million tets per shape and its
 # independent checks take minutes each: one test per shape.
 foreach (shape IN ITEMS bunny.ply dragon.ply elephant.off eight.off)
