@@ -6,10 +6,11 @@ vtkCrystallineMesher in this process (defaults otherwise), and compares the
 meshes scaled back: the same tets on the same nodes, and how far apart the
 nodes are, in units of the shape's size. Random soups (--soups N: seeds 0 to
 N-1 of the fuzz test's generator, which exercise the winding-number path
-and the relax) are meshed the same way.
+and the relax) are meshed the same way; --seeds S ... takes those soups
+(to rerun the ones that differ).
 
     pvpython scripts/scale_invariance.py [--cells 16] [--levels 1]
-        [--scales 1e-6,0.1,3,7.7,1e6] [--soups N] [SURFACE ...]
+        [--scales 1e-6,0.1,3,7.7,1e6] [--soups N] [--seeds S ...] [SURFACE ...]
 
 With no SURFACE and no --soups it takes Data/bunny.ply. Exit status 1 if any
 mesh differs."""
@@ -85,18 +86,19 @@ def main():
     ap.add_argument("--levels", type=int, default=1)
     ap.add_argument("--scales", default="1e-6,0.1,3,7.7,1e6")
     ap.add_argument("--soups", type=int, default=0)
+    ap.add_argument("--seeds", type=int, nargs="+", default=[])
     ap.add_argument("surfaces", nargs="*")
     a = ap.parse_args()
     scales = [float(s) for s in a.scales.split(",")]
-    if not a.surfaces and not a.soups:
+    seeds = list(range(a.soups)) + a.seeds
+    if not a.surfaces and not seeds:
         a.surfaces = [os.path.join(ROOT, "Data", "bunny.ply")]
     ok = True
     for path in a.surfaces:
         ok &= compare(os.path.basename(path), read(path), scales, a.cells, a.levels)
-    if a.soups:
-        for seed in range(a.soups):
-            part, _ = soups.random_soup(seed)
-            ok &= compare(f"soup {seed}", soups.polydata(part), scales, a.cells, a.levels)
+    for seed in seeds:
+        part, _ = soups.random_soup(seed)
+        ok &= compare(f"soup {seed}", soups.polydata(part), scales, a.cells, a.levels)
     sys.exit(0 if ok else 1)
 
 
