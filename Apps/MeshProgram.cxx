@@ -18,6 +18,7 @@
 #include "vtkCrystallineMesher.h"
 #include "vtkBoundingBox.h"
 #include "vtkCrystalMeshDataSupport.h"
+#include "vtkCrystalMeshLevelSetSupport.h"
 #include "vtkLabelsToSignedDistance.h"
 #include "vtkLevelSetSampler.h"
 #include "vtkOFFSurfaceReader.h"
@@ -354,9 +355,12 @@ std::string DistanceArray(vtkImageData* image, const Options& o, const ArgumentP
 }
 
 // The level set of the input, and the surface it came from (null for images).
+// Surfaces, and so the level set and `surface`, are in their scale-free
+// `frame` (crystalmesh::SurfaceFrame, as the mesher puts them in); images in
+// world units (`frame` inactive).
 vtkSmartPointer<vtkImageData> LevelSet(const Options& o, const ArgumentParser& cli,
   vtkCrystallineMesher* mesher, vtkLabelsToSignedDistance* labels, ProgressLine& line,
-  vtkSmartPointer<vtkPolyData>& surface, std::string& arrayName)
+  vtkSmartPointer<vtkPolyData>& surface, std::string& arrayName, crystalmesh::SurfaceFrame& frame)
 {
   Watch watch;
   watch.Line = &line;
@@ -368,15 +372,29 @@ vtkSmartPointer<vtkImageData> LevelSet(const Options& o, const ArgumentParser& c
     // Several surfaces are several materials (the later wins where they
     // overlap); the boundary then fits the level set, not one surface.
     vtkNew<vtkSurfaceToSignedDistance> sdf;
-    vtkBoundingBox all;
+    vtkBoundingBox all, polygons;
+    std::vector<vtkSmartPointer<vtkPolyData>> surfaces;
     for (const std::string& input : o.Inputs)
     {
-      surface = ReadSurface(input);
-      sdf->AddInputData(surface);
-      all.AddBounds(surface->GetBounds());
+      surfaces.push_back(ReadSurface(input));
+      all.AddBounds(surfaces.back()->GetBounds());
+      double b[6];
+      if (crystalmesh::PolygonBounds(surfaces.back(), b))
+        polygons.AddBounds(b);
     }
-    if (o.Inputs.size() > 1)
-      surface = nullptr;
+    if (polygons.IsValid())
+    {
+      double b[6];
+      polygons.GetBounds(b);
+      frame = crystalmesh::FrameOfBounds(b);
+    }
+    for (auto& s : surfaces)
+    {
+      if (frame.Active)
+        s = crystalmesh::InFrame(s, frame);
+      sdf->AddInputData(s);
+    }
+    surface = o.Inputs.size() > 1 ? nullptr : surfaces[0];
     double bounds[6];
     all.GetBounds(bounds);
     // Refuse an oversized lattice before spending time on the level set.
@@ -389,7 +407,8 @@ vtkSmartPointer<vtkImageData> LevelSet(const Options& o, const ArgumentParser& c
       ? mesher->GetVoxels()
       : vtkCrystallineMesher::AutomaticVoxels(mesher->GetNumberOfCells(), mesher->GetLevels());
     sdf->SetDimension(voxels);
-    sdf->SetVoxelSize(o.VoxelSize);
+    sdf->SetVoxelSize(o.VoxelSize / frame.Size);
+    sdf->SetLengthUnit(frame.Size);
     watch.Run(sdf, "signed distance of '" + o.Input + "'" + (o.Inputs.size() > 1 ? " and the others" : ""));
     return sdf->GetOutput();
   }
@@ -679,18 +698,23 @@ int crystalmesh::cli::MeshProgram(int argc, char* argv[], vtkMultiProcessControl
   line.Begin("level set");
   vtkSmartPointer<vtkPolyData> surface; // a surface input: the boundary fits it exactly
   std::string arrayName;
+  crystalmesh::SurfaceFrame frame;
   vtkSmartPointer<vtkImageData> levelSet =
-    LevelSet(opt, cli, mesher, labels, line, surface, arrayName);
+    LevelSet(opt, cli, mesher, labels, line, surface, arrayName, frame);
   stages[0].Seconds = line.End();
   int dims[3];
   levelSet->GetDimensions(dims);
   stages[0].Figures["voxels"] = static_cast<double>(dims[0]) * dims[1] * dims[2];
-  stages[0].Figures["voxel_size"] = levelSet->GetSpacing()[0];
+  stages[0].Figures["voxel_size"] = levelSet->GetSpacing()[0] * frame.Size;
   if (!opt.SaveLevelSet.empty())
   {
+    vtkNew<vtkImageData> world; // the level set as the input's units give it
+    world->ShallowCopy(levelSet);
+    if (frame.Active)
+      crystalmesh::ToWorld(world, frame);
     vtkNew<vtkXMLImageDataWriter> w;
     w->SetFileName(opt.SaveLevelSet.c_str());
-    w->SetInputData(levelSet);
+    w->SetInputData(world);
     if (!w->Write())
       Fail("cannot write '" + opt.SaveLevelSet + "'");
   }
@@ -698,6 +722,8 @@ int crystalmesh::cli::MeshProgram(int argc, char* argv[], vtkMultiProcessControl
   mesher->SetInputData(0, levelSet);
   if (surface)
     mesher->SetInputData(1, surface);
+  if (frame.Active)
+    mesher->SetInputFrame(frame.Center, frame.Size);
   mesher->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, arrayName.c_str());
   RunMesher(mesher, cli, line, rank, ranks);
   vtkUnstructuredGrid* mesh = mesher->GetOutput();

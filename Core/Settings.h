@@ -20,10 +20,11 @@ inline constexpr const char* DefaultLevelSetArray = "SignedDistance";
 /** A closed surface to a signed distance image (vtkSurfaceToSignedDistance). */
 struct SurfaceLevelSetSettings
 {
-  double VoxelSize = 0;  // world units; 0: use Dimension
+  double VoxelSize = 0;  // in the input's units; 0: use Dimension
   int Dimension = 128;   // voxels along the longest side of the surface's bounds
   int Padding = 6;       // voxels added around the bounds on every side
   double MemoryLimit = 0; // bytes; 0: 80% of physical memory
+  double LengthUnit = 1;  // world length of one unit of the input (a SurfaceFrame's Size), for reports
 };
 
 /** A label or mask image to a signed distance image (vtkLabelsToSignedDistance). */

@@ -10,11 +10,13 @@
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
@@ -419,5 +421,144 @@ Progress AlgorithmProgress(vtkAlgorithm* algorithm, double from, double to)
     }
     return algorithm->GetAbortExecute() != 0;
   };
+}
+
+//------------------------------------------------------------------------------
+SurfaceFrame FrameOfBounds(const double bounds[6])
+{
+  SurfaceFrame frame;
+  double size = 0;
+  for (int a = 0; a < 3; ++a)
+  {
+    size = std::max(size, bounds[2 * a + 1] - bounds[2 * a]);
+  }
+  if (!(size > 0) || !std::isfinite(size))
+  {
+    return frame; // nothing to mesh: the stages say so in world units
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    frame.Center[a] = 0.5 * (bounds[2 * a] + bounds[2 * a + 1]);
+  }
+  frame.Size = size;
+  frame.Active = true;
+  return frame;
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkPolyData> InFrame(vtkPolyData* surface, const SurfaceFrame& frame)
+{
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(surface);
+  vtkPoints* in = surface->GetPoints();
+  if (!in)
+  {
+    return copy;
+  }
+  const vtkIdType n = in->GetNumberOfPoints();
+  vtkSmartPointer<vtkPoints> out = NewPoints(n);
+  vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      double x[3];
+      in->GetPoint(i, x);
+      for (int a = 0; a < 3; ++a)
+      {
+        // (A NaN stays NaN, for the level set's own message.)
+        x[a] = std::nearbyint((x[a] - frame.Center[a]) / frame.Size / FrameStep) * FrameStep;
+      }
+      out->SetPoint(i, x);
+    }
+  });
+  copy->SetPoints(out);
+  return copy;
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+// A copy of `data`'s array `name` with every value times `factor` (none: nothing).
+void ScaleArray(vtkFieldData* data, const char* name, double factor)
+{
+  vtkDataArray* a = data ? data->GetArray(name) : nullptr;
+  if (!a)
+  {
+    return;
+  }
+  vtkSmartPointer<vtkDataArray> scaled;
+  scaled.TakeReference(a->NewInstance());
+  scaled->DeepCopy(a);
+  const vtkIdType n = scaled->GetNumberOfValues();
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    scaled->SetVariantValue(k, scaled->GetVariantValue(k).ToDouble() * factor);
+  }
+  data->AddArray(scaled); // replaces the array of that name
+}
+}
+
+//------------------------------------------------------------------------------
+void ToWorld(vtkUnstructuredGrid* mesh, const SurfaceFrame& frame)
+{
+  const double s = frame.Size;
+  if (vtkPoints* in = mesh->GetPoints())
+  {
+    const vtkIdType n = in->GetNumberOfPoints();
+    vtkSmartPointer<vtkPoints> out = NewPoints(n);
+    vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        double x[3];
+        in->GetPoint(i, x);
+        for (int a = 0; a < 3; ++a)
+        {
+          x[a] = frame.Center[a] + s * x[a];
+        }
+        out->SetPoint(i, x);
+      }
+    });
+    mesh->SetPoints(out);
+  }
+  ScaleArray(mesh->GetPointData(), "SignedDistance", s);
+  ScaleArray(mesh->GetCellData(), "Volume", s * s * s);
+  vtkFieldData* fd = mesh->GetFieldData();
+  for (const char* name : { "LatticeUnit", "CoarseCellSize", "FinestEdge", "BoundaryDistanceMax" })
+  {
+    ScaleArray(fd, name, s);
+  }
+  ScaleArray(fd, "VolumeStats", s * s * s);
+  if (vtkDataArray* origin = fd->GetArray("LatticeOrigin"))
+  {
+    ScaleArray(fd, "LatticeOrigin", s);
+    origin = fd->GetArray("LatticeOrigin");
+    for (int a = 0; a < 3 && a < origin->GetNumberOfComponents(); ++a)
+    {
+      origin->SetComponent(0, a, origin->GetComponent(0, a) + frame.Center[a]);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void ToWorld(vtkImageData* levelSet, const SurfaceFrame& frame)
+{
+  double origin[3], spacing[3];
+  levelSet->GetOrigin(origin);
+  levelSet->GetSpacing(spacing);
+  for (int a = 0; a < 3; ++a)
+  {
+    origin[a] = frame.Center[a] + frame.Size * origin[a];
+    spacing[a] *= frame.Size;
+  }
+  levelSet->SetOrigin(origin);
+  levelSet->SetSpacing(spacing);
+  vtkPointData* pd = levelSet->GetPointData();
+  for (int k = 0; k < pd->GetNumberOfArrays(); ++k)
+  {
+    vtkDataArray* a = pd->GetArray(k);
+    if (a && a->GetName() && (a->GetDataType() == VTK_FLOAT || a->GetDataType() == VTK_DOUBLE))
+    {
+      ScaleArray(pd, a->GetName(), frame.Size);
+    }
+  }
 }
 }

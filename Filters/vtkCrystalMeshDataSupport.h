@@ -17,7 +17,9 @@
 
 class vtkAlgorithm;
 class vtkFieldData;
+class vtkImageData;
 class vtkPoints;
+class vtkPolyData;
 class vtkUnstructuredGrid;
 
 namespace crystalmesh
@@ -80,6 +82,43 @@ vtkSmartPointer<ArrayType> NewArray(const char* name, vtkIdType tuples, int comp
   array->SetNumberOfTuples(tuples);
   return array;
 }
+
+/**
+ * The scale-free frame surfaces are meshed in (issue 15: the same shape at
+ * any scale gives the same mesh, scaled): a point x is (x - Center) / Size,
+ * rounded to a multiple of FrameStep, with Center the centre of the
+ * surfaces' bounds and Size their longest side. A shape scaled by any factor
+ * has, in its frame, the same coordinates bit for bit (but where rounding
+ * puts one within a few units in the last place of a step's half, about
+ * once in 10^8 coordinates), so every stage computes the same mesh, and
+ * only the way back to world units (ToWorld) rounds differently. Rounding
+ * to a step of 2^-24 of the size moves a point by at most 3e-8 of it, less
+ * than a float file keeps.
+ */
+struct SurfaceFrame
+{
+  double Center[3] = { 0, 0, 0 };
+  double Size = 1;     // world length of one frame unit
+  bool Active = false; // false: the identity (images, and surfaces with no extent)
+};
+constexpr double FrameStep = 1.0 / 16777216.0; // 2^-24
+
+/** The frame of surfaces with polygon bounds `bounds` (PolygonBounds); inactive for bounds with no extent. */
+CRYSTALMESHFILTERS_EXPORT SurfaceFrame FrameOfBounds(const double bounds[6]);
+
+/** A shallow copy of `surface` with double points in `frame`. */
+CRYSTALMESHFILTERS_EXPORT vtkSmartPointer<vtkPolyData> InFrame(vtkPolyData* surface, const SurfaceFrame& frame);
+
+/**
+ * A mesh made in `frame` back in world units: its points, its length-valued
+ * arrays (point SignedDistance, cell Volume) and field figures (LatticeOrigin,
+ * LatticeUnit, CoarseCellSize, FinestEdge, BoundaryDistanceMax, VolumeStats).
+ * Arrays shared with other meshes are replaced, not changed in place.
+ */
+CRYSTALMESHFILTERS_EXPORT void ToWorld(vtkUnstructuredGrid* mesh, const SurfaceFrame& frame);
+
+/** A level-set image made in `frame` back in world units: origin, spacing and its distance arrays. */
+CRYSTALMESHFILTERS_EXPORT void ToWorld(vtkImageData* levelSet, const SurfaceFrame& frame);
 
 /** Add a one-value field array (a figure for ParaView's Information panel): double, int, id or string. */
 CRYSTALMESHFILTERS_EXPORT void AddFieldValue(vtkFieldData* data, const char* name, double value);

@@ -278,7 +278,7 @@ bool WeldEqualPoints(vtkPolyData* input, DistanceMesh& mesh, std::string& error)
 
 //------------------------------------------------------------------------------
 bool PolyDataToDistanceMesh(vtkPolyData* input, DistanceMesh& mesh, SurfaceReport& report,
-  std::string& error, std::string& warning)
+  std::string& error, std::string& warning, double lengthUnit)
 {
   if (!input || input->GetNumberOfPolys() == 0 || !input->GetPoints())
   {
@@ -301,6 +301,9 @@ bool PolyDataToDistanceMesh(vtkPolyData* input, DistanceMesh& mesh, SurfaceRepor
   {
     RepairSurface(mesh, report);
     mesh.SignByWindingNumber = true;
+    report.HoleLength *= lengthUnit;
+    report.WeldTolerance *= lengthUnit;
+    report.CrackTolerance *= lengthUnit;
     warning = report.Summary();
   }
   else if (report.NonManifoldEdges > 0)

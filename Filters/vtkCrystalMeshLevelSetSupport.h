@@ -76,10 +76,12 @@ CRYSTALMESHFILTERS_EXPORT bool PolygonBounds(vtkPolyData* surface, double bounds
  * (holes, several overlapping parts, flipped or misoriented triangles, a
  * soup) is repaired and marked to be signed by the winding number. False,
  * with `error`, only when there are no polygons. `warning` says what was
- * found when it is not a plain closed surface.
+ * found when it is not a plain closed surface. `lengthUnit` is the world
+ * length of one unit of `surface` (a SurfaceFrame's Size): the report's
+ * lengths are in world units.
  */
 CRYSTALMESHFILTERS_EXPORT bool PolyDataToDistanceMesh(vtkPolyData* surface, DistanceMesh& mesh,
-  SurfaceReport& report, std::string& error, std::string& warning);
+  SurfaceReport& report, std::string& error, std::string& warning, double lengthUnit = 1);
 
 /**
  * `report` as field data of a level set (SurfaceWindingNumber 1 when the

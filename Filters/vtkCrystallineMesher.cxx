@@ -14,7 +14,9 @@
 #include "Common/Memory.h"
 #include "Common/Threads.h"
 
+#include "vtkBoundingBox.h"
 #include "vtkCallbackCommand.h"
+#include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkCrystalMeshLevelSetSupport.h"
 #include "vtkDataArray.h"
@@ -103,6 +105,7 @@ struct vtkCrystallineMesher::Run
   };
 
   vtkCrystallineMesher* Outer;
+  crystalmesh::SurfaceFrame Frame; // the stages' frame (the identity for images)
   double Weights[5]; // level set, lattice, refine, select, compress
   double Total = 0, Done = 0;
   double From = 0, To = 1;
@@ -279,6 +282,7 @@ vtkSmartPointer<vtkImageData> vtkCrystallineMesher::Run::LevelSet(
     sdf->SetDimension(
       s.Voxels > 0 ? s.Voxels : crystalmesh::AutomaticVoxels(s.Lattice.NumberOfCells, s.Levels));
     sdf->SetMemoryLimit(s.MemoryLimit);
+    sdf->SetLengthUnit(this->Frame.Size);
     if (!this->Stage(sdf, "level set", 0))
     {
       return nullptr;
@@ -338,6 +342,7 @@ vtkSmartPointer<vtkUnstructuredGrid> vtkCrystallineMesher::Run::Mesh(
   chooseArray(lattice, 0);
   crystalmesh::LatticeSettings latticeSettings = s.Lattice;
   latticeSettings.MemoryLimit = s.MemoryLimit;
+  latticeSettings.CellSize /= this->Frame.Size; // (world units: 0 stays 0)
   lattice->SetSettings(latticeSettings);
   if (!this->Stage(lattice, "lattice", 1) || !this->FitsInMemory(lattice->GetOutput(), false))
   {
@@ -468,6 +473,32 @@ int vtkCrystallineMesher::RequestUpdateExtent(
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+// `input` (a surface, or a composite of surfaces) with every surface in `frame`.
+vtkSmartPointer<vtkDataObject> InFrame(vtkDataObject* input, const crystalmesh::SurfaceFrame& frame)
+{
+  if (auto surface = vtkPolyData::SafeDownCast(input))
+  {
+    return crystalmesh::InFrame(surface, frame);
+  }
+  auto composite = vtkCompositeDataSet::SafeDownCast(input);
+  vtkSmartPointer<vtkCompositeDataSet> copy;
+  copy.TakeReference(composite->NewInstance());
+  copy->CopyStructure(composite);
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(composite->NewIterator());
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    vtkDataObject* leaf = it->GetCurrentDataObject();
+    auto surface = vtkPolyData::SafeDownCast(leaf);
+    copy->SetDataSet(it, surface ? crystalmesh::InFrame(surface, frame).GetPointer() : leaf);
+  }
+  return copy;
+}
+}
+
+//------------------------------------------------------------------------------
 int vtkCrystallineMesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -525,8 +556,51 @@ int vtkCrystallineMesher::RequestData(
   }
 
   Run run(this, levelSetStage);
+  // Surfaces are meshed in their scale-free frame, so that the same shape at
+  // any scale gives the same mesh, scaled (crystalmesh::SurfaceFrame); the
+  // CLI gives its inputs in that frame already (SetInputFrame).
+  vtkSmartPointer<vtkDataObject> framedInput = input;
+  vtkSmartPointer<vtkPolyData> framedSurface = surface;
+  if (this->InputFrameSize > 0)
+  {
+    std::copy(this->InputFrameCenter, this->InputFrameCenter + 3, run.Frame.Center);
+    run.Frame.Size = this->InputFrameSize;
+    run.Frame.Active = true;
+  }
+  else if (levelSetStage)
+  {
+    std::vector<vtkPolyData*> all;
+    if (vtkPolyData* one = vtkPolyData::SafeDownCast(input))
+    {
+      all.push_back(one);
+    }
+    else
+    {
+      all = blocks;
+    }
+    vtkBoundingBox box;
+    for (vtkPolyData* block : all)
+    {
+      double b[6];
+      if (crystalmesh::PolygonBounds(block, b))
+      {
+        box.AddBounds(b);
+      }
+    }
+    if (box.IsValid())
+    {
+      double bounds[6];
+      box.GetBounds(bounds);
+      run.Frame = crystalmesh::FrameOfBounds(bounds);
+    }
+    if (run.Frame.Active)
+    {
+      framedInput = InFrame(input, run.Frame);
+      framedSurface = surface ? crystalmesh::InFrame(surface, run.Frame) : nullptr;
+    }
+  }
   std::string arrayName;
-  vtkSmartPointer<vtkImageData> levelSet = run.LevelSet(input, inputVector, arrayName);
+  vtkSmartPointer<vtkImageData> levelSet = run.LevelSet(framedInput, inputVector, arrayName);
   vtkDataArray* winding =
     levelSet ? levelSet->GetFieldData()->GetArray("SurfaceWindingNumber") : nullptr;
   if (winding && winding->GetComponent(0, 0) != 0)
@@ -534,10 +608,10 @@ int vtkCrystallineMesher::RequestData(
     // An open or inconsistent surface: its holes have no triangles to fit,
     // so the boundary fits the level set (the winding number's 1/2
     // isosurface over holes, the exact distance's zero elsewhere).
-    surface = nullptr;
+    framedSurface = nullptr;
   }
   vtkSmartPointer<vtkUnstructuredGrid> mesh =
-    levelSet ? run.Mesh(levelSet, arrayName, surface) : nullptr;
+    levelSet ? run.Mesh(levelSet, arrayName, framedSurface) : nullptr;
   if (!mesh)
   {
     return 0;
@@ -553,7 +627,11 @@ int vtkCrystallineMesher::RequestData(
       output->GetFieldData()->AddArray(found->GetAbstractArray(a));
     }
   }
-  crystalmesh::AddFieldInt(output->GetFieldData(), "FitToSurface", surface ? 1 : 0);
+  crystalmesh::AddFieldInt(output->GetFieldData(), "FitToSurface", framedSurface ? 1 : 0);
+  if (run.Frame.Active)
+  {
+    crystalmesh::ToWorld(output, run.Frame);
+  }
   // Whatever the last stage, the GUI colours the mesh by AspectRatio.
   vtkTetQuality::MakeDisplayScalarsActive(output);
   run.AddRecords(output->GetFieldData());

@@ -42,6 +42,8 @@
 
 #include "Settings.h" // for MesherSettings
 
+#include <algorithm> // for std::copy
+
 class CRYSTALMESHFILTERS_EXPORT vtkCrystallineMesher : public vtkUnstructuredGridAlgorithm
 {
 public:
@@ -160,6 +162,20 @@ public:
    */
   static int AutomaticVoxels(int numberOfCells, int levels);
 
+  /**
+   * For the CLI, which makes the level set itself: the inputs (level-set
+   * image and surface) are in the scale-free frame with this centre and size
+   * (crystalmesh::SurfaceFrame), so a CellSize is taken into it and the mesh
+   * comes out in world units. A size of 0 (the default): a surface on port 0
+   * is put in its own frame here, and an image is in world units.
+   */
+  VTK_WRAPEXCLUDE void SetInputFrame(const double center[3], double size)
+  {
+    std::copy(center, center + 3, this->InputFrameCenter);
+    this->InputFrameSize = size;
+    this->Modified();
+  }
+
   /** Connect the surface a level set was made from (port 1, optional). */
   void SetSurfaceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
@@ -183,6 +199,8 @@ protected:
 
   crystalmesh::MesherSettings Settings;
   double StageProgress = 0;
+  double InputFrameCenter[3] = { 0, 0, 0 };
+  double InputFrameSize = 0;
 
 private:
   struct Run; // one RequestData's stages, progress and records

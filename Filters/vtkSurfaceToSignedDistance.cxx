@@ -198,7 +198,7 @@ bool vtkSurfaceToSignedDistance::Distance(vtkPolyData* input, const crystalmesh:
   crystalmesh::DistanceMesh mesh;
   crystalmesh::SurfaceReport report;
   std::string error, warning;
-  if (!crystalmesh::PolyDataToDistanceMesh(input, mesh, report, error, warning))
+  if (!crystalmesh::PolyDataToDistanceMesh(input, mesh, report, error, warning, this->Settings.LengthUnit))
   {
     vtkErrorMacro(<< which << error);
     return false;

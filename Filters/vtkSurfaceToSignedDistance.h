@@ -70,6 +70,17 @@ public:
   ///@}
 
   ///@{
+  /**
+   * The world length of one unit of the input's coordinates (default 1):
+   * the mesher and the CLI give surfaces in a scale-free frame
+   * (crystalmesh::SurfaceFrame), and the report (SurfaceHoleLength,
+   * SurfaceWeldTolerance, SurfaceCrackTolerance and the warning) is in world
+   * units.
+   */
+  vtkCrystalMeshSettingMacro(LengthUnit, double, LengthUnit);
+  ///@}
+
+  ///@{
   /** Name of the output point array (default "SignedDistance"). */
   vtkSetStringMacro(OutputArrayName);
   vtkGetStringMacro(OutputArrayName);

@@ -62,7 +62,7 @@ crystalmesh_python_test("open_surfaces_a" "test_open_surfaces.py" bunny_holes cu
   flipped_part nested_hollow scaled scaled_soup newell_teapot sheet_refused)
 crystalmesh_python_test("open_surfaces_b" "test_open_surfaces.py" misoriented
   duplicated_degenerate_nonmanifold soup_welded soup_gaps many_pieces teapot_open_shells
-  spot_uv_seams scaled_bunny)
+  spot_uv_seams scaled_bunny scaled_soups)
 # 200 random soups held to issue 15's limits at --cells 32 (quality and the
 # winding number's volume), in four quarters that run side by side. Seeds 93,
 # 140 and 159 among them have creases and slits finer than the lattice: they

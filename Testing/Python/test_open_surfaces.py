@@ -19,8 +19,8 @@ lib/soups.py, or the shipped bunny with holes cut), meshed by the CLI at
   tubes pushed into the body) is one body;
 - the public Newell teapot (open lid, body, spout) and Spot (split at its
   UV seams; welded by position it is closed), as people download them;
-- the cup and a random soup of boxes and spheres scaled by 1e-6 and 1e6
-  give the same mesh, scaled (scaled(), scaled_soup()); so does the closed
+- the cup and random soups of boxes and spheres scaled by 1e-6 and 1e6
+  give the same mesh, scaled (scaled(), scaled_soup(), scaled_soups()); so does the closed
   bunny, scaled, and far from the origin to a tolerance (scaled_bunny());
 - a single open sheet, which has no inside, is refused with a message that
   says so, and nothing is written.
@@ -210,7 +210,7 @@ def require_same_mesh(label, scaled, at_one, size):
     return moved
 
 
-def same_mesh_scaled(part, name, cells):
+def same_mesh_scaled(part, name, cells, *extra):
     """`part` at 1e-6 and 1e6 gives the mesh it gives at 1, scaled: the same
     tets on the same nodes, each node where it is at scale 1 to within 1e-9
     of the size (double rounding)."""
@@ -218,7 +218,7 @@ def same_mesh_scaled(part, name, cells):
     runs = {}
     for scale in (1.0, 1e-6, 1e6):
         label = f"{name}_scaled_{scale:g}"
-        r, field, _, grid = mesh(write((part[0] * scale, part[1]), label), label, cells=cells)
+        r, field, _, grid = mesh(write((part[0] * scale, part[1]), label), label, cells, *extra)
         runs[scale] = (r, vtk_to_numpy(grid.GetPoints().GetData()) / scale,
                        vtk_to_numpy(grid.GetCells().GetConnectivityArray()))
     size = np.ptp(part[0], axis=0).max()
@@ -241,6 +241,18 @@ def scaled_soup():
     the selection used to break the tie by rounding (130,102 tets selected
     at 1, 130,113 at 3)."""
     return same_mesh_scaled(soups.random_soup(9)[0], "soup9", 32)
+
+
+def scaled_soups():
+    """And soups 6 and 7 at the defaults (--cells 16 --levels 1), whose axis-
+    aligned boxes put nodes in mirror-image stars: with the stages in world
+    units their trial positions tied, rounding broke the ties differently at
+    each scale, and every scale gave other tets (72,715 tets at 1 and 72,809
+    at 3 for soup 6 at stop 43). The mesher now meshes a surface in its
+    scale-free frame (crystalmesh::SurfaceFrame), the same coordinates bit
+    for bit at every scale."""
+    return "; ".join(f"soup {seed}: " + same_mesh_scaled(soups.random_soup(seed)[0], f"soup{seed}", 16,
+                                                          "--levels", 1) for seed in (6, 7))
 
 
 def scaled_bunny():
@@ -280,7 +292,10 @@ def scaled_bunny():
 def cases():
     rng = np.random.default_rng(11)
     one = soups.sphere(radius=0.5)
-    d = 0.5
+    # (At 0.5 the two spheres' grids share points on the circle where they
+    # meet, equal to 5.6e-17: the mesher's frame rounds them to one, which
+    # joins the spheres into one part. Overlapping parts are the case here.)
+    d = 0.55
     misoriented = soups.sphere(radius=0.5)
     flips = rng.random(len(misoriented[1])) < 0.3
     misoriented[1][flips] = misoriented[1][flips][:, [0, 2, 1]]
@@ -318,6 +333,7 @@ def cases():
     yield "spot_uv_seams", public_model("spot.obj", 0, 1)
     yield "scaled", scaled
     yield "scaled_soup", scaled_soup
+    yield "scaled_soups", scaled_soups
     yield "scaled_bunny", scaled_bunny
     yield "sheet_refused", sheet
 
