@@ -446,15 +446,12 @@ SurfaceFrame FrameOfBounds(const double bounds[6])
 }
 
 //------------------------------------------------------------------------------
-vtkSmartPointer<vtkPolyData> InFrame(vtkPolyData* surface, const SurfaceFrame& frame)
+namespace
 {
-  auto copy = vtkSmartPointer<vtkPolyData>::New();
-  copy->ShallowCopy(surface);
-  vtkPoints* in = surface->GetPoints();
-  if (!in)
-  {
-    return copy;
-  }
+// New double points, f(coordinate, axis) of each coordinate of `in`.
+template <typename F>
+vtkSmartPointer<vtkPoints> MapPoints(vtkPoints* in, F f)
+{
   const vtkIdType n = in->GetNumberOfPoints();
   vtkSmartPointer<vtkPoints> out = NewPoints(n);
   vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
@@ -464,13 +461,29 @@ vtkSmartPointer<vtkPolyData> InFrame(vtkPolyData* surface, const SurfaceFrame& f
       in->GetPoint(i, x);
       for (int a = 0; a < 3; ++a)
       {
-        // (A NaN stays NaN, for the level set's own message.)
-        x[a] = std::nearbyint((x[a] - frame.Center[a]) / frame.Size / FrameStep) * FrameStep;
+        x[a] = f(x[a], a);
       }
       out->SetPoint(i, x);
     }
   });
-  copy->SetPoints(out);
+  return out;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkPolyData> InFrame(vtkPolyData* surface, const SurfaceFrame& frame)
+{
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(surface);
+  vtkPoints* in = surface->GetPoints();
+  if (!in)
+  {
+    return copy;
+  }
+  // (A NaN stays NaN, for the level set's own message.)
+  copy->SetPoints(MapPoints(in, [&](double x, int a) {
+    return std::nearbyint((x - frame.Center[a]) / frame.Size / FrameStep) * FrameStep;
+  }));
   return copy;
 }
 
@@ -503,21 +516,7 @@ void ToWorld(vtkUnstructuredGrid* mesh, const SurfaceFrame& frame)
   const double s = frame.Size;
   if (vtkPoints* in = mesh->GetPoints())
   {
-    const vtkIdType n = in->GetNumberOfPoints();
-    vtkSmartPointer<vtkPoints> out = NewPoints(n);
-    vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
-      for (vtkIdType i = b; i < e; ++i)
-      {
-        double x[3];
-        in->GetPoint(i, x);
-        for (int a = 0; a < 3; ++a)
-        {
-          x[a] = frame.Center[a] + s * x[a];
-        }
-        out->SetPoint(i, x);
-      }
-    });
-    mesh->SetPoints(out);
+    mesh->SetPoints(MapPoints(in, [&](double x, int a) { return frame.Center[a] + s * x; }));
   }
   ScaleArray(mesh->GetPointData(), "SignedDistance", s);
   ScaleArray(mesh->GetCellData(), "Volume", s * s * s);
