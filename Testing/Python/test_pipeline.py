@@ -63,31 +63,11 @@ def same_mesh(a, b, what):
     return f"{a.GetNumberOfCells()} tets, {a.GetNumberOfPoints()} points identical"
 
 
-def in_frame(surface):
-    """`surface` in the mesher's scale-free frame (crystalmesh::SurfaceFrame:
-    centred on its bounds, divided by their longest side, rounded to 2^-24),
-    and the frame's centre and size, computed as the mesher does."""
-    from vtkmodules.vtkCommonCore import vtkPoints
-    from vtkmodules.vtkCommonDataModel import vtkPolyData
-    from vtkmodules.util.numpy_support import numpy_to_vtk
-    b = np.array(surface.GetBounds()).reshape(3, 2)
-    centre, size = 0.5 * (b[:, 0] + b[:, 1]), float((b[:, 1] - b[:, 0]).max())
-    step = 2.0 ** -24
-    x = np.rint((vtk_to_numpy(surface.GetPoints().GetData()).astype(float) - centre) / size / step) * step
-    out = vtkPolyData()
-    out.ShallowCopy(surface)
-    pts = vtkPoints()
-    pts.SetDataTypeToDouble()
-    pts.SetData(numpy_to_vtk(x, deep=1))
-    out.SetPoints(pts)
-    return out, centre, size
-
-
 def case_surface():
     surface = read_surface("bunny.ply")
     # The mesher meshes a surface in its frame: the stages, given the surface
     # in that frame, make the same mesh, which goes back to world units.
-    framed, centre, size = in_frame(surface)
+    framed, centre, size = cmtest.in_frame(surface)
     staged, _ = stage_by_stage(framed)
     from vtkmodules.vtkCommonCore import vtkPoints
     from vtkmodules.util.numpy_support import numpy_to_vtk

@@ -48,6 +48,28 @@ def surface_reader(shape):
     return reader
 
 
+def in_frame(surface):
+    """`surface` in the mesher's scale-free frame (crystalmesh::SurfaceFrame:
+    centred on its bounds, divided by their longest side, rounded to 2^-24
+    of it), computed as the mesher does, and the frame's centre and size: a
+    point x of the frame is centre + size * x in world units."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+    b = np.array(surface.GetBounds()).reshape(3, 2)
+    centre, size = 0.5 * (b[:, 0] + b[:, 1]), float((b[:, 1] - b[:, 0]).max())
+    step = 2.0 ** -24
+    x = np.rint((vtk_to_numpy(surface.GetPoints().GetData()).astype(float) - centre) / size / step) * step
+    out = vtkPolyData()
+    out.ShallowCopy(surface)
+    pts = vtkPoints()
+    pts.SetDataTypeToDouble()
+    pts.SetData(numpy_to_vtk(x, deep=1))
+    out.SetPoints(pts)
+    return out, centre, size
+
+
 def configured(alg, input_data=None, **settings):
     """`alg` fed `input_data` (when given), each setting applied through its Set method."""
     if input_data is not None:
