@@ -101,7 +101,8 @@ struct OptimizationSettings
   double PolishQuality = 0.45;
   double MendQuality = 0.5;
   // Rounds of mending, then as many that may also split edges; each is
-  // followed by polish sweeps.
+  // followed by polish sweeps. Where the relax applies (below), also the
+  // most turns of mend and relax.
   int MendRounds = 4;
   // Then, when the shape is a level set's zero (no surface to fit: a label
   // image, a .vdb, a surface signed by the winding number), the boundary

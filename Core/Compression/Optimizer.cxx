@@ -120,13 +120,19 @@ struct Sweeps
   // kept on the shape.
   bool Polish(NodeSearch& polish, const std::vector<std::vector<vtkIdType>>& groups);
   // Rounds of collapses, flips and edge removals, each followed by
-  // PolishSweeps around the new tets.
-  bool Mend(CompressionReport& report);
+  // PolishSweeps around the new tets; progress goes from `from` to `to`.
+  bool Mend(CompressionReport& report, double from, double to);
+  // Whether the relax applies: the shape is a level set's zero, not a
+  // surface, and has one material.
+  bool Relaxes(double band) const;
   // Where tets are still bad (features finer than the lattice: sharp
   // concave creases, slits), their boundary nodes may stand off the shape
-  // by up to `band` if that is what it takes to improve them; only when the
-  // shape is a level set's zero, not a surface.
-  bool Relax(double band);
+  // by up to `band` if that is what it takes to improve them (see
+  // Relaxes); progress reaches `to`.
+  bool Relax(double band, double to);
+  // The mend, then the relax; where the relax applies, both again while
+  // that raises the worst shape quality, for up to MendRounds in all.
+  bool MendAndRelax(CompressionReport& report, double band);
   // Polish, mend and relax, then the fit and the worst quality reported.
   bool Finish(NodeSearch& polish, const std::vector<std::vector<vtkIdType>>& groups,
     double finestEdge, CompressionReport& report, std::string& error);
@@ -335,7 +341,7 @@ bool Sweeps::Polish(
 }
 
 //------------------------------------------------------------------------------
-bool Sweeps::Mend(CompressionReport& report)
+bool Sweeps::Mend(CompressionReport& report, double from, double to)
 {
   if (this->Settings.MendQuality <= 0)
   {
@@ -354,7 +360,7 @@ bool Sweeps::Mend(CompressionReport& report)
   std::vector<char> changed; // per node, since the last round (empty: all)
   for (int r = 0; r < rounds; ++r)
   {
-    if (this->Aborted(1.0 - 1e-3 * (rounds - r)))
+    if (this->Aborted(from + (to - from) * r / rounds))
     {
       return false;
     }
@@ -422,12 +428,18 @@ bool Sweeps::Mend(CompressionReport& report)
 }
 
 //------------------------------------------------------------------------------
-bool Sweeps::Relax(double band)
+bool Sweeps::Relaxes(double band) const
 {
   // A true surface is fitted exactly; a level set's zero is itself only as
   // exact as its voxels (about half a finest edge at the default resolution).
-  if (band <= 0 || this->Settings.MendQuality <= 0 || this->Shape.Surface() ||
-    !this->Mesh.Material.empty())
+  return band > 0 && this->Settings.MendQuality > 0 && !this->Shape.Surface() &&
+    this->Mesh.Material.empty();
+}
+
+//------------------------------------------------------------------------------
+bool Sweeps::Relax(double band, double to)
+{
+  if (!this->Relaxes(band))
   {
     return true;
   }
@@ -474,15 +486,49 @@ bool Sweeps::Relax(double band)
       this->SearchAround(relax, mark, groups, p, 1000 * (pass + 1) + p);
     }
   }
-  return !this->Aborted(1.0);
+  return !this->Aborted(to);
+}
+
+//------------------------------------------------------------------------------
+bool Sweeps::MendAndRelax(CompressionReport& report, double band)
+{
+  // The nodes the relax frees from the shape leave the mend collapses and
+  // flips that the fit ruled out (a tet the boundary pinned can lose its
+  // short edge), and those leave the relax room again. On a random soup
+  // whose boundary the fit held up to 3.4 finest edges off (fuzz seed 146),
+  // each round raised the worst shape quality (0.29, 0.31, 0.37, 0.39) and
+  // the worst tets went from 22.2-126.0 degrees and aspect 4.24 to
+  // 29.9-118.9 and 3.12 in four. Where the relax does not apply, the
+  // mend's rounds have already done what they can: one round.
+  // The rounds share the last 1% of the progress, in order.
+  const int rounds = this->Relaxes(band) ? std::max(1, this->Settings.MendRounds) : 1;
+  double worst = -Infinity;
+  for (int r = 0; r < rounds; ++r)
+  {
+    const double from = 0.99 + 0.01 * r / rounds, to = 0.99 + 0.01 * (r + 1) / rounds;
+    if (!this->Mend(report, from, from + 0.9 * (to - from)) || !this->Relax(band, to))
+    {
+      return false;
+    }
+    if (rounds > 1)
+    {
+      const double now = Worst(TetQualities(this->Mesh, this->PolishMetric));
+      if (!Better(now, worst))
+      {
+        break;
+      }
+      worst = now;
+    }
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------
 bool Sweeps::Finish(NodeSearch& polish, const std::vector<std::vector<vtkIdType>>& groups,
   double finestEdge, CompressionReport& report, std::string& error)
 {
-  if (!this->Polish(polish, groups) || !this->Mend(report) ||
-    !this->Relax(this->Settings.RelaxDistance * finestEdge))
+  if (!this->Polish(polish, groups) ||
+    !this->MendAndRelax(report, this->Settings.RelaxDistance * finestEdge))
   {
     error = "compression aborted";
     return false;

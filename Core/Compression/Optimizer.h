@@ -29,7 +29,9 @@ namespace crystalmesh
  * then, when the shape has no surface (a level set's zero), the relax: the
  * nodes of the tets still below it searched again with the boundary free to
  * stand off the shape by up to RelaxDistance x `finestEdge`, and then those
- * the fit left farther off free to keep their distance. The polish, the
+ * the fit left farther off free to keep their distance; the mend and the
+ * relax then take turns again while that raises the worst shape quality,
+ * MendRounds turns at most. The polish, the
  * mend and the relax leave alone the tets at least as good as in the
  * candidate mesh (the red-green lattice's own shapes). Never inverts a
  * tet. Deterministic for any thread count (groups are independent sets).
