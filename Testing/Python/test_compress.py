@@ -77,11 +77,13 @@ def table_1(shape):
 
 def mend_on_off():
     """The dragon's thin parts at 32/0 crowd nodes that the polish cannot
-    spread (max aspect 4.87 without the mend); collapses, flips and edge
-    removals take it below 4.2."""
+    spread (max aspect 4.49 without the mend in the surface's scale-free
+    frame, 4.87 in world units before it); collapses, flips and edge
+    removals take it to 4.2 or below. The same bar both ways: the mesh
+    without the mend must miss it, or the case shows nothing."""
     off, compress_off = mesh("dragon.ply", 32, 0, "--mend-quality", "0")
     always(off, compress_off)
-    require(off["max_aspect"] > 4.5, f"without the mend the dragon is {off['max_aspect']:.2f}, "
+    require(off["max_aspect"] > 4.2, f"without the mend the dragon is {off['max_aspect']:.2f}, "
             "so this case no longer shows the mend at work")
     require(compress_off["MendCollapses"] == 0 and compress_off["MendFlips"] == 0 and
             compress_off["MendSplits"] == 0, "mend off, yet changes")
