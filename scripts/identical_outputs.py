@@ -21,7 +21,12 @@ sums its own share of the tets, in whatever order the threads ran, so even
 the same build differs in their last bits between runs. Their values are
 recorded and must agree to 1e-12 relative; their minima and maxima exactly.
 
-scripts/identical_outputs.json holds the digests recorded at stop 42 (main
+scripts/identical_outputs.json holds the digests recorded at stop 44 (the
+surfaces meshed in their scale-free frame, and the mend and the relax
+taking turns where the relax applies: all 15 surface meshes and the two
+physics ones changed with the frame, at rounding level first; the liver's
+at 16/1 and 8/3, level-set fits, with the turns; the liver's at 32/0 is
+bit-identical to the record before), before that at stop 42 (main
 at 8b2d539: a surface's level set in double, computed in voxels, and the
 mend's and selection's ties broken the same way at every scale; 9 of the
 20 meshes, the elephant's, the fandisk's and the liver's label 255 (a label
