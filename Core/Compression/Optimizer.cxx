@@ -496,11 +496,12 @@ bool Sweeps::MendAndRelax(CompressionReport& report, double band)
   // flips that the fit ruled out (a tet the boundary pinned can lose its
   // short edge), and those leave the relax room again. On a random soup
   // whose boundary the fit held up to 3.4 finest edges off (fuzz seed 146),
-  // each round raised the worst shape quality (0.29, 0.31, 0.37, 0.39) and
-  // the worst tets went from 22.2-126.0 degrees and aspect 4.24 to
-  // 29.9-118.9 and 3.12 in four. Where the relax does not apply, the
-  // mend's rounds have already done what they can: one round.
-  // The rounds share the last 1% of the progress, in order.
+  // each turn raised the worst shape quality (0.05, 0.31, 0.37, 0.39 after
+  // the first mend round of each) and the worst tets went from 22.2-126.0
+  // degrees and aspect 4.24 to 29.9-118.9 and 3.12 in four turns. Where
+  // the relax does not apply, the mend's rounds have already done what
+  // they can: one turn. The turns share the last 1% of the progress, in
+  // order.
   const int rounds = this->Relaxes(band) ? std::max(1, this->Settings.MendRounds) : 1;
   double worst = -Infinity;
   for (int r = 0; r < rounds; ++r)
