@@ -63,17 +63,20 @@ crystalmesh_python_test("open_surfaces_a" "test_open_surfaces.py" bunny_holes cu
 crystalmesh_python_test("open_surfaces_b" "test_open_surfaces.py" misoriented
   duplicated_degenerate_nonmanifold soup_welded soup_gaps many_pieces teapot_open_shells
   spot_uv_seams scaled_bunny scaled_soups)
-# 200 random soups held to issue 15's limits at --cells 32 (quality and the
-# winding number's volume), in four quarters that run side by side. Seeds 93,
-# 140 and 159 among them have creases and slits finer than the lattice: they
-# left tets above aspect 4 until the relax let such nodes move.
+# 100 random soups held to issue 15's limits at --cells 32 (quality and the
+# winding number's volume), in two halves that run side by side, and the six
+# seeds of 100-199 that missed a limit at an earlier stop (140, 146, 150, 159,
+# 161, 187: creases, slits and slabs finer than the lattice), as regression
+# cases. All 200 (0-199) take twice as long, more than the CI's budget
+# allows with the mend and relax turns: scripts/fuzz_soups.py --count 200
+# runs them (Documentation/surfaces.md has the figures of each stop).
 crystalmesh_python_test("fuzz_soups_a" "test_fuzz_soups.py" --cells 32 --limits 0 50)
 crystalmesh_python_test("fuzz_soups_b" "test_fuzz_soups.py" --cells 32 --limits 50 50)
-crystalmesh_python_test("fuzz_soups_c" "test_fuzz_soups.py" --cells 32 --limits 100 50)
-crystalmesh_python_test("fuzz_soups_d" "test_fuzz_soups.py" --cells 32 --limits 150 50)
+crystalmesh_python_test("fuzz_soups_c" "test_fuzz_soups.py" --cells 32 --limits
+  --seeds 140 146 150 159 161 187)
 # (COST: ctest -j starts the costliest tests first, so on a fresh build, with no
 # timings recorded yet, the long ones do not end the run alone.)
-set_tests_properties(Python.fuzz_soups_a Python.fuzz_soups_b Python.fuzz_soups_c Python.fuzz_soups_d
+set_tests_properties(Python.fuzz_soups_a Python.fuzz_soups_b Python.fuzz_soups_c
   PROPERTIES TIMEOUT 1800 COST 500)
 # 100 random procedural shapes at random resolutions held to issue 17's
 # quality limits, in two halves; none may miss them.
