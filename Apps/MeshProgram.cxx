@@ -372,22 +372,16 @@ vtkSmartPointer<vtkImageData> LevelSet(const Options& o, const ArgumentParser& c
     // Several surfaces are several materials (the later wins where they
     // overlap); the boundary then fits the level set, not one surface.
     vtkNew<vtkSurfaceToSignedDistance> sdf;
-    vtkBoundingBox all, polygons;
+    vtkBoundingBox all;
     std::vector<vtkSmartPointer<vtkPolyData>> surfaces;
+    std::vector<vtkPolyData*> read;
     for (const std::string& input : o.Inputs)
     {
       surfaces.push_back(ReadSurface(input));
+      read.push_back(surfaces.back());
       all.AddBounds(surfaces.back()->GetBounds());
-      double b[6];
-      if (crystalmesh::PolygonBounds(surfaces.back(), b))
-        polygons.AddBounds(b);
     }
-    if (polygons.IsValid())
-    {
-      double b[6];
-      polygons.GetBounds(b);
-      frame = crystalmesh::FrameOfBounds(b);
-    }
+    frame = crystalmesh::FrameOfSurfaces(read);
     for (auto& s : surfaces)
     {
       if (frame.Active)

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCrystalMeshDataSupport.h"
+#include "vtkCrystalMeshLevelSetSupport.h"
 
 #include "LevelSet/MaterialLevelSets.h"
+#include "vtkBoundingBox.h"
 #include "vtkAlgorithm.h"
 #include "vtkCellData.h"
 #include "vtkCellArray.h"
@@ -424,9 +426,24 @@ Progress AlgorithmProgress(vtkAlgorithm* algorithm, double from, double to)
 }
 
 //------------------------------------------------------------------------------
-SurfaceFrame FrameOfBounds(const double bounds[6])
+SurfaceFrame FrameOfSurfaces(const std::vector<vtkPolyData*>& surfaces)
 {
   SurfaceFrame frame;
+  vtkBoundingBox box;
+  for (vtkPolyData* surface : surfaces)
+  {
+    double b[6];
+    if (surface && PolygonBounds(surface, b))
+    {
+      box.AddBounds(b);
+    }
+  }
+  if (!box.IsValid())
+  {
+    return frame;
+  }
+  double bounds[6];
+  box.GetBounds(bounds);
   double size = 0;
   for (int a = 0; a < 3; ++a)
   {

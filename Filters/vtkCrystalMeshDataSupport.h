@@ -103,8 +103,13 @@ struct SurfaceFrame
 };
 constexpr double FrameStep = 1.0 / 16777216.0; // 2^-24
 
-/** The frame of surfaces with polygon bounds `bounds` (PolygonBounds); inactive for bounds with no extent. */
-CRYSTALMESHFILTERS_EXPORT SurfaceFrame FrameOfBounds(const double bounds[6]);
+/**
+ * The frame of `surfaces` together: the box of their polygons' points
+ * (PolygonBounds), so stray unused points do not move it. Inactive when no
+ * surface has a polygon with extent. The mesher and the CLI both take their
+ * frame from here, so the two see the same coordinates.
+ */
+CRYSTALMESHFILTERS_EXPORT SurfaceFrame FrameOfSurfaces(const std::vector<vtkPolyData*>& surfaces);
 
 /** A shallow copy of `surface` with double points in `frame`. */
 CRYSTALMESHFILTERS_EXPORT vtkSmartPointer<vtkPolyData> InFrame(vtkPolyData* surface, const SurfaceFrame& frame);

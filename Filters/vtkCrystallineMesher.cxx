@@ -14,7 +14,6 @@
 #include "Common/Memory.h"
 #include "Common/Threads.h"
 
-#include "vtkBoundingBox.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
@@ -578,21 +577,7 @@ int vtkCrystallineMesher::RequestData(
     {
       all = blocks;
     }
-    vtkBoundingBox box;
-    for (vtkPolyData* block : all)
-    {
-      double b[6];
-      if (crystalmesh::PolygonBounds(block, b))
-      {
-        box.AddBounds(b);
-      }
-    }
-    if (box.IsValid())
-    {
-      double bounds[6];
-      box.GetBounds(bounds);
-      run.Frame = crystalmesh::FrameOfBounds(bounds);
-    }
+    run.Frame = crystalmesh::FrameOfSurfaces(all);
     if (run.Frame.Active)
     {
       framedInput = InFrame(input, run.Frame);
