@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <set>
 #include <unordered_set>
 
@@ -68,6 +69,61 @@ struct Selector
     this->Phi = mesh.SamplePhi(this->Frame, this->LevelSet);
     this->Tets = std::move(mesh.Tets);
     this->Keys = std::move(mesh.Keys);
+  }
+
+  // Whether one more bisection fits the lattice keys (21 bits a coordinate):
+  // each doubles the integer coordinates.
+  bool CanBisect() const
+  {
+    int32_t largest = 0;
+    for (const RedTet& t : this->Hierarchy.Leaves)
+    {
+      for (const auto& p : t.V)
+      {
+        largest = std::max({ largest, p[0], p[1], p[2] });
+      }
+    }
+    return largest < (1 << 20);
+  }
+
+  // A pass's whole state, to go back to the pass with the fewest faults.
+  struct Saved
+  {
+    RedGreenHierarchy Hierarchy;
+    LatticeFrame Frame;
+    std::vector<uint8_t> Masks;
+    std::vector<EmittedTet> Emitted;
+    std::vector<Tet> Tets;
+    std::vector<uint64_t> Keys;
+    std::vector<double> Phi;
+    std::unordered_set<uint64_t> Added;
+    std::vector<Tet> Kept;
+    std::vector<size_t> KeptFrom;
+    Topology Last;
+    std::vector<int> KeptMaterial;
+    MaterialPartitionReport MaterialReport;
+  };
+  std::unique_ptr<Saved> Save() const
+  {
+    return std::unique_ptr<Saved>(new Saved{ this->Hierarchy, this->Frame, this->Masks,
+      this->Emitted, this->Tets, this->Keys, this->Phi, this->Added, this->Kept, this->KeptFrom,
+      this->Last, this->KeptMaterial, this->MaterialReport });
+  }
+  void Restore(Saved& s)
+  {
+    this->Hierarchy = std::move(s.Hierarchy);
+    this->Frame = s.Frame;
+    this->Masks = std::move(s.Masks);
+    this->Emitted = std::move(s.Emitted);
+    this->Tets = std::move(s.Tets);
+    this->Keys = std::move(s.Keys);
+    this->Phi = std::move(s.Phi);
+    this->Added = std::move(s.Added);
+    this->Kept = std::move(s.Kept);
+    this->KeptFrom = std::move(s.KeptFrom);
+    this->Last = std::move(s.Last);
+    this->KeptMaterial = std::move(s.KeptMaterial);
+    this->MaterialReport = std::move(s.MaterialReport);
   }
 
   // Keep the tets with an enveloped node: inside, every incident edge at
@@ -240,31 +296,33 @@ struct Selector
       return false;
     }
     // The first pass bisects where the lattice straddles an interface, the
-    // next ones what the repair could not mend, until no fault is left; the
-    // last one's repair stays. A fixed count of passes (four) left faults on
-    // 8 of 10 random phantoms (scripts/random_phantoms.py) that later passes
-    // mend, so the passes stop only when two in a row leave no fewer faults
-    // than the best before them (bisection is not mending them), or after
-    // MaxIterations.
-    const int passes = 2 * std::max(1, this->Settings.BisectionPasses);
+    // next ones what the repair could not mend, until no fault is left,
+    // MaxIterations passes have run or the keys have no room for another
+    // bisection; then the pass with the fewest faults stays. The faults do
+    // not fall steadily: on random phantoms (scripts/random_phantoms.py) they
+    // went 11, 8, 9, 10, 10, 17, 4, 0 over the passes (seed 17) and 15, 9,
+    // 7, 9, 7, 2, 1, 0 (seed 29), so stopping after two passes without fewer
+    // faults (as to stop 44) left faults that later passes mend; and where
+    // they never reach 0, the last pass need not be the best.
+    std::unique_ptr<Saved> best;
     size_t fewest = std::numeric_limits<size_t>::max();
-    int stalled = 0;
     for (int pass = 0; this->Materials; ++pass)
     {
       this->Partition(pass == 0 ? 0 : this->Settings.MaxIterations);
       const Topology problems = this->MaterialReport.Problems(pass == 0);
       const size_t faults = problems.BadEdges.size() + problems.NonManifold.size();
-      if (pass > 0)
+      const bool last = pass > 0 &&
+        (faults == 0 || pass >= this->Settings.MaxIterations || !this->CanBisect());
+      if (pass > 0 && faults < fewest)
       {
-        stalled = faults < fewest ? 0 : stalled + 1;
-        fewest = std::min(fewest, faults);
+        fewest = faults;
+        best = last ? nullptr : this->Save();
       }
-      if (pass > 0 &&
-        (faults == 0 || pass >= this->Settings.MaxIterations || (pass >= passes && stalled >= 2)))
+      if (last)
       {
         break;
       }
-      if (!problems.BadEdges.empty() || !problems.NonManifold.empty())
+      if (faults > 0)
       {
         report.EdgesBisected += this->Bisect(problems);
         if (!this->SelectBody(progress, report, error))
@@ -273,16 +331,24 @@ struct Selector
         }
       }
     }
+    if (best)
+    {
+      this->Restore(*best);
+    }
     return true;
   }
 
   // The body's selection: select, bisect and add nodes until its topology holds.
   bool SelectBody(const Progress& progress, SelectionReport& report, std::string& error)
   {
+    // MaxIterations bounds each call's passes; with several materials the
+    // partition's passes call again, and the count in `report` (and the
+    // progress, capped) runs on.
     int bisections = 0;
-    for (;; ++report.Passes)
+    for (int pass = 0;; ++pass, ++report.Passes)
     {
-      if (progress && progress(0.9 * report.Passes / this->Settings.MaxIterations))
+      if (progress &&
+        progress(std::min(0.9, 0.9 * report.Passes / this->Settings.MaxIterations)))
       {
         error = "selection aborted";
         return false;
@@ -299,11 +365,11 @@ struct Selector
       this->Last = AnalyzeTopology(static_cast<vtkIdType>(this->Keys.size()), this->Kept);
       const Topology& topo = this->Last;
       const bool degreeThree = this->Settings.AddDegreeThreeNodes && !topo.DegreeThree.empty();
-      if ((topo.Holds() && !degreeThree) || report.Passes + 1 >= this->Settings.MaxIterations)
+      if ((topo.Holds() && !degreeThree) || pass + 1 >= this->Settings.MaxIterations)
       {
         break;
       }
-      if (!topo.Holds() && bisections < this->Settings.BisectionPasses)
+      if (!topo.Holds() && bisections < this->Settings.BisectionPasses && this->CanBisect())
       {
         report.EdgesBisected += this->Bisect(topo);
         ++bisections;

@@ -51,8 +51,7 @@ struct SelectionReport
  * shared out among them (PartitionMaterials, Selection/Materials.h); the
  * edges that straddle an interface, then each material's bad edges and
  * non-manifold nodes, are bisected the same way and the selection made
- * again, until no fault is left, two passes in a row (after the first 2 x
- * BisectionPasses) leave no fewer, or MaxIterations passes have run. Each
+ * again, until no fault is left or MaxIterations such passes have run. Each
  * kept tet's material is in `report.Material`.
  */
 CRYSTALMESHCORE_EXPORT bool SelectEnvelopedTets(RedGreenHierarchy& hierarchy, LatticeFrame& frame,
