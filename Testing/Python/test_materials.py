@@ -28,6 +28,9 @@ for the Material cell array it checks):
   finite elements (`nested_mass_spring`, ..., `halves_fem`: not run by
   default; ctest runs them as Python.materials_physics) pass the same
   checks;
+- three random phantoms (`random_phantoms`: balls and boxes cut into
+  Voronoi cells, the seeds whose selection left faults at stop 44) pass
+  the same checks at issue 16's limits (18-145 degrees, aspect 5);
 - at --levels 1 every tet at an interface is refined (the interfaces are
   refined as the outer surface is) and the rules and limits hold;
 - the CLI meshes a label image with --labels all (or no flag: the same
@@ -153,6 +156,36 @@ def phantom_case(name, method=0):
                 f"aspect {rep['max_aspect']:.2f}, interface fit {fit:.3f} (mean {mean:.3f}) finest edges, "
                 f"junction nodes {rep['interface_nodes_3']}+{rep['interface_nodes_4']}")
     return case
+
+
+# Random phantoms (phantoms.random_split, scripts/random_phantoms.py) whose
+# selection left faults at stop 44, when its passes stopped after two
+# without fewer faults; later passes mend them.
+RANDOM_SEEDS = (17, 20, 29)
+
+
+def random_phantoms():
+    """Every check on the random phantoms above, at issue 16's quality limits
+    (18-145 degrees, aspect 5) and volumes within 6% of the exact ones."""
+    found = []
+    for seed in RANDOM_SEEDS:
+        name = f"random_{seed}"
+        phantoms.PHANTOMS.setdefault(name, phantoms.random_split(seed))
+        img = phantoms.image(name)
+        g = mesh(img)
+        labels = phantoms.labels(name)
+        rep = mcm.check(g, levelset=(img.GetOrigin(), img.GetSpacing(), phantoms.phis_of(img)))
+        require_valid(rep, name, labels)
+        require(rep["min_dihedral"] >= 18 and rep["max_dihedral"] <= 145 and rep["max_aspect"] <= 5,
+                f"{name}: dihedral angles {rep['min_dihedral']:.1f}-{rep['max_dihedral']:.1f}, "
+                f"aspect {rep['max_aspect']:.2f}")
+        exact = exact_volumes(name)
+        for m in labels:
+            err = abs(rep[f"m{m}_volume"] - exact[m]) / exact[m]
+            require(err < 0.06, f"{name}: material {m} volume {100 * err:.1f}% off the exact one")
+        found.append(f"{seed}: {len(labels)} materials, {rep['tets']} tets, "
+                     f"{rep['min_dihedral']:.1f}-{rep['max_dihedral']:.1f}, {rep['max_aspect']:.2f}")
+    return "; ".join(found)
 
 
 def label_image(name, n=64, background=0, offset=0):
@@ -531,6 +564,7 @@ def multiblock_surfaces():
 
 
 CASES = {name: phantom_case(name) for name in phantoms.PHANTOMS}
+CASES["random_phantoms"] = random_phantoms
 CASES.update({f"{name}_{tag}": phantom_case(name, method) for name in PHYSICS
               for method, tag in ((2, "mass_spring"), (3, "fem"))})
 CASES.update(mesher_label_image=mesher_label_image, cli_labels_all=cli_labels_all, refined_interfaces=refined_interfaces, cli_labels_subset=cli_labels_subset,
@@ -543,8 +577,9 @@ CASES.update(mesher_label_image=mesher_label_image, cli_labels_all=cli_labels_al
 DEFAULT = [name for name in CASES if not name.endswith(("_mass_spring", "_fem"))]
 # Two halves that ctest runs side by side (Python.materials_phantoms and
 # Python.materials): the phantoms, and every other default case.
-GROUPS = {"phantoms": list(phantoms.PHANTOMS),
-          "others": [name for name in DEFAULT if name not in phantoms.PHANTOMS]}
+PHANTOM_CASES = list(phantoms.PHANTOMS) + ["random_phantoms"]
+GROUPS = {"phantoms": PHANTOM_CASES,
+          "others": [name for name in DEFAULT if name not in PHANTOM_CASES]}
 for name in [case for arg in sys.argv[1:] or DEFAULT for case in GROUPS.get(arg, [arg])]:
     cmtest.run_case(name, CASES[name])
 cmtest.finish()
