@@ -64,6 +64,12 @@ struct Selector
     this->ReleasePass();
     this->Hierarchy.Canonicalize();
     this->Hierarchy.Close(this->Masks);
+    this->Emit();
+  }
+
+  // The pass's mesh from the hierarchy and the closure's masks as they are.
+  void Emit()
+  {
     this->Emitted = this->Hierarchy.Emit(this->Masks);
     LatticeMesh mesh(this->Emitted);
     this->Phi = mesh.SamplePhi(this->Frame, this->LevelSet);
@@ -86,44 +92,33 @@ struct Selector
     return largest < (1 << 20);
   }
 
-  // A pass's whole state, to go back to the pass with the fewest faults.
+  // What a pass's selection and partition follow from: the hierarchy (with
+  // its frame), the closure's masks and the nodes the repair enveloped.
+  // Replay makes them again, in the same order (closure can leave the
+  // leaves out of canonical order, so it must not rebuild).
   struct Saved
   {
     RedGreenHierarchy Hierarchy;
     LatticeFrame Frame;
     std::vector<uint8_t> Masks;
-    std::vector<EmittedTet> Emitted;
-    std::vector<Tet> Tets;
-    std::vector<uint64_t> Keys;
-    std::vector<double> Phi;
     std::unordered_set<uint64_t> Added;
-    std::vector<Tet> Kept;
-    std::vector<size_t> KeptFrom;
-    Topology Last;
-    std::vector<int> KeptMaterial;
-    MaterialPartitionReport MaterialReport;
   };
   std::unique_ptr<Saved> Save() const
   {
-    return std::unique_ptr<Saved>(new Saved{ this->Hierarchy, this->Frame, this->Masks,
-      this->Emitted, this->Tets, this->Keys, this->Phi, this->Added, this->Kept, this->KeptFrom,
-      this->Last, this->KeptMaterial, this->MaterialReport });
+    return std::unique_ptr<Saved>(
+      new Saved{ this->Hierarchy, this->Frame, this->Masks, this->Added });
   }
-  void Restore(Saved& s)
+  void Replay(Saved& saved)
   {
-    this->Hierarchy = std::move(s.Hierarchy);
-    this->Frame = s.Frame;
-    this->Masks = std::move(s.Masks);
-    this->Emitted = std::move(s.Emitted);
-    this->Tets = std::move(s.Tets);
-    this->Keys = std::move(s.Keys);
-    this->Phi = std::move(s.Phi);
-    this->Added = std::move(s.Added);
-    this->Kept = std::move(s.Kept);
-    this->KeptFrom = std::move(s.KeptFrom);
-    this->Last = std::move(s.Last);
-    this->KeptMaterial = std::move(s.KeptMaterial);
-    this->MaterialReport = std::move(s.MaterialReport);
+    this->ReleasePass();
+    this->Hierarchy = std::move(saved.Hierarchy);
+    this->Frame = saved.Frame;
+    this->Masks = std::move(saved.Masks);
+    this->Added = std::move(saved.Added);
+    this->Emit();
+    this->Select();
+    this->Last = AnalyzeTopology(static_cast<vtkIdType>(this->Keys.size()), this->Kept);
+    this->Partition(this->Settings.MaxIterations);
   }
 
   // Keep the tets with an enveloped node: inside, every incident edge at
@@ -333,7 +328,7 @@ struct Selector
     }
     if (best)
     {
-      this->Restore(*best);
+      this->Replay(*best);
     }
     return true;
   }
