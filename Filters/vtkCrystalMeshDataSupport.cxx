@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCrystalMeshDataSupport.h"
-#include "vtkCrystalMeshLevelSetSupport.h"
 
 #include "LevelSet/MaterialLevelSets.h"
-#include "vtkBoundingBox.h"
 #include "vtkAlgorithm.h"
+#include "vtkBoundingBox.h"
 #include "vtkCellData.h"
 #include "vtkCellArray.h"
+#include "vtkCrystalMeshLevelSetSupport.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"

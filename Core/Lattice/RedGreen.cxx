@@ -271,6 +271,20 @@ void RedGreenHierarchy::SplitLeaves(const std::vector<char>& split)
 }
 
 //------------------------------------------------------------------------------
+int32_t RedGreenHierarchy::LargestCoordinate() const
+{
+  int32_t largest = 0;
+  for (const RedTet& t : this->Leaves)
+  {
+    for (const auto& p : t.V)
+    {
+      largest = std::max({ largest, p[0], p[1], p[2] });
+    }
+  }
+  return largest;
+}
+
+//------------------------------------------------------------------------------
 std::unordered_set<uint64_t> RedGreenHierarchy::Vertices() const
 {
   std::unordered_set<uint64_t> keys;

@@ -53,17 +53,21 @@ public:
   // selector's bisections); grading and closure treat them as vertices.
   std::unordered_set<uint64_t> Forced;
 
+  // A key packs a point's three coordinates, KeyBits each.
+  static constexpr int KeyBits = 21;
   static uint64_t Key(const LatticePoint& p)
   {
-    return static_cast<uint64_t>(p[0]) | (static_cast<uint64_t>(p[1]) << 21) |
-      (static_cast<uint64_t>(p[2]) << 42);
+    return static_cast<uint64_t>(p[0]) | (static_cast<uint64_t>(p[1]) << KeyBits) |
+      (static_cast<uint64_t>(p[2]) << (2 * KeyBits));
   }
   static LatticePoint Unkey(uint64_t k)
   {
-    const uint64_t m = (uint64_t(1) << 21) - 1;
-    return { static_cast<int32_t>(k & m), static_cast<int32_t>((k >> 21) & m),
-      static_cast<int32_t>(k >> 42) };
+    const uint64_t m = (uint64_t(1) << KeyBits) - 1;
+    return { static_cast<int32_t>(k & m), static_cast<int32_t>((k >> KeyBits) & m),
+      static_cast<int32_t>(k >> (2 * KeyBits)) };
   }
+  /** The largest coordinate of any leaf corner (keys need it below 2^KeyBits). */
+  int32_t LargestCoordinate() const;
   static LatticePoint Midpoint(const LatticePoint& a, const LatticePoint& b)
   {
     return { (a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2 };

@@ -129,16 +129,8 @@ struct InterfaceProbe
 bool CheckSize(const RedGreenHierarchy& hierarchy, const InterfaceProbe& probe, int target,
   int deepest, const RefinementSettings& settings, std::string& error)
 {
-  int32_t largest = 0;
-  for (const RedTet& t : hierarchy.Leaves)
-  {
-    for (const auto& p : t.V)
-    {
-      largest = std::max({ largest, p[0], p[1], p[2] });
-    }
-  }
   std::ostringstream msg;
-  if (largest >= (1 << 21))
+  if (hierarchy.LargestCoordinate() >= (1 << RedGreenHierarchy::KeyBits))
   {
     msg << "the lattice at " << target << " levels needs coordinates beyond 2^21; use fewer "
         << "levels or a coarser lattice";

@@ -77,19 +77,11 @@ struct Selector
     this->Keys = std::move(mesh.Keys);
   }
 
-  // Whether one more bisection fits the lattice keys (21 bits a coordinate):
-  // each doubles the integer coordinates.
+  // Whether one more bisection fits the lattice keys: each doubles the
+  // integer coordinates.
   bool CanBisect() const
   {
-    int32_t largest = 0;
-    for (const RedTet& t : this->Hierarchy.Leaves)
-    {
-      for (const auto& p : t.V)
-      {
-        largest = std::max({ largest, p[0], p[1], p[2] });
-      }
-    }
-    return largest < (1 << 20);
+    return this->Hierarchy.LargestCoordinate() < (1 << (RedGreenHierarchy::KeyBits - 1));
   }
 
   // What a pass's selection and partition follow from: the hierarchy (with
