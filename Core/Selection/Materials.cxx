@@ -8,6 +8,8 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <array>
+#include <map>
 #include <limits>
 
 namespace crystalmesh
@@ -224,6 +226,23 @@ struct Repair
   std::vector<uint64_t> Present;       // node -> its materials, as bits
   std::vector<uint64_t> Patches;       // node, material -> the patches there, as bits
   std::vector<uint64_t> Broken;        // node -> the materials not manifold there
+  // A face (v, A, B) at node v, A < B, of tet Tet (Update's and Scan's).
+  struct FaceAt
+  {
+    vtkIdType A, B, Tet;
+    bool operator<(const FaceAt& o) const
+    {
+      return A != o.A ? A < o.A : B != o.B ? B < o.B : Tet < o.Tet;
+    }
+    bool SameFace(const FaceAt& o) const { return A == o.A && B == o.B; }
+  };
+  std::vector<FaceAt> Faces;
+  std::vector<int64_t> Touched; // node -> Clock of the last kept move near it (Touch)
+  int64_t Clock = 0;            // kept moves so far in this Passes
+  using Edge2 = std::array<vtkIdType, 2>;
+  // Faults' scratch: stamps by tet and node, so each is visited once.
+  mutable std::vector<int64_t> TetMark, NodeMark, Seen;
+  mutable int64_t Stamp = 0, SeenStamp = 0;
   std::vector<std::pair<vtkIdType, vtkIdType>> Link; // (Scan's)
   const Partition& Where;              // the materials' phi, for the misfit of a move
   const std::vector<Point>& Points;    // for the reach of a move
@@ -248,6 +267,9 @@ struct Repair
         }
       }
     });
+    this->TetMark.assign(this->Tets.size(), 0);
+    this->NodeMark.assign(this->N, 0);
+    this->Seen.assign(this->N, 0);
     this->Present.assign(this->N, 0);
     this->Patches.assign(static_cast<size_t>(this->N) * this->M, 0);
     this->Broken.assign(this->N, 0);
@@ -272,28 +294,18 @@ struct Repair
     }
     this->Present[v] = bits;
     this->Broken[v] = 0;
-    for (int m = 0; m < this->M; ++m)
-    {
-      this->Patches[v * this->M + m] = (bits & Bit(m)) ? this->Scan(v, m) : 0;
-    }
-  }
-
-  uint64_t Scan(vtkIdType v, int m)
-  {
-    uint64_t patches = 0;
-    std::vector<std::pair<vtkIdType, vtkIdType>>& link = this->Link;
-    link.clear();
+    // The faces at v, each with its tet, sorted: the two tets of a face are
+    // neighbours in the list (a repair move updates every node of the tets
+    // it changes, for every trial: searching v's tets for each face's other
+    // tet took a quarter of a selection's time).
+    std::vector<FaceAt>& faces = this->Faces;
+    faces.clear();
     for (vtkIdType k = this->NodeTets.Start[v]; k < this->NodeTets.Start[v + 1]; ++k)
     {
       const vtkIdType c = this->NodeTets.Items[k];
-      if (this->Material[c] != m)
-      {
-        continue;
-      }
-      const Tet& t = this->Tets[c];
       vtkIdType others[3];
       int n = 0;
-      for (vtkIdType u : t)
+      for (vtkIdType u : this->Tets[c])
       {
         if (u != v)
         {
@@ -302,24 +314,45 @@ struct Repair
       }
       for (int f = 0; f < 3; ++f)
       {
-        // The face (v, a, b); across it, the other tet at v holding a and b.
-        const vtkIdType a = others[f], b = others[(f + 1) % 3], opposite = others[(f + 2) % 3];
-        int across = Outside;
-        for (vtkIdType j = this->NodeTets.Start[v]; j < this->NodeTets.Start[v + 1]; ++j)
-        {
-          const Tet& s = this->Tets[this->NodeTets.Items[j]];
-          if (this->NodeTets.Items[j] != c && std::count(s.begin(), s.end(), a) &&
-            std::count(s.begin(), s.end(), b) && !std::count(s.begin(), s.end(), opposite))
-          {
-            across = this->Material[this->NodeTets.Items[j]];
-            break;
-          }
-        }
-        if (across != m)
-        {
-          patches |= Bit(across);
-          link.emplace_back(std::min(a, b), std::max(a, b));
-        }
+        const vtkIdType a = others[f], b = others[(f + 1) % 3];
+        faces.push_back({ std::min(a, b), std::max(a, b), c });
+      }
+    }
+    std::sort(faces.begin(), faces.end());
+    for (int m = 0; m < this->M; ++m)
+    {
+      this->Patches[v * this->M + m] = (bits & Bit(m)) ? this->Scan(v, m) : 0;
+    }
+  }
+
+  // Material m's patches at v from Update's faces; marks v Broken for m
+  // when its boundary triangles there are not one cycle.
+  uint64_t Scan(vtkIdType v, int m)
+  {
+    uint64_t patches = 0;
+    std::vector<std::pair<vtkIdType, vtkIdType>>& link = this->Link;
+    link.clear();
+    const std::vector<FaceAt>& faces = this->Faces;
+    for (size_t i = 0; i < faces.size(); ++i)
+    {
+      const FaceAt& f = faces[i];
+      if (this->Material[f.Tet] != m)
+      {
+        continue;
+      }
+      int across = Outside;
+      if (i > 0 && faces[i - 1].SameFace(f))
+      {
+        across = this->Material[faces[i - 1].Tet];
+      }
+      else if (i + 1 < faces.size() && faces[i + 1].SameFace(f))
+      {
+        across = this->Material[faces[i + 1].Tet];
+      }
+      if (across != m)
+      {
+        patches |= Bit(across);
+        link.emplace_back(f.A, f.B);
       }
     }
     if (!link.empty() && !OneCycle(link))
@@ -425,33 +458,44 @@ struct Repair
   // The faults that the materials of the tets at `nodes` decide.
   int Faults(const std::vector<vtkIdType>& nodes) const
   {
-    std::vector<vtkIdType> tets;
+    // Each tet and each edge once, by stamps rather than sorted lists (a
+    // trial counts faults twice, and sorting took a third of the repair).
+    const int64_t set = ++this->Stamp;
     for (vtkIdType v : nodes)
     {
-      tets.insert(tets.end(), this->NodeTets.Begin(v), this->NodeTets.End(v));
+      this->NodeMark[v] = set; // (the edges to count touch one of `nodes`)
     }
-    std::sort(tets.begin(), tets.end());
-    tets.erase(std::unique(tets.begin(), tets.end()), tets.end());
     int faults = 0;
-    std::vector<Edge> edges;
-    for (vtkIdType c : tets)
+    for (vtkIdType v : nodes)
     {
-      faults += (this->FourBoundary(c) ? 1 : 0) + this->Junctions(c);
-      const Tet& t = this->Tets[c];
-      for (const auto& e : TetEdges)
+      for (const vtkIdType* c = this->NodeTets.Begin(v); c != this->NodeTets.End(v); ++c)
       {
-        const vtkIdType a = std::min(t[e[0]], t[e[1]]), b = std::max(t[e[0]], t[e[1]]);
-        if (std::binary_search(nodes.begin(), nodes.end(), a) || std::binary_search(nodes.begin(), nodes.end(), b))
+        if (this->TetMark[*c] != set)
         {
-          edges.emplace_back(a, b);
+          this->TetMark[*c] = set;
+          faults += (this->FourBoundary(*c) ? 1 : 0) + this->Junctions(*c);
         }
       }
     }
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-    for (const Edge& e : edges)
+    for (vtkIdType v : nodes)
     {
-      faults += this->BadEdge(e.first, e.second) >= 0 ? 1 : 0;
+      // v's edges, each once: to nodes outside `nodes`, and to those after v.
+      const int64_t seen = ++this->SeenStamp;
+      for (const vtkIdType* c = this->NodeTets.Begin(v); c != this->NodeTets.End(v); ++c)
+      {
+        for (vtkIdType w : this->Tets[*c])
+        {
+          if (w == v || this->Seen[w] == seen)
+          {
+            continue;
+          }
+          this->Seen[w] = seen;
+          if (this->NodeMark[w] != set || w > v)
+          {
+            faults += this->BadEdge(std::min(v, w), std::max(v, w)) >= 0 ? 1 : 0;
+          }
+        }
+      }
     }
     for (vtkIdType v : nodes)
     {
@@ -468,16 +512,37 @@ struct Repair
     return faults;
   }
 
-  // How much giving `tets` material m lowers the faults (negative: raises
-  // them); the change is kept only when `keep` and it lowers them.
-  int TryMove(const std::vector<vtkIdType>& tets, int m, bool keep)
+  // A group of tets a Fix may move, with what does not depend on the
+  // material it tries: their nodes (sorted) and the faults there now.
+  struct Group
   {
-    std::vector<vtkIdType> nodes;
+    const std::vector<vtkIdType>& Tets;
+    std::vector<vtkIdType> Nodes;
+    int Faults = -1; // (counted at the first trial that changes a tet)
+  };
+
+  Group MakeGroup(const std::vector<vtkIdType>& tets) const
+  {
+    Group g{ tets, {} };
+    for (vtkIdType c : tets)
+    {
+      g.Nodes.insert(g.Nodes.end(), this->Tets[c].begin(), this->Tets[c].end());
+    }
+    std::sort(g.Nodes.begin(), g.Nodes.end());
+    g.Nodes.erase(std::unique(g.Nodes.begin(), g.Nodes.end()), g.Nodes.end());
+    return g;
+  }
+
+  // How much giving the group's tets material m lowers the faults
+  // (negative: raises them); the change is kept only when `keep` and it
+  // lowers them. A trial undone restores its nodes' state as it was.
+  int TryMove(Group& group, int m, bool keep)
+  {
+    const std::vector<vtkIdType>& tets = group.Tets;
     std::vector<int> before;
     bool change = false;
     for (vtkIdType c : tets)
     {
-      nodes.insert(nodes.end(), this->Tets[c].begin(), this->Tets[c].end());
       before.push_back(this->Material[c]);
       change |= this->Material[c] != m;
     }
@@ -485,24 +550,46 @@ struct Repair
     {
       return 0;
     }
-    std::sort(nodes.begin(), nodes.end());
-    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-    const int old = this->Faults(nodes);
-    auto set = [&](bool back) {
-      for (size_t k = 0; k < tets.size(); ++k)
-      {
-        this->Material[tets[k]] = back ? before[k] : m;
-      }
-      for (vtkIdType v : nodes)
-      {
-        this->Update(v);
-      }
-    };
-    set(false);
-    const int gain = old - this->Faults(nodes);
-    if (!keep || gain <= 0)
+    const std::vector<vtkIdType>& nodes = group.Nodes;
+    if (group.Faults < 0)
     {
-      set(true);
+      group.Faults = this->Faults(nodes);
+    }
+    std::vector<uint64_t> saved;
+    saved.reserve(nodes.size() * (2 + this->M));
+    for (vtkIdType v : nodes)
+    {
+      saved.push_back(this->Present[v]);
+      saved.push_back(this->Broken[v]);
+      saved.insert(saved.end(), this->Patches.begin() + v * this->M,
+        this->Patches.begin() + (v + 1) * this->M);
+    }
+    for (vtkIdType c : tets)
+    {
+      this->Material[c] = m;
+    }
+    for (vtkIdType v : nodes)
+    {
+      this->Update(v);
+    }
+    const int gain = group.Faults - this->Faults(nodes);
+    if (keep && gain > 0)
+    {
+      this->Touch(nodes);
+      group.Faults -= gain;
+      return gain;
+    }
+    for (size_t k = 0; k < tets.size(); ++k)
+    {
+      this->Material[tets[k]] = before[k];
+    }
+    auto it = saved.begin();
+    for (vtkIdType v : nodes)
+    {
+      this->Present[v] = *it++;
+      this->Broken[v] = *it++;
+      std::copy(it, it + this->M, this->Patches.begin() + v * this->M);
+      it += this->M;
     }
     return gain;
   }
@@ -599,13 +686,18 @@ struct Repair
     int bestGain = 0, bestMaterial = -1;
     double bestMisfit = Infinity;
     size_t bestGroup = 0;
+    std::vector<Group> made;
+    for (const auto& tets : groups)
+    {
+      made.push_back(this->MakeGroup(tets));
+    }
     for (size_t g = 0; g < groups.size(); ++g)
     {
       for (int m = 0; m < this->M; ++m)
       {
         if (((bits >> m) & 1) && (!this->Limited || this->WithinReach(groups[g], m)))
         {
-          const int gain = this->TryMove(groups[g], m, false);
+          const int gain = this->TryMove(made[g], m, false);
           const double misfit = gain > 0 && gain >= bestGain ? this->MisfitChange(groups[g], m) : Infinity;
           if (gain > bestGain || (gain == bestGain && gain > 0 && misfit < bestMisfit))
           {
@@ -617,7 +709,7 @@ struct Repair
         }
       }
     }
-    return bestMaterial >= 0 && this->TryMove(groups[bestGroup], bestMaterial, true) > 0;
+    return bestMaterial >= 0 && this->TryMove(made[bestGroup], bestMaterial, true) > 0;
   }
 
   // Passes over the faults until one changes nothing, first with the moves
@@ -634,9 +726,63 @@ struct Repair
     return moves;
   }
 
+  // A move kept at `nodes` (the nodes of the tets it changed) can change
+  // what a Fix finds within two edges of them: mark the nodes within one
+  // edge (Changed looks one edge further).
+  void Touch(const std::vector<vtkIdType>& nodes)
+  {
+    ++this->Clock;
+    for (vtkIdType v : nodes)
+    {
+      for (const vtkIdType* c = this->NodeTets.Begin(v); c != this->NodeTets.End(v); ++c)
+      {
+        for (vtkIdType w : this->Tets[*c])
+        {
+          this->Touched[w] = this->Clock;
+        }
+      }
+    }
+  }
+
+  // Whether a move was kept near the fault at `nodes` since a Fix of it
+  // failed at `tried` (-1: never tried). A Fix weighs moves of the tets at
+  // those nodes by the faults at the nodes of those tets, which depend on
+  // the tets at them in turn: two edges out. Where nothing there changed,
+  // the Fix would fail again the same way, and is skipped (on a random
+  // phantom whose faults the repair never mends, 14,000 Fix calls per
+  // partition for 450 moves, all but a few repeats).
+  template <typename Nodes>
+  bool Changed(const Nodes& nodes, int64_t tried) const
+  {
+    if (tried < 0)
+    {
+      return true;
+    }
+    for (vtkIdType v : nodes)
+    {
+      for (const vtkIdType* c = this->NodeTets.Begin(v); c != this->NodeTets.End(v); ++c)
+      {
+        for (vtkIdType w : this->Tets[*c])
+        {
+          if (this->Touched[w] > tried)
+          {
+            return true;
+          }
+        }
+      }
+    }
+    return false;
+  }
+
   size_t Passes(int passes)
   {
     size_t moves = 0;
+    // When each fault's Fix last failed (Changed), by tet, edge and node;
+    // a new Limited setting tries them all again.
+    this->Touched.assign(this->N, 0);
+    this->Clock = 0;
+    std::vector<int64_t> triedTet(this->Tets.size(), -1), triedNode(this->N, -1);
+    std::map<Edge, int64_t> triedEdge;
     for (int pass = 0; pass < passes; ++pass)
     {
       size_t made = 0;
@@ -645,18 +791,28 @@ struct Repair
         if (this->FourBoundary(static_cast<vtkIdType>(c)) || this->Junctions(static_cast<vtkIdType>(c)))
         {
           const Tet& t = this->Tets[c];
-          std::vector<std::vector<vtkIdType>> groups{ { static_cast<vtkIdType>(c) } };
-          for (vtkIdType v : t)
+          if (this->Changed(t, triedTet[c]))
           {
-            groups.push_back(this->TetsAt(v));
+            std::vector<std::vector<vtkIdType>> groups{ { static_cast<vtkIdType>(c) } };
+            for (vtkIdType v : t)
+            {
+              groups.push_back(this->TetsAt(v));
+            }
+            const bool fixed = this->Fix(groups, std::vector<vtkIdType>(t.begin(), t.end()));
+            made += fixed ? 1 : 0;
+            triedTet[c] = fixed ? -1 : this->Clock;
           }
-          made += this->Fix(groups, std::vector<vtkIdType>(t.begin(), t.end())) ? 1 : 0;
         }
         const Tet& t = this->Tets[c];
         for (const auto& e : TetEdges)
         {
           const vtkIdType u = std::min(t[e[0]], t[e[1]]), w = std::max(t[e[0]], t[e[1]]);
-          if (this->BadEdge(u, w) >= 0)
+          if (this->BadEdge(u, w) < 0)
+          {
+            continue;
+          }
+          const auto tried = triedEdge.find(Edge(u, w));
+          if (this->Changed(Edge2{ u, w }, tried == triedEdge.end() ? -1 : tried->second))
           {
             std::vector<vtkIdType> around;
             for (vtkIdType k = this->NodeTets.Start[u]; k < this->NodeTets.Start[u + 1]; ++k)
@@ -667,7 +823,9 @@ struct Repair
                 around.push_back(this->NodeTets.Items[k]);
               }
             }
-            made += this->Fix({ this->TetsAt(u), this->TetsAt(w), around }, { u, w }) ? 1 : 0;
+            const bool fixed = this->Fix({ this->TetsAt(u), this->TetsAt(w), around }, { u, w });
+            made += fixed ? 1 : 0;
+            triedEdge[Edge(u, w)] = fixed ? -1 : this->Clock;
           }
         }
       }
@@ -677,7 +835,12 @@ struct Repair
         {
           if (((this->Present[v] >> m) & 1) && this->NonManifold(v, m))
           {
-            made += this->Fix({ this->TetsAt(v) }, { v }) ? 1 : 0;
+            if (this->Changed(Edge2{ v, v }, triedNode[v]))
+            {
+              const bool fixed = this->Fix({ this->TetsAt(v) }, { v });
+              made += fixed ? 1 : 0;
+              triedNode[v] = fixed ? -1 : this->Clock;
+            }
             break;
           }
         }
