@@ -36,6 +36,13 @@ vtkBoundaryCompressor::vtkBoundaryCompressor()
 
 namespace
 {
+// A tet with a dihedral angle below this many degrees is nearly flat: a
+// solver's stiffness matrix is ill-conditioned there, and no mesh whose
+// selection met the rules has come near it (the worst of the shipped
+// shapes, the random soups and the 100 random phantoms but one is 16.0
+// degrees), so the compression warns when one is left.
+constexpr double FlatDihedralAngle = 5.0;
+
 // The triangles of `surface` as a projector (binned at about `binSize`);
 // false when it has none.
 bool BuildProjector(vtkPolyData* surface, double binSize, crystalmesh::SurfaceProjector& projector)
@@ -240,6 +247,36 @@ void vtkBoundaryCompressor::AddFigures(const crystalmesh::CompressionReport& rep
   // more sweeps do not move them) is not worth a warning on every run, nor
   // is the relax's standing off a level set's zero within RelaxDistance,
   // which was asked for: warn when the boundary clearly stays off the shape.
+  // A flattened tet is where the selection left a tet with its four nodes
+  // on one surface (it warns too), or where the shape or its materials are
+  // finer than the lattice: say so rather than hand on a mesh a solver may
+  // fail on in silence.
+  vtkDataArray* angles = output->GetCellData()->GetArray("MinDihedralAngle");
+  vtkDataArray* aspects = output->GetCellData()->GetArray("AspectRatio");
+  if (method != NONE && angles && aspects)
+  {
+    vtkIdType flat = 0;
+    double worst = 180, aspect = 0;
+    for (vtkIdType c = 0; c < angles->GetNumberOfTuples(); ++c)
+    {
+      const double a = angles->GetComponent(c, 0);
+      if (a < FlatDihedralAngle)
+      {
+        ++flat;
+        worst = std::min(worst, a);
+        aspect = std::max(aspect, aspects->GetComponent(c, 0));
+      }
+    }
+    if (flat > 0)
+    {
+      vtkWarningMacro(<< flat << (flat == 1 ? " tet is" : " tets are")
+                      << " nearly flat (a dihedral angle below " << FlatDihedralAngle
+                      << " degrees; the worst " << worst << " degrees, aspect ratio up to " << aspect
+                      << "), which a solver may fail on: raise the lattice's NumberOfCells or the "
+                         "refinement levels (MaxLevel) where the shape or its materials are finer "
+                         "than the lattice");
+    }
+  }
   if (method != NONE &&
     report.MaxBoundaryDistance > std::max(2 * tolerance, report.RelaxBand + tolerance))
   {

@@ -38,6 +38,8 @@
  * `OptimizedNodeFraction` (mean per sweep), `FinestEdge` (the input's
  * shortest edge), `BoundaryDistanceMax` (max |phi| at a boundary node, world
  * units; the distance to the surface when port 2 is connected) and `BoundaryFits` (1 when that is within FitTolerance x FinestEdge; a warning says when it is over twice that).
+ * A warning also says when a tet is left nearly flat (a dihedral angle
+ * below 5 degrees), as where the selection left a fault.
  *
  * The methods are crystalmesh::Compress (Core/Compression/Compress.h); the
  * defaults are crystalmesh::CompressionSettings (Core/Settings.h).

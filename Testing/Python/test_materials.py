@@ -31,6 +31,9 @@ for the Material cell array it checks):
 - three random phantoms (`random_phantoms`: balls and boxes cut into
   Voronoi cells, the seeds whose selection left faults at stop 44) pass
   the same checks at issue 16's limits (18-145 degrees, aspect 5);
+- a tet the compression leaves nearly flat (a dihedral angle below 5
+  degrees) is warned of, and only then (`flat_tets_warned`: random phantom
+  86, whose selection keeps one fault, and the halves, which keep none);
 - at --levels 1 every tet at an interface is refined (the interfaces are
   refined as the outer surface is) and the rules and limits hold;
 - the CLI meshes a label image with --labels all (or no flag: the same
@@ -185,6 +188,39 @@ def random_phantoms():
             require(err < 0.06, f"{name}: material {m} volume {100 * err:.1f}% off the exact one")
         found.append(f"{seed}: {len(labels)} materials, {rep['tets']} tets, "
                      f"{rep['min_dihedral']:.1f}-{rep['max_dihedral']:.1f}, {rep['max_aspect']:.2f}")
+    return "; ".join(found)
+
+
+def flat_tets_warned():
+    """The mesher warns of nearly flat tets exactly when the mesh has one:
+    random phantom 86 (its selection keeps one fault, which the compression
+    flattened at stop 45: 0.9 degrees) and the halves (no fault)."""
+    from vtkmodules.vtkCommonCore import VTK_STRING
+    from vtkmodules.util.misc import calldata_type
+    from crystalmesh import vtkCrystallineMesher
+    found = []
+    for name in ("random_86", "halves"):
+        if name.startswith("random_"):
+            phantoms.PHANTOMS.setdefault(name, phantoms.random_split(int(name[7:])))
+        img = phantoms.image(name)
+        m = cmtest.configured(vtkCrystallineMesher(), img, NumberOfCells=CELLS, Levels=0)
+        warnings = []
+
+        @calldata_type(VTK_STRING)
+        def on_warning(obj, event, message):
+            warnings.append(message)
+        m.AddObserver("WarningEvent", on_warning)
+        m.Update()
+        angles = vtk_to_numpy(m.GetOutput().GetCellData().GetArray("MinDihedralAngle"))
+        flat = int((angles < 5).sum())
+        said = [w for w in warnings if "nearly flat" in w]
+        require(bool(said) == (flat > 0), f"{name}: {flat} tets below 5 degrees, warnings {said}")
+        if flat:
+            count = f"{flat} tet is" if flat == 1 else f"{flat} tets are"
+            require(count in said[0] and "NumberOfCells" in said[0] and "Levels" in said[0],
+                    f"{name}: the warning gives the count and what to raise: {said[0]!r}")
+        found.append(f"{name}: {flat} flat (worst {angles.min():.1f} degrees), "
+                     f"{'warned' if said else 'no warning'}")
     return "; ".join(found)
 
 
@@ -565,6 +601,7 @@ def multiblock_surfaces():
 
 CASES = {name: phantom_case(name) for name in phantoms.PHANTOMS}
 CASES["random_phantoms"] = random_phantoms
+CASES["flat_tets_warned"] = flat_tets_warned
 CASES.update({f"{name}_{tag}": phantom_case(name, method) for name in PHYSICS
               for method, tag in ((2, "mass_spring"), (3, "fem"))})
 CASES.update(mesher_label_image=mesher_label_image, cli_labels_all=cli_labels_all, refined_interfaces=refined_interfaces, cli_labels_subset=cli_labels_subset,
@@ -577,7 +614,7 @@ CASES.update(mesher_label_image=mesher_label_image, cli_labels_all=cli_labels_al
 DEFAULT = [name for name in CASES if not name.endswith(("_mass_spring", "_fem"))]
 # Two halves that ctest runs side by side (Python.materials_phantoms and
 # Python.materials): the phantoms, and every other default case.
-PHANTOM_CASES = list(phantoms.PHANTOMS) + ["random_phantoms"]
+PHANTOM_CASES = list(phantoms.PHANTOMS) + ["random_phantoms", "flat_tets_warned"]
 GROUPS = {"phantoms": PHANTOM_CASES,
           "others": [name for name in DEFAULT if name not in PHANTOM_CASES]}
 for name in [case for arg in sys.argv[1:] or DEFAULT for case in GROUPS.get(arg, [arg])]:
