@@ -251,9 +251,11 @@ void vtkBoundaryCompressor::AddFigures(const crystalmesh::CompressionReport& rep
   // on one surface (it warns too), or where the shape or its materials are
   // finer than the lattice: say so rather than hand on a mesh a solver may
   // fail on in silence.
+  // (The quality summary's minimum says whether to count them.)
+  vtkDataArray* least = fd->GetArray("MeshMinDihedralAngle");
   vtkDataArray* angles = output->GetCellData()->GetArray("MinDihedralAngle");
   vtkDataArray* aspects = output->GetCellData()->GetArray("AspectRatio");
-  if (method != NONE && angles && aspects)
+  if (method != NONE && least && least->GetComponent(0, 0) < FlatDihedralAngle && angles && aspects)
   {
     vtkIdType flat = 0;
     double worst = 180, aspect = 0;

@@ -239,7 +239,6 @@ struct Repair
   std::vector<FaceAt> Faces;
   std::vector<int64_t> Touched; // node -> Clock of the last kept move near it (Touch)
   int64_t Clock = 0;            // kept moves so far in this Passes
-  using Edge2 = std::array<vtkIdType, 2>;
   // Faults' scratch: stamps by tet and node, so each is visited once.
   mutable std::vector<int64_t> TetMark, NodeMark, Seen;
   mutable int64_t Stamp = 0, SeenStamp = 0;
@@ -812,7 +811,7 @@ struct Repair
             continue;
           }
           const auto tried = triedEdge.find(Edge(u, w));
-          if (this->Changed(Edge2{ u, w }, tried == triedEdge.end() ? -1 : tried->second))
+          if (this->Changed(std::array<vtkIdType, 2>{ { u, w } }, tried == triedEdge.end() ? -1 : tried->second))
           {
             std::vector<vtkIdType> around;
             for (vtkIdType k = this->NodeTets.Start[u]; k < this->NodeTets.Start[u + 1]; ++k)
@@ -835,7 +834,7 @@ struct Repair
         {
           if (((this->Present[v] >> m) & 1) && this->NonManifold(v, m))
           {
-            if (this->Changed(Edge2{ v, v }, triedNode[v]))
+            if (this->Changed(std::array<vtkIdType, 1>{ { v } }, triedNode[v]))
             {
               const bool fixed = this->Fix({ this->TetsAt(v) }, { v });
               made += fixed ? 1 : 0;

@@ -246,12 +246,7 @@ def case_b_open_sphere():
     """Not an error: a level set, a warning naming the hole, and the field data."""
     alg = sdf(open_sphere(), Dimension=32)
     watch = ErrorWatch(alg)
-    warnings = []
-
-    @calldata_type(VTK_STRING)
-    def on_warning(obj, event, message):
-        warnings.append(message)
-    alg.AddObserver("WarningEvent", on_warning)
+    warnings = cmtest.Messages(alg, "WarningEvent")
     alg.Update()
     fed = "sphere minus one triangle -> vtkSurfaceToSignedDistance"
     require(not watch.errors, f"{fed}: no error ({watch.errors})")

@@ -195,8 +195,6 @@ def flat_tets_warned():
     """The mesher warns of nearly flat tets exactly when the mesh has one:
     random phantom 86 (its selection keeps one fault, which the compression
     flattened at stop 45: 0.9 degrees) and the halves (no fault)."""
-    from vtkmodules.vtkCommonCore import VTK_STRING
-    from vtkmodules.util.misc import calldata_type
     from crystalmesh import vtkCrystallineMesher
     found = []
     for name in ("random_86", "halves"):
@@ -204,12 +202,7 @@ def flat_tets_warned():
             phantoms.PHANTOMS.setdefault(name, phantoms.random_split(int(name[7:])))
         img = phantoms.image(name)
         m = cmtest.configured(vtkCrystallineMesher(), img, NumberOfCells=CELLS, Levels=0)
-        warnings = []
-
-        @calldata_type(VTK_STRING)
-        def on_warning(obj, event, message):
-            warnings.append(message)
-        m.AddObserver("WarningEvent", on_warning)
+        warnings = cmtest.Messages(m, "WarningEvent")
         m.Update()
         angles = vtk_to_numpy(m.GetOutput().GetCellData().GetArray("MinDihedralAngle"))
         flat = int((angles < 5).sum())

@@ -133,6 +133,22 @@ def require(condition, message):
         raise CheckFailed(message)
 
 
+class Messages(list):
+    """The messages of `event` ("WarningEvent", "ErrorEvent") that `alg`
+    sends from now on, as a list that fills as they come."""
+
+    def __init__(self, alg, event):
+        super().__init__()
+        from vtkmodules.util.misc import calldata_type
+        from vtkmodules.vtkCommonCore import VTK_STRING
+
+        @calldata_type(VTK_STRING)
+        def on_message(obj, ev, message):
+            self.append(message)
+        self._callback = on_message  # alive as long as the list
+        alg.AddObserver(event, on_message)
+
+
 # pvpython replaces sys.stderr by an object without a file descriptor; the
 # watchdog writes to a duplicate of the real one.
 _watchdog_stream = os.fdopen(os.dup(2), "w")
