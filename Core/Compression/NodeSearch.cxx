@@ -35,14 +35,14 @@ double Uniform(uint64_t& state) // in [0, 1)
 }
 
 //------------------------------------------------------------------------------
-bool NodeSearch::Unsettled(vtkIdType i) const
+int64_t NodeSearch::LatestMove(vtkIdType i) const
 {
   int64_t latest = this->Moved[i];
   for (const vtkIdType* j = this->Mesh.NodeNodes.Begin(i); j != this->Mesh.NodeNodes.End(i); ++j)
   {
     latest = std::max(latest, this->Moved[*j]);
   }
-  return latest >= this->Settled[i];
+  return latest;
 }
 
 //------------------------------------------------------------------------------
@@ -497,9 +497,25 @@ bool NodeSearch::Search(vtkIdType i, int sweep, double threshold, bool onShape, 
 {
   // (The star's metrics are TetOptimizationQuality's bit for bit, so the
   // first objective reuses the threshold test's.)
-  std::vector<double> scores;
-  if (!this->Unsettled(i) || this->MinTetQuality(i, scores) >= threshold)
+  const int64_t latest = this->LatestMove(i);
+  if (latest < this->Settled[i])
   {
+    return false; // settled, and nothing near it moved since
+  }
+  const bool known = !this->KnownAt.empty() && latest < this->KnownAt[i];
+  if (known && this->KnownWorst[i] >= threshold)
+  {
+    return false;
+  }
+  std::vector<double> scores;
+  const double worst = this->MinTetQuality(i, scores);
+  if (worst >= threshold)
+  {
+    if (!this->KnownAt.empty())
+    {
+      this->KnownWorst[i] = worst;
+      this->KnownAt[i] = this->Clock + 1;
+    }
     return false;
   }
   auto& x = this->Mesh.X[i];

@@ -37,6 +37,20 @@ struct NodeSearch
   // Set in the relax: boundary node i searches in 3D and may stand off the
   // shape by up to Band[i] instead of landing on it.
   std::vector<double> Band = {};
+  // The worst metric of a node's tets found by a Search that it skipped,
+  // and the Clock after that: until a node of those tets moves, the next
+  // threshold test reads it instead of scoring them again (most interior
+  // nodes stay above every sweep's threshold). Empty: no such memory; the
+  // caller sizes both to the nodes before the sweeps (KeepWorst).
+  mutable std::vector<double> KnownWorst = {};
+  mutable std::vector<int64_t> KnownAt = {};
+
+  /** Let Search remember skipped nodes' worst tets (see KnownWorst). */
+  void KeepWorst()
+  {
+    this->KnownWorst.assign(this->Mesh.NumberOfNodes(), 0);
+    this->KnownAt.assign(this->Mesh.NumberOfNodes(), std::numeric_limits<int64_t>::min());
+  }
 
   /** Move boundary node i by `fraction` of phi along the mesh normal (see the .cxx). */
   void MoveBoundaryNode(vtkIdType i, double fraction) const;
@@ -68,7 +82,8 @@ struct NodeSearch
   double LatticeQuality() const;
 
 private:
-  bool Unsettled(vtkIdType i) const;
+  // The latest Moved stamp of node i and its neighbours.
+  int64_t LatestMove(vtkIdType i) const;
   // Whether node i or a node within two edges of it is on a junction
   // (TargetShape::OnJunction: three or more regions, the outside counted).
   bool NearJunction(vtkIdType i) const;

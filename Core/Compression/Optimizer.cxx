@@ -207,6 +207,7 @@ bool Sweeps::Compress(CompressionReport& report, std::string& error)
   NodeSearch opt{ this->Mesh, this->Shape, this->Settings, this->Metric, this->Tolerance,
     this->Slack, std::vector<int64_t>(this->Mesh.NumberOfNodes(), 0),
     std::vector<int64_t>(this->Mesh.NumberOfNodes(), -1) };
+  opt.KeepWorst();
   this->Groups = this->Mesh.SweepGroups();
   size_t boundaryGroups = 0; // the first groups are the boundary ring
   while (boundaryGroups < this->Groups.size() && !this->Groups[boundaryGroups].empty() &&
