@@ -70,21 +70,76 @@ void CompressionMesh::BuildAdjacency()
         emit(v, static_cast<vtkIdType>(c));
   });
 
+  this->SetFaces(this->FindFaces(nullptr, nullptr));
+  // Node-to-node: counted, then written, in parallel, row by row (no list
+  // of every tet's twelve half-edges, which was the compression's memory
+  // peak).
+  Adjacency& nodes = this->NodeNodes;
+  nodes.Start.assign(n + 1, 0);
+  vtkSMPThreadLocal<std::vector<vtkIdType>> rows;
+  vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+    std::vector<vtkIdType>& row = rows.Local();
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      this->Neighbours(i, row);
+      nodes.Start[i + 1] = static_cast<vtkIdType>(row.size());
+    }
+  });
+  std::partial_sum(nodes.Start.begin(), nodes.Start.end(), nodes.Start.begin());
+  nodes.Items.resize(nodes.Start[n]);
+  vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+    std::vector<vtkIdType>& row = rows.Local();
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      this->Neighbours(i, row);
+      std::copy(row.begin(), row.end(), nodes.Items.begin() + nodes.Start[i]);
+    }
+  });
+}
+
+//------------------------------------------------------------------------------
+void CompressionMesh::Neighbours(vtkIdType i, std::vector<vtkIdType>& row) const
+{
+  row.clear();
+  for (const vtkIdType* c = this->NodeTets.Begin(i); c != this->NodeTets.End(i); ++c)
+  {
+    for (vtkIdType v : this->Tets[*c])
+    {
+      if (v != i)
+      {
+        row.push_back(v);
+      }
+    }
+  }
+  std::sort(row.begin(), row.end());
+  row.erase(std::unique(row.begin(), row.end()), row.end());
+}
+
+//------------------------------------------------------------------------------
+std::vector<CompressionMesh::FoundFace> CompressionMesh::FindFaces(
+  const std::vector<vtkIdType>* cells, const std::vector<char>* changed) const
+{
   // Boundary faces: those of one tet only, kept with that tet's outward
   // order, in the order of their sorted corners (as a sort of every face
   // use would give them, without holding four uses a tet). A face is shared
   // when another tet around one of its corners holds the other two.
-  // Each kept face with whether it is on the outside (not an interface).
-  vtkSMPThreadLocal<std::vector<std::pair<FaceUse, bool>>> found;
-  vtkSMPTools::For(0, static_cast<vtkIdType>(this->Tets.size()), [&](vtkIdType b, vtkIdType e) {
-    std::vector<std::pair<FaceUse, bool>>& local = found.Local();
-    for (vtkIdType c = b; c < e; ++c)
+  const vtkIdType count =
+    static_cast<vtkIdType>(cells ? cells->size() : this->Tets.size());
+  vtkSMPThreadLocal<std::vector<FoundFace>> found;
+  vtkSMPTools::For(0, count, [&](vtkIdType b, vtkIdType e) {
+    std::vector<FoundFace>& local = found.Local();
+    for (vtkIdType at = b; at < e; ++at)
     {
+      const vtkIdType c = cells ? (*cells)[at] : at;
       const Tet& t = this->Tets[c];
       for (int k = 0; k < 4; ++k)
       {
         const vtkIdType p = t[OtherCorners[k][0]], q = t[OtherCorners[k][1]],
                         r = t[OtherCorners[k][2]];
+        if (changed && !(*changed)[p] && !(*changed)[q] && !(*changed)[r])
+        {
+          continue;
+        }
         bool shared = false;
         vtkIdType across = -1;
         for (const vtkIdType* o = this->NodeTets.Begin(p); o != this->NodeTets.End(p) && !shared; ++o)
@@ -100,26 +155,36 @@ void CompressionMesh::BuildAdjacency()
           this->Material[c] < this->Material[across];
         if (!shared || interface)
         {
-          std::array<uint32_t, 3> corners = { static_cast<uint32_t>(p), static_cast<uint32_t>(q),
+          FoundFace face;
+          face.Sorted = { static_cast<uint32_t>(p), static_cast<uint32_t>(q),
             static_cast<uint32_t>(r) };
-          std::sort(corners.begin(), corners.end());
-          local.push_back({ { corners, static_cast<uint32_t>(c), k }, !shared });
+          std::sort(face.Sorted.begin(), face.Sorted.end());
+          const int* f = TetFaces[k];
+          face.Face = { t[f[0]], t[f[1]], t[f[2]] };
+          face.Outside = !shared;
+          local.push_back(face);
         }
       }
     }
   });
-  std::vector<std::pair<FaceUse, bool>> boundary;
+  std::vector<FoundFace> faces;
   for (const auto& local : found)
   {
-    boundary.insert(boundary.end(), local.begin(), local.end());
+    faces.insert(faces.end(), local.begin(), local.end());
   }
-  std::sort(boundary.begin(), boundary.end());
+  std::sort(faces.begin(), faces.end());
+  return faces;
+}
+
+//------------------------------------------------------------------------------
+void CompressionMesh::SetFaces(const std::vector<FoundFace>& faces)
+{
+  const vtkIdType n = this->NumberOfNodes();
   this->Faces.clear();
-  for (const auto& face : boundary)
+  this->Faces.reserve(faces.size());
+  for (const auto& face : faces)
   {
-    const Tet& t = this->Tets[face.first.Tet];
-    const int* f = TetFaces[face.first.Opposite];
-    this->Faces.push_back({ t[f[0]], t[f[1]], t[f[2]] });
+    this->Faces.push_back(face.Face);
   }
   this->Boundary.assign(n, 0);
   for (const auto& f : this->Faces)
@@ -133,10 +198,10 @@ void CompressionMesh::BuildAdjacency()
   this->Interface.clear();
   if (!this->Material.empty())
   {
-    this->Interface.resize(boundary.size());
-    for (size_t k = 0; k < boundary.size(); ++k)
+    this->Interface.resize(faces.size());
+    for (size_t k = 0; k < faces.size(); ++k)
     {
-      this->Interface[k] = !boundary[k].second;
+      this->Interface[k] = !faces[k].Outside;
     }
     this->Regions.assign(n, 0);
     for (size_t c = 0; c < this->Tets.size(); ++c)
@@ -146,7 +211,7 @@ void CompressionMesh::BuildAdjacency()
         this->Regions[v] |= uint64_t(1) << this->Material[c];
       }
     }
-    for (size_t k = 0; k < boundary.size(); ++k)
+    for (size_t k = 0; k < faces.size(); ++k)
     {
       if (!this->Interface[k])
       {
@@ -157,52 +222,147 @@ void CompressionMesh::BuildAdjacency()
       }
     }
   }
-
-  fill(this->NodeFaces, [this](auto emit) {
+  FillAdjacency(this->NodeFaces, n, [this](auto emit) {
     for (size_t f = 0; f < this->Faces.size(); ++f)
       for (vtkIdType v : this->Faces[f])
         emit(v, static_cast<vtkIdType>(f));
   });
-  // Node-to-node: each node's neighbours are the other corners of its tets,
-  // sorted, each once. Counted, then written, in parallel, row by row (no
-  // list of every tet's twelve half-edges, which was the compression's
-  // memory peak).
-  auto neighbours = [this](vtkIdType i, std::vector<vtkIdType>& row) {
-    row.clear();
-    for (const vtkIdType* c = this->NodeTets.Begin(i); c != this->NodeTets.End(i); ++c)
+}
+
+//------------------------------------------------------------------------------
+void CompressionMesh::Change(std::vector<Point> points, std::vector<Tet> tets,
+  std::vector<int> material, const std::vector<char>& dead, const std::vector<vtkIdType>& newNode)
+{
+  const vtkIdType oldNodes = this->NumberOfNodes(), n = static_cast<vtkIdType>(points.size());
+  // The changed nodes, in the new numbering: those of the removed and the
+  // added tets. Only their tets, faces and neighbours can differ.
+  std::vector<char> changed(n, 0);
+  for (size_t c = 0; c < this->Tets.size(); ++c)
+  {
+    for (vtkIdType v : this->Tets[c])
     {
-      for (vtkIdType v : this->Tets[*c])
+      if (dead[c] && newNode[v] >= 0)
       {
-        if (v != i)
-        {
-          row.push_back(v);
-        }
+        changed[newNode[v]] = 1;
       }
     }
-    std::sort(row.begin(), row.end());
-    row.erase(std::unique(row.begin(), row.end()), row.end());
-  };
-  Adjacency& nodes = this->NodeNodes;
-  nodes.Start.assign(n + 1, 0);
-  vtkSMPThreadLocal<std::vector<vtkIdType>> rows;
-  vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
-    std::vector<vtkIdType>& row = rows.Local();
-    for (vtkIdType i = b; i < e; ++i)
+  }
+  const vtkIdType kept = static_cast<vtkIdType>(std::count(dead.begin(), dead.end(), 0));
+  for (size_t c = kept; c < tets.size(); ++c)
+  {
+    for (vtkIdType v : tets[c])
     {
-      neighbours(i, row);
-      nodes.Start[i + 1] = static_cast<vtkIdType>(row.size());
+      changed[v] = 1;
+    }
+  }
+  // (The old tets go first: the tables are rewritten in place, so the
+  // change costs no second copy of the mesh.)
+  std::vector<Tet>().swap(this->Tets);
+  // Build orients every tet; the kept tets keep their corners.
+  for (size_t c = kept; c < tets.size(); ++c)
+  {
+    Tet& t = tets[c];
+    if (Volume6(points[t[0]].data(), points[t[1]].data(), points[t[2]].data(),
+          points[t[3]].data()) < 0)
+    {
+      std::swap(t[2], t[3]);
+    }
+  }
+  std::vector<vtkIdType> oldNode(n, -1);
+  for (vtkIdType i = 0; i < oldNodes; ++i)
+  {
+    if (newNode[i] >= 0)
+    {
+      oldNode[newNode[i]] = i;
+    }
+  }
+  // The faces with no changed corner: the same tets hold them as before.
+  std::vector<FoundFace> faces;
+  faces.reserve(this->Faces.size());
+  for (size_t f = 0; f < this->Faces.size(); ++f)
+  {
+    FoundFace face;
+    bool same = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType w = newNode[this->Faces[f][k]];
+      same = same && w >= 0 && !changed[w];
+      face.Face[k] = w;
+    }
+    if (same)
+    {
+      face.Sorted = { static_cast<uint32_t>(face.Face[0]), static_cast<uint32_t>(face.Face[1]),
+        static_cast<uint32_t>(face.Face[2]) };
+      std::sort(face.Sorted.begin(), face.Sorted.end());
+      face.Outside = this->OnOutside(f);
+      faces.push_back(face);
+    }
+  }
+  this->NodeFaces = Adjacency();
+  this->X = std::move(points);
+  this->Tets = std::move(tets);
+  this->Material = std::move(material);
+
+  // Node to tet: the old row's kept tets, renumbered (in order still), then
+  // the added ones (numbered after every kept tet).
+  {
+    std::vector<vtkIdType> newTet(dead.size());
+    vtkIdType next = 0;
+    for (size_t c = 0; c < dead.size(); ++c)
+    {
+      newTet[c] = dead[c] ? -1 : next++;
+    }
+    Adjacency addedAt;
+    FillAdjacency(addedAt, n, [&](auto emit) {
+      for (size_t c = kept; c < this->Tets.size(); ++c)
+        for (vtkIdType v : this->Tets[c])
+          emit(v, static_cast<vtkIdType>(c));
+    });
+    RewriteRows(
+      this->NodeTets, oldNode, [&newTet](vtkIdType c) { return newTet[c]; },
+      [&addedAt](vtkIdType w) { return std::make_pair(addedAt.Begin(w), addedAt.End(w)); });
+  }
+
+  // The faces with a changed corner, matched again around the tets at the
+  // changed nodes.
+  std::vector<vtkIdType> cells;
+  for (vtkIdType w = 0; w < n; ++w)
+  {
+    if (changed[w])
+    {
+      cells.insert(cells.end(), this->NodeTets.Begin(w), this->NodeTets.End(w));
+    }
+  }
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  const std::vector<FoundFace> around = this->FindFaces(&cells, &changed);
+  const size_t carried = faces.size();
+  faces.insert(faces.end(), around.begin(), around.end());
+  std::inplace_merge(faces.begin(), faces.begin() + carried, faces.end());
+  this->SetFaces(faces);
+
+  // Node to node: an unchanged node's old neighbours, renumbered (all kept,
+  // and in order still); a changed node's found again.
+  Adjacency fresh;
+  FillAdjacency(fresh, n, [&](auto emit) {
+    std::vector<vtkIdType> row;
+    for (vtkIdType w = 0; w < n; ++w)
+    {
+      if (changed[w])
+      {
+        this->Neighbours(w, row);
+        for (vtkIdType v : row)
+          emit(w, v);
+      }
     }
   });
-  std::partial_sum(nodes.Start.begin(), nodes.Start.end(), nodes.Start.begin());
-  nodes.Items.resize(nodes.Start[n]);
-  vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
-    std::vector<vtkIdType>& row = rows.Local();
-    for (vtkIdType i = b; i < e; ++i)
-    {
-      neighbours(i, row);
-      std::copy(row.begin(), row.end(), nodes.Items.begin() + nodes.Start[i]);
-    }
-  });
+  for (vtkIdType w = 0; w < n; ++w)
+  {
+    oldNode[w] = changed[w] ? -1 : oldNode[w];
+  }
+  RewriteRows(
+    this->NodeNodes, oldNode, [&newNode](vtkIdType j) { return newNode[j]; },
+    [&fresh](vtkIdType w) { return std::make_pair(fresh.Begin(w), fresh.End(w)); });
 }
 
 //------------------------------------------------------------------------------

@@ -44,6 +44,19 @@ struct CRYSTALMESHCORE_EXPORT CompressionMesh
   bool Build(std::vector<Point> points, std::vector<Tet> tets, std::string& error,
     std::vector<int> material = std::vector<int>());
 
+  /**
+   * The same mesh as Build(points, tets, ...) would give, after a local
+   * change of this one (Compression/Mend.h): `tets` holds this mesh's tets
+   * not marked in `dead`, in order, then the added ones, all in the new
+   * numbering `newNode` gives (old node to new, -1 for a removed one; an
+   * index from the old node count on is an added node). Only the tets and
+   * faces around the changed nodes are matched again, the rest of the
+   * adjacency is copied: a mend round changes a few hundred tets of a
+   * million. InputNode and InputTet are left to the caller.
+   */
+  void Change(std::vector<Point> points, std::vector<Tet> tets, std::vector<int> material,
+    const std::vector<char>& dead, const std::vector<vtkIdType>& newNode);
+
   /** Whether boundary triangle f is on the outside (not an interface). */
   bool OnOutside(size_t f) const { return this->Interface.empty() || !this->Interface[f]; }
 
@@ -70,6 +83,25 @@ struct CRYSTALMESHCORE_EXPORT CompressionMesh
 
 private:
   void BuildAdjacency();
+  // A boundary or interface face found by FindFaces: its corners sorted
+  // (the order of Faces), as wound outward, and whether it is on the outside.
+  struct FoundFace
+  {
+    std::array<uint32_t, 3> Sorted;
+    std::array<vtkIdType, 3> Face;
+    bool Outside;
+    bool operator<(const FoundFace& o) const { return this->Sorted < o.Sorted; }
+  };
+  // The boundary and interface faces of the tets in `cells` (every tet when
+  // null) that have a corner marked in `changed` (any when null), from
+  // NodeTets.
+  std::vector<FoundFace> FindFaces(
+    const std::vector<vtkIdType>* cells, const std::vector<char>* changed) const;
+  // Faces, Interface, Boundary, Regions and NodeFaces from `faces`, sorted.
+  void SetFaces(const std::vector<FoundFace>& faces);
+  // One node's neighbours from NodeTets: the other corners of its tets,
+  // sorted, each once.
+  void Neighbours(vtkIdType i, std::vector<vtkIdType>& row) const;
 };
 }
 

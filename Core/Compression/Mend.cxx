@@ -1118,6 +1118,10 @@ std::vector<vtkIdType> Rebuild(CompressionMesh& mesh, const std::vector<char>& d
   std::vector<Tet> tets;
   std::vector<vtkIdType> inputTet;
   std::vector<int> material; // (empty with one material)
+  const size_t kept = static_cast<size_t>(std::count(dead.begin(), dead.end(), 0));
+  tets.reserve(kept + added.size());
+  inputTet.reserve(kept + added.size());
+  material.reserve(mesh.Material.empty() ? 0 : kept + added.size());
   for (size_t c = 0; c < mesh.Tets.size(); ++c)
   {
     if (!dead[c])
@@ -1136,9 +1140,26 @@ std::vector<vtkIdType> Rebuild(CompressionMesh& mesh, const std::vector<char>& d
   {
     material.insert(material.end(), addedMaterial.begin(), addedMaterial.end());
   }
+  // The nodes that stay, those of a kept or an added tet: every old one but
+  // those whose tets all went (a collapse's) and gained none.
   const vtkIdType oldNodes = mesh.NumberOfNodes();
-  std::vector<vtkIdType> newId(oldNodes + addedPoints.size(), -1);
-  for (const Tet& u : tets)
+  std::vector<vtkIdType> newId(oldNodes + addedPoints.size(), 0);
+  for (vtkIdType v = 0; v < oldNodes; ++v)
+  {
+    newId[v] = mesh.NodeTets.Size(v) > 0 ? 0 : -1;
+  }
+  for (size_t c = 0; c < mesh.Tets.size(); ++c)
+  {
+    for (vtkIdType v : mesh.Tets[c])
+    {
+      if (dead[c] && std::all_of(mesh.NodeTets.Begin(v), mesh.NodeTets.End(v),
+                       [&dead](vtkIdType u) { return dead[u] != 0; }))
+      {
+        newId[v] = -1;
+      }
+    }
+  }
+  for (const Tet& u : added)
   {
     for (vtkIdType v : u)
     {
@@ -1147,6 +1168,8 @@ std::vector<vtkIdType> Rebuild(CompressionMesh& mesh, const std::vector<char>& d
   }
   std::vector<Point> points;
   std::vector<vtkIdType> inputNode;
+  points.reserve(newId.size());
+  inputNode.reserve(newId.size());
   for (vtkIdType i = 0; i < static_cast<vtkIdType>(newId.size()); ++i)
   {
     if (newId[i] == 0)
@@ -1157,19 +1180,17 @@ std::vector<vtkIdType> Rebuild(CompressionMesh& mesh, const std::vector<char>& d
       inputNode.push_back(mesh.InputNode[old ? i : addedLike[i - oldNodes]]);
     }
   }
-  for (Tet& u : tets)
-  {
-    for (vtkIdType& v : u)
+  vtkSMPTools::For(0, static_cast<vtkIdType>(tets.size()), [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType c = b; c < e; ++c)
     {
-      v = newId[v];
+      for (vtkIdType& v : tets[c])
+      {
+        v = newId[v];
+      }
     }
-  }
-  // The old mesh's adjacency and tets go before the new ones are built.
-  mesh.ReleaseAdjacency();
-  std::vector<Tet>().swap(mesh.Tets);
-  std::string error;
+  });
   // (Every tet was checked positive; a change keeps each material's region.)
-  mesh.Build(std::move(points), std::move(tets), error, std::move(material));
+  mesh.Change(std::move(points), std::move(tets), std::move(material), dead, newId);
   mesh.InputNode = std::move(inputNode);
   mesh.InputTet = std::move(inputTet);
   return newId;

@@ -5,7 +5,9 @@
 // keep the surviving nodes where they were (an edge split, and a collapse
 // with moves, may move interior ones, never a boundary node). Jittered boxes
 // take collapses with moves too, and keep every rule. With two materials,
-// they mend within one material and leave the interface as it is.
+// they mend within one material and leave the interface as it is. After
+// every round, the mesh the mend updated in place (CompressionMesh::Change)
+// is the one a full Build of its points and tets gives.
 #include "TestHarness.h"
 #include "TestMeshes.h"
 #include "Common/TetQuality.h"
@@ -76,6 +78,30 @@ Figures Measure(const CompressionMesh& mesh)
   return f;
 }
 
+// The mend updates the mesh's faces and adjacency around its changes only:
+// they must be those a full Build gives.
+void CheckAsBuilt(const std::string& what, const CompressionMesh& mesh)
+{
+  CompressionMesh built;
+  std::string error;
+  CHECK(built.Build(mesh.X, mesh.Tets, error, mesh.Material), what << ": " << error);
+  CHECK(built.Tets == mesh.Tets, what << ": a tet's corners are not in the order Build gives");
+  CHECK(built.Faces == mesh.Faces && built.Interface == mesh.Interface,
+    what << ": the boundary triangles differ from those Build finds (" << mesh.Faces.size()
+         << " against " << built.Faces.size() << ")");
+  CHECK(built.Boundary == mesh.Boundary && built.Regions == mesh.Regions,
+    what << ": the boundary nodes or their regions differ from Build's");
+  const std::pair<const crystalmesh::Adjacency*, const crystalmesh::Adjacency*> tables[] = {
+    { &built.NodeTets, &mesh.NodeTets }, { &built.NodeFaces, &mesh.NodeFaces },
+    { &built.NodeNodes, &mesh.NodeNodes }
+  };
+  for (const auto& t : tables)
+  {
+    CHECK(t.first->Start == t.second->Start && t.first->Items == t.second->Items,
+      what << ": the node-to-tet, -face or -node table differs from Build's");
+  }
+}
+
 // Move the nodes of a 3x3x3 Kuhn box by `shift` and mend what is below
 // shape quality `limit`; the totals of the rounds. `pushed`: the shift made a
 // bad tet, which the mend must better; otherwise (a jitter) a box the shift
@@ -119,6 +145,7 @@ crystalmesh::MendReport ShiftAndMend(const std::string& what,
     const Figures was = Measure(mesh);
     const auto r = crystalmesh::MendBadTets(
       mesh, limit, metric, distance, maxDeviation, nullptr, nullptr, round >= 4);
+    CheckAsBuilt(what + ", round " + std::to_string(round), mesh);
     total.Collapses += r.Collapses;
     total.Flips += r.Flips;
     total.Splits += r.Splits;
@@ -338,6 +365,7 @@ CompressionMesh MendTwoMaterials(const std::string& what,
   for (int round = 0; round < 8; ++round)
   {
     crystalmesh::MendBadTets(mesh, 0.5, Shape, distance, maxDeviation, nullptr, nullptr, round >= 4);
+    CheckAsBuilt(what + ", round " + std::to_string(round), mesh);
   }
   CHECK(mesh.Material.size() == mesh.Tets.size() && mesh.Regions.size() == mesh.X.size(),
     what << ": Material or Regions no longer follow the tets and nodes");
