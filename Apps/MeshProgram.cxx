@@ -532,8 +532,7 @@ void WritePiece(vtkUnstructuredGrid* piece, const Options& o, vtkMultiProcessCon
   writer->SetNumberOfPieces(ranks);
   writer->SetStartPiece(rank);
   writer->SetEndPiece(rank);
-  writer->SetDataModeToAppended(); // (as crystalmesh's .vtu)
-  writer->SetCompressorTypeToZLib();
+  vtkTetMeshWriterFactory::SetXMLOptions(writer); // (as crystalmesh's .vtu)
   writer->SetInputDataObject(0, piece);
   Watch watch;
   watch.Attach(writer);

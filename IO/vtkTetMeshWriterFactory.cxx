@@ -39,8 +39,7 @@ vtkAlgorithm* Make()
 vtkAlgorithm* MakeVTU()
 {
   vtkXMLUnstructuredGridWriter* writer = vtkXMLUnstructuredGridWriter::New();
-  writer->SetDataModeToAppended();
-  writer->SetCompressorTypeToZLib();
+  vtkTetMeshWriterFactory::SetXMLOptions(writer);
   return writer;
 }
 
@@ -62,6 +61,14 @@ const Format* Find(const char* fileName)
   }
   return nullptr;
 }
+}
+
+//------------------------------------------------------------------------------
+void vtkTetMeshWriterFactory::SetXMLOptions(vtkXMLWriter* writer)
+{
+  writer->SetDataModeToAppended();
+  writer->SetCompressorTypeToZLib();
+  writer->SetCompressionLevel(1);
 }
 
 //------------------------------------------------------------------------------

@@ -18,6 +18,7 @@
 #include "vtkWrappingHints.h"
 
 class vtkAlgorithm;
+class vtkXMLWriter;
 
 class CRYSTALMESHIO_EXPORT vtkTetMeshWriterFactory : public vtkObject
 {
@@ -40,6 +41,13 @@ public:
    * as meshio can read it.
    */
   static int Write(vtkAlgorithm* writer);
+
+  /**
+   * How every .vtu and .pvtu piece of the project is written: appended
+   * data, zlib at level 1 (at a million tets, 0.8 s against level 5's 1.5 s,
+   * for a 9% larger file; meshio reads zlib, not LZ4).
+   */
+  static void SetXMLOptions(vtkXMLWriter* writer);
 
   /** The format's key ("vtu", "msh", "mesh", "node", "inp") for `fileName`, or "" for none. */
   static const char* GetFormat(const char* fileName);
