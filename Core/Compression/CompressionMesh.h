@@ -49,10 +49,10 @@ struct CRYSTALMESHCORE_EXPORT CompressionMesh
    * change of this one (Compression/Mend.h): `tets` holds this mesh's tets
    * not marked in `dead`, in order, then the added ones, all in the new
    * numbering `newNode` gives (old node to new, -1 for a removed one; an
-   * index from the old node count on is an added node). Only the tets and
-   * faces around the changed nodes are matched again, the rest of the
-   * adjacency is copied: a mend round changes a few hundred tets of a
-   * million. InputNode and InputTet are left to the caller.
+   * index from the old node count on is an added node). Only the faces
+   * and neighbours of the changed nodes are found again; the rest of the
+   * tables is renumbered in place (a mend round changes a few hundred tets
+   * of a million). InputNode and InputTet are left to the caller.
    */
   void Change(std::vector<Point> points, std::vector<Tet> tets, std::vector<int> material,
     const std::vector<char>& dead, const std::vector<vtkIdType>& newNode);
