@@ -495,8 +495,6 @@ bool NodeSearch::TryLaplacian(
 //------------------------------------------------------------------------------
 bool NodeSearch::Search(vtkIdType i, int sweep, double threshold, bool onShape, int scale) const
 {
-  // (The star's metrics are TetOptimizationQuality's bit for bit, so the
-  // first objective reuses the threshold test's.)
   const int64_t latest = this->LatestMove(i);
   if (latest < this->Settled[i])
   {
@@ -507,6 +505,8 @@ bool NodeSearch::Search(vtkIdType i, int sweep, double threshold, bool onShape, 
   {
     return false;
   }
+  // (The star's metrics are TetOptimizationQuality's bit for bit, so the
+  // first objective reuses the threshold test's.)
   std::vector<double> scores;
   const double worst = this->MinTetQuality(i, scores);
   if (worst >= threshold)
